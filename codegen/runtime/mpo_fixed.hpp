@@ -124,6 +124,67 @@ template <int S, Rounding R> struct multiply {
   }
 };
 
+/* Leading zero bits of a nonzero 32-bit word, by halving (five tests, no loop on data). */
+inline int leading_zeros32(uint32_t x) {
+  int n = 0;
+  if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
+  if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
+  if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
+  if (x <= 0x3FFFFFFFu) { n += 2; x <<= 2; }
+  if (x <= 0x7FFFFFFFu) n += 1;
+  return n;
+}
+
+/* One base-2^16 digit of Knuth's Algorithm D (TAOCP vol. 2, 4.3.1, steps D3-D4): the
+   quotient digit of (top * 2^16 + next) / d for a normalized d (bit 31 set), top < d and
+   next < 2^16. The trial digit from d's high half alone is at most 2 too large (Knuth's
+   Theorem B); the test against d's low half removes the excess. The only division is
+   32 by 32 bits: on the C28x the RTS's u32/u32, 37 cycles (SPRACN6 Table 4), where a
+   64-bit '/' costs up to 2631. The short-circuit keeps q * d_lo below 2^32. */
+inline uint32_t quotient_digit(uint32_t top, uint32_t next, uint32_t d) {
+  const uint32_t d_hi = d >> 16;
+  const uint32_t d_lo = d & 0xFFFFu;
+  uint32_t q = top / d_hi;
+  uint32_t r = top - q * d_hi;
+  while (q > 0xFFFFu || q * d_lo > ((r << 16) | next)) {
+    --q;
+    r += d_hi;
+    if (r > 0xFFFFu) break; /* r * 2^16 >= 2^32 > q * d_lo: the test would pass */
+  }
+  return q;
+}
+
+/* floor(n / d) for d > 0 and n < d * 2^32, so that the quotient fits 32 bits: two digits
+   of Algorithm D after normalizing d. Exact, with 32-bit divisions only. */
+inline uint32_t divide_64_by_32(uint64_t n, uint32_t d) {
+  const int s = leading_zeros32(d);
+  const uint32_t dn = d << s;
+  const uint64_t nn = n << s; /* n < d 2^32 <= 2^(64 - s): no bit is lost */
+  const uint32_t top = static_cast<uint32_t>(nn >> 32);
+  const uint32_t low = static_cast<uint32_t>(nn);
+  const uint32_t q1 = quotient_digit(top, low >> 16, dn);
+  /* The partial remainder is below dn < 2^32, so arithmetic modulo 2^32 gives it exactly. */
+  const uint32_t rest = ((top << 16) | (low >> 16)) - q1 * dn;
+  const uint32_t q0 = quotient_digit(rest, low & 0xFFFFu, dn);
+  return (q1 << 16) | q0;
+}
+
+/* num / den rounded to nearest (ties away from zero), saturated into int32_t; den != 0.
+   |num| + |den| / 2 is divided as unsigned; a quotient of 2^32 or more saturates without
+   dividing. */
+inline int32_t rounded_quotient(int64_t num, int32_t den, uint16_t* counter) {
+  const bool negative = (num < 0) != (den < 0);
+  const uint64_t mag_num = num < 0 ? 0u - static_cast<uint64_t>(num) : static_cast<uint64_t>(num);
+  const uint32_t mag_den = den < 0 ? 0u - static_cast<uint32_t>(den) : static_cast<uint32_t>(den);
+  const uint64_t n = mag_num + mag_den / 2u;
+  if ((n >> 32) >= mag_den) {
+    count_overflow(counter);
+    return negative ? kMin : kMax;
+  }
+  const int64_t q = static_cast<int64_t>(divide_64_by_32(n, mag_den));
+  return saturate(negative ? -q : q, counter);
+}
+
 /* (a * 2^S) / b rounded to nearest (ties away from zero); b == 0 saturates toward the
    sign of a (0 / 0 gives 0 and counts). The result is IQ(a - b + S). 0 <= S <= 31. */
 template <int S> struct divide {
@@ -133,24 +194,18 @@ template <int S> struct divide {
       count_overflow(counter);
       return a > 0 ? kMax : (a < 0 ? kMin : 0);
     }
-    const int64_t num = shift_left_64<S>::apply(a);
-    const int64_t den = b;
-    const int64_t mag_num = num < 0 ? -num : num;
-    const int64_t mag_den = den < 0 ? -den : den;
-    const int64_t q = (mag_num + mag_den / 2) / mag_den;
-    return saturate(((num < 0) != (den < 0)) ? -q : q, counter);
+    return rounded_quotient(shift_left_64<S>::apply(a), b, counter);
   }
 };
 
-/* floor(sqrt(v)) of a non-negative 64-bit value, bit by bit (no division). */
-inline int64_t isqrt64(int64_t v) {
-  if (v <= 0) return 0;
-  int64_t result = 0;
-  int64_t bit = static_cast<int64_t>(1) << 62;
-  while (bit > v) bit >>= 2;
+/* floor(sqrt(x)) of a 32-bit word, one root bit per step (no division). */
+inline uint32_t isqrt32(uint32_t x) {
+  uint32_t result = 0;
+  uint32_t bit = static_cast<uint32_t>(1) << 30;
+  while (bit > x) bit >>= 2;
   while (bit != 0) {
-    if (v >= result + bit) {
-      v -= result + bit;
+    if (x >= result + bit) {
+      x -= result + bit;
       result = (result >> 1) + bit;
     } else {
       result >>= 1;
@@ -158,6 +213,28 @@ inline int64_t isqrt64(int64_t v) {
     bit >>= 2;
   }
   return result;
+}
+
+/* floor(sqrt(v)) of a non-negative 64-bit value (v <= 0 gives 0). v is shifted left by an
+   even count until one of its top two bits is set; the root s of its high word (16 bits)
+   then gives the 32-bit root with one Newton step, r = s 2^16 + (v - s^2 2^32) / (2 s 2^16),
+   whose only division is 32 by 32 bits. That step is never below the root and, as
+   s 2^16 >= 2^31 is within 2^16 of it, exceeds it by less than 2^32 / 2^32 = 1: one
+   comparison of r^2 finishes it. */
+inline int64_t isqrt64(int64_t v) {
+  if (v <= 0) return 0;
+  const uint64_t u = static_cast<uint64_t>(v);
+  const uint32_t high = static_cast<uint32_t>(u >> 32);
+  const int zeros = high != 0 ? leading_zeros32(high) : 32 + leading_zeros32(static_cast<uint32_t>(u));
+  const int shift = zeros - zeros % 2;
+  const uint64_t un = u << shift;
+  const uint32_t s = isqrt32(static_cast<uint32_t>(un >> 32)); /* in [2^15, 2^16) */
+  const uint64_t rest = un - (static_cast<uint64_t>(s * s) << 32); /* in [0, (2s + 1) 2^32) */
+  const uint32_t step = static_cast<uint32_t>(rest >> 17) / s;  /* floor(rest / (2 s 2^16)) */
+  const uint64_t r = (static_cast<uint64_t>(s) << 16) + step;
+  uint32_t root = r > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(r);
+  if (static_cast<uint64_t>(root) * root > un) --root;
+  return static_cast<int64_t>(root >> (shift / 2));
 }
 
 /* Square root of a (IQ Qin) as IQ Qout, rounded to nearest; a <= 0 gives 0 (like _IQsqrt).

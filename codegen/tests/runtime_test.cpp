@@ -446,6 +446,56 @@ TEST(MpoFixedDivide, SignsTiesZeroAndSaturationHandComputed) {
   EXPECT_EQ(c, 6);
 }
 
+// ---- divide_64_by_32 (Knuth's Algorithm D) and leading_zeros32 ------------------------
+// Reference: the host's own 64-bit unsigned division (hardware, independent of the header).
+
+uint32_t random_bits32(std::mt19937_64& rng) {  // a random number of significant bits, 1..32
+  const int bits = 1 + static_cast<int>(rng() % 32);
+  const uint64_t mask = (static_cast<uint64_t>(1) << bits) - 1;
+  return static_cast<uint32_t>((rng() & mask) | (static_cast<uint64_t>(1) << (bits - 1)));
+}
+
+::testing::AssertionResult divides_exactly(uint64_t n, uint32_t d) {
+  const uint32_t got = mpo_fixed::divide_64_by_32(n, d);
+  if (got == n / d) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << n << " / " << d << ": got " << got << ", want " << n / d;
+}
+
+TEST(MpoFixedLongDivision, LeadingZerosOfEveryBitPosition) {
+  for (int k = 0; k < 32; ++k) {
+    const uint32_t p = static_cast<uint32_t>(1) << k;
+    EXPECT_EQ(mpo_fixed::leading_zeros32(p), 31 - k);
+    EXPECT_EQ(mpo_fixed::leading_zeros32(p | (p - 1)), 31 - k);  // all ones below
+  }
+}
+
+TEST(MpoFixedLongDivision, EdgesOfDivisorAndQuotient) {
+  const uint32_t divisors[] = {1u, 2u, 3u, 0xFFFFu, 0x10000u, 0x10001u, 0x7FFFFFFFu, 0x80000000u,
+                               0x80000001u, 0x8000FFFFu, 0x80010000u, 0xFFFF0000u, 0xFFFFFFFEu, 0xFFFFFFFFu};
+  for (uint32_t d : divisors) {
+    const uint64_t top = static_cast<uint64_t>(d) << 32;  // n < top keeps the quotient in 32 bits
+    const uint64_t ns[] = {0u, 1u, d - 1u, d, d + 1u, top - 1u, top - d, top - d - 1u, top / 2u, top / 3u,
+                           (top - 1u) & ~static_cast<uint64_t>(0xFFFFu), (top - 1u) & ~static_cast<uint64_t>(0xFFFFFFFFu)};
+    for (uint64_t n : ns)
+      if (n < top) {
+        EXPECT_TRUE(divides_exactly(n, d));
+      }
+  }
+}
+
+TEST(MpoFixedLongDivision, RandomQuotientsAndRemainders) {
+  std::mt19937_64 rng(0xD1A6u);
+  for (int k = 0; k < 2000000; ++k) {
+    const uint32_t d = random_bits32(rng);
+    const uint64_t q = random_bits32(rng) >> (rng() % 2 ? 0 : rng() % 32);
+    const uint64_t r = rng() % d;
+    ASSERT_TRUE(divides_exactly(q * d + r, d));  // q < 2^32, r < d: q d + r < d 2^32
+    // The largest remainder and a trial digit that must be corrected: d_hi small, d_lo large.
+    const uint32_t hard = 0x80000000u | static_cast<uint32_t>(rng() & 0xFFFFu) | 0xFF00u;
+    ASSERT_TRUE(divides_exactly(q * hard + (hard - 1u), hard));
+  }
+}
+
 // ---- square_root<Qin, Qout> and isqrt64 -------------------------------------------------
 
 // r is sqrt(v) rounded to nearest: (r - 1/2)^2 <= v < (r + 1/2)^2, i.e.
@@ -557,9 +607,41 @@ TEST(MpoFixedIsqrt64, FullRangeEdges) {
   EXPECT_TRUE(is_floor_sqrt(kMax64 - 1, mpo_fixed::isqrt64(kMax64 - 1)));
 }
 
+TEST(MpoFixedIsqrt32, EverySquareAndItsNeighbours) {
+  for (uint32_t r = 0; r < 65536u; ++r) {
+    const uint32_t sq = r * r;
+    ASSERT_EQ(mpo_fixed::isqrt32(sq), r);
+    if (sq > 0) {
+      ASSERT_EQ(mpo_fixed::isqrt32(sq - 1), r - 1);
+    }
+    ASSERT_EQ(mpo_fixed::isqrt32(sq + 2 * r), r);  // (r + 1)^2 - 1, <= 2^32 - 1 for r <= 65535
+  }
+}
+
+TEST(MpoFixedIsqrt64, EveryEvenShiftAtTheEdgesOfItsRange) {
+  // isqrt64 normalizes by an even shift; both ends of each normalized range, and squares
+  // of roots near 2^k, exercise the Newton step and its one correction.
+  for (int k = 1; k < 63; ++k) {
+    const int64_t p = static_cast<int64_t>(1) << k;
+    for (int64_t v : {p - 2, p + 2, p + p / 2, p + p / 2 + 1}) EXPECT_TRUE(is_floor_sqrt(v, mpo_fixed::isqrt64(v)));
+  }
+  for (int k = 0; k < 32; ++k) {
+    const int64_t base = static_cast<int64_t>(1) << k;
+    for (int64_t root = base - 3; root <= base + 3; ++root) {
+      if (root < 1) continue;
+      const int64_t sq = root * root;
+      EXPECT_EQ(mpo_fixed::isqrt64(sq), root);
+      EXPECT_EQ(mpo_fixed::isqrt64(sq - 1), root - 1);
+      if (sq < kMax64 - 2 * root) {
+        EXPECT_EQ(mpo_fixed::isqrt64(sq + 2 * root), root);
+      }
+    }
+  }
+}
+
 TEST(MpoFixedIsqrt64, RandomValuesAndSquares) {
   std::mt19937_64 rng(0x15027u);
-  for (int k = 0; k < 20000; ++k) {
+  for (int k = 0; k < 1000000; ++k) {
     const int bits = static_cast<int>(rng() % 64);  // 0..63 significant bits
     const int64_t v = static_cast<int64_t>(rng() & ((static_cast<uint64_t>(1) << bits) - 1));
     ASSERT_TRUE(is_floor_sqrt(v, mpo_fixed::isqrt64(v)));

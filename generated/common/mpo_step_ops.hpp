@@ -95,12 +95,7 @@ inline int32_t div_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding roun
     mpo_fixed::count_overflow(counter);
     return num0 > 0 ? mpo_fixed::kMax : (num0 < 0 ? mpo_fixed::kMin : 0);
   }
-  const int64_t num = num0 * (static_cast<int64_t>(1) << (s > 31 ? 31 : s));
-  const int64_t den = b;
-  const int64_t mag_num = num < 0 ? -num : num;
-  const int64_t mag_den = den < 0 ? -den : den;
-  const int64_t q = (mag_num + mag_den / 2) / mag_den;
-  return mpo_fixed::saturate(((num < 0) != (den < 0)) ? -q : q, counter);
+  return mpo_fixed::rounded_quotient(num0 * (static_cast<int64_t>(1) << (s > 31 ? 31 : s)), b, counter);
 }
 
 /* sqrt of IQna as IQnr, rounded to nearest; a <= 0 gives 0. The input is first brought to

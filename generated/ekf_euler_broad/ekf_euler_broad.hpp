@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_broad (ekf, euler, 285.714 Hz)
  * configuration hash:   242eb18b38ab0134 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  458 (add 32, and 14, asin 2, atan2 3, clamp 24, cos 7, div 13, dot 84, less 43, mul 109, neg 12, not 18, or 2, select 61, sin 7, sqrt 7, sub 20)
  * Q formats:            ekf_euler_broad/qformats.csv

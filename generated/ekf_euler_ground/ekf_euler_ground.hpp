@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_ground (ekf, euler, 50 Hz)
  * configuration hash:   a0eeda423c1ddf75 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  459 (add 33, and 14, asin 2, atan2 3, clamp 24, cos 7, div 13, dot 84, less 43, mul 109, neg 12, not 18, or 2, select 61, sin 7, sqrt 7, sub 20)
  * Q formats:            ekf_euler_ground/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_uav_tuned (ekf, euler, 50 Hz)
  * configuration hash:   2553b5c17f312ce5 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  504 (add 39, and 15, asin 2, atan2 3, clamp 29, cos 8, div 13, dot 91, less 43, mul 120, neg 12, not 18, or 2, select 64, sin 8, sqrt 7, sub 30)
  * Q formats:            ekf_euler_uav_tuned/qformats.csv

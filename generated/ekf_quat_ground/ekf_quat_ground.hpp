@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_ground (ekf, quat, 50 Hz)
  * configuration hash:   38733caed9ae77db (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  737 (add 61, and 15, asin 2, atan2 4, clamp 28, cos 5, div 17, dot 167, less 39, mul 207, neg 28, not 21, or 4, select 76, sin 5, sqrt 13, sub 45)
  * Q formats:            ekf_quat_ground/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_uav_tuned (ekf, quat, 50 Hz)
  * configuration hash:   ea7734006b562923 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  771 (add 64, and 16, asin 2, atan2 4, clamp 32, cos 6, div 17, dot 173, less 39, mul 213, neg 28, not 21, or 4, select 79, sin 6, sqrt 13, sub 54)
  * Q formats:            ekf_quat_uav_tuned/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_broad (mpo, euler, 285.714 Hz)
  * configuration hash:   cf39233560c5e004 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  832 (add 84, and 11, asin 2, atan2 3, clamp 27, cos 7, div 16, dot 364, less 34, mul 185, neg 6, not 18, or 2, select 40, sin 7, sqrt 10, sub 16)
  * Q formats:            mpo_euler_broad/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_uav (mpo, euler, 50 Hz)
  * configuration hash:   9c0c25e708364398 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  360 (add 27, and 11, asin 2, atan2 3, clamp 21, cos 7, div 10, dot 67, less 34, mul 85, neg 6, not 18, or 2, select 40, sin 7, sqrt 4, sub 16)
  * Q formats:            mpo_euler_uav/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_uav_tuned (mpo, euler, 50 Hz)
  * configuration hash:   0b8ceae6314b0055 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  878 (add 91, and 12, asin 2, atan2 3, clamp 32, cos 8, div 16, dot 371, less 34, mul 196, neg 6, not 18, or 2, select 43, sin 8, sqrt 10, sub 26)
  * Q formats:            mpo_euler_uav_tuned/qformats.csv

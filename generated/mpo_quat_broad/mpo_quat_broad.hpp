@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_broad (mpo, quat, 285.714 Hz)
  * configuration hash:   f2a67ed2a26d101c (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  1184 (add 136, and 15, asin 2, atan2 4, clamp 27, cos 5, div 18, dot 573, less 27, mul 229, neg 16, not 21, or 4, select 51, sin 5, sqrt 14, sub 37)
  * Q formats:            mpo_quat_broad/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_ground_tuned (mpo, quat, 50 Hz)
  * configuration hash:   0de9caa7ece461f7 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  1203 (add 140, and 15, asin 2, atan2 4, clamp 27, cos 5, div 18, dot 573, less 27, mul 241, neg 16, not 21, or 4, select 51, sin 5, sqrt 14, sub 40)
  * Q formats:            mpo_quat_ground_tuned/qformats.csv

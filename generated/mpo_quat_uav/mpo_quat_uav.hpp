@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_uav (mpo, quat, 50 Hz)
  * configuration hash:   cd2d82e3fe1c57e8 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  537 (add 50, and 15, asin 2, atan2 4, clamp 21, cos 5, div 12, dot 108, less 27, mul 148, neg 16, not 21, or 4, select 51, sin 5, sqrt 8, sub 40)
  * Q formats:            mpo_quat_uav/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_uav_tuned (mpo, quat, 50 Hz)
  * configuration hash:   46d2aaecf9d6d9d3 (FNV-1a 64 of its canonical text)
- * generator hash:       c41717111b4c590f (codegen sources and codegen/VERSION)
+ * generator hash:       a97efd900d17895d (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  1240 (add 143, and 16, asin 2, atan2 4, clamp 31, cos 6, div 18, dot 579, less 27, mul 250, neg 16, not 21, or 4, select 54, sin 6, sqrt 14, sub 49)
  * Q formats:            mpo_quat_uav_tuned/qformats.csv

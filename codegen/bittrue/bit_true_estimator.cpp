@@ -21,8 +21,7 @@ std::vector<int32_t> BitTrueEstimator::input_words(const BitTrueModel& model, co
 void BitTrueEstimator::init(const SensorCounts& first) {
   std::vector<uint16_t> init_counters(init_.counter_count(), 0);
   const BitTrueResult r = init_.step(input_words(init_, graph_.init, first), {}, init_counters);
-  const mpo_fixed::Rounding rounding =
-      formats_.init.options.rounding == Rounding::floor ? mpo_fixed::floor_rounding : mpo_fixed::half_up_rounding;
+  const mpo_fixed::Rounding rounding = runtime_rounding(formats_.init.options.rounding);
   counters_.assign(step_.counter_count(), 0);
   // As the emitted init: an overflow converting to the state's format is unexpected and
   // counted; the init graph's own clamps are not the step's saturations.

@@ -5,6 +5,15 @@
 
 namespace mpo::ir {
 
+mpo_fixed::Rounding runtime_rounding(Rounding rounding) {
+  switch (rounding) {
+    case Rounding::floor: return mpo_fixed::floor_rounding;
+    case Rounding::half_up: return mpo_fixed::half_up_rounding;
+    case Rounding::half_even: return mpo_fixed::half_even_rounding;
+  }
+  return mpo_fixed::half_even_rounding;
+}
+
 BitTrueModel::BitTrueModel(const Graph& graph, const FixedFormats& formats, const mpo_step::math_tables* tables)
     : graph_(graph), formats_(formats), tables_(tables), live_(graph.live_nodes()), input_slot_(graph.nodes().size(), -1) {
   for (const int id : live_) {
@@ -30,8 +39,7 @@ const mpo_step::math_tables& BitTrueModel::tables() const {
 int32_t BitTrueModel::evaluate(int id, const std::vector<int32_t>& w, std::vector<uint16_t>& sat) const {
   const Node& n = graph_.node(id);
   const NodeFormat& f = formats_.nodes[static_cast<size_t>(id)];
-  const mpo_fixed::Rounding rounding =
-      formats_.options.rounding == Rounding::floor ? mpo_fixed::floor_rounding : mpo_fixed::half_up_rounding;
+  const mpo_fixed::Rounding rounding = runtime_rounding(formats_.options.rounding);
   uint16_t* counter = f.saturates ? &sat[static_cast<size_t>(f.saturation_index)] : &sat.back();
   const auto a = [&](size_t i) { return w[static_cast<size_t>(n.args[i])]; };
   const auto na = [&](size_t i) { return formats_.nodes[static_cast<size_t>(n.args[i])].n; };
@@ -43,12 +51,14 @@ int32_t BitTrueModel::evaluate(int id, const std::vector<int32_t>& w, std::vecto
     case Op::neg: return mpo_step::neg_q(a(0), counter);
     case Op::div: return mpo_step::div_q(a(0), na(0), a(1), na(1), f.n, rounding, counter);
     case Op::sqrt: return mpo_step::sqrt_q(a(0), na(0), f.n, rounding, counter);
-    case Op::dot: {
+    case Op::dot:
+    case Op::norm: {
       int64_t sum = 0;
       for (size_t k = 0; k + 1 < n.args.size(); k += 2) {
         const int64_t term = mpo_step::dot_term(a(k), na(k), a(k + 1), na(k + 1), f.accumulator_n, rounding);
         sum = n.name[k / 2] == '-' ? sum - term : sum + term;
       }
+      if (n.op == Op::norm) return mpo_step::sqrt_finish(sum, f.accumulator_n, f.n, rounding, counter);
       if (n.bounds.bounded())
         return mpo_step::dot_finish_clamped(sum, f.accumulator_n, f.n, f.clamp_lo, f.clamp_hi, rounding, counter);
       return mpo_step::dot_finish(sum, f.accumulator_n, f.n, rounding, counter);
@@ -95,8 +105,7 @@ BitTrueResult BitTrueModel::step(const std::vector<int32_t>& inputs, const std::
       const int from = formats_.nodes[static_cast<size_t>(update.second)].n;
       const int to = formats_.nodes[static_cast<size_t>(state_ids_[k])].n;
       r.next_states[k] = mpo_step::to_format(r.words[static_cast<size_t>(update.second)], from, to,
-                                             formats_.options.rounding == Rounding::floor ? mpo_fixed::floor_rounding
-                                                                                          : mpo_fixed::half_up_rounding,
+                                             runtime_rounding(formats_.options.rounding),
                                              &saturations.back());
     }
   }

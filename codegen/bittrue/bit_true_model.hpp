@@ -20,6 +20,9 @@ struct BitTrueResult {
   std::vector<int32_t> next_states;     // in state_ids() order
 };
 
+// The runtime's enumerator for a rounding of the format table.
+mpo_fixed::Rounding runtime_rounding(Rounding rounding);
+
 class BitTrueModel {
  public:
   // tables: the configuration's quantized math-function polynomials (they must outlive

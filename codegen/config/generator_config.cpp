@@ -50,8 +50,11 @@ std::vector<std::string> generator_config_files(const std::string& folder) {
 ir::FixedPointOptions fixed_point_options(const EstimatorConfig& config) {
   ir::FixedPointOptions o;
   o.headroom_bits = config.fixed_point.headroom_bits;
-  o.rounding = config.fixed_point.rounding == FixedRounding::half_up ? ir::Rounding::half_up
-                                                                     : ir::Rounding::floor;
+  switch (config.fixed_point.rounding) {
+    case FixedRounding::half_up: o.rounding = ir::Rounding::half_up; break;
+    case FixedRounding::floor: o.rounding = ir::Rounding::floor; break;
+    case FixedRounding::half_even: o.rounding = ir::Rounding::half_even; break;
+  }
   return o;
 }
 

@@ -8,7 +8,7 @@ StepCost estimate_step_cost(const ir::Graph& graph, const CycleTable& table, int
     const ir::Op op = graph.node(id).op;
     const CycleEntry& cost = table.ops.at(op);
     const long terms = static_cast<long>(graph.node(id).args.size() / 2);  // a dot's products
-    const long cycles = cost.cycles + (op == ir::Op::dot ? terms * cost.per_term : 0);
+    const long cycles = cost.cycles + (op == ir::Op::dot || op == ir::Op::norm ? terms * cost.per_term : 0);
     OpCost& entry = c.by_op[op];
     ++entry.count;
     entry.cycles += cycles;

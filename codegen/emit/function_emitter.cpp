@@ -24,7 +24,7 @@ std::string word_literal(int32_t w) {
 class BodyEmitter {
  public:
   BodyEmitter(const Graph& g, const FixedFormats& f, const FunctionInterface& i) : g_(g), f_(f), i_(i) {
-    rounding_ = f.options.rounding == Rounding::floor ? "mpo_fixed::floor_rounding" : "mpo_fixed::half_up_rounding";
+    rounding_ = runtime_rounding_name(f.options.rounding);
   }
 
   std::string run() {
@@ -70,7 +70,8 @@ class BodyEmitter {
            arg_n(node, 1) + ", " + std::to_string(n(id)) + ", " + rounding_ + ", " + counter(id) + ")";
   }
 
-  // The terms summed in int64_t, then one rounding (mpo_step::dot_term, dot_finish).
+  // The terms summed in int64_t, then one rounding (mpo_step::dot_term, dot_finish), or
+  // for a norm the rounded root of the sum (sqrt_finish).
   std::string dot(const Node& node, const NodeFormat& nf, int id) const {
     std::string sum;
     for (size_t k = 0; k + 1 < node.args.size(); k += 2) {
@@ -80,6 +81,7 @@ class BodyEmitter {
              arg_n(node, k + 1) + ", " + std::to_string(nf.accumulator_n) + ", " + rounding_ + ")";
     }
     const std::string bits = std::to_string(nf.accumulator_n) + ", " + std::to_string(n(id)) + ", ";
+    if (node.op == Op::norm) return "mpo_step::sqrt_finish(" + sum + ", " + bits + rounding_ + ", " + counter(id) + ")";
     if (node.bounds.bounded())
       return "mpo_step::dot_finish_clamped(" + sum + ", " + bits + word_literal(nf.clamp_lo) + ", " + word_literal(nf.clamp_hi) +
              ", " + rounding_ + ", " + counter(id) + ")";
@@ -101,7 +103,8 @@ class BodyEmitter {
       case Op::sqrt:
         return "mpo_step::sqrt_q(" + arg(node, 0) + ", " + arg_n(node, 0) + ", " + std::to_string(nf.n) + ", " +
                rounding_ + ", " + counter(id) + ")";
-      case Op::dot: return dot(node, nf, id);
+      case Op::dot:
+      case Op::norm: return dot(node, nf, id);
       case Op::clamp:
         return "mpo_step::clamp_q(" + arg(node, 0) + ", " + arg_n(node, 0) + ", " + std::to_string(nf.n) + ", " +
                word_literal(nf.clamp_lo) + ", " + word_literal(nf.clamp_hi) + ", " + rounding_ + ", " + counter(id) + ")";

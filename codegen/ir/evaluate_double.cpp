@@ -16,6 +16,11 @@ double named(const std::map<std::string, double>& table, const std::string& name
 
 DoubleResult evaluate_double(const Graph& graph, const std::map<std::string, double>& inputs,
                              const std::map<std::string, double>& states) {
+  return evaluate_double(graph, inputs, states, NodePerturbation());
+}
+
+DoubleResult evaluate_double(const Graph& graph, const std::map<std::string, double>& inputs,
+                             const std::map<std::string, double>& states, const NodePerturbation& perturb) {
   DoubleResult r;
   r.values.assign(graph.nodes().size(), 0.0);
   std::vector<double> args;
@@ -32,6 +37,7 @@ DoubleResult evaluate_double(const Graph& graph, const std::map<std::string, dou
       args.clear();
       for (int a : n.args) args.push_back(r.values[static_cast<size_t>(a)]);
       v = apply_real(n.op, args, n);
+      if (perturb) v = perturb(id, v);
     }
     r.values[static_cast<size_t>(id)] = v;
   }

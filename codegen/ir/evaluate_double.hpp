@@ -3,6 +3,7 @@
 // the "double" side of quantization measurements).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,5 +21,11 @@ struct DoubleResult {
 // Inputs and states by name; a missing one throws naming it.
 DoubleResult evaluate_double(const Graph& graph, const std::map<std::string, double>& inputs,
                              const std::map<std::string, double>& states);
+
+// The same with each computed node's value passed through `perturb(id, value)` before its
+// users see it: error attribution (e.g. rounding only some nodes to their Q format).
+using NodePerturbation = std::function<double(int id, double value)>;
+DoubleResult evaluate_double(const Graph& graph, const std::map<std::string, double>& inputs,
+                             const std::map<std::string, double>& states, const NodePerturbation& perturb);
 
 }  // namespace mpo::ir

@@ -22,6 +22,7 @@ const char* to_string(Op op) {
     case Op::sin: return "sin";
     case Op::cos: return "cos";
     case Op::dot: return "dot";
+    case Op::norm: return "norm";
     case Op::clamp: return "clamp";
     case Op::less: return "less";
     case Op::select: return "select";
@@ -49,9 +50,11 @@ double apply_real(Op op, const std::vector<double>& x, const Node& node) {
     case Op::sin: return std::sin(x[0]);
     case Op::cos: return std::cos(x[0]);
     case Op::clamp: return std::max(node.bounds.lo, std::min(node.bounds.hi, x[0]));
-    case Op::dot: {
+    case Op::dot:
+    case Op::norm: {
       double sum = 0.0;
       for (size_t k = 0; k + 1 < x.size(); k += 2) sum += (node.name[k / 2] == '-' ? -1.0 : 1.0) * x[k] * x[k + 1];
+      if (op == Op::norm) return std::sqrt(std::max(0.0, sum));
       return std::max(node.bounds.lo, std::min(node.bounds.hi, sum));
     }
     case Op::less: return x[0] < x[1] ? 1.0 : 0.0;
@@ -212,7 +215,20 @@ int Graph::dot(const std::vector<DotTerm>& terms) {
 
 int Graph::dot(const std::vector<DotTerm>& terms, Interval range) { return clamp(dot(terms), range); }
 
-int Graph::sqrt(int a) { return fold_or_intern(Op::sqrt, {a}); }
+int Graph::sqrt(int a) {
+  // The root of a sum of products is taken from the exact 64-bit sum: rounding the sum to
+  // its word first would keep no bit of a vector that is short against its interval (the
+  // cross product of nearly parallel vectors, whose square drops below the word's LSB).
+  const Node& arg = node(a);
+  if (arg.op == Op::dot && !arg.bounds.bounded()) {
+    Node n;
+    n.op = Op::norm;
+    n.args = arg.args;
+    n.name = arg.name;
+    return intern(std::move(n));
+  }
+  return fold_or_intern(Op::sqrt, {a});
+}
 int Graph::atan2(int y, int x) { return fold_or_intern(Op::atan2, {y, x}); }
 int Graph::asin(int a) { return fold_or_intern(Op::asin, {a}); }
 int Graph::sin(int a) { return fold_or_intern(Op::sin, {a}); }

@@ -31,6 +31,7 @@ enum class Op {
   sin,
   cos,
   dot,       // sum of +-a_i b_i, accumulated exactly in 64 bits and rounded once (a MAC chain)
+  norm,      // sqrt of a dot's exact sum (sqrt(dot) fused): a short vector keeps every bit
   clamp,     // clamp(x, lo, hi): saturates (and counts) into a proven or declared range
   less,      // boolean: a < b
   select,    // select(c, a, b) = c ? a : b, c boolean

@@ -6,6 +6,15 @@
 
 namespace mpo::ir {
 
+const char* runtime_rounding_name(Rounding rounding) {
+  switch (rounding) {
+    case Rounding::floor: return "mpo_fixed::floor_rounding";
+    case Rounding::half_up: return "mpo_fixed::half_up_rounding";
+    case Rounding::half_even: return "mpo_fixed::half_even_rounding";
+  }
+  return "?";
+}
+
 int fraction_bits_for(double magnitude, int headroom_bits, int min_bits, int max_bits) {
   if (!(magnitude > 0.0)) return max_bits;
   // Integer bits b with magnitude * 2^h < 2^b, then n = 31 - b.
@@ -87,6 +96,11 @@ FixedFormats choose_formats(const Graph& graph, const std::vector<NodeRange>& ra
     if (node.op == Op::dot) {
       f.accumulator_n = accumulator_bits(node, ranges, out.nodes);
       f.n = std::min(f.n, f.accumulator_n);  // the final shift only drops bits
+    }
+    if (node.op == Op::norm) {
+      // mpo_step::sqrt_finish moves the sum to IQ(2 n) with a left shift of at most 31.
+      f.accumulator_n = accumulator_bits(node, ranges, out.nodes);
+      f.n = std::min(f.n, (f.accumulator_n + 31) / 2);
     }
     if (node.op == Op::constant) f.constant_word = quantize_constant(node.value, f.n);
     if (node.op == Op::clamp || (node.op == Op::dot && node.bounds.bounded())) {

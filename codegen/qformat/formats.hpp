@@ -11,11 +11,14 @@
 
 namespace mpo::ir {
 
-enum class Rounding { floor, half_up };  // mpo_fixed::floor_rounding / half_up_rounding
+enum class Rounding { floor, half_up, half_even };  // mpo_fixed::floor_rounding / half_up_rounding / half_even_rounding
+
+// The runtime's enumerator for a rounding, as emitted code names it ("mpo_fixed::...").
+const char* runtime_rounding_name(Rounding rounding);
 
 struct FixedPointOptions {
   int headroom_bits = 1;           // at least 1 (issue 3)
-  Rounding rounding = Rounding::half_up;
+  Rounding rounding = Rounding::half_even;
   int max_fraction_bits = 60;
   int min_fraction_bits = -16;
 };

@@ -39,12 +39,25 @@ Interval sine_range(const Interval& x, double phase) {
   return Interval{std::max(-1.0, r.lo - 1e-15), std::min(1.0, r.hi + 1e-15)};
 }
 
+
 // x * x: the exact range of a square, which the product rule (treating the two factors as
 // independent) widens to [-m^2, m^2].
 Interval square_range(const Interval& x) {
   if (x.lo >= 0.0) return Interval{x.lo * x.lo, x.hi * x.hi};
   if (x.hi <= 0.0) return Interval{x.hi * x.hi, x.lo * x.lo};
   return Interval{0.0, std::max(x.lo * x.lo, x.hi * x.hi)};
+}
+
+// The interval of each term (a square's exact range where both factors are one node),
+// signed, summed.
+Interval dot_range(const Node& n, const std::vector<NodeRange>& r) {
+  Interval sum = Interval::point(0.0);
+  for (size_t k = 0; k + 1 < n.args.size(); k += 2) {
+    const Interval& a = r[static_cast<size_t>(n.args[k])].range;
+    const Interval term = n.args[k] == n.args[k + 1] ? square_range(a) : a * r[static_cast<size_t>(n.args[k + 1])].range;
+    sum = n.name[k / 2] == '-' ? sum - term : sum + term;
+  }
+  return sum;
 }
 
 // The node without sign changes: -x has the magnitude of x.
@@ -55,9 +68,17 @@ int unsigned_root(const Graph& g, int id) {
 
 // Whether `sum` is a sum of squares (an add tree whose leaves are products z * z) with
 // z = +-x among its leaves: then sum >= x^2.
+// A dot (or norm) node is one when every term is +z*z.
 bool sum_of_squares_with(const Graph& g, int sum, int x, bool& found) {
   const Node& n = g.node(sum);
   if (n.op == Op::add) return sum_of_squares_with(g, n.args[0], x, found) && sum_of_squares_with(g, n.args[1], x, found);
+  if (n.op == Op::dot || n.op == Op::norm) {
+    for (size_t k = 0; k + 1 < n.args.size(); k += 2) {
+      if (n.name[k / 2] != '+' || n.args[k] != n.args[k + 1]) return false;
+      if (unsigned_root(g, n.args[k]) == unsigned_root(g, x)) found = true;
+    }
+    return true;
+  }
   if (n.op != Op::mul || n.args[0] != n.args[1]) return false;
   if (unsigned_root(g, n.args[0]) == unsigned_root(g, x)) found = true;
   return true;
@@ -77,12 +98,23 @@ bool is_quotient_by_norm(const Graph& g, const Node& n, const std::vector<NodeRa
     lo = d.bounds.lo;
     hi = d.bounds.hi;
     unclamped_hi = std::sqrt(std::max(0.0, r[static_cast<size_t>(sum)].range.hi));
+  } else if (d.op == Op::clamp && g.node(d.args[0]).op == Op::norm) {  // clamp(sqrt(dot)) fused
+    sum = d.args[0];
+    lo = d.bounds.lo;
+    hi = d.bounds.hi;
+    unclamped_hi = r[static_cast<size_t>(sum)].range.hi;
   } else if (d.op == Op::sqrt && g.node(d.args[0]).op == Op::clamp) {
     const Node& c = g.node(d.args[0]);
     sum = c.args[0];
     lo = c.bounds.lo;
     hi = c.bounds.hi;
     unclamped_hi = r[static_cast<size_t>(sum)].range.hi;
+  } else if (d.op == Op::sqrt && g.node(d.args[0]).op == Op::dot && g.node(d.args[0]).bounds.bounded()) {
+    const Node& c = g.node(d.args[0]);  // sqrt(clamp(dot)): the clamp is the dot's own saturation
+    sum = d.args[0];
+    lo = c.bounds.lo;
+    hi = c.bounds.hi;
+    unclamped_hi = dot_range(c, r).hi;
   } else {
     return false;
   }
@@ -110,17 +142,6 @@ Interval select_range(const Graph& g, const Node& n, const std::vector<NodeRange
   return hull(a, b);
 }
 
-// The interval of each term (a square's exact range where both factors are one node),
-// signed, summed.
-Interval dot_range(const Node& n, const std::vector<NodeRange>& r) {
-  Interval sum = Interval::point(0.0);
-  for (size_t k = 0; k + 1 < n.args.size(); k += 2) {
-    const Interval& a = r[static_cast<size_t>(n.args[k])].range;
-    const Interval term = n.args[k] == n.args[k + 1] ? square_range(a) : a * r[static_cast<size_t>(n.args[k + 1])].range;
-    sum = n.name[k / 2] == '-' ? sum - term : sum + term;
-  }
-  return sum;
-}
 
 NodeRange propagate(const Graph& g, const Node& n, const std::vector<NodeRange>& r) {
   const auto arg = [&](size_t i) { return r[static_cast<size_t>(n.args[i])].range; };
@@ -145,6 +166,7 @@ NodeRange propagate(const Graph& g, const Node& n, const std::vector<NodeRange>&
       if (is_quotient_by_norm(g, n, r)) return {intersect(divide(arg(0), arg(1)), Interval{-1.0 - 1e-6, 1.0 + 1e-6}), RangeSource::interval};
       return {divide(arg(0), arg(1)), RangeSource::interval};
     case Op::sqrt: return {square_root(arg(0)), RangeSource::interval};
+    case Op::norm: return {square_root(dot_range(n, r)), RangeSource::interval};
     case Op::atan2: return {Interval{-kPi, kPi}, RangeSource::function};
     case Op::asin: return {Interval{-kPi / 2, kPi / 2}, RangeSource::function};
     case Op::sin: return {sine_range(arg(0), 0.0), RangeSource::function};

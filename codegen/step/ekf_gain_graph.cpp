@@ -253,8 +253,8 @@ NodeMatrix scaled_rows(Graph& g, const NodeMatrix& m, const std::vector<int>& s)
 // (a congruence S P- S, so the diagonal lands on p_max and the matrix stays PSD; an
 // entry-wise clamp would not, and the gain's theorem bounds would then fail). In normal
 // operation s_i is exactly 1 and every scaled factor equals its unscaled word. Each entry is
-// then one saturating dot into the declared range: the diagonal's rounding at p_max and
-// the floor p_min act there and count (DESIGN.md 5.4).
+// then one saturating dot into the declared range: the diagonal's rounding at p_max acts
+// there and counts (DESIGN.md 5.4); its floor p_min is an uncounted limit (see below).
 void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d,
                        const NodeMatrix& P_plus) {
   const int n = F_d.rows;
@@ -275,8 +275,20 @@ void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d,
   const PredictionFactors scaled{scaled_rows(g, P_plus, s), scaled_rows(g, E, s), scaled_rows(g, plain.EP, s),
                                  scaled_rows(g, W, s), s};
   for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j)
-      g.state_update(ekf_P_state_name(p.prefix, i, j), g.dot(prediction_terms(scaled, i, j), declared_range(p, i, j)));
+    for (int j = i; j < n; ++j) {
+      if (i != j) {
+        g.state_update(ekf_P_state_name(p.prefix, i, j), g.dot(prediction_terms(scaled, i, j), declared_range(p, i, j)));
+        continue;
+      }
+      // The diagonal saturates (and counts) at p_max; the floor p_min is the algorithm's, as
+      // in the reference, and uncounted: the quaternion P is G Sigma G^T of rank 3, so the
+      // variance of the component along q (q1 near 1: P_11 near 0) reaches it in normal
+      // operation. Below the floor, the saturating dot's own lower end (-p_max, the same
+      // word format) never acts.
+      const double p_max = p.p_max[at(i)];
+      const int upper = g.dot(prediction_terms(scaled, i, i), Interval{-p_max, p_max});
+      g.state_update(ekf_P_state_name(p.prefix, i, i), limit_node(g, upper, p.p_min[at(i)], p_max));
+    }
 }
 
 }  // namespace

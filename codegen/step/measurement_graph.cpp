@@ -20,8 +20,9 @@ constexpr double kUnitSlack = 1.0 + 1e-6;
 
 int square(Graph& g, int x) { return g.mul(x, x); }
 
+// One exact sum (a dot), so that the root of a norm is taken from it unrounded (Graph::sqrt).
 int dot3(Graph& g, const NodeMatrix& a, const NodeMatrix& b) {
-  return g.add(g.add(g.mul(a(0, 0), b(0, 0)), g.mul(a(1, 0), b(1, 0))), g.mul(a(2, 0), b(2, 0)));
+  return g.dot({DotTerm{a(0, 0), b(0, 0), false}, DotTerm{a(1, 0), b(1, 0), false}, DotTerm{a(2, 0), b(2, 0), false}});
 }
 
 NodeMatrix cross(Graph& g, const NodeMatrix& a, const NodeMatrix& b) {

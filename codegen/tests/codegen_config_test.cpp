@@ -70,7 +70,7 @@ std::vector<Expected> expected_configs() {
 // The schema's [fixed_point] defaults (model/config/SCHEMA.md): what every committed
 // configuration states, and what a table that leaves a key out gets.
 void expect_default_fixed_point(const FixedPointParams& f) {
-  EXPECT_EQ(f.rounding, FixedRounding::half_up);
+  EXPECT_EQ(f.rounding, FixedRounding::half_even);
   EXPECT_EQ(f.headroom_bits, 1);
   EXPECT_EQ(f.overflow, OverflowPolicy::saturate);
   EXPECT_EQ(f.atan2_max_error, 2e-8);
@@ -286,11 +286,11 @@ TEST_F(CodegenConfigFiles, FixedPointDefaults) {
   const std::string only_rounding = edited(
       "rounding = \"floor\"\nheadroom_bits = 2\noverflow = \"trap\"\natan2_max_error = 3e-8\n"
       "asin_max_error = 4e-8\nsincos_max_error = 1e-8\n",
-      "rounding = \"half_up\"\n");
+      "rounding = \"half_even\"\n");
   const EstimatorConfig c = load_config(write("c.toml", only_rounding));
   EXPECT_TRUE(c.fixed_point.present);
   expect_default_fixed_point(c.fixed_point);
-  EXPECT_EQ(fixed_point_options(c).rounding, ir::Rounding::half_up);
+  EXPECT_EQ(fixed_point_options(c).rounding, ir::Rounding::half_even);
 }
 
 TEST_F(CodegenConfigFiles, WithoutTheTableTheModelStillLoadsButTheGeneratorRefuses) {
@@ -333,7 +333,7 @@ TEST_F(CodegenConfigFiles, FixedPointMissingRounding) {
 
 TEST_F(CodegenConfigFiles, FixedPointWrongTypes) {
   expect_error(edited("rounding = \"floor\"", "rounding = 1"), kFixedPointLine + 1,
-               "fixed_point.rounding", "expected one of \"half_up\", \"floor\", got 1");
+               "fixed_point.rounding", "expected one of \"half_up\", \"floor\", \"half_even\", got 1");
   expect_error(edited("headroom_bits = 2", "headroom_bits = 2.0"), kFixedPointLine + 2,
                "fixed_point.headroom_bits", "expected an integer in [1, 16], got 2");
   expect_error(edited("overflow = \"trap\"", "overflow = true"), kFixedPointLine + 3,
@@ -689,6 +689,7 @@ TEST_F(CodegenConfigFiles, EveryFieldIsInTheHash) {
 TEST(CodegenConfigStrings, EnumNamesMatchTheSchema) {
   EXPECT_STREQ(to_string(FixedRounding::half_up), "half_up");
   EXPECT_STREQ(to_string(FixedRounding::floor), "floor");
+  EXPECT_STREQ(to_string(FixedRounding::half_even), "half_even");
   EXPECT_STREQ(to_string(OverflowPolicy::saturate), "saturate");
   EXPECT_STREQ(to_string(OverflowPolicy::trap), "trap");
 }

@@ -22,7 +22,7 @@ using namespace mpo;
 const std::vector<std::pair<std::string, long>> kTestCycles = {
     {"input", 2},  {"state", 3},  {"constant", 5}, {"add", 7},   {"sub", 11},   {"mul", 13}, {"neg", 17},
     {"div", 19},   {"sqrt", 23},  {"atan2", 29},   {"asin", 31}, {"sin", 37},   {"cos", 41}, {"clamp", 43},
-    {"less", 47},  {"select", 53}, {"and", 59},    {"or", 61},   {"not", 67},   {"dot", 71}};
+    {"less", 47},  {"select", 53}, {"and", 59},    {"or", 61},   {"not", 67},   {"dot", 71}, {"norm", 79}};
 const long kTestDotPerTerm = 73;
 
 struct TempTable {
@@ -45,8 +45,8 @@ std::string entry(const std::string& key, long cycles) {
 std::string good_table() {
   std::string t;
   for (const auto& [name, cycles] : kTestCycles) t += entry("op." + name, cycles);
-  const std::string dot = "[op.dot]\ncycles = 71\n";
-  t.replace(t.find(dot), dot.size(), dot + "per_term = " + std::to_string(kTestDotPerTerm) + "\n");
+  for (const std::string sum : {"[op.dot]\ncycles = 71\n", "[op.norm]\ncycles = 79\n"})
+    t.replace(t.find(sum), sum.size(), sum + "per_term = " + std::to_string(kTestDotPerTerm) + "\n");
   t += entry("overhead.call", 100) + entry("overhead.interrupt", 200) + entry("overhead.per_root", 4) +
        entry("overhead.per_saturation_counter", 9);
   return t;
@@ -108,6 +108,18 @@ TEST(CostTable, DotCostsItsTerms) {
   const cost::StepCost cost = cost::estimate_step_cost(g, table, 1);
   EXPECT_EQ(cost.by_op.at(ir::Op::dot).cycles, 71 + 3 * kTestDotPerTerm);
   EXPECT_EQ(cost.op_cycles, 3 * 2 + 71 + 3 * kTestDotPerTerm);
+}
+
+// The root of a dot is one norm, costed the same way: 79 + 3 x 73.
+TEST(CostTable, NormCostsItsTerms) {
+  TempTable tmp;
+  const cost::CycleTable table = cost::load_cycle_table(tmp.write(good_table()));
+  ir::Graph g;
+  const int a = g.input("a", ir::Interval{-1, 1}), b = g.input("b", ir::Interval{-1, 1}), c = g.input("c", ir::Interval{-1, 1});
+  g.output("n", g.sqrt(g.dot({ir::DotTerm{a, a, false}, ir::DotTerm{b, b, false}, ir::DotTerm{c, c, false}})));
+  const cost::StepCost cost = cost::estimate_step_cost(g, table, 1);
+  EXPECT_EQ(cost.by_op.at(ir::Op::norm).cycles, 79 + 3 * kTestDotPerTerm);
+  EXPECT_EQ(cost.op_cycles, 3 * 2 + 79 + 3 * kTestDotPerTerm);
 }
 
 TEST(CostTable, CommittedTableLoadsWithEveryOperation) {

@@ -335,7 +335,9 @@ TEST(EkfGainGraph, RangesWithTheSymbolicKinematics) {
       for (int c = 0; c < n; ++c) L_max = std::max(L_max, ranges[static_cast<size_t>(out.L_o(r, c))].range.magnitude());
     for (const auto& [name, id] : g.state_updates()) {
       if (name.rfind(p.prefix, 0) != 0) continue;
-      const Node& dot = g.node(id);  // the prediction, saturated into P's declared range
+      int at = id;  // the diagonal's floor p_min is a select over the prediction
+      while (g.node(at).op == Op::select) at = g.is_constant(g.node(at).args[2]) ? g.node(at).args[1] : g.node(at).args[2];
+      const Node& dot = g.node(at);  // the prediction, saturated into P's declared range
       ASSERT_EQ(dot.op, Op::dot) << name;
       ASSERT_TRUE(dot.bounds.bounded()) << name;
       double reach = 0.0;

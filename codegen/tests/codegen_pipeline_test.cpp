@@ -3,6 +3,8 @@
 // host compiler against the bit-true model, word for word.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -146,6 +148,30 @@ TEST(BitTrue, SmallStepTracksDouble) {
     s_double = d.next_states.at("s");
   }
   EXPECT_EQ(sat.back(), 0) << "no unexpected overflow";
+}
+
+// The root of a sum of products is taken from the exact 64-bit sum (Op::norm): a vector
+// that is short against its interval keeps its bits. Here |v| = 0.05 while v's components
+// span +-1600 (counts times 0.05): the sum of squares spans 7.7e6, a word of IQ7 whose LSB
+// (0.0078) is above the true 0.0025, so sqrt of the rounded sum would be 0.
+TEST(BitTrue, NormOfAShortVectorKeepsItsBits) {
+  Graph g;
+  std::vector<int> v;
+  for (const char* name : {"x", "y", "z"}) v.push_back(g.mul(g.constant(0.05), g.input(name, {-32000, 32000})));
+  const int sum = g.dot({DotTerm{v[0], v[0], false}, DotTerm{v[1], v[1], false}, DotTerm{v[2], v[2], false}});
+  const int norm = g.sqrt(sum);
+  ASSERT_EQ(g.node(norm).op, Op::norm);
+  g.output("norm", norm);
+  const FixedFormats formats = choose_formats(g, analyse_ranges(g), FixedPointOptions{});
+  const int n = formats.nodes[static_cast<size_t>(norm)].n;
+  BitTrueModel model(g, formats);
+  std::vector<uint16_t> sat(model.counter_count(), 0);
+  for (const auto& [x, y, z, want] : std::vector<std::tuple<int, int, int, double>>{
+           {1, 0, 0, 0.05}, {0, -1, 1, 0.05 * std::sqrt(2.0)}, {3, 4, 0, 0.25}, {32000, 32000, 32000, 1600.0 * std::sqrt(3.0)}}) {
+    const auto r = model.step({x, y, z}, {}, sat);
+    EXPECT_NEAR(std::ldexp(static_cast<double>(r.outputs[0]), -n), want, std::ldexp(1.0, -n)) << x << " " << y << " " << z;
+  }
+  EXPECT_EQ(sat.back(), 0);
 }
 
 namespace {

@@ -86,6 +86,7 @@ SideBySide run_side_by_side(const EstimatorConfig& c, const QuantizedLog& log) {
   std::map<std::string, double> double_states = double_init(s, log.inputs.front());
   SideBySide out;
   double sum_squares = 0.0;
+  uint64_t counted = 0;
   for (const SensorCounts& counts : log.inputs) {
     reference.step(counts);
     const DoubleResult d = evaluate_double(s.graph, step_input_values(counts), double_states);
@@ -94,6 +95,15 @@ SideBySide run_side_by_side(const EstimatorConfig& c, const QuantizedLog& log) {
       if (next != d.next_states.end()) value = next->second;
     }
     model.step(counts);
+    if (std::getenv("MPO_DEBUG_SAT")) {  // the samples where a counter moves
+      uint64_t total = 0;
+      for (uint16_t v : model.counters()) total += v;
+      if (total != counted)
+        std::cout << "sample " << (&counts - &log.inputs.front()) << ": counters " << counted << " -> " << total << "; accel "
+                  << counts.accel[0] << " " << counts.accel[1] << " " << counts.accel[2] << " mag " << counts.mag[0] << " "
+                  << counts.mag[1] << " " << counts.mag[2] << (counts.mag_valid ? "" : " (mag invalid)") << "\n";
+      counted = total;
+    }
     std::map<std::string, double> fixed_states;
     for (size_t k = 0; k < s.state_names.size(); ++k)
       fixed_states[s.state_names[k]] = std::ldexp(static_cast<double>(model.state_words()[k]), -formats.state_n.at(s.state_names[k]));
@@ -180,17 +190,35 @@ TEST(StepGraph, TunedMpoStepsTrackTheReferenceInDoubleAndFixedPoint) {
 // the environment variable of that name overrides it; MPO_BROAD_TRIAL picks one file stem).
 // Without trials the test skips, except under CI=true.
 //
-// What is asserted, measured on the nine trials in ../shared (60 s slices):
-// - quaternion forms, MPO and EKF: the rotation between fixed point and double within
-//   0.01 deg max and 0.002 deg RMS, no saturation (measured at most 8.6e-4 deg max);
-//   single Euler angles are printed: near +-90 deg pitch a rotation difference shows
-//   magnified in roll and yaw (EKF on trial 24: 8.6e-4 deg as a rotation, 0.019 deg in yaw);
-// - Euler forms: printed only, open on issue 3. The MPO meets the bounds on every trial but
-//   07 (0.004 deg as a rotation, 0.039 deg in single angles at +-90 deg) and 30 (0.0106 deg
-//   max, RMS 0.00204 deg, pitch at the 85 deg limit: the Euler rates carry tan(theta),
-//   sec^2 = 131 there); the EKF on 02, 05, 10, 15, 18 and 32: P is held at its bound on 24
-//   and 30 (counted), and 07, which passes +-90 deg, sends it down another path (10 deg),
-//   though its double graph equals the reference to 2e-6 deg.
+// What is asserted, measured on the nine trials in ../shared (60 s slices): the issue's
+// bounds (0.01 deg max on each angle and as a rotation, 0.002 deg RMS, no saturation) for
+// every form on every trial, except the Euler EKF on slices that come near the Euler
+// singularity (ground-truth pitch beyond 70 deg: 07 83.5 deg, 24 89.6, 30 75.0), which is
+// printed only: its P reaches p_max there (10 and 7 counts on 24 and 30; the Jacobians
+// carry sec^2(theta), 131 at the 85 deg pitch limit), and on 07, which passes +-90 deg, it
+// takes another path (1.2 deg max, 0.35 deg RMS) although its double graph equals the
+// reference to 2.4e-6 deg. Measured elsewhere: at most 0.0078 deg on one angle (EKF
+// quaternion on 24, at 88 deg pitch, where sec(theta) magnifies roll and yaw; 4.0e-4 deg
+// as a rotation) and 0.0056 deg (Euler MPO on 30, at the pitch limit); at most 0.0020 deg
+// as a rotation and 9.0e-4 deg RMS (EKF quaternion on 32).
+namespace {
+
+// The largest |pitch| of the trial's optical ground truth over its first `seconds`: the
+// trial's nearness to the Euler singularity, independent of the estimator under test.
+double max_truth_pitch_deg(const Log& trial, double seconds) {
+  double worst = 0.0;
+  for (const LogSample& sample : trial.samples) {
+    if (sample.time - trial.samples.front().time > seconds) break;
+    if (sample.truth) worst = std::max(worst, std::abs(euler_from_quat(*sample.truth).pitch) * kRadToDeg);
+  }
+  return worst;
+}
+
+// Beyond this truth pitch a slice is near the Euler singularity (see the test's comment).
+constexpr double kNearSingularPitchDeg = 70.0;
+
+}  // namespace
+
 TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
   const char* env_dir = std::getenv("MPO_BROAD_DIR");
   const std::string dir = (env_dir && *env_dir) ? env_dir : MPO_BROAD_DIR;
@@ -207,6 +235,10 @@ TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
   }
   for (const std::string& path : paths) {
     const Log trial = read_broad_trial(path);
+    const double truth_pitch = max_truth_pitch_deg(trial, 60.0);
+    const bool near_singular = truth_pitch > kNearSingularPitchDeg;
+    std::cout << trial.name << ": max |pitch| of the ground truth in the slice " << truth_pitch << " deg"
+              << (near_singular ? " (near the Euler singularity)" : "") << "\n";
     for (EstimatorKind kind : {EstimatorKind::mpo, EstimatorKind::ekf})
       for (Form form : {Form::quat, Form::euler}) {
         const EstimatorConfig c = estimator_config("broad_tuned", kind, form);
@@ -214,7 +246,9 @@ TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
         const size_t samples = static_cast<size_t>(std::lround(60.0 / log.sample_period));
         ASSERT_GT(log.inputs.size(), samples) << path << " is shorter than 60 s";
         log.inputs.resize(samples);
-        expect_fixed_point_tracks(c, log, form == Form::quat ? Assert::rotation_only : Assert::none);
+        const bool open = near_singular && kind == EstimatorKind::ekf && form == Form::euler;
+        const Assert what = open ? Assert::none : Assert::issue_bounds;
+        expect_fixed_point_tracks(c, log, what);
       }
   }
 }
@@ -317,6 +351,83 @@ void precision_report(const EstimatorConfig& c, const QuantizedLog& log) {
 
 }  // namespace
 
+namespace {
+
+// Error attribution (MPO_DEBUG_ATTRIBUTION=1 with the report's variables; MPO_DEBUG_ROUNDING=
+// half_up for that rule instead of half even): the double graph run with only some nodes
+// rounded to their Q format's LSB, against the plain double graph. Each operation kind
+// alone and all but it, each state update alone, and growing prefixes of the node order
+// (MPO_DEBUG_ATTRIBUTION_LAST=1: growing runs of the last tenth): where precision is lost,
+// also when it needs several roundings together (ties only appear between rounded words).
+void attribution_report(const EstimatorConfig& c, const QuantizedLog& log) {
+  const StepGraph s = build_step_graph(c);
+  const FixedFormats formats = choose_formats(s.graph, analyse_ranges(s.graph), FixedPointOptions{});
+  std::map<std::string, std::vector<int>> classes;
+  for (const int id : s.graph.live_nodes()) {
+    const Node& n = s.graph.node(id);
+    if (formats.nodes[static_cast<size_t>(id)].boolean || n.op == Op::input || n.op == Op::state || n.op == Op::constant) continue;
+    classes[to_string(n.op)].push_back(id);
+  }
+  for (const auto& [name, id] : s.graph.state_updates()) classes["update " + name] = {id};
+  const std::map<std::string, double> start = double_init(s, log.inputs.front());
+  const char* mode = std::getenv("MPO_DEBUG_ROUNDING");  // half_even (nearbyint) unless half_up
+  const bool half_up = mode && std::string(mode) == "half_up";
+  auto run = [&](const std::vector<int>& rounded) {
+    std::vector<char> in_class(s.graph.nodes().size(), 0);
+    for (int id : rounded) in_class[static_cast<size_t>(id)] = 1;
+    const NodePerturbation round_class = [&](int id, double v) {
+      if (!in_class[static_cast<size_t>(id)]) return v;
+      const int n = formats.nodes[static_cast<size_t>(id)].n;
+      return std::ldexp(half_up ? std::floor(std::ldexp(v, n) + 0.5) : std::nearbyint(std::ldexp(v, n)), -n);
+    };
+    std::map<std::string, double> plain = start, perturbed = start;
+    double worst = 0.0, sum_squares = 0.0;
+    for (const SensorCounts& counts : log.inputs) {
+      const std::map<std::string, double> in = step_input_values(counts);
+      const DoubleResult a = evaluate_double(s.graph, in, plain);
+      const DoubleResult b = evaluate_double(s.graph, in, perturbed, round_class);
+      for (auto& [k, v] : plain) v = a.next_states.count(k) ? a.next_states.at(k) : v;
+      for (auto& [k, v] : perturbed) v = b.next_states.count(k) ? b.next_states.at(k) : v;
+      const Quat qa = attitude_of(s.attitude_states, [&](const std::string& n) { return plain.at(n); });
+      const Quat qb = attitude_of(s.attitude_states, [&](const std::string& n) { return perturbed.at(n); });
+      const double angle = rotation_angle_between(qa, qb) * kRadToDeg;
+      worst = std::max(worst, angle);
+      sum_squares += angle * angle;
+    }
+    return std::make_pair(worst, std::sqrt(sum_squares / static_cast<double>(log.inputs.size())));
+  };
+  std::vector<int> all;
+  for (const auto& [name, ids] : classes)
+    if (name.rfind("update ", 0) != 0) all.insert(all.end(), ids.begin(), ids.end());
+  const auto everything = run(all);
+  std::cout << "every node rounded: max " << everything.first << " deg, RMS " << everything.second << " deg\n";
+  // Prefixes of the node order: where the error appears.
+  std::sort(all.begin(), all.end());
+  for (int tenth = 1; tenth <= 10; ++tenth) {
+    const std::vector<int> prefix(all.begin(), all.begin() + static_cast<long>(all.size() * static_cast<size_t>(tenth) / 10));
+    const auto r = run(prefix);
+    std::cout << "nodes up to id " << prefix.back() << " rounded: max " << r.first << " deg, RMS " << r.second << " deg\n";
+  }
+  if (std::getenv("MPO_DEBUG_ATTRIBUTION_LAST"))  // growing runs of the last tenth
+    for (size_t k = all.size() * 9 / 10; k < all.size(); k += 4) {
+      const std::vector<int> run_ids(all.begin() + static_cast<long>(all.size() * 9 / 10), all.begin() + static_cast<long>(k + 1));
+      const auto r = run(run_ids);
+      std::cout << "last tenth up to " << label_of(s.graph, all[k]) << ": max " << r.first << " deg, RMS " << r.second << " deg\n";
+    }
+  for (const auto& [name, ids] : classes) {
+    const auto r = run(ids);
+    std::cout << name << " (" << ids.size() << " nodes) rounded alone: max " << r.first << " deg, RMS " << r.second << " deg\n";
+    if (name.rfind("update ", 0) == 0) continue;
+    std::vector<int> others;
+    for (int id : all)
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) others.push_back(id);
+    const auto without = run(others);
+    std::cout << "  every node but the " << name << " nodes rounded: max " << without.first << " deg, RMS " << without.second << " deg\n";
+  }
+}
+
+}  // namespace
+
 TEST(StepGraphDiagnostic, PrecisionReport) {
   const char* which = std::getenv("MPO_DEBUG_PRECISION");
   if (!which) GTEST_SKIP() << "set MPO_DEBUG_PRECISION=preset:form";
@@ -337,5 +448,6 @@ TEST(StepGraphDiagnostic, PrecisionReport) {
   }
   QuantizedLog q = quantize(log, c.sensor);
   q.inputs.resize(std::min(q.inputs.size(), static_cast<size_t>(std::lround(60.0 / q.sample_period))));
-  precision_report(c, q);
+  if (std::getenv("MPO_DEBUG_ATTRIBUTION")) attribution_report(c, q);
+  else precision_report(c, q);
 }

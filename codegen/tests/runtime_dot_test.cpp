@@ -25,7 +25,12 @@ Wide floor_div_pow2(Wide v, int s) {  // floor(v / 2^s) by division, not by shif
 // v / 2^s rounded: floor, or floor(v / 2^s + 1/2); s <= 0 multiplies.
 Wide scale_exact(Wide v, int s, Rounding r) {
   if (s <= 0) return v * (static_cast<Wide>(1) << -s);
-  return r == mpo_fixed::floor_rounding ? floor_div_pow2(v, s) : floor_div_pow2(2 * v + (static_cast<Wide>(1) << s), s + 1);
+  if (r == mpo_fixed::floor_rounding) return floor_div_pow2(v, s);
+  if (r == mpo_fixed::half_up_rounding) return floor_div_pow2(2 * v + (static_cast<Wide>(1) << s), s + 1);
+  const Wide q = floor_div_pow2(v, s);  // half even: nearest, a tie to the even one
+  const Wide twice_rest = 2 * (v - q * (static_cast<Wide>(1) << s));
+  const Wide half = static_cast<Wide>(1) << s;
+  return (twice_rest > half || (twice_rest == half && q % 2 != 0)) ? q + 1 : q;
 }
 
 struct Term {
@@ -73,7 +78,7 @@ TEST(RuntimeDot, RandomTermsMatchTheExactTwoStageRounding) {
     // for up to 9 terms, so the 64-bit sum cannot overflow.
     const int nacc = finest - 6 - std::uniform_int_distribution<int>(0, 30)(rng);
     const int nr = nacc - std::uniform_int_distribution<int>(0, 40)(rng);
-    for (Rounding r : {mpo_fixed::floor_rounding, mpo_fixed::half_up_rounding}) {
+    for (Rounding r : {mpo_fixed::floor_rounding, mpo_fixed::half_up_rounding, mpo_fixed::half_even_rounding}) {
       uint16_t counter = 0;
       const int32_t got = runtime_dot(terms, nacc, nr, r, &counter);
       const Wide want = two_stage_exact(terms, nacc, nr, r);
@@ -125,3 +130,87 @@ TEST(RuntimeDot, ClampedFinishSaturatesIntoItsBoundsAndCounts) {
   EXPECT_EQ(mpo_step::dot_finish_clamped(inside, 40, 20, -(4 << 20), 4 << 20, mpo_fixed::floor_rounding, &counter), 7 << 19);
   EXPECT_EQ(counter, 2u);
 }
+
+// ---- add_q / sub_q: one rounding of the exact sum -----------------------------------------
+
+// a 2^-na +- b 2^-nb as IQnr, rounded once from the exact value, saturated.
+Wide sum_exact(int32_t a, int na, int32_t b, int nb, bool subtract, int nr, Rounding r) {
+  const int fine = std::max(na, nb);
+  const Wide sa = static_cast<Wide>(a) * (static_cast<Wide>(1) << (fine - na));
+  const Wide sb = static_cast<Wide>(b) * (static_cast<Wide>(1) << (fine - nb));
+  return scale_exact(subtract ? sa - sb : sa + sb, fine - nr, r);
+}
+
+TEST(RuntimeSum, RandomWordsAndFormatsRoundOnceFromTheExactSum) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int32_t> word(INT32_MIN, INT32_MAX);
+  std::uniform_int_distribution<int> format(-8, 40), apart(0, 30), coin(0, 1), drop(-3, 31);
+  int ties = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    // Formats at most 30 bits apart (beyond, the finer word is rounded first, documented);
+    // the result at most 31 bits finer than either operand (the generator's limit).
+    const int na = format(rng);
+    const int nb = na + (coin(rng) ? apart(rng) : -apart(rng));
+    const int nr = std::min(na, nb) + std::min(31, drop(rng));
+    // Small words too, so that exact ties (a sum on the half-LSB grid) are frequent.
+    const int32_t a = coin(rng) ? word(rng) : word(rng) % 64, b = coin(rng) ? word(rng) : word(rng) % 64;
+    const bool subtract = coin(rng) == 1;
+    for (Rounding r : {mpo_fixed::floor_rounding, mpo_fixed::half_up_rounding, mpo_fixed::half_even_rounding}) {
+      uint16_t counter = 0;
+      const int32_t got = subtract ? mpo_step::sub_q(a, na, b, nb, nr, r, &counter) : mpo_step::add_q(a, na, b, nb, nr, r, &counter);
+      const Wide want = sum_exact(a, na, b, nb, subtract, nr, r);
+      if (want > INT32_MAX || want < INT32_MIN) {
+        ASSERT_EQ(got, want > 0 ? INT32_MAX : INT32_MIN);
+        ASSERT_EQ(counter, 1u);
+      } else {
+        ASSERT_EQ(got, static_cast<int32_t>(want)) << a << "@" << na << (subtract ? " - " : " + ") << b << "@" << nb << " -> IQ" << nr;
+        ASSERT_EQ(counter, 0u);
+      }
+    }
+    const int fine = std::max(na, nb);
+    if (fine > nr) {
+      const Wide s = sum_exact(a, na, b, nb, subtract, fine, mpo_fixed::floor_rounding);
+      if (s % (static_cast<Wide>(1) << (fine - nr)) == (static_cast<Wide>(1) << (fine - nr - 1))) ++ties;
+    }
+  }
+  EXPECT_GT(ties, 1000);  // the tie rule is exercised
+}
+
+// The case the single rounding is for: 1 + 1 in IQ1 as IQ0 is 1 (1.0), where rounding each
+// word first (0.5 -> 1 with half up) gave 2; half even keeps 0.5 + 0.5 exact as well.
+TEST(RuntimeSum, TwoHalvesAreOneNotTwo) {
+  uint16_t c = 0;
+  EXPECT_EQ(mpo_step::add_q(1, 1, 1, 1, 0, mpo_fixed::half_up_rounding, &c), 1);
+  EXPECT_EQ(mpo_step::add_q(1, 1, 1, 1, 0, mpo_fixed::half_even_rounding, &c), 1);
+  EXPECT_EQ(mpo_step::add_q(1, 1, 2, 1, 0, mpo_fixed::half_even_rounding, &c), 2);  // 1.5 -> 2
+  EXPECT_EQ(mpo_step::sub_q(5, 1, 0, 1, 0, mpo_fixed::half_even_rounding, &c), 2);  // 2.5 -> 2
+  EXPECT_EQ(c, 0u);
+}
+
+// ---- sqrt_finish: the rounded root of an exact sum ----------------------------------------
+
+TEST(RuntimeNorm, RootOfTheExactSumRoundedToNearest) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 200000; ++trial) {
+    const int nr = static_cast<int>(rng() % 40) - 4;
+    const int nacc = 2 * nr - static_cast<int>(rng() % 40) + 8;  // 2 nr - nacc <= 8 here, and well below
+    const int bits = static_cast<int>(rng() % 61);
+    const int64_t acc = static_cast<int64_t>(rng() & ((static_cast<uint64_t>(1) << bits) - 1));
+    if (2 * nr - nacc > 31) continue;
+    const Wide v = scale_exact(acc, nacc - 2 * nr, mpo_fixed::half_even_rounding);  // the sum in IQ(2 nr)
+    if (v >= (static_cast<Wide>(1) << 62)) continue;  // beyond the generator's range for the root's word
+    uint16_t counter = 0;
+    const int32_t r = mpo_step::sqrt_finish(acc, nacc, nr, mpo_fixed::half_even_rounding, &counter);
+    const Wide w = r;
+    // r rounds sqrt(v): (2r - 1)^2 <= 4v < (2r + 1)^2 (r = 0: 4v < 1).
+    ASSERT_TRUE(r == 0 ? 4 * v < 1 : ((2 * w - 1) * (2 * w - 1) <= 4 * v && 4 * v < (2 * w + 1) * (2 * w + 1)))
+        << "sqrt_finish(" << acc << ", " << nacc << ", " << nr << ") = " << r;
+    ASSERT_EQ(counter, 0u);
+  }
+  uint16_t counter = 0;
+  EXPECT_EQ(mpo_step::sqrt_finish(-5, 10, 5, mpo_fixed::half_even_rounding, &counter), 0);  // a negative sum
+  // sqrt(2) as IQ30 from 2.0 in IQ60: 1518500249.99 -> 1518500250.
+  EXPECT_EQ(mpo_step::sqrt_finish(static_cast<int64_t>(2) << 60, 60, 30, mpo_fixed::half_even_rounding, &counter), 1518500250);
+  EXPECT_EQ(counter, 0u);
+}
+

@@ -20,6 +20,7 @@ constexpr int64_t kMax64 = std::numeric_limits<int64_t>::max();
 constexpr int64_t kMin64 = std::numeric_limits<int64_t>::min();
 
 using mpo_fixed::floor_rounding;
+using mpo_fixed::half_even_rounding;
 using mpo_fixed::half_up_rounding;
 using mpo_fixed::Rounding;
 
@@ -34,12 +35,17 @@ Wide floor_div(Wide n, Wide d) {
   return q;
 }
 
-// p / 2^S with the rounding: floor, or floor(p / 2^S + 1/2) = floor((2p + 2^S) / 2^(S+1)).
-// S < 0 multiplies by 2^-S exactly.
+// p / 2^S with the rounding: floor; half up, floor(p / 2^S + 1/2) = floor((2p + 2^S) /
+// 2^(S+1)); half even, the nearest integer and on a tie (remainder exactly 2^(S-1)) the even
+// one. S < 0 multiplies by 2^-S exactly.
 Wide scale_exact(Wide p, int s, Rounding r) {
   if (s <= 0) return p * pow2(-s);
   if (r == floor_rounding) return floor_div(p, pow2(s));
-  return floor_div(2 * p + pow2(s), pow2(s + 1));
+  if (r == half_up_rounding) return floor_div(2 * p + pow2(s), pow2(s + 1));
+  const Wide q = floor_div(p, pow2(s));
+  const Wide twice_rest = 2 * (p - q * pow2(s));  // in [0, 2^(s+1))
+  if (twice_rest > pow2(s) || (twice_rest == pow2(s) && q % 2 != 0)) return q + 1;
+  return q;
 }
 
 struct Expected {
@@ -152,6 +158,22 @@ TEST(MpoFixedMultiply, HalfUpMatchesExactReferenceForEveryShift) {
   MultiplyShifts<-31, 62, half_up_rounding>::check();
 }
 
+TEST(MpoFixedMultiply, HalfEvenMatchesExactReferenceForEveryShift) {
+  MultiplyShifts<-31, 62, half_even_rounding>::check();
+}
+
+// Ties go to the even neighbour: 0.5 -> 0, 1.5 -> 2, 2.5 -> 2, -0.5 -> 0, -1.5 -> -2.
+TEST(MpoFixedMultiply, HalfEvenTiesHandComputed) {
+  uint16_t c = 0;
+  EXPECT_EQ((mpo_fixed::multiply<1, half_even_rounding>::apply(1, 1, &c)), 0);
+  EXPECT_EQ((mpo_fixed::multiply<1, half_even_rounding>::apply(3, 1, &c)), 2);
+  EXPECT_EQ((mpo_fixed::multiply<1, half_even_rounding>::apply(5, 1, &c)), 2);
+  EXPECT_EQ((mpo_fixed::multiply<1, half_even_rounding>::apply(-1, 1, &c)), 0);
+  EXPECT_EQ((mpo_fixed::multiply<1, half_even_rounding>::apply(-3, 1, &c)), -2);
+  EXPECT_EQ((mpo_fixed::multiply<2, half_even_rounding>::apply(3, 1, &c)), 1);  // 0.75 -> 1, not a tie
+  EXPECT_EQ(c, 0);
+}
+
 TEST(MpoFixedMultiply, TiesAtHalfAnLsbHandComputed) {
   uint16_t c = 0;
   // 1 * 1 / 2 = 0.5: floor 0, half-up 1; -1 * 1 / 2 = -0.5: floor -1, half-up 0 (ties up).
@@ -244,6 +266,7 @@ void check_rescale_shift() {
   for (int32_t a : words) {
     check_rescale_one<D, floor_rounding>(a);
     check_rescale_one<D, half_up_rounding>(a);
+    check_rescale_one<D, half_even_rounding>(a);
   }
 }
 
@@ -615,6 +638,23 @@ TEST(MpoFixedIsqrt32, EverySquareAndItsNeighbours) {
       ASSERT_EQ(mpo_fixed::isqrt32(sq - 1), r - 1);
     }
     ASSERT_EQ(mpo_fixed::isqrt32(sq + 2 * r), r);  // (r + 1)^2 - 1, <= 2^32 - 1 for r <= 65535
+  }
+}
+
+// The normalized root isqrt64 uses: every square and its neighbours in [2^30, 2^32), and a
+// stride through the rest (an exhaustive run over all 3.2e9 inputs found no error, 20 s).
+TEST(MpoFixedIsqrt32, NormalizedMatchesTheBitwiseRoot) {
+  for (uint32_t r = 32768u; r < 65536u; ++r) {
+    const uint32_t sq = r * r;
+    ASSERT_EQ(mpo_fixed::isqrt32_normalized(sq), r);
+    if (sq - 1 >= (1u << 30)) {
+      ASSERT_EQ(mpo_fixed::isqrt32_normalized(sq - 1), r - 1);
+    }
+    ASSERT_EQ(mpo_fixed::isqrt32_normalized(sq + 2 * r), r);
+  }
+  for (uint64_t x = 1u << 30; x <= 0xFFFFFFFFu; x += 97) {
+    const uint32_t w = static_cast<uint32_t>(x);
+    ASSERT_EQ(mpo_fixed::isqrt32_normalized(w), mpo_fixed::isqrt32(w)) << w;
   }
 }
 

@@ -43,8 +43,19 @@ static const int32_t kMin = -2147483647 - 1;
 
 /* Rounding of a right shift (of a product, a sum or a format change):
    floor: toward minus infinity, IQmath's _IQmpy;
-   half_up: add half an LSB, then floor, IQmath's _IQrmpy (ties toward plus infinity). */
-enum Rounding { floor_rounding = 0, half_up_rounding = 1 };
+   half_up: add half an LSB, then floor, IQmath's _IQrmpy (ties toward plus infinity);
+   half_even: to nearest, ties to the even neighbour (convergent rounding). Ties are common
+   where a sum of rounded words drops one or two bits, and half_up rounds every one of them
+   up: a bias the state integration accumulates. half_even has none. */
+enum Rounding { floor_rounding = 0, half_up_rounding = 1, half_even_rounding = 2 };
+
+/* v / 2^s, 1 <= s <= 62, rounded to nearest with ties to even: adding 2^(s-1) - 1 plus the
+   lowest kept bit carries exactly when the dropped part exceeds half, or equals half
+   below an odd kept part. |v| <= 2^62, so the sum cannot overflow. */
+inline int64_t shift_right_half_even(int64_t v, int s) {
+  const int64_t kept_lsb = (v >> s) & 1;
+  return (v + ((static_cast<int64_t>(1) << (s - 1)) - 1) + kept_lsb) >> s;
+}
 
 /* A designed saturation (a clamp into a proven or declared range, DESIGN.md 6): counted,
    saturating at 0xFFFF, also in trap mode, where only overflows trap. */
@@ -73,6 +84,7 @@ template <int S, Rounding R> struct shift_right_64 {
   static int64_t apply(int64_t v) {
     enum { check = static_check<(S >= 0 && S <= 62)>::ok };
     if (S == 0) return v;
+    if (R == half_even_rounding) return shift_right_half_even(v, S > 0 ? S : 1);
     if (R == half_up_rounding) {
       /* v + 2^(S-1) cannot overflow: |v| <= 2^62 for every product of two int32 words
          (INT32_MIN^2 = 2^62 exactly), and 2^62 + 2^61 < 2^63. */
@@ -198,10 +210,10 @@ template <int S> struct divide {
   }
 };
 
-/* floor(sqrt(x)) of a 32-bit word, one root bit per step (no division). */
-inline uint32_t isqrt32(uint32_t x) {
+/* floor(sqrt(x)) of a 32-bit word, one root bit per step (no division), the first step's
+   bit at most `bit` (a power of 4). */
+inline uint32_t isqrt32_from(uint32_t x, uint32_t bit) {
   uint32_t result = 0;
-  uint32_t bit = static_cast<uint32_t>(1) << 30;
   while (bit > x) bit >>= 2;
   while (bit != 0) {
     if (x >= result + bit) {
@@ -215,9 +227,24 @@ inline uint32_t isqrt32(uint32_t x) {
   return result;
 }
 
+inline uint32_t isqrt32(uint32_t x) { return isqrt32_from(x, static_cast<uint32_t>(1) << 30); }
+
+/* floor(sqrt(x)) for x >= 2^30: the 8-bit root s of the high half bit by bit, then one
+   Newton step r = s 2^8 + (x - s^2 2^16) / (2 s 2^8), never below the root and, as
+   s 2^8 >= 2^15 is within 2^8 of it, less than 2^16 / 2^16 = 1 above it. Checked on every
+   input (codegen/tests). */
+inline uint32_t isqrt32_normalized(uint32_t x) {
+  const uint32_t s = isqrt32_from(x >> 16, static_cast<uint32_t>(1) << 14); /* in [2^7, 2^8) */
+  const uint32_t rest = x - ((s * s) << 16);                                 /* in [0, (2s + 1) 2^16) */
+  const uint32_t r = (s << 8) + (rest >> 9) / s;
+  uint32_t root = r > 0xFFFFu ? 0xFFFFu : r;
+  if (root * root > x) --root;
+  return root;
+}
+
 /* floor(sqrt(v)) of a non-negative 64-bit value (v <= 0 gives 0). v is shifted left by an
-   even count until one of its top two bits is set; the root s of its high word (16 bits)
-   then gives the 32-bit root with one Newton step, r = s 2^16 + (v - s^2 2^32) / (2 s 2^16),
+   even count until one of its top two bits is set; the root s of its high word (16 bits,
+   isqrt32_normalized) then gives the 32-bit root with one Newton step, r = s 2^16 + (v - s^2 2^32) / (2 s 2^16),
    whose only division is 32 by 32 bits. That step is never below the root and, as
    s 2^16 >= 2^31 is within 2^16 of it, exceeds it by less than 2^32 / 2^32 = 1: one
    comparison of r^2 finishes it. */
@@ -228,7 +255,7 @@ inline int64_t isqrt64(int64_t v) {
   const int zeros = high != 0 ? leading_zeros32(high) : 32 + leading_zeros32(static_cast<uint32_t>(u));
   const int shift = zeros - zeros % 2;
   const uint64_t un = u << shift;
-  const uint32_t s = isqrt32(static_cast<uint32_t>(un >> 32)); /* in [2^15, 2^16) */
+  const uint32_t s = isqrt32_normalized(static_cast<uint32_t>(un >> 32)); /* in [2^15, 2^16) */
   const uint64_t rest = un - (static_cast<uint64_t>(s * s) << 32); /* in [0, (2s + 1) 2^32) */
   const uint32_t step = static_cast<uint32_t>(rest >> 17) / s;  /* floor(rest / (2 s 2^16)) */
   const uint64_t r = (static_cast<uint64_t>(s) << 16) + step;
@@ -237,16 +264,21 @@ inline int64_t isqrt64(int64_t v) {
   return static_cast<int64_t>(root >> (shift / 2));
 }
 
+/* sqrt(v) of a non-negative 64-bit value rounded to nearest and saturated into int32_t:
+   r^2 + r < v means sqrt(v) > r + 1/2. */
+inline int32_t rounded_root(int64_t v, uint16_t* counter) {
+  int64_t r = isqrt64(v);
+  if (v - r * r > r) ++r;
+  return saturate(r, counter);
+}
+
 /* Square root of a (IQ Qin) as IQ Qout, rounded to nearest; a <= 0 gives 0 (like _IQsqrt).
    Needs 2 Qout - Qin in [0, 31] so that a * 2^(2 Qout - Qin) fits 64 bits. */
 template <int Qin, int Qout> struct square_root {
   static int32_t apply(int32_t a, uint16_t* counter) {
     enum { S = 2 * Qout - Qin, check = static_check<(S >= 0 && S <= 31)>::ok };
     if (a <= 0) return 0;
-    const int64_t v = shift_left_64<(S >= 0 ? S : 0)>::apply(a);
-    int64_t r = isqrt64(v);
-    if (v - r * r > r) ++r; /* round to nearest: r^2 + r < v means sqrt(v) > r + 1/2 */
-    return saturate(r, counter);
+    return rounded_root(shift_left_64<(S >= 0 ? S : 0)>::apply(a), counter);
   }
 };
 

@@ -230,9 +230,8 @@ inline int32_t atan2_binary_angle(int32_t y, int32_t x, const polynomial& atan_p
 inline int32_t asin_binary_angle(int32_t x, const polynomial& atan_poly, uint16_t* counter) {
   const int32_t xc = x > kOneIq30 ? kOneIq30 : (x < -kOneIq30 ? -kOneIq30 : x);
   const int64_t rest = (static_cast<int64_t>(kOneIq30) << 30) - static_cast<int64_t>(xc) * static_cast<int64_t>(xc);
-  int64_t c = mpo_fixed::isqrt64(rest);
-  if (rest - c * c > c) ++c; /* round to nearest, as mpo_fixed::square_root */
-  return atan2_binary_angle(xc, static_cast<int32_t>(c), atan_poly, counter);
+  /* rest <= 2^60, so its rounded root <= 2^30 never saturates */
+  return atan2_binary_angle(xc, mpo_fixed::rounded_root(rest, counter), atan_poly, counter);
 }
 
 /* ---------------------------------------------------------------- conversions ---- */

@@ -24,6 +24,7 @@ inline int64_t shift64(int64_t v, int shift, Rounding rounding) {
   if (shift >= 0) return v * (static_cast<int64_t>(1) << (shift > 31 ? 31 : shift));
   const int s = -shift;
   if (s > 62) return (rounding == mpo_fixed::floor_rounding && v < 0) ? -1 : 0;
+  if (rounding == mpo_fixed::half_even_rounding) return mpo_fixed::shift_right_half_even(v, s);
   if (rounding == mpo_fixed::half_up_rounding) {
     /* |v| < 2^62 here (a product of two words or a shifted word), so this cannot overflow. */
     return (v + (static_cast<int64_t>(1) << (s - 1))) >> s;
@@ -58,12 +59,29 @@ inline int32_t to_format(int32_t a, int na, int nr, Rounding rounding, uint16_t*
   return mpo_fixed::saturate(shift64(a, nr - na, rounding), counter);
 }
 
+/* a (IQna) plus or minus b (IQnb) as IQnr, rounded once: both words are aligned exactly to
+   the finer format (to at most 30 bits below the coarser one, so |a|, |b| < 2^61 there)
+   and the exact sum is rounded. Rounding each operand first would round twice: dropping
+   one bit from each of two words ties half the time, +1/2 LSB each with half_up, a
+   bias of 1/2 LSB per sum that the state integration accumulates. Only when the formats
+   lie more than 30 bits apart is the finer word rounded first (by 2^-30 of the other). */
+inline int32_t sum_q(int32_t a, int na, int32_t b, int nb, bool subtract, int nr, Rounding rounding,
+                     uint16_t* counter) {
+  const int fine = na > nb ? na : nb;
+  const int coarse = na < nb ? na : nb;
+  int w = fine < coarse + 30 ? fine : coarse + 30;
+  if (w < nr) w = nr; /* a finer result: both shifts are exact left shifts */
+  const int64_t sa = shift64(a, w - na, rounding);
+  const int64_t sb = shift64(b, w - nb, rounding);
+  return mpo_fixed::saturate(shift64(subtract ? sa - sb : sa + sb, nr - w, rounding), counter);
+}
+
 inline int32_t add_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
-  return mpo_fixed::saturate(shift64(a, nr - na, rounding) + shift64(b, nr - nb, rounding), counter);
+  return sum_q(a, na, b, nb, false, nr, rounding, counter);
 }
 
 inline int32_t sub_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
-  return mpo_fixed::saturate(shift64(a, nr - na, rounding) - shift64(b, nr - nb, rounding), counter);
+  return sum_q(a, na, b, nb, true, nr, rounding, counter);
 }
 
 inline int32_t neg_q(int32_t a, uint16_t* counter) { return mpo_fixed::neg(a, counter); }
@@ -105,10 +123,16 @@ inline int32_t sqrt_q(int32_t a, int na, int nr, Rounding rounding, uint16_t* co
   const int na2 = na < 2 * nr ? na : 2 * nr;
   const int64_t v0 = shift64(a, na2 - na, rounding);
   const int s = 2 * nr - na2;
-  const int64_t v = v0 * (static_cast<int64_t>(1) << (s > 31 ? 31 : s));
-  int64_t r = mpo_fixed::isqrt64(v);
-  if (v - r * r > r) ++r;
-  return mpo_fixed::saturate(r, counter);
+  return mpo_fixed::rounded_root(v0 * (static_cast<int64_t>(1) << (s > 31 ? 31 : s)), counter);
+}
+
+/* The square root of a dot product's exact sum (IQnacc) as IQnr, rounded to nearest: the
+   sum is never rounded to a 32-bit word, so a vector that is short against its interval
+   keeps its bits. A sum <= 0 gives 0. The generator keeps 2 nr - nacc <= 31, and the sum
+   moved to IQ(2 nr) is the square of a word, so it stays below 2^62. */
+inline int32_t sqrt_finish(int64_t acc, int nacc, int nr, Rounding rounding, uint16_t* counter) {
+  if (acc <= 0) return 0;
+  return mpo_fixed::rounded_root(shift64(acc, 2 * nr - nacc, rounding), counter);
 }
 
 /* Clamp into [lo, hi] (words in IQnr): counts when it acts. */

@@ -33,114 +33,109 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 20, t68, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 20, t70, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t26, 20, t66, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t73 = mpo_step::add_q(t71, 20, t72, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t74 = mpo_step::add_q(t69, 20, t73, 19, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t75 = mpo_step::mul_q(t28, 20, t65, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t76 = mpo_step::mul_q(t27, 20, t64, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t77 = mpo_step::sub_q(t76, 20, t75, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t78 = mpo_step::atan2_q(t77, 19, t74, 18, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t95 = mpo_step::add_q(t80, 27, t88, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = (mpo_step::less_q(t88, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t95, 26, t88, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = mpo_step::sub_q(t97, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t99 = (mpo_step::less_q(t97, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t98, 27, t97, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t102 = mpo_step::clamp_q(t101, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t103 = (mpo_step::less_q(t77, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = (mpo_step::less_q(t16, 60, t77, 19) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = ((t104 != 0 && t106 != 0) ? 1 : 0);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t74, 18, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t16, 60, t74, 18) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = ((t109 != 0 && t111 != 0) ? 1 : 0);  // IQ0
-  const int32_t t113 = ((t107 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
-  const int32_t t115 = ((t11 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t117 = mpo_step::sub_q(t102, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = (mpo_step::less_q(t116, 28, t102, 27) ? 1 : 0);  // IQ0
-  const int32_t t119 = mpo_step::select_q(t118 != 0, t117, 27, t102, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = mpo_step::add_q(t80, 27, t119, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t121 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t122 = (mpo_step::less_q(t121, 28, t119, 27) ? 1 : 0);  // IQ0
-  const int32_t t123 = (t122 != 0 ? 0 : 1);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t120, 26, t119, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t125 = mpo_step::clamp_q(t124, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t126 = mpo_step::select_q(t115 != 0, t125, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t128 = static_cast<int32_t>(769793611L);  // IQ42
-  const int32_t t129 = static_cast<int32_t>(962140984L);  // IQ41
-  s->phi = mpo_step::to_format(t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t127, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t126, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t128, 42, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t128, 42, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t129, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t101 = (mpo_step::less_q(t16, 60, t73, 19) ? 1 : 0);  // IQ0
+  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
+  const int32_t t103 = ((t100 != 0 && t102 != 0) ? 1 : 0);  // IQ0
+  const int32_t t104 = (mpo_step::less_q(t70, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t105 = (t104 != 0 ? 0 : 1);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t16, 60, t70, 18) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = ((t105 != 0 && t107 != 0) ? 1 : 0);  // IQ0
+  const int32_t t109 = ((t103 != 0 && t108 != 0) ? 1 : 0);  // IQ0
+  const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
+  const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
+  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
+  const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
+  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t123 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t124 = static_cast<int32_t>(769793611L);  // IQ42
+  const int32_t t125 = static_cast<int32_t>(962140984L);  // IQ41
+  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t123, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t122, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t124, 42, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t124, 42, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t125, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 79; ++i) s->saturations[i] = 0;
 }
 
@@ -180,71 +175,71 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ29
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
   const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
+  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t109 = static_cast<int32_t>(598736896L);  // IQ20
   const int32_t t110 = (mpo_step::less_q(t109, 20, t15, 0) ? 1 : 0);  // IQ0
@@ -252,452 +247,460 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t122 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t133 = mpo_step::mul_q(t132, 26, t132, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t128, 26, t128, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t135 = mpo_step::mul_q(t124, 26, t124, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t136 = mpo_step::add_q(t134, 22, t135, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t137 = mpo_step::add_q(t133, 22, t136, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t138 = mpo_step::sqrt_q(t137, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t139 = mpo_step::clamp_q(t138, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t140 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
-  const int32_t t141 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
-  const int32_t t142 = mpo_step::atan2_q(t141, 26, t140, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::div_q(t124, 26, t139, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::asin_q(t143, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = static_cast<int32_t>(723924455L);  // IQ26
-  const int32_t t146 = (mpo_step::less_q(t145, 26, t139, 25) ? 1 : 0);  // IQ0
-  const int32_t t147 = (t146 != 0 ? 0 : 1);  // IQ0
-  const int32_t t148 = static_cast<int32_t>(592301827L);  // IQ26
-  const int32_t t149 = (mpo_step::less_q(t139, 25, t148, 26) ? 1 : 0);  // IQ0
-  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = ((t147 != 0 && t150 != 0) ? 1 : 0);  // IQ0
-  const int32_t t152 = ((t10 != 0 && t151 != 0) ? 1 : 0);  // IQ0
-  const int32_t t153 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t154 = (mpo_step::less_q(t144, 29, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t155 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t156 = (mpo_step::less_q(t155, 29, t144, 29) ? 1 : 0);  // IQ0
-  const int32_t t157 = ((t154 != 0 || t156 != 0) ? 1 : 0);  // IQ0
-  const int32_t t158 = ((t152 != 0 && t157 != 0) ? 1 : 0);  // IQ0
-  const int32_t t159 = mpo_step::select_q(t152 != 0, t142, 28, t106, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t160 = mpo_step::select_q(t152 != 0, t144, 29, t105, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::cos_q(t159, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::sin_q(t159, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t163 = mpo_step::cos_q(t160, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t164 = mpo_step::sin_q(t160, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t165 = mpo_step::mul_q(t161, 29, t164, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t166 = mpo_step::mul_q(t28, 20, t165, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t167 = mpo_step::mul_q(t162, 29, t164, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t168 = mpo_step::mul_q(t27, 20, t167, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t169 = mpo_step::mul_q(t26, 20, t163, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t170 = mpo_step::add_q(t168, 20, t169, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t171 = mpo_step::add_q(t166, 20, t170, 19, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t172 = mpo_step::mul_q(t28, 20, t162, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t173 = mpo_step::mul_q(t27, 20, t161, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t174 = mpo_step::sub_q(t173, 20, t172, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t175 = mpo_step::atan2_q(t174, 19, t171, 18, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t176 = mpo_step::neg_q(t175, &s->unexpected_overflows);  // IQ28
-  const int32_t t177 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t178 = mpo_step::add_q(t176, 28, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t179 = (mpo_step::less_q(t176, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t178, 26, t176, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t181 = mpo_step::sub_q(t180, 26, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t182 = (mpo_step::less_q(t180, 26, t177, 27) ? 1 : 0);  // IQ0
-  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t183 != 0, t181, 27, t180, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t185 = mpo_step::clamp_q(t184, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ27
-  const int32_t t191 = mpo_step::add_q(t177, 27, t185, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t192 = (mpo_step::less_q(t185, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t193 = mpo_step::select_q(t192 != 0, t191, 26, t185, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t194 = mpo_step::sub_q(t193, 26, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t195 = (mpo_step::less_q(t193, 26, t177, 27) ? 1 : 0);  // IQ0
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
+  const int32_t t136 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
+  const int32_t t137 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = static_cast<int32_t>(723924455L);  // IQ26
+  const int32_t t142 = (mpo_step::less_q(t141, 26, t135, 25) ? 1 : 0);  // IQ0
+  const int32_t t143 = (t142 != 0 ? 0 : 1);  // IQ0
+  const int32_t t144 = static_cast<int32_t>(592301827L);  // IQ26
+  const int32_t t145 = (mpo_step::less_q(t135, 25, t144, 26) ? 1 : 0);  // IQ0
+  const int32_t t146 = (t145 != 0 ? 0 : 1);  // IQ0
+  const int32_t t147 = ((t143 != 0 && t146 != 0) ? 1 : 0);  // IQ0
+  const int32_t t148 = ((t10 != 0 && t147 != 0) ? 1 : 0);  // IQ0
+  const int32_t t149 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t150 = (mpo_step::less_q(t140, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t151 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
+  const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
+  const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
+  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t162 = mpo_step::mul_q(t28, 20, t161, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t164 = mpo_step::mul_q(t27, 20, t163, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t165 = mpo_step::mul_q(t26, 20, t159, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t166 = mpo_step::add_q(t164, 20, t165, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t167 = mpo_step::add_q(t162, 20, t166, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t168 = mpo_step::mul_q(t28, 20, t158, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t169 = mpo_step::mul_q(t27, 20, t157, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t170 = mpo_step::sub_q(t169, 20, t168, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t171 = mpo_step::atan2_q(t170, 19, t167, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t172 = mpo_step::neg_q(t171, &s->unexpected_overflows);  // IQ28
+  const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
+  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
+  const int32_t t187 = mpo_step::add_q(t173, 27, t181, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t188 = (mpo_step::less_q(t181, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t189 = mpo_step::select_q(t188 != 0, t187, 26, t181, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t190 = mpo_step::sub_q(t189, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t191 = (mpo_step::less_q(t189, 26, t173, 27) ? 1 : 0);  // IQ0
+  const int32_t t192 = (t191 != 0 ? 0 : 1);  // IQ0
+  const int32_t t193 = mpo_step::select_q(t192 != 0, t190, 27, t189, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t194 = mpo_step::clamp_q(t193, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
+  const int32_t t195 = (mpo_step::less_q(t170, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t196 = (t195 != 0 ? 0 : 1);  // IQ0
-  const int32_t t197 = mpo_step::select_q(t196 != 0, t194, 27, t193, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t198 = mpo_step::clamp_q(t197, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ27
-  const int32_t t199 = (mpo_step::less_q(t174, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t200 = (t199 != 0 ? 0 : 1);  // IQ0
-  const int32_t t201 = (mpo_step::less_q(t16, 60, t174, 19) ? 1 : 0);  // IQ0
-  const int32_t t202 = (t201 != 0 ? 0 : 1);  // IQ0
-  const int32_t t203 = ((t200 != 0 && t202 != 0) ? 1 : 0);  // IQ0
-  const int32_t t204 = (mpo_step::less_q(t171, 18, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t205 = (t204 != 0 ? 0 : 1);  // IQ0
-  const int32_t t206 = (mpo_step::less_q(t16, 60, t171, 18) ? 1 : 0);  // IQ0
-  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
-  const int32_t t208 = ((t205 != 0 && t207 != 0) ? 1 : 0);  // IQ0
-  const int32_t t209 = ((t203 != 0 && t208 != 0) ? 1 : 0);  // IQ0
-  const int32_t t210 = (t209 != 0 ? 0 : 1);  // IQ0
-  const int32_t t211 = (t158 != 0 ? 0 : 1);  // IQ0
-  const int32_t t212 = ((t11 != 0 && t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t213 = ((t210 != 0 && t212 != 0) ? 1 : 0);  // IQ0
-  const int32_t t214 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t215 = mpo_step::mul_q(t14, 0, t214, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t216 = ((t118 != 0 || t213 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t118 != 0, t215, 27, t198, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t218 = ((t152 != 0 && t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t219 = mpo_step::select_q(t218 != 0, t142, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t220 = mpo_step::select_q(t152 != 0, t144, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t221 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t222 = mpo_step::sub_q(t217, 27, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t223 = (mpo_step::less_q(t221, 28, t217, 27) ? 1 : 0);  // IQ0
-  const int32_t t224 = mpo_step::select_q(t223 != 0, t222, 27, t217, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t225 = mpo_step::add_q(t177, 27, t224, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t226 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t227 = (mpo_step::less_q(t226, 28, t224, 27) ? 1 : 0);  // IQ0
-  const int32_t t228 = (t227 != 0 ? 0 : 1);  // IQ0
-  const int32_t t229 = mpo_step::select_q(t228 != 0, t225, 26, t224, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t230 = mpo_step::clamp_q(t229, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t231 = mpo_step::select_q(t216 != 0, t230, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t301 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t399 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t400 = mpo_step::select_q(t9 != 0, t18, 24, t399, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t401 = mpo_step::clamp_q(t400, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ24
-  const int32_t t402 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t403 = mpo_step::select_q(t9 != 0, t19, 24, t402, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t404 = mpo_step::clamp_q(t403, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ24
-  const int32_t t405 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t406 = mpo_step::select_q(t9 != 0, t20, 24, t405, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t407 = mpo_step::clamp_q(t406, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ24
-  const int32_t t408 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t409 = mpo_step::mul_q(t407, 24, t408, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t410 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t411 = mpo_step::mul_q(t404, 24, t410, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t412 = mpo_step::add_q(t409, 24, t411, 24, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t413 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t414 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t415 = mpo_step::div_q(t414, 30, t413, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t416 = mpo_step::mul_q(t412, 23, t415, 26, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t417 = mpo_step::add_q(t401, 24, t416, 19, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t418 = static_cast<int32_t>(962073636L);  // IQ38
-  const int32_t t419 = mpo_step::mul_q(t417, 19, t418, 38, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t420 = mpo_step::add_q(t29, 28, t419, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t421 = mpo_step::mul_q(t404, 24, t408, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t422 = mpo_step::mul_q(t407, 24, t410, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t423 = mpo_step::sub_q(t421, 24, t422, 24, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t424 = mpo_step::mul_q(t418, 38, t423, 23, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t425 = mpo_step::add_q(t30, 29, t424, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t426 = mpo_step::mul_q(t412, 23, t418, 38, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t427 = mpo_step::div_q(t426, 31, t413, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t428 = mpo_step::add_q(t31, 28, t427, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t429 = mpo_step::mul_q(t415, 26, t423, 23, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t430 = mpo_step::mul_q(t418, 38, t429, 19, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t431 = mpo_step::add_q(t301, 29, t430, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t432 = mpo_step::mul_q(t415, 26, t415, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t433 = mpo_step::add_q(t301, 29, t432, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t434 = mpo_step::mul_q(t412, 23, t433, 22, 15, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ15
-  const int32_t t435 = mpo_step::mul_q(t418, 38, t434, 15, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t436 = mpo_step::neg_q(t426, &s->unexpected_overflows);  // IQ31
-  const int32_t t437 = mpo_step::div_q(t424, 31, t413, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t438 = mpo_step::mul_q(t413, 29, t413, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t439 = mpo_step::mul_q(t412, 23, t414, 30, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t440 = mpo_step::mul_q(t418, 38, t439, 23, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t441 = mpo_step::div_q(t440, 31, t438, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t442 = mpo_step::mul_q(t410, 29, t415, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t443 = mpo_step::mul_q(t418, 38, t442, 26, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t444 = mpo_step::mul_q(t408, 29, t415, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t445 = mpo_step::mul_q(t418, 38, t444, 26, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t446 = mpo_step::mul_q(t408, 29, t418, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t447 = mpo_step::mul_q(t410, 29, t418, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t448 = mpo_step::neg_q(t447, &s->unexpected_overflows);  // IQ38
-  const int32_t t449 = mpo_step::div_q(t447, 38, t413, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t450 = mpo_step::div_q(t446, 38, t413, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t451 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ41
-  const int32_t t452 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ41
-  const int32_t t453 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ40
-  const int32_t t454 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ41
-  const int32_t t455 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ40
-  const int32_t t456 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ40
-  const int32_t t457 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t458 = mpo_step::add_q(t451, 41, t457, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t459 = mpo_step::select_q(t218 != 0, t458, 36, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t460 = ((t152 != 0 && t218 != 0) ? 1 : 0);  // IQ0
-  const int32_t t461 = mpo_step::select_q(t460 != 0, t452, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t462 = ((t216 != 0 && t218 != 0) ? 1 : 0);  // IQ0
-  const int32_t t463 = mpo_step::select_q(t462 != 0, t453, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t464 = mpo_step::add_q(t454, 41, t457, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t465 = mpo_step::select_q(t152 != 0, t464, 36, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t466 = ((t152 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t467 = mpo_step::select_q(t466 != 0, t455, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t468 = static_cast<int32_t>(536870912L);  // IQ33
-  const int32_t t469 = mpo_step::add_q(t456, 40, t468, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t470 = mpo_step::select_q(t216 != 0, t469, 33, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t471 = mpo_step::clamp_q(t459, 29, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t472 = mpo_step::sqrt_q(t471, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t473 = mpo_step::div_q(t301, 29, t472, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 41, t473, 26, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ38
-  const int32_t t477 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 40, t473, 26, 66, mpo_fixed::half_up_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ37
-  const int32_t t479 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t301, 29, t465, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t475, 38, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t480 = mpo_step::sqrt_q(t479, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t481 = mpo_step::div_q(t301, 29, t480, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t482 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t467, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t477, 37, 69, mpo_fixed::half_up_rounding), 69, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t484 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t482, 40, 66, mpo_fixed::half_up_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ37
-  const int32_t t486 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t301, 29, t470, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t477, 37, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t484, 37, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t487 = mpo_step::sqrt_q(t486, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t488 = mpo_step::div_q(t301, 29, t487, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t489 = mpo_step::select_q(t218 != 0, t451, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t490 = mpo_step::select_q(t218 != 0, t452, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t491 = mpo_step::select_q(t218 != 0, t453, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t492 = mpo_step::select_q(t152 != 0, t452, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t493 = mpo_step::select_q(t152 != 0, t454, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t494 = mpo_step::select_q(t152 != 0, t455, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t495 = mpo_step::select_q(t216 != 0, t453, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t496 = mpo_step::select_q(t216 != 0, t455, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t497 = mpo_step::select_q(t216 != 0, t456, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t489, 41, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ38
-  const int32_t t500 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t492, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t499, 38, 70, mpo_fixed::half_up_rounding), 70, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t502 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t500, 41, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ38
-  const int32_t t503 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t495, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t499, 38, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t502, 38, 69, mpo_fixed::half_up_rounding), 69, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t505 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t503, 40, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ38
-  const int32_t t507 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t490, 41, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ38
-  const int32_t t508 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t493, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t507, 38, 70, mpo_fixed::half_up_rounding), 70, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t508, 41, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ38
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t496, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t507, 38, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t510, 38, 69, mpo_fixed::half_up_rounding), 69, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t511, 40, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ38
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t491, 40, 66, mpo_fixed::half_up_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ37
-  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t494, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t515, 37, 69, mpo_fixed::half_up_rounding), 69, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t516, 40, 66, mpo_fixed::half_up_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ37
-  const int32_t t519 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t497, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t515, 37, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t518, 37, 69, mpo_fixed::half_up_rounding), 69, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t519, 40, 67, mpo_fixed::half_up_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ38
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t505, 38, 65, mpo_fixed::half_up_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ36
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t502, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t523, 36, 67, mpo_fixed::half_up_rounding), 67, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t524, 38, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ34
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t499, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t526, 34, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t523, 36, 67, mpo_fixed::half_up_rounding), 67, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t527, 38, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ34
-  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t513, 38, 65, mpo_fixed::half_up_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ36
-  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t510, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t531, 36, 67, mpo_fixed::half_up_rounding), 67, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t532, 38, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ34
-  const int32_t t535 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t507, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t534, 34, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t531, 36, 67, mpo_fixed::half_up_rounding), 67, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t535, 38, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ34
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 27, t521, 38, 65, mpo_fixed::half_up_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ36
-  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t518, 37, 66, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t484, 37, t539, 36, 66, mpo_fixed::half_up_rounding), 66, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t540, 37, 63, mpo_fixed::half_up_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ34
-  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t515, 37, 66, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t475, 38, t542, 34, 66, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t477, 37, t539, 36, 66, mpo_fixed::half_up_rounding), 66, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t543, 37, 63, mpo_fixed::half_up_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ34
-  const int32_t t546 = mpo_step::sub_q(t301, 29, t529, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t547 = mpo_step::neg_q(t526, &s->unexpected_overflows);  // IQ34
-  const int32_t t548 = mpo_step::neg_q(t523, &s->unexpected_overflows);  // IQ36
-  const int32_t t549 = mpo_step::neg_q(t537, &s->unexpected_overflows);  // IQ34
-  const int32_t t550 = mpo_step::sub_q(t301, 29, t534, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t551 = mpo_step::neg_q(t531, &s->unexpected_overflows);  // IQ36
-  const int32_t t552 = mpo_step::neg_q(t545, &s->unexpected_overflows);  // IQ34
-  const int32_t t553 = mpo_step::neg_q(t542, &s->unexpected_overflows);  // IQ34
-  const int32_t t554 = mpo_step::sub_q(t301, 29, t539, 36, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 41, t546, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 41, t547, 34, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 40, t548, 36, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ41
-  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 41, t546, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 41, t547, 34, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t548, 36, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ41
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 40, t546, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t547, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 40, t548, 36, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ40
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 41, t549, 34, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 41, t550, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 40, t551, 36, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ41
-  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 41, t549, 34, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 41, t550, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t551, 36, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ41
-  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 40, t549, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t550, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 40, t551, 36, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ40
-  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 41, t552, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 41, t553, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 40, t554, 29, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ40
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 41, t552, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 41, t553, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t554, 29, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ40
-  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 40, t552, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 40, t553, 34, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 40, t554, 29, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ40
-  const int32_t t573 = mpo_step::mul_q(t457, 36, t529, 34, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t574 = mpo_step::mul_q(t457, 36, t526, 34, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t575 = mpo_step::mul_q(t468, 33, t523, 36, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t576 = mpo_step::mul_q(t457, 36, t537, 34, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t577 = mpo_step::mul_q(t457, 36, t534, 34, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t578 = mpo_step::mul_q(t468, 33, t531, 36, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t579 = mpo_step::mul_q(t457, 36, t545, 34, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t580 = mpo_step::mul_q(t457, 36, t542, 34, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t581 = mpo_step::mul_q(t468, 33, t539, 36, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t546, 29, t564, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t547, 34, t565, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t548, 36, t566, 40, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ41
-  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 34, t573, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t526, 34, t574, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t523, 36, t575, 40, 74, mpo_fixed::half_up_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ44
-  const int32_t t586 = mpo_step::add_q(t583, 41, t585, 44, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t587 = mpo_step::clamp_q(t586, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ41
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t549, 34, t564, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t550, 29, t565, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t551, 36, t566, 40, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ41
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t573, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t534, 34, t574, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t531, 36, t575, 40, 74, mpo_fixed::half_up_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ44
-  const int32_t t592 = mpo_step::add_q(t589, 41, t591, 44, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t593 = mpo_step::clamp_q(t592, 41, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ41
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 34, t564, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t553, 34, t565, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t554, 29, t566, 40, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 34, t573, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t542, 34, t574, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t539, 36, t575, 40, 74, mpo_fixed::half_up_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ44
-  const int32_t t598 = mpo_step::add_q(t595, 40, t597, 44, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t599 = mpo_step::clamp_q(t598, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ40
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t549, 34, t567, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t550, 29, t568, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t551, 36, t569, 40, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ41
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t576, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t534, 34, t577, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t531, 36, t578, 40, 74, mpo_fixed::half_up_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ44
-  const int32_t t604 = mpo_step::add_q(t601, 41, t603, 44, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t605 = mpo_step::clamp_q(t604, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ41
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 34, t567, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t553, 34, t568, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t554, 29, t569, 40, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ40
-  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 34, t576, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t542, 34, t577, 41, 74, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t539, 36, t578, 40, 74, mpo_fixed::half_up_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ44
-  const int32_t t610 = mpo_step::add_q(t607, 40, t609, 44, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t611 = mpo_step::clamp_q(t610, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ40
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 34, t570, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t553, 34, t571, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t554, 29, t572, 40, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ40
-  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 34, t579, 40, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t542, 34, t580, 40, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t539, 36, t581, 40, 73, mpo_fixed::half_up_rounding), 73, 43, static_cast<int32_t>(-7697L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ43
-  const int32_t t616 = mpo_step::add_q(t613, 40, t615, 43, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t617 = mpo_step::clamp_q(t616, 40, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ40
-  const int32_t t618 = mpo_step::sub_q(t431, 27, t301, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t619 = static_cast<int32_t>(615727127L);  // IQ44
-  const int32_t t620 = mpo_step::mul_q(t443, 34, t457, 36, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t621 = mpo_step::mul_q(t445, 34, t457, 36, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t622 = mpo_step::mul_q(t446, 38, t457, 36, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t623 = mpo_step::mul_q(t448, 38, t457, 36, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t624 = mpo_step::mul_q(t449, 34, t457, 36, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t625 = mpo_step::mul_q(t450, 34, t457, 36, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t626 = mpo_step::dot_finish(mpo_step::dot_term(t587, 41, t618, 27, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t593, 41, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t627 = mpo_step::dot_finish(mpo_step::dot_term(t593, 41, t618, 27, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t605, 41, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t629 = mpo_step::mul_q(t436, 31, t587, 41, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t630 = mpo_step::mul_q(t436, 31, t593, 41, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t632 = mpo_step::dot_finish(mpo_step::dot_term(t437, 27, t587, 41, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t593, 41, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t633 = mpo_step::dot_finish(mpo_step::dot_term(t437, 27, t593, 41, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t605, 41, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t635 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t587, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 41, t618, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 41, t618, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t618, 27, t626, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t593, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t593, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t627, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t619, 44, t619, 44, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t620, 41, t620, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t621, 41, t621, 41, 59, mpo_fixed::half_up_rounding), 59, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t636 = static_cast<int32_t>(769793611L);  // IQ41
-  const int32_t t637 = (mpo_step::less_q(t636, 41, t635, 29) ? 1 : 0);  // IQ0
-  const int32_t t638 = static_cast<int32_t>(768069245L);  // IQ29
-  const int32_t t639 = (mpo_step::less_q(t638, 29, t635, 29) ? 1 : 0);  // IQ0
-  const int32_t t640 = mpo_step::select_q(t639 != 0, t638, 29, t635, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t641 = (mpo_step::less_q(t640, 29, t636, 41) ? 1 : 0);  // IQ0
-  const int32_t t642 = mpo_step::select_q(t641 != 0, t636, 41, t640, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t643 = mpo_step::div_q(t636, 41, t642, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t644 = mpo_step::sqrt_q(t643, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t645 = mpo_step::select_q(t637 != 0, t644, 29, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t646 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t605, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t436, 31, t593, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t436, 31, t593, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t436, 31, t629, 42, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t622, 44, t622, 44, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t623, 44, t623, 44, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t647 = (mpo_step::less_q(t636, 41, t646, 40) ? 1 : 0);  // IQ0
-  const int32_t t648 = static_cast<int32_t>(797929771L);  // IQ40
-  const int32_t t649 = (mpo_step::less_q(t648, 40, t646, 40) ? 1 : 0);  // IQ0
-  const int32_t t650 = mpo_step::select_q(t649 != 0, t648, 40, t646, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t651 = (mpo_step::less_q(t650, 40, t636, 41) ? 1 : 0);  // IQ0
-  const int32_t t652 = mpo_step::select_q(t651 != 0, t636, 41, t650, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t653 = mpo_step::div_q(t636, 41, t652, 40, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t654 = mpo_step::sqrt_q(t653, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t655 = mpo_step::select_q(t647 != 0, t654, 29, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t656 = mpo_step::dot_finish(mpo_step::dot_term(t301, 29, t617, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 27, t599, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 27, t599, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 27, t632, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t611, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t611, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t633, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t624, 41, t624, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t625, 41, t625, 41, 59, mpo_fixed::half_up_rounding), 59, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t657 = static_cast<int32_t>(962140984L);  // IQ40
-  const int32_t t658 = (mpo_step::less_q(t657, 40, t656, 29) ? 1 : 0);  // IQ0
-  const int32_t t659 = static_cast<int32_t>(777225702L);  // IQ29
-  const int32_t t660 = (mpo_step::less_q(t659, 29, t656, 29) ? 1 : 0);  // IQ0
-  const int32_t t661 = mpo_step::select_q(t660 != 0, t659, 29, t656, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t662 = (mpo_step::less_q(t661, 29, t657, 40) ? 1 : 0);  // IQ0
-  const int32_t t663 = mpo_step::select_q(t662 != 0, t657, 40, t661, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t664 = mpo_step::div_q(t657, 40, t663, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t665 = mpo_step::sqrt_q(t664, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t666 = mpo_step::select_q(t658 != 0, t665, 29, t301, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t667 = mpo_step::mul_q(t587, 41, t645, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t668 = mpo_step::mul_q(t593, 41, t645, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t669 = mpo_step::mul_q(t599, 40, t645, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t670 = mpo_step::mul_q(t593, 41, t655, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t671 = mpo_step::mul_q(t605, 41, t655, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t672 = mpo_step::mul_q(t611, 40, t655, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t673 = mpo_step::mul_q(t599, 40, t666, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t674 = mpo_step::mul_q(t611, 40, t666, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t675 = mpo_step::mul_q(t617, 40, t666, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t676 = mpo_step::mul_q(t618, 27, t645, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t677 = mpo_step::mul_q(t435, 24, t645, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t678 = mpo_step::mul_q(t436, 31, t655, 29, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t679 = mpo_step::mul_q(t437, 27, t666, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t680 = mpo_step::mul_q(t441, 24, t666, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t681 = mpo_step::mul_q(t626, 35, t645, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t682 = mpo_step::mul_q(t627, 35, t645, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t684 = mpo_step::mul_q(t629, 42, t655, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t685 = mpo_step::mul_q(t630, 42, t655, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t687 = mpo_step::mul_q(t632, 35, t666, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t688 = mpo_step::mul_q(t633, 35, t666, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t690 = mpo_step::mul_q(t619, 44, t645, 29, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t691 = mpo_step::mul_q(t620, 41, t645, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t692 = mpo_step::mul_q(t621, 41, t645, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t693 = mpo_step::mul_q(t622, 44, t655, 29, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t694 = mpo_step::mul_q(t623, 44, t655, 29, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t695 = mpo_step::mul_q(t624, 41, t666, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t696 = mpo_step::mul_q(t625, 41, t666, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t698 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t645, 29, t667, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t667, 41, t676, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t667, 41, t676, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t676, 27, t681, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t668, 41, t677, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t668, 41, t677, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t677, 24, t682, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t690, 44, t690, 44, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t691, 41, t691, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 41, t692, 41, 59, mpo_fixed::half_up_rounding), 59, 41, static_cast<int32_t>(21991L), static_cast<int32_t>(769793611L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ41
-  const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 29, t668, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t670, 41, t676, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t667, 41, t678, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t678, 31, t681, 35, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t671, 41, t677, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t691, 41, t693, 44, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 41, t694, 44, 64, mpo_fixed::half_up_rounding), 64, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ41
-  const int32_t t702 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t666, 29, t669, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t673, 40, t676, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t667, 41, t679, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t679, 27, t681, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t674, 40, t677, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t668, 41, t680, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t680, 24, t682, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t691, 41, t695, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 41, t696, 41, 59, mpo_fixed::half_up_rounding), 59, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ40
-  const int32_t t704 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 29, t671, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t670, 41, t678, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t670, 41, t678, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t678, 31, t684, 42, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 44, t693, 44, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t694, 44, t694, 44, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(21991L), static_cast<int32_t>(769793611L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ41
-  const int32_t t706 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t666, 29, t672, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t673, 40, t678, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t670, 41, t679, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t679, 27, t684, 42, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t671, 41, t680, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t680, 24, t685, 42, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 44, t695, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t694, 44, t696, 41, 64, mpo_fixed::half_up_rounding), 64, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ40
-  const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t666, 29, t675, 40, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t673, 40, t679, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t673, 40, t679, 27, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t679, 27, t687, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t674, 40, t680, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t674, 40, t680, 24, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t680, 24, t688, 35, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t695, 41, t695, 41, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t696, 41, t696, 41, 59, mpo_fixed::half_up_rounding), 59, 40, static_cast<int32_t>(10996L), static_cast<int32_t>(962140983L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ40
-  const int32_t t709 = mpo_step::dot_finish(mpo_step::dot_term(t431, 27, t529, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t537, 34, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t710 = mpo_step::dot_finish(mpo_step::dot_term(t431, 27, t526, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t534, 34, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t711 = mpo_step::dot_finish(mpo_step::dot_term(t431, 27, t523, 36, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t435, 24, t531, 36, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t712 = mpo_step::dot_finish(mpo_step::dot_term(t436, 31, t529, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t537, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t713 = mpo_step::dot_finish(mpo_step::dot_term(t436, 31, t526, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t534, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t714 = mpo_step::dot_finish(mpo_step::dot_term(t436, 31, t523, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t531, 36, 65, mpo_fixed::half_up_rounding), 65, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t715 = mpo_step::dot_finish(mpo_step::dot_term(t437, 27, t529, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t537, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t545, 34, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t716 = mpo_step::dot_finish(mpo_step::dot_term(t437, 27, t526, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t534, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t542, 34, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t717 = mpo_step::dot_finish(mpo_step::dot_term(t437, 27, t523, 36, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 24, t531, 36, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t301, 29, t539, 36, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t718 = mpo_step::sub_q(t219, 28, t29, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t719 = mpo_step::sub_q(t718, 27, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t720 = (mpo_step::less_q(t221, 28, t718, 27) ? 1 : 0);  // IQ0
-  const int32_t t721 = mpo_step::select_q(t720 != 0, t719, 26, t718, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t722 = mpo_step::add_q(t177, 27, t721, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t723 = (mpo_step::less_q(t226, 28, t721, 26) ? 1 : 0);  // IQ0
-  const int32_t t724 = (t723 != 0 ? 0 : 1);  // IQ0
-  const int32_t t725 = mpo_step::select_q(t724 != 0, t722, 26, t721, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t726 = mpo_step::clamp_q(t725, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ28
-  const int32_t t727 = mpo_step::select_q(t218 != 0, t726, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t728 = mpo_step::sub_q(t220, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t729 = mpo_step::select_q(t152 != 0, t728, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t730 = mpo_step::sub_q(t231, 28, t31, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t731 = mpo_step::sub_q(t730, 27, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t732 = (mpo_step::less_q(t221, 28, t730, 27) ? 1 : 0);  // IQ0
-  const int32_t t733 = mpo_step::select_q(t732 != 0, t731, 26, t730, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t734 = mpo_step::add_q(t177, 27, t733, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t735 = (mpo_step::less_q(t226, 28, t733, 26) ? 1 : 0);  // IQ0
-  const int32_t t736 = (t735 != 0 ? 0 : 1);  // IQ0
-  const int32_t t737 = mpo_step::select_q(t736 != 0, t734, 26, t733, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t738 = mpo_step::clamp_q(t737, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t739 = mpo_step::select_q(t216 != 0, t738, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t740 = (mpo_step::less_q(t155, 29, t425, 29) ? 1 : 0);  // IQ0
-  const int32_t t741 = mpo_step::select_q(t740 != 0, t155, 29, t425, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t742 = (mpo_step::less_q(t741, 29, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t743 = mpo_step::select_q(t742 != 0, t153, 29, t741, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t745 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t301, 29, t420, 26, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t709, 28, t727, 28, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t710, 28, t729, 28, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t711, 30, t739, 28, 55, mpo_fixed::half_up_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ26
-  const int32_t t747 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t301, 29, t743, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t712, 34, t727, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t713, 34, t729, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t714, 36, t739, 28, 58, mpo_fixed::half_up_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ29
-  const int32_t t749 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t301, 29, t428, 26, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t715, 28, t727, 28, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t716, 28, t729, 28, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t717, 30, t739, 28, 55, mpo_fixed::half_up_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ26
-  const int32_t t750 = mpo_step::sub_q(t745, 26, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t751 = (mpo_step::less_q(t221, 28, t745, 26) ? 1 : 0);  // IQ0
-  const int32_t t752 = mpo_step::select_q(t751 != 0, t750, 26, t745, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t753 = mpo_step::add_q(t177, 27, t752, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t754 = (mpo_step::less_q(t226, 28, t752, 26) ? 1 : 0);  // IQ0
-  const int32_t t755 = (t754 != 0 ? 0 : 1);  // IQ0
-  const int32_t t756 = mpo_step::select_q(t755 != 0, t753, 26, t752, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t757 = mpo_step::clamp_q(t756, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ28
-  const int32_t t758 = (mpo_step::less_q(t155, 29, t747, 29) ? 1 : 0);  // IQ0
-  const int32_t t759 = mpo_step::select_q(t758 != 0, t155, 29, t747, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t760 = (mpo_step::less_q(t759, 29, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t761 = mpo_step::select_q(t760 != 0, t153, 29, t759, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t762 = mpo_step::sub_q(t749, 26, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t763 = (mpo_step::less_q(t221, 28, t749, 26) ? 1 : 0);  // IQ0
-  const int32_t t764 = mpo_step::select_q(t763 != 0, t762, 26, t749, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t765 = mpo_step::add_q(t177, 27, t764, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t766 = (mpo_step::less_q(t226, 28, t764, 26) ? 1 : 0);  // IQ0
-  const int32_t t767 = (t766 != 0 ? 0 : 1);  // IQ0
-  const int32_t t768 = mpo_step::select_q(t767 != 0, t765, 26, t764, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t769 = mpo_step::clamp_q(t768, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ28
-  const int32_t t770 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t757;
-  out->attitude[1] = t761;
-  out->attitude[2] = t769;
-  flags[0] = t770;
-  flags[1] = t152;
-  flags[2] = t216;
+  const int32_t t197 = (mpo_step::less_q(t16, 60, t170, 19) ? 1 : 0);  // IQ0
+  const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
+  const int32_t t199 = ((t196 != 0 && t198 != 0) ? 1 : 0);  // IQ0
+  const int32_t t200 = (mpo_step::less_q(t167, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t201 = (t200 != 0 ? 0 : 1);  // IQ0
+  const int32_t t202 = (mpo_step::less_q(t16, 60, t167, 18) ? 1 : 0);  // IQ0
+  const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
+  const int32_t t204 = ((t201 != 0 && t203 != 0) ? 1 : 0);  // IQ0
+  const int32_t t205 = ((t199 != 0 && t204 != 0) ? 1 : 0);  // IQ0
+  const int32_t t206 = (t205 != 0 ? 0 : 1);  // IQ0
+  const int32_t t207 = (t154 != 0 ? 0 : 1);  // IQ0
+  const int32_t t208 = ((t11 != 0 && t207 != 0) ? 1 : 0);  // IQ0
+  const int32_t t209 = ((t206 != 0 && t208 != 0) ? 1 : 0);  // IQ0
+  const int32_t t210 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t211 = mpo_step::mul_q(t14, 0, t210, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t212 = ((t118 != 0 || t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t213 = mpo_step::select_q(t118 != 0, t211, 27, t194, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t214 = ((t148 != 0 && t207 != 0) ? 1 : 0);  // IQ0
+  const int32_t t215 = mpo_step::select_q(t214 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t216 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t218 = mpo_step::sub_q(t213, 27, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t219 = (mpo_step::less_q(t217, 28, t213, 27) ? 1 : 0);  // IQ0
+  const int32_t t220 = mpo_step::select_q(t219 != 0, t218, 27, t213, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t221 = mpo_step::add_q(t173, 27, t220, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t222 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t223 = (mpo_step::less_q(t222, 28, t220, 27) ? 1 : 0);  // IQ0
+  const int32_t t224 = (t223 != 0 ? 0 : 1);  // IQ0
+  const int32_t t225 = mpo_step::select_q(t224 != 0, t221, 26, t220, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t226 = mpo_step::clamp_q(t225, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
+  const int32_t t227 = mpo_step::select_q(t212 != 0, t226, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t289 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t387 = s->gyro_held_x;  // gyro_held_x  // IQ24
+  const int32_t t388 = mpo_step::select_q(t9 != 0, t18, 24, t387, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t389 = mpo_step::clamp_q(t388, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ24
+  const int32_t t390 = s->gyro_held_y;  // gyro_held_y  // IQ24
+  const int32_t t391 = mpo_step::select_q(t9 != 0, t19, 24, t390, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t392 = mpo_step::clamp_q(t391, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ24
+  const int32_t t393 = s->gyro_held_z;  // gyro_held_z  // IQ24
+  const int32_t t394 = mpo_step::select_q(t9 != 0, t20, 24, t393, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t395 = mpo_step::clamp_q(t394, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ24
+  const int32_t t396 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t397 = mpo_step::mul_q(t395, 24, t396, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t398 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t399 = mpo_step::mul_q(t392, 24, t398, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t400 = mpo_step::add_q(t397, 24, t399, 24, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t401 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t402 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t403 = mpo_step::div_q(t402, 30, t401, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t404 = mpo_step::mul_q(t400, 23, t403, 26, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t405 = mpo_step::add_q(t389, 24, t404, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t406 = static_cast<int32_t>(962073636L);  // IQ38
+  const int32_t t407 = mpo_step::mul_q(t405, 19, t406, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t408 = mpo_step::add_q(t29, 28, t407, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t409 = mpo_step::mul_q(t392, 24, t396, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t410 = mpo_step::mul_q(t395, 24, t398, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t411 = mpo_step::sub_q(t409, 24, t410, 24, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t412 = mpo_step::mul_q(t406, 38, t411, 23, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t413 = mpo_step::add_q(t30, 29, t412, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t414 = mpo_step::mul_q(t400, 23, t406, 38, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t415 = mpo_step::div_q(t414, 31, t401, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t416 = mpo_step::add_q(t31, 28, t415, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t417 = mpo_step::mul_q(t403, 26, t411, 23, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t418 = mpo_step::mul_q(t406, 38, t417, 19, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t419 = mpo_step::add_q(t289, 29, t418, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t420 = mpo_step::mul_q(t403, 26, t403, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t421 = mpo_step::add_q(t289, 29, t420, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t422 = mpo_step::mul_q(t400, 23, t421, 22, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ15
+  const int32_t t423 = mpo_step::mul_q(t406, 38, t422, 15, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t424 = mpo_step::neg_q(t414, &s->unexpected_overflows);  // IQ31
+  const int32_t t425 = mpo_step::div_q(t412, 31, t401, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t426 = mpo_step::mul_q(t401, 29, t401, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t427 = mpo_step::mul_q(t400, 23, t402, 30, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t428 = mpo_step::mul_q(t406, 38, t427, 23, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t429 = mpo_step::div_q(t428, 31, t426, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t430 = mpo_step::mul_q(t398, 29, t403, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t431 = mpo_step::mul_q(t406, 38, t430, 26, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t432 = mpo_step::mul_q(t396, 29, t403, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t433 = mpo_step::mul_q(t406, 38, t432, 26, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t434 = mpo_step::mul_q(t396, 29, t406, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t435 = mpo_step::mul_q(t398, 29, t406, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t436 = mpo_step::neg_q(t435, &s->unexpected_overflows);  // IQ38
+  const int32_t t437 = mpo_step::div_q(t435, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t438 = mpo_step::div_q(t434, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t439 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ41
+  const int32_t t440 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ41
+  const int32_t t441 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ40
+  const int32_t t442 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ41
+  const int32_t t443 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ40
+  const int32_t t444 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ40
+  const int32_t t445 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t446 = mpo_step::add_q(t439, 41, t445, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t447 = mpo_step::select_q(t214 != 0, t446, 36, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t448 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t449 = mpo_step::select_q(t448 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t450 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t451 = mpo_step::select_q(t450 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t452 = mpo_step::add_q(t442, 41, t445, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t453 = mpo_step::select_q(t148 != 0, t452, 36, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t454 = ((t148 != 0 && t212 != 0) ? 1 : 0);  // IQ0
+  const int32_t t455 = mpo_step::select_q(t454 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t456 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t457 = mpo_step::add_q(t444, 40, t456, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t458 = mpo_step::select_q(t212 != 0, t457, 33, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t459 = mpo_step::clamp_q(t447, 29, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t460 = mpo_step::sqrt_q(t459, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t461 = mpo_step::div_q(t289, 29, t460, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t463 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 41, t461, 26, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ38
+  const int32_t t465 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 40, t461, 26, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ37
+  const int32_t t467 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t453, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t463, 38, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t468 = mpo_step::sqrt_q(t467, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t469 = mpo_step::div_q(t289, 29, t468, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t470 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t455, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t465, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t472 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t470, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ37
+  const int32_t t474 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t465, 37, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t472, 37, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t475 = mpo_step::sqrt_q(t474, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t476 = mpo_step::div_q(t289, 29, t475, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t477 = mpo_step::select_q(t214 != 0, t439, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t478 = mpo_step::select_q(t214 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t479 = mpo_step::select_q(t214 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t480 = mpo_step::select_q(t148 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t481 = mpo_step::select_q(t148 != 0, t442, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t482 = mpo_step::select_q(t148 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t483 = mpo_step::select_q(t212 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t484 = mpo_step::select_q(t212 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t485 = mpo_step::select_q(t212 != 0, t444, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t487 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t477, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ38
+  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t480, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t487, 38, 70, mpo_fixed::half_even_rounding), 70, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t488, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ38
+  const int32_t t491 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t483, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t487, 38, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t490, 38, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t491, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ38
+  const int32_t t495 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t478, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ38
+  const int32_t t496 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t481, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t495, 38, 70, mpo_fixed::half_even_rounding), 70, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t496, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ38
+  const int32_t t499 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t484, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t495, 38, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t498, 38, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t499, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ38
+  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t479, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ37
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t482, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t503, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t504, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ37
+  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t485, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t503, 37, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t506, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t507, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ38
+  const int32_t t511 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t493, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ36
+  const int32_t t512 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t490, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t511, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t514 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t512, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ34
+  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t487, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t514, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t511, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t515, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ34
+  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t501, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ36
+  const int32_t t520 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t498, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t519, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t520, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ34
+  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t495, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t522, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t519, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t523, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ34
+  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t509, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ36
+  const int32_t t528 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t506, 37, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t527, 36, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t528, 37, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ34
+  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t503, 37, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t530, 34, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t527, 36, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t531, 37, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ34
+  const int32_t t534 = mpo_step::sub_q(t289, 29, t517, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t535 = mpo_step::neg_q(t514, &s->unexpected_overflows);  // IQ34
+  const int32_t t536 = mpo_step::neg_q(t511, &s->unexpected_overflows);  // IQ36
+  const int32_t t537 = mpo_step::neg_q(t525, &s->unexpected_overflows);  // IQ34
+  const int32_t t538 = mpo_step::sub_q(t289, 29, t522, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t539 = mpo_step::neg_q(t519, &s->unexpected_overflows);  // IQ36
+  const int32_t t540 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ34
+  const int32_t t541 = mpo_step::neg_q(t530, &s->unexpected_overflows);  // IQ34
+  const int32_t t542 = mpo_step::sub_q(t289, 29, t527, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t534, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t535, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t536, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ41
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t534, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t535, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t536, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ41
+  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t534, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t535, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t536, 36, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ40
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t537, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t538, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t539, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ41
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t537, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t538, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t539, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ41
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t537, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t538, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t539, 36, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ40
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ40
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ40
+  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ40
+  const int32_t t561 = mpo_step::mul_q(t445, 36, t517, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t562 = mpo_step::mul_q(t445, 36, t514, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t563 = mpo_step::mul_q(t456, 33, t511, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t564 = mpo_step::mul_q(t445, 36, t525, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t565 = mpo_step::mul_q(t445, 36, t522, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t566 = mpo_step::mul_q(t456, 33, t519, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t567 = mpo_step::mul_q(t445, 36, t533, 34, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t568 = mpo_step::mul_q(t445, 36, t530, 34, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t569 = mpo_step::mul_q(t456, 33, t527, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 29, t552, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t535, 34, t553, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 36, t554, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ41
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t514, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t511, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ44
+  const int32_t t574 = mpo_step::add_q(t571, 41, t573, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t575 = mpo_step::clamp_q(t574, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ41
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t552, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 29, t553, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 36, t554, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ41
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t519, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ44
+  const int32_t t580 = mpo_step::add_q(t577, 41, t579, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t581 = mpo_step::clamp_q(t580, 41, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ41
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t552, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t553, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t554, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
+  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ44
+  const int32_t t586 = mpo_step::add_q(t583, 40, t585, 44, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t587 = mpo_step::clamp_q(t586, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ40
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t555, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 29, t556, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 36, t557, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ41
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 34, t564, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 34, t565, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t519, 36, t566, 40, 74, mpo_fixed::half_even_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ44
+  const int32_t t592 = mpo_step::add_q(t589, 41, t591, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t593 = mpo_step::clamp_q(t592, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ41
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t555, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t556, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t557, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ40
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t564, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t565, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t566, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ44
+  const int32_t t598 = mpo_step::add_q(t595, 40, t597, 44, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t599 = mpo_step::clamp_q(t598, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ40
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t558, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t559, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t560, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ40
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t567, 40, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t568, 40, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t569, 40, 73, mpo_fixed::half_even_rounding), 73, 43, static_cast<int32_t>(-7697L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ43
+  const int32_t t604 = mpo_step::add_q(t601, 40, t603, 43, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t605 = mpo_step::clamp_q(t604, 40, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ40
+  const int32_t t606 = mpo_step::sub_q(t419, 27, t289, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t607 = static_cast<int32_t>(615727127L);  // IQ44
+  const int32_t t608 = mpo_step::mul_q(t431, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t609 = mpo_step::mul_q(t433, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t610 = mpo_step::mul_q(t434, 38, t445, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t611 = mpo_step::mul_q(t436, 38, t445, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t612 = mpo_step::mul_q(t437, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t613 = mpo_step::mul_q(t438, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t614 = mpo_step::dot_finish(mpo_step::dot_term(t575, 41, t606, 27, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t615 = mpo_step::dot_finish(mpo_step::dot_term(t581, 41, t606, 27, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t617 = mpo_step::mul_q(t424, 31, t575, 41, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t618 = mpo_step::mul_q(t424, 31, t581, 41, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t575, 41, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t581, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t621 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t581, 41, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t593, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t575, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 41, t606, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 41, t606, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 27, t614, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t615, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 44, t607, 44, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 41, t608, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 41, t609, 41, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t624 = static_cast<int32_t>(769793611L);  // IQ41
+  const int32_t t625 = (mpo_step::less_q(t624, 41, t623, 29) ? 1 : 0);  // IQ0
+  const int32_t t626 = static_cast<int32_t>(768069245L);  // IQ29
+  const int32_t t627 = (mpo_step::less_q(t626, 29, t623, 29) ? 1 : 0);  // IQ0
+  const int32_t t628 = mpo_step::select_q(t627 != 0, t626, 29, t623, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t629 = (mpo_step::less_q(t628, 29, t624, 41) ? 1 : 0);  // IQ0
+  const int32_t t630 = mpo_step::select_q(t629 != 0, t624, 41, t628, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t631 = mpo_step::div_q(t624, 41, t630, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t632 = mpo_step::sqrt_q(t631, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t633 = mpo_step::select_q(t625 != 0, t632, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t593, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t581, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t581, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t617, 42, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 44, t610, 44, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 44, t611, 44, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t635 = (mpo_step::less_q(t624, 41, t634, 40) ? 1 : 0);  // IQ0
+  const int32_t t636 = static_cast<int32_t>(797929771L);  // IQ40
+  const int32_t t637 = (mpo_step::less_q(t636, 40, t634, 40) ? 1 : 0);  // IQ0
+  const int32_t t638 = mpo_step::select_q(t637 != 0, t636, 40, t634, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t639 = (mpo_step::less_q(t638, 40, t624, 41) ? 1 : 0);  // IQ0
+  const int32_t t640 = mpo_step::select_q(t639 != 0, t624, 41, t638, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t641 = mpo_step::div_q(t624, 41, t640, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t642 = mpo_step::sqrt_q(t641, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t643 = mpo_step::select_q(t635 != 0, t642, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t605, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t587, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t587, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t620, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t599, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t599, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t621, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 41, t612, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 41, t613, 41, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t645 = static_cast<int32_t>(962140984L);  // IQ40
+  const int32_t t646 = (mpo_step::less_q(t645, 40, t644, 29) ? 1 : 0);  // IQ0
+  const int32_t t647 = static_cast<int32_t>(777225702L);  // IQ29
+  const int32_t t648 = (mpo_step::less_q(t647, 29, t644, 29) ? 1 : 0);  // IQ0
+  const int32_t t649 = mpo_step::select_q(t648 != 0, t647, 29, t644, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t650 = (mpo_step::less_q(t649, 29, t645, 40) ? 1 : 0);  // IQ0
+  const int32_t t651 = mpo_step::select_q(t650 != 0, t645, 40, t649, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t652 = mpo_step::div_q(t645, 40, t651, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t653 = mpo_step::sqrt_q(t652, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t654 = mpo_step::select_q(t646 != 0, t653, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t655 = mpo_step::mul_q(t575, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t656 = mpo_step::mul_q(t581, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t657 = mpo_step::mul_q(t587, 40, t633, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t658 = mpo_step::mul_q(t581, 41, t643, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t659 = mpo_step::mul_q(t593, 41, t643, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t660 = mpo_step::mul_q(t599, 40, t643, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t661 = mpo_step::mul_q(t587, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t662 = mpo_step::mul_q(t599, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t663 = mpo_step::mul_q(t605, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t664 = mpo_step::mul_q(t606, 27, t633, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t665 = mpo_step::mul_q(t423, 24, t633, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t666 = mpo_step::mul_q(t424, 31, t643, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t667 = mpo_step::mul_q(t425, 27, t654, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t668 = mpo_step::mul_q(t429, 24, t654, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t669 = mpo_step::mul_q(t614, 35, t633, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t670 = mpo_step::mul_q(t615, 35, t633, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t672 = mpo_step::mul_q(t617, 42, t643, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t673 = mpo_step::mul_q(t618, 42, t643, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t675 = mpo_step::mul_q(t620, 35, t654, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t676 = mpo_step::mul_q(t621, 35, t654, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t678 = mpo_step::mul_q(t607, 44, t633, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t679 = mpo_step::mul_q(t608, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t680 = mpo_step::mul_q(t609, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t681 = mpo_step::mul_q(t610, 44, t643, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t682 = mpo_step::mul_q(t611, 44, t643, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t683 = mpo_step::mul_q(t612, 41, t654, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t684 = mpo_step::mul_q(t613, 41, t654, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t633, 29, t655, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t664, 27, t669, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t665, 24, t670, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 44, t678, 44, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t679, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t680, 41, 59, mpo_fixed::half_even_rounding), 59, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ41
+  const int32_t t687 = (mpo_step::less_q(t624, 41, t686, 41) ? 1 : 0);  // IQ0
+  const int32_t t688 = mpo_step::select_q(t687 != 0, t624, 41, t686, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t689 = static_cast<int32_t>(720575940L);  // IQ56
+  const int32_t t690 = (mpo_step::less_q(t688, 41, t689, 56) ? 1 : 0);  // IQ0
+  const int32_t t691 = mpo_step::select_q(t690 != 0, t689, 56, t688, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 29, t656, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t664, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t666, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 31, t669, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 41, t665, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t681, 44, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t682, 44, 64, mpo_fixed::half_even_rounding), 64, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ41
+  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t657, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t669, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t670, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t683, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t684, 41, 59, mpo_fixed::half_even_rounding), 59, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ40
+  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 29, t659, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t666, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t666, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 31, t672, 42, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 44, t681, 44, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 44, t682, 44, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ41
+  const int32_t t698 = (mpo_step::less_q(t624, 41, t697, 41) ? 1 : 0);  // IQ0
+  const int32_t t699 = mpo_step::select_q(t698 != 0, t624, 41, t697, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t700 = (mpo_step::less_q(t699, 41, t689, 56) ? 1 : 0);  // IQ0
+  const int32_t t701 = mpo_step::select_q(t700 != 0, t689, 56, t699, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t660, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t666, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t667, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t672, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 41, t668, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t673, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 44, t683, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 44, t684, 41, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ40
+  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t663, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t675, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t676, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 41, t683, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 41, t684, 41, 59, mpo_fixed::half_even_rounding), 59, 40, static_cast<int32_t>(-962140983L), static_cast<int32_t>(962140983L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ40
+  const int32_t t706 = (mpo_step::less_q(t645, 40, t705, 40) ? 1 : 0);  // IQ0
+  const int32_t t707 = mpo_step::select_q(t706 != 0, t645, 40, t705, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t708 = (mpo_step::less_q(t707, 40, t689, 56) ? 1 : 0);  // IQ0
+  const int32_t t709 = mpo_step::select_q(t708 != 0, t689, 56, t707, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t710 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t517, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t525, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t711 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t514, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t522, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t712 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t511, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t519, 36, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t713 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t517, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t525, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t714 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t514, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t522, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t715 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t511, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t519, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t716 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t517, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t525, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t533, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t717 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t514, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t522, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t530, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t718 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t511, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t519, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t527, 36, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t719 = mpo_step::sub_q(t215, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t720 = mpo_step::sub_q(t719, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t721 = (mpo_step::less_q(t217, 28, t719, 27) ? 1 : 0);  // IQ0
+  const int32_t t722 = mpo_step::select_q(t721 != 0, t720, 26, t719, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t723 = mpo_step::add_q(t173, 27, t722, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t724 = (mpo_step::less_q(t222, 28, t722, 26) ? 1 : 0);  // IQ0
+  const int32_t t725 = (t724 != 0 ? 0 : 1);  // IQ0
+  const int32_t t726 = mpo_step::select_q(t725 != 0, t723, 26, t722, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t727 = mpo_step::clamp_q(t726, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ28
+  const int32_t t728 = mpo_step::select_q(t214 != 0, t727, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t729 = mpo_step::sub_q(t216, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t730 = mpo_step::select_q(t148 != 0, t729, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t731 = mpo_step::sub_q(t227, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t732 = mpo_step::sub_q(t731, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t733 = (mpo_step::less_q(t217, 28, t731, 27) ? 1 : 0);  // IQ0
+  const int32_t t734 = mpo_step::select_q(t733 != 0, t732, 26, t731, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t735 = mpo_step::add_q(t173, 27, t734, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t736 = (mpo_step::less_q(t222, 28, t734, 26) ? 1 : 0);  // IQ0
+  const int32_t t737 = (t736 != 0 ? 0 : 1);  // IQ0
+  const int32_t t738 = mpo_step::select_q(t737 != 0, t735, 26, t734, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t739 = mpo_step::clamp_q(t738, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
+  const int32_t t740 = mpo_step::select_q(t212 != 0, t739, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t741 = (mpo_step::less_q(t151, 29, t413, 29) ? 1 : 0);  // IQ0
+  const int32_t t742 = mpo_step::select_q(t741 != 0, t151, 29, t413, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t743 = (mpo_step::less_q(t742, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t744 = mpo_step::select_q(t743 != 0, t149, 29, t742, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t746 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t408, 26, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 28, t728, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 28, t730, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 30, t740, 28, 55, mpo_fixed::half_even_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ26
+  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t744, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t713, 34, t728, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 34, t730, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 36, t740, 28, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
+  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t416, 26, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 28, t728, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 28, t730, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t718, 30, t740, 28, 55, mpo_fixed::half_even_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ26
+  const int32_t t751 = mpo_step::sub_q(t746, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t752 = (mpo_step::less_q(t217, 28, t746, 26) ? 1 : 0);  // IQ0
+  const int32_t t753 = mpo_step::select_q(t752 != 0, t751, 26, t746, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t754 = mpo_step::add_q(t173, 27, t753, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t755 = (mpo_step::less_q(t222, 28, t753, 26) ? 1 : 0);  // IQ0
+  const int32_t t756 = (t755 != 0 ? 0 : 1);  // IQ0
+  const int32_t t757 = mpo_step::select_q(t756 != 0, t754, 26, t753, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t758 = mpo_step::clamp_q(t757, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
+  const int32_t t759 = (mpo_step::less_q(t151, 29, t748, 29) ? 1 : 0);  // IQ0
+  const int32_t t760 = mpo_step::select_q(t759 != 0, t151, 29, t748, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t761 = (mpo_step::less_q(t760, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t762 = mpo_step::select_q(t761 != 0, t149, 29, t760, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t763 = mpo_step::sub_q(t750, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t764 = (mpo_step::less_q(t217, 28, t750, 26) ? 1 : 0);  // IQ0
+  const int32_t t765 = mpo_step::select_q(t764 != 0, t763, 26, t750, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t766 = mpo_step::add_q(t173, 27, t765, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t767 = (mpo_step::less_q(t222, 28, t765, 26) ? 1 : 0);  // IQ0
+  const int32_t t768 = (t767 != 0 ? 0 : 1);  // IQ0
+  const int32_t t769 = mpo_step::select_q(t768 != 0, t766, 26, t765, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t770 = mpo_step::clamp_q(t769, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
+  const int32_t t771 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t758;
+  out->attitude[1] = t762;
+  out->attitude[2] = t770;
+  flags[0] = t771;
+  flags[1] = t148;
+  flags[2] = t212;
   flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t401, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t404, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t407, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t698, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t700, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t702, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t704, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t706, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t708, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t757, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t761, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t769, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t389, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t392, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t395, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t691, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t693, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t695, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t701, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t703, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t709, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t758, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t762, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t770, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 79; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

@@ -33,116 +33,111 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 22, t68, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 22, t70, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t26, 22, t66, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::add_q(t71, 22, t72, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t74 = mpo_step::add_q(t69, 22, t73, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t75 = mpo_step::mul_q(t28, 22, t65, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t76 = mpo_step::mul_q(t27, 22, t64, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t77 = mpo_step::sub_q(t76, 22, t75, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t78 = mpo_step::atan2_q(t77, 21, t74, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t89 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t90 = mpo_step::add_q(t88, 27, t89, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t97 = mpo_step::add_q(t80, 27, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = (mpo_step::less_q(t90, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t97, 26, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t100 = mpo_step::sub_q(t99, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t99, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t100, 27, t99, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::clamp_q(t103, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t105 = (mpo_step::less_q(t77, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = (mpo_step::less_q(t16, 60, t77, 21) ? 1 : 0);  // IQ0
-  const int32_t t108 = (t107 != 0 ? 0 : 1);  // IQ0
-  const int32_t t109 = ((t106 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t74, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = (mpo_step::less_q(t16, 60, t74, 20) ? 1 : 0);  // IQ0
-  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
-  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
-  const int32_t t115 = ((t109 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
-  const int32_t t117 = ((t11 != 0 && t116 != 0) ? 1 : 0);  // IQ0
-  const int32_t t118 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t119 = mpo_step::sub_q(t104, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = (mpo_step::less_q(t118, 28, t104, 27) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 27, t104, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t122 = mpo_step::add_q(t80, 27, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t123 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t124 = (mpo_step::less_q(t123, 28, t121, 27) ? 1 : 0);  // IQ0
-  const int32_t t125 = (t124 != 0 ? 0 : 1);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t122, 26, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t127 = mpo_step::clamp_q(t126, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t128 = mpo_step::select_q(t117 != 0, t127, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t129 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t130 = static_cast<int32_t>(881811074L);  // IQ41
-  const int32_t t131 = static_cast<int32_t>(550305845L);  // IQ39
-  s->phi = mpo_step::to_format(t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t129, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t128, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t130, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t130, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t131, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
+  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
+  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
+  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
+  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
+  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t126 = static_cast<int32_t>(881811074L);  // IQ41
+  const int32_t t127 = static_cast<int32_t>(550305845L);  // IQ39
+  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t127, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 79; ++i) s->saturations[i] = 0;
 }
 
@@ -182,71 +177,71 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ29
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
   const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
+  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t109 = static_cast<int32_t>(838860800L);  // IQ23
   const int32_t t110 = (mpo_step::less_q(t109, 23, t15, 0) ? 1 : 0);  // IQ0
@@ -254,454 +249,462 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t122 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t133 = mpo_step::mul_q(t132, 26, t132, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t128, 26, t128, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t135 = mpo_step::mul_q(t124, 26, t124, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t136 = mpo_step::add_q(t134, 22, t135, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t137 = mpo_step::add_q(t133, 22, t136, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t138 = mpo_step::sqrt_q(t137, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t139 = mpo_step::clamp_q(t138, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t140 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
-  const int32_t t141 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
-  const int32_t t142 = mpo_step::atan2_q(t141, 26, t140, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::div_q(t124, 26, t139, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::asin_q(t143, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t146 = (mpo_step::less_q(t145, 26, t139, 25) ? 1 : 0);  // IQ0
-  const int32_t t147 = (t146 != 0 ? 0 : 1);  // IQ0
-  const int32_t t148 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t149 = (mpo_step::less_q(t139, 25, t148, 26) ? 1 : 0);  // IQ0
-  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = ((t147 != 0 && t150 != 0) ? 1 : 0);  // IQ0
-  const int32_t t152 = ((t10 != 0 && t151 != 0) ? 1 : 0);  // IQ0
-  const int32_t t153 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t154 = (mpo_step::less_q(t144, 29, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t155 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t156 = (mpo_step::less_q(t155, 29, t144, 29) ? 1 : 0);  // IQ0
-  const int32_t t157 = ((t154 != 0 || t156 != 0) ? 1 : 0);  // IQ0
-  const int32_t t158 = ((t152 != 0 && t157 != 0) ? 1 : 0);  // IQ0
-  const int32_t t159 = mpo_step::select_q(t152 != 0, t142, 28, t106, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t160 = mpo_step::select_q(t152 != 0, t144, 29, t105, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::cos_q(t159, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::sin_q(t159, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t163 = mpo_step::cos_q(t160, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t164 = mpo_step::sin_q(t160, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t165 = mpo_step::mul_q(t161, 29, t164, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t166 = mpo_step::mul_q(t28, 22, t165, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t167 = mpo_step::mul_q(t162, 29, t164, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t168 = mpo_step::mul_q(t27, 22, t167, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t26, 22, t163, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t170 = mpo_step::add_q(t168, 22, t169, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t171 = mpo_step::add_q(t166, 22, t170, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t172 = mpo_step::mul_q(t28, 22, t162, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t173 = mpo_step::mul_q(t27, 22, t161, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t174 = mpo_step::sub_q(t173, 22, t172, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t175 = mpo_step::atan2_q(t174, 21, t171, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t176 = mpo_step::neg_q(t175, &s->unexpected_overflows);  // IQ28
-  const int32_t t177 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t178 = mpo_step::add_q(t176, 28, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t179 = (mpo_step::less_q(t176, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t178, 26, t176, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t181 = mpo_step::sub_q(t180, 26, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t182 = (mpo_step::less_q(t180, 26, t177, 27) ? 1 : 0);  // IQ0
-  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t183 != 0, t181, 27, t180, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t185 = mpo_step::clamp_q(t184, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ27
-  const int32_t t186 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t187 = mpo_step::add_q(t185, 27, t186, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t193 = mpo_step::add_q(t177, 27, t187, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t194 = (mpo_step::less_q(t187, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t193, 26, t187, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t196 = mpo_step::sub_q(t195, 26, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t197 = (mpo_step::less_q(t195, 26, t177, 27) ? 1 : 0);  // IQ0
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
+  const int32_t t136 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
+  const int32_t t137 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t142 = (mpo_step::less_q(t141, 26, t135, 25) ? 1 : 0);  // IQ0
+  const int32_t t143 = (t142 != 0 ? 0 : 1);  // IQ0
+  const int32_t t144 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t145 = (mpo_step::less_q(t135, 25, t144, 26) ? 1 : 0);  // IQ0
+  const int32_t t146 = (t145 != 0 ? 0 : 1);  // IQ0
+  const int32_t t147 = ((t143 != 0 && t146 != 0) ? 1 : 0);  // IQ0
+  const int32_t t148 = ((t10 != 0 && t147 != 0) ? 1 : 0);  // IQ0
+  const int32_t t149 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t150 = (mpo_step::less_q(t140, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t151 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
+  const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
+  const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
+  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t171 = mpo_step::atan2_q(t170, 21, t167, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t172 = mpo_step::neg_q(t171, &s->unexpected_overflows);  // IQ28
+  const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
+  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
+  const int32_t t182 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t190 = (mpo_step::less_q(t183, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t193 = (mpo_step::less_q(t191, 26, t173, 27) ? 1 : 0);  // IQ0
+  const int32_t t194 = (t193 != 0 ? 0 : 1);  // IQ0
+  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t196 = mpo_step::clamp_q(t195, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
+  const int32_t t197 = (mpo_step::less_q(t170, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
-  const int32_t t199 = mpo_step::select_q(t198 != 0, t196, 27, t195, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t200 = mpo_step::clamp_q(t199, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ27
-  const int32_t t201 = (mpo_step::less_q(t174, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t202 = (t201 != 0 ? 0 : 1);  // IQ0
-  const int32_t t203 = (mpo_step::less_q(t16, 60, t174, 21) ? 1 : 0);  // IQ0
-  const int32_t t204 = (t203 != 0 ? 0 : 1);  // IQ0
-  const int32_t t205 = ((t202 != 0 && t204 != 0) ? 1 : 0);  // IQ0
-  const int32_t t206 = (mpo_step::less_q(t171, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
-  const int32_t t208 = (mpo_step::less_q(t16, 60, t171, 20) ? 1 : 0);  // IQ0
-  const int32_t t209 = (t208 != 0 ? 0 : 1);  // IQ0
-  const int32_t t210 = ((t207 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t211 = ((t205 != 0 && t210 != 0) ? 1 : 0);  // IQ0
-  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
-  const int32_t t213 = (t158 != 0 ? 0 : 1);  // IQ0
-  const int32_t t214 = ((t11 != 0 && t213 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t216 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t217 = mpo_step::mul_q(t14, 0, t216, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t218 = ((t118 != 0 || t215 != 0) ? 1 : 0);  // IQ0
-  const int32_t t219 = mpo_step::select_q(t118 != 0, t217, 27, t200, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t220 = ((t152 != 0 && t213 != 0) ? 1 : 0);  // IQ0
-  const int32_t t221 = mpo_step::select_q(t220 != 0, t142, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t222 = mpo_step::select_q(t152 != 0, t144, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t223 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t224 = mpo_step::sub_q(t219, 27, t177, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t225 = (mpo_step::less_q(t223, 28, t219, 27) ? 1 : 0);  // IQ0
-  const int32_t t226 = mpo_step::select_q(t225 != 0, t224, 27, t219, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t227 = mpo_step::add_q(t177, 27, t226, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t228 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t229 = (mpo_step::less_q(t228, 28, t226, 27) ? 1 : 0);  // IQ0
-  const int32_t t230 = (t229 != 0 ? 0 : 1);  // IQ0
-  const int32_t t231 = mpo_step::select_q(t230 != 0, t227, 26, t226, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t232 = mpo_step::clamp_q(t231, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t233 = mpo_step::select_q(t218 != 0, t232, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t323 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t421 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t422 = mpo_step::select_q(t9 != 0, t18, 27, t421, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t423 = mpo_step::clamp_q(t422, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ26
-  const int32_t t424 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t425 = mpo_step::select_q(t9 != 0, t19, 27, t424, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::clamp_q(t425, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ26
-  const int32_t t427 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t428 = mpo_step::select_q(t9 != 0, t20, 27, t427, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t429 = mpo_step::clamp_q(t428, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ26
-  const int32_t t430 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t431 = mpo_step::mul_q(t429, 26, t430, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t432 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t433 = mpo_step::mul_q(t426, 26, t432, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t434 = mpo_step::add_q(t431, 26, t433, 26, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t435 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t436 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t437 = mpo_step::div_q(t436, 30, t435, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t438 = mpo_step::mul_q(t434, 25, t437, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t439 = mpo_step::add_q(t423, 26, t438, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t440 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t441 = mpo_step::mul_q(t439, 22, t440, 35, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t442 = mpo_step::add_q(t29, 28, t441, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t443 = mpo_step::mul_q(t426, 26, t430, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t444 = mpo_step::mul_q(t429, 26, t432, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t445 = mpo_step::sub_q(t443, 26, t444, 26, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t446 = mpo_step::mul_q(t440, 35, t445, 25, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t447 = mpo_step::add_q(t30, 29, t446, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t448 = mpo_step::mul_q(t434, 25, t440, 35, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t449 = mpo_step::div_q(t448, 31, t435, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t450 = mpo_step::add_q(t31, 28, t449, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t451 = mpo_step::mul_q(t437, 26, t445, 25, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t452 = mpo_step::mul_q(t440, 35, t451, 22, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t453 = mpo_step::add_q(t323, 29, t452, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t454 = mpo_step::mul_q(t437, 26, t437, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t455 = mpo_step::add_q(t323, 29, t454, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t456 = mpo_step::mul_q(t434, 25, t455, 22, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t457 = mpo_step::mul_q(t440, 35, t456, 18, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t458 = mpo_step::neg_q(t448, &s->unexpected_overflows);  // IQ31
-  const int32_t t459 = mpo_step::div_q(t446, 31, t435, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t460 = mpo_step::mul_q(t435, 29, t435, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t461 = mpo_step::mul_q(t434, 25, t436, 30, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t462 = mpo_step::mul_q(t440, 35, t461, 25, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t463 = mpo_step::div_q(t462, 31, t460, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t464 = mpo_step::mul_q(t432, 29, t437, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t465 = mpo_step::mul_q(t440, 35, t464, 26, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t466 = mpo_step::mul_q(t430, 29, t437, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t467 = mpo_step::mul_q(t440, 35, t466, 26, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t468 = mpo_step::mul_q(t430, 29, t440, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t469 = mpo_step::mul_q(t432, 29, t440, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t470 = mpo_step::neg_q(t469, &s->unexpected_overflows);  // IQ35
-  const int32_t t471 = mpo_step::div_q(t469, 35, t435, 29, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t472 = mpo_step::div_q(t468, 35, t435, 29, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t473 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
-  const int32_t t474 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
-  const int32_t t475 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
-  const int32_t t476 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
-  const int32_t t477 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
-  const int32_t t478 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
-  const int32_t t479 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t480 = mpo_step::add_q(t473, 40, t479, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t481 = mpo_step::select_q(t220 != 0, t480, 38, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t482 = ((t152 != 0 && t220 != 0) ? 1 : 0);  // IQ0
-  const int32_t t483 = mpo_step::select_q(t482 != 0, t474, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t484 = ((t218 != 0 && t220 != 0) ? 1 : 0);  // IQ0
-  const int32_t t485 = mpo_step::select_q(t484 != 0, t475, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t486 = mpo_step::add_q(t476, 40, t479, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t487 = mpo_step::select_q(t152 != 0, t486, 38, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t488 = ((t152 != 0 && t218 != 0) ? 1 : 0);  // IQ0
-  const int32_t t489 = mpo_step::select_q(t488 != 0, t477, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t490 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t491 = mpo_step::add_q(t478, 38, t490, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t492 = mpo_step::select_q(t218 != 0, t491, 36, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t493 = mpo_step::clamp_q(t481, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t494 = mpo_step::sqrt_q(t493, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t495 = mpo_step::div_q(t323, 29, t494, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 40, t495, 25, 65, mpo_fixed::half_up_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ35
-  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 39, t495, 25, 64, mpo_fixed::half_up_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ34
-  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t323, 29, t487, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t497, 35, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t502 = mpo_step::sqrt_q(t501, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t503 = mpo_step::div_q(t323, 29, t502, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t489, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t499, 34, 68, mpo_fixed::half_up_rounding), 68, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t504, 39, 64, mpo_fixed::half_up_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ34
-  const int32_t t508 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t323, 29, t492, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t499, 34, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t506, 34, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t509 = mpo_step::sqrt_q(t508, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t510 = mpo_step::div_q(t323, 29, t509, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t511 = mpo_step::select_q(t220 != 0, t473, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t512 = mpo_step::select_q(t220 != 0, t474, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t513 = mpo_step::select_q(t220 != 0, t475, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t514 = mpo_step::select_q(t152 != 0, t474, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t515 = mpo_step::select_q(t152 != 0, t476, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t516 = mpo_step::select_q(t152 != 0, t477, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t517 = mpo_step::select_q(t218 != 0, t475, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t518 = mpo_step::select_q(t218 != 0, t477, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t519 = mpo_step::select_q(t218 != 0, t478, 38, t16, 60, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t511, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ35
-  const int32_t t522 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t514, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t521, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t522, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ35
-  const int32_t t525 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t517, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t521, 35, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t524, 35, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t525, 38, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ35
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t512, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ35
-  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t515, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t529, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t530, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ35
-  const int32_t t533 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t518, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t529, 35, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t532, 35, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t533, 38, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ35
-  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t513, 39, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ34
-  const int32_t t538 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t516, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t537, 34, 68, mpo_fixed::half_up_rounding), 68, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t538, 39, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ34
-  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t519, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t537, 34, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t540, 34, 67, mpo_fixed::half_up_rounding), 67, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t541, 37, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ34
-  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t527, 35, 61, mpo_fixed::half_up_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ32
-  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t524, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t545, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t546, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ31
-  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t521, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t548, 31, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t545, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t549, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ31
-  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t535, 35, 61, mpo_fixed::half_up_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ32
-  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t532, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t553, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t554, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ31
-  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t529, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t556, 31, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t553, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t557, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ31
-  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 26, t543, 34, 60, mpo_fixed::half_up_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ32
-  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t540, 34, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t506, 34, t561, 32, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 25, t562, 34, 59, mpo_fixed::half_up_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ30
-  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t537, 34, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t497, 35, t564, 30, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t499, 34, t561, 32, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 25, t565, 34, 59, mpo_fixed::half_up_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ30
-  const int32_t t568 = mpo_step::sub_q(t323, 29, t551, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t569 = mpo_step::neg_q(t548, &s->unexpected_overflows);  // IQ31
-  const int32_t t570 = mpo_step::neg_q(t545, &s->unexpected_overflows);  // IQ32
-  const int32_t t571 = mpo_step::neg_q(t559, &s->unexpected_overflows);  // IQ31
-  const int32_t t572 = mpo_step::sub_q(t323, 29, t556, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t573 = mpo_step::neg_q(t553, &s->unexpected_overflows);  // IQ32
-  const int32_t t574 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ30
-  const int32_t t575 = mpo_step::neg_q(t564, &s->unexpected_overflows);  // IQ30
-  const int32_t t576 = mpo_step::sub_q(t323, 29, t561, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 40, t568, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 40, t569, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 39, t570, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ40
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 40, t568, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 40, t569, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t570, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ40
-  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 39, t568, 29, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t569, 31, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 38, t570, 32, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ39
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 40, t571, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 40, t572, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 39, t573, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ40
-  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 40, t571, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 40, t572, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t573, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ40
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 39, t571, 31, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t572, 29, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 38, t573, 32, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ39
-  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 40, t574, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 40, t575, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 39, t576, 29, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ39
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 40, t574, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 40, t575, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t576, 29, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ39
-  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 39, t574, 30, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 39, t575, 30, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 38, t576, 29, 67, mpo_fixed::half_up_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ38
-  const int32_t t595 = mpo_step::mul_q(t479, 39, t551, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t596 = mpo_step::mul_q(t479, 39, t548, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t597 = mpo_step::mul_q(t490, 36, t545, 32, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t598 = mpo_step::mul_q(t479, 39, t559, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t599 = mpo_step::mul_q(t479, 39, t556, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t600 = mpo_step::mul_q(t490, 36, t553, 32, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t601 = mpo_step::mul_q(t479, 39, t567, 30, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t602 = mpo_step::mul_q(t479, 39, t564, 30, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t603 = mpo_step::mul_q(t490, 36, t561, 32, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t568, 29, t586, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t569, 31, t587, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t570, 32, t588, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ40
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 31, t595, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t548, 31, t596, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t545, 32, t597, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ40
-  const int32_t t608 = mpo_step::add_q(t605, 40, t607, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t609 = mpo_step::clamp_q(t608, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ40
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 31, t586, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t572, 29, t587, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 32, t588, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ40
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t595, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t556, 31, t596, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t553, 32, t597, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ40
-  const int32_t t614 = mpo_step::add_q(t611, 40, t613, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t615 = mpo_step::clamp_q(t614, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ40
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t586, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t575, 30, t587, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 29, t588, 39, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ39
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t595, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t564, 30, t596, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t561, 32, t597, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ40
-  const int32_t t620 = mpo_step::add_q(t617, 39, t619, 40, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t621 = mpo_step::clamp_q(t620, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ39
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 31, t589, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t572, 29, t590, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 32, t591, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ40
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t598, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t556, 31, t599, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t553, 32, t600, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ40
-  const int32_t t626 = mpo_step::add_q(t623, 40, t625, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t627 = mpo_step::clamp_q(t626, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ40
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t589, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t575, 30, t590, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 29, t591, 39, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ39
-  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t598, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t564, 30, t599, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t561, 32, t600, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ40
-  const int32_t t632 = mpo_step::add_q(t629, 39, t631, 40, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t633 = mpo_step::clamp_q(t632, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ39
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t592, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t575, 30, t593, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 29, t594, 38, 67, mpo_fixed::half_up_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ38
-  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t601, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t564, 30, t602, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t561, 32, t603, 38, 69, mpo_fixed::half_up_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ39
-  const int32_t t638 = mpo_step::add_q(t635, 38, t637, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t639 = mpo_step::clamp_q(t638, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ38
-  const int32_t t640 = mpo_step::sub_q(t453, 27, t323, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t641 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t642 = mpo_step::mul_q(t465, 32, t490, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t643 = mpo_step::mul_q(t467, 32, t490, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t644 = mpo_step::mul_q(t468, 35, t490, 36, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t645 = mpo_step::mul_q(t470, 35, t490, 36, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t646 = mpo_step::mul_q(t471, 32, t490, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t647 = mpo_step::mul_q(t472, 32, t490, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t648 = mpo_step::dot_finish(mpo_step::dot_term(t609, 40, t640, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t615, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t649 = mpo_step::dot_finish(mpo_step::dot_term(t615, 40, t640, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t627, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t651 = mpo_step::mul_q(t458, 31, t609, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t652 = mpo_step::mul_q(t458, 31, t615, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t654 = mpo_step::dot_finish(mpo_step::dot_term(t459, 27, t609, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t615, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t655 = mpo_step::dot_finish(mpo_step::dot_term(t459, 27, t615, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t627, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t657 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t609, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 40, t640, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 40, t640, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 27, t648, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t615, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t615, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t649, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t641, 42, t641, 42, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t642, 38, t642, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t643, 38, t643, 38, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t658 = static_cast<int32_t>(881811074L);  // IQ40
-  const int32_t t659 = (mpo_step::less_q(t658, 40, t657, 28) ? 1 : 0);  // IQ0
-  const int32_t t660 = static_cast<int32_t>(649786250L);  // IQ28
-  const int32_t t661 = (mpo_step::less_q(t660, 28, t657, 28) ? 1 : 0);  // IQ0
-  const int32_t t662 = mpo_step::select_q(t661 != 0, t660, 28, t657, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t663 = (mpo_step::less_q(t662, 28, t658, 40) ? 1 : 0);  // IQ0
-  const int32_t t664 = mpo_step::select_q(t663 != 0, t658, 40, t662, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t665 = mpo_step::div_q(t658, 40, t664, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t666 = mpo_step::sqrt_q(t665, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t667 = mpo_step::select_q(t659 != 0, t666, 29, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t627, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 31, t615, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 31, t615, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 31, t651, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t644, 42, t644, 42, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t645, 42, t645, 42, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t669 = (mpo_step::less_q(t658, 40, t668, 39) ? 1 : 0);  // IQ0
-  const int32_t t670 = static_cast<int32_t>(836047807L);  // IQ39
-  const int32_t t671 = (mpo_step::less_q(t670, 39, t668, 39) ? 1 : 0);  // IQ0
-  const int32_t t672 = mpo_step::select_q(t671 != 0, t670, 39, t668, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t673 = (mpo_step::less_q(t672, 39, t658, 40) ? 1 : 0);  // IQ0
-  const int32_t t674 = mpo_step::select_q(t673 != 0, t658, 40, t672, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t675 = mpo_step::div_q(t658, 40, t674, 39, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t676 = mpo_step::sqrt_q(t675, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t677 = mpo_step::select_q(t669 != 0, t676, 29, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t678 = mpo_step::dot_finish(mpo_step::dot_term(t323, 29, t639, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 27, t621, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 27, t621, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 27, t654, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t633, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t633, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t655, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t646, 38, t646, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t647, 38, t647, 38, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t679 = static_cast<int32_t>(550305845L);  // IQ38
-  const int32_t t680 = (mpo_step::less_q(t679, 38, t678, 28) ? 1 : 0);  // IQ0
-  const int32_t t681 = static_cast<int32_t>(659462799L);  // IQ28
-  const int32_t t682 = (mpo_step::less_q(t681, 28, t678, 28) ? 1 : 0);  // IQ0
-  const int32_t t683 = mpo_step::select_q(t682 != 0, t681, 28, t678, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t684 = (mpo_step::less_q(t683, 28, t679, 38) ? 1 : 0);  // IQ0
-  const int32_t t685 = mpo_step::select_q(t684 != 0, t679, 38, t683, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t686 = mpo_step::div_q(t679, 38, t685, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t687 = mpo_step::sqrt_q(t686, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t688 = mpo_step::select_q(t680 != 0, t687, 29, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t689 = mpo_step::mul_q(t609, 40, t667, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t690 = mpo_step::mul_q(t615, 40, t667, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t691 = mpo_step::mul_q(t621, 39, t667, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t692 = mpo_step::mul_q(t615, 40, t677, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t693 = mpo_step::mul_q(t627, 40, t677, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t694 = mpo_step::mul_q(t633, 39, t677, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t695 = mpo_step::mul_q(t621, 39, t688, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t696 = mpo_step::mul_q(t633, 39, t688, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t697 = mpo_step::mul_q(t639, 38, t688, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t698 = mpo_step::mul_q(t640, 27, t667, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t699 = mpo_step::mul_q(t457, 24, t667, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t700 = mpo_step::mul_q(t458, 31, t677, 29, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t701 = mpo_step::mul_q(t459, 27, t688, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t702 = mpo_step::mul_q(t463, 24, t688, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t703 = mpo_step::mul_q(t648, 34, t667, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t704 = mpo_step::mul_q(t649, 34, t667, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t706 = mpo_step::mul_q(t651, 41, t677, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t707 = mpo_step::mul_q(t652, 41, t677, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t709 = mpo_step::mul_q(t654, 34, t688, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t710 = mpo_step::mul_q(t655, 34, t688, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t712 = mpo_step::mul_q(t641, 42, t667, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t713 = mpo_step::mul_q(t642, 38, t667, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t714 = mpo_step::mul_q(t643, 38, t667, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t715 = mpo_step::mul_q(t644, 42, t677, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t716 = mpo_step::mul_q(t645, 42, t677, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t717 = mpo_step::mul_q(t646, 38, t688, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t718 = mpo_step::mul_q(t647, 38, t688, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t667, 29, t689, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t689, 40, t698, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t689, 40, t698, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t698, 27, t703, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t690, 40, t699, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t690, 40, t699, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t699, 24, t704, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t712, 42, t712, 42, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t713, 38, t713, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t714, 38, t714, 38, 58, mpo_fixed::half_up_rounding), 58, 40, static_cast<int32_t>(1760L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ40
-  const int32_t t722 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t677, 29, t690, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 40, t698, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t689, 40, t700, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t700, 31, t703, 34, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 40, t699, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t713, 38, t715, 42, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t714, 38, t716, 42, 64, mpo_fixed::half_up_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ40
-  const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t688, 29, t691, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t695, 39, t698, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t689, 40, t701, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t701, 27, t703, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t696, 39, t699, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t690, 40, t702, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t702, 24, t704, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t713, 38, t717, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t714, 38, t718, 38, 58, mpo_fixed::half_up_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ39
-  const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t677, 29, t693, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 40, t700, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 40, t700, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t700, 31, t706, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t715, 42, t715, 42, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t716, 42, t716, 42, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(1760L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ40
-  const int32_t t728 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t688, 29, t694, 39, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t695, 39, t700, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t692, 40, t701, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t701, 27, t706, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 40, t702, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t702, 24, t707, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t715, 42, t717, 38, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t716, 42, t718, 38, 64, mpo_fixed::half_up_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ39
-  const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t688, 29, t697, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t695, 39, t701, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t695, 39, t701, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t701, 27, t709, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t696, 39, t702, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t696, 39, t702, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t702, 24, t710, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t717, 38, t717, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t718, 38, t718, 38, 58, mpo_fixed::half_up_rounding), 58, 38, static_cast<int32_t>(440L), static_cast<int32_t>(550305844L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ38
-  const int32_t t731 = mpo_step::dot_finish(mpo_step::dot_term(t453, 27, t551, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t559, 31, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t732 = mpo_step::dot_finish(mpo_step::dot_term(t453, 27, t548, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t556, 31, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t733 = mpo_step::dot_finish(mpo_step::dot_term(t453, 27, t545, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 24, t553, 32, 56, mpo_fixed::half_up_rounding), 56, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t734 = mpo_step::dot_finish(mpo_step::dot_term(t458, 31, t551, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t559, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t735 = mpo_step::dot_finish(mpo_step::dot_term(t458, 31, t548, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t556, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t736 = mpo_step::dot_finish(mpo_step::dot_term(t458, 31, t545, 32, 61, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t553, 32, 61, mpo_fixed::half_up_rounding), 61, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t737 = mpo_step::dot_finish(mpo_step::dot_term(t459, 27, t551, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t559, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t567, 30, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t738 = mpo_step::dot_finish(mpo_step::dot_term(t459, 27, t548, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t556, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t564, 30, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t739 = mpo_step::dot_finish(mpo_step::dot_term(t459, 27, t545, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 24, t553, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t323, 29, t561, 32, 56, mpo_fixed::half_up_rounding), 56, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t740 = mpo_step::sub_q(t221, 28, t29, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t741 = mpo_step::sub_q(t740, 27, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t742 = (mpo_step::less_q(t223, 28, t740, 27) ? 1 : 0);  // IQ0
-  const int32_t t743 = mpo_step::select_q(t742 != 0, t741, 26, t740, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t744 = mpo_step::add_q(t177, 27, t743, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t745 = (mpo_step::less_q(t228, 28, t743, 26) ? 1 : 0);  // IQ0
-  const int32_t t746 = (t745 != 0 ? 0 : 1);  // IQ0
-  const int32_t t747 = mpo_step::select_q(t746 != 0, t744, 26, t743, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t748 = mpo_step::clamp_q(t747, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ28
-  const int32_t t749 = mpo_step::select_q(t220 != 0, t748, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t750 = mpo_step::sub_q(t222, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t751 = mpo_step::select_q(t152 != 0, t750, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t752 = mpo_step::sub_q(t233, 28, t31, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t753 = mpo_step::sub_q(t752, 27, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t754 = (mpo_step::less_q(t223, 28, t752, 27) ? 1 : 0);  // IQ0
-  const int32_t t755 = mpo_step::select_q(t754 != 0, t753, 26, t752, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t756 = mpo_step::add_q(t177, 27, t755, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t757 = (mpo_step::less_q(t228, 28, t755, 26) ? 1 : 0);  // IQ0
-  const int32_t t758 = (t757 != 0 ? 0 : 1);  // IQ0
-  const int32_t t759 = mpo_step::select_q(t758 != 0, t756, 26, t755, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t760 = mpo_step::clamp_q(t759, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t761 = mpo_step::select_q(t218 != 0, t760, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t762 = (mpo_step::less_q(t155, 29, t447, 29) ? 1 : 0);  // IQ0
-  const int32_t t763 = mpo_step::select_q(t762 != 0, t155, 29, t447, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t764 = (mpo_step::less_q(t763, 29, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t765 = mpo_step::select_q(t764 != 0, t153, 29, t763, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t767 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t323, 29, t442, 27, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t731, 25, t749, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t732, 25, t751, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 27, t761, 28, 52, mpo_fixed::half_up_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ26
-  const int32_t t769 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t323, 29, t765, 29, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t734, 31, t749, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t735, 31, t751, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t736, 32, t761, 28, 57, mpo_fixed::half_up_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ27
-  const int32_t t771 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t323, 29, t450, 27, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t737, 25, t749, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t738, 25, t751, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t739, 27, t761, 28, 52, mpo_fixed::half_up_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ26
-  const int32_t t772 = mpo_step::sub_q(t767, 26, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t773 = (mpo_step::less_q(t223, 28, t767, 26) ? 1 : 0);  // IQ0
-  const int32_t t774 = mpo_step::select_q(t773 != 0, t772, 26, t767, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t775 = mpo_step::add_q(t177, 27, t774, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t776 = (mpo_step::less_q(t228, 28, t774, 26) ? 1 : 0);  // IQ0
-  const int32_t t777 = (t776 != 0 ? 0 : 1);  // IQ0
-  const int32_t t778 = mpo_step::select_q(t777 != 0, t775, 26, t774, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t779 = mpo_step::clamp_q(t778, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ28
-  const int32_t t780 = (mpo_step::less_q(t155, 29, t769, 27) ? 1 : 0);  // IQ0
-  const int32_t t781 = mpo_step::select_q(t780 != 0, t155, 29, t769, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t782 = (mpo_step::less_q(t781, 27, t153, 29) ? 1 : 0);  // IQ0
-  const int32_t t783 = mpo_step::select_q(t782 != 0, t153, 29, t781, 27, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t784 = mpo_step::sub_q(t771, 26, t177, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t785 = (mpo_step::less_q(t223, 28, t771, 26) ? 1 : 0);  // IQ0
-  const int32_t t786 = mpo_step::select_q(t785 != 0, t784, 26, t771, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t787 = mpo_step::add_q(t177, 27, t786, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t788 = (mpo_step::less_q(t228, 28, t786, 26) ? 1 : 0);  // IQ0
-  const int32_t t789 = (t788 != 0 ? 0 : 1);  // IQ0
-  const int32_t t790 = mpo_step::select_q(t789 != 0, t787, 26, t786, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t791 = mpo_step::clamp_q(t790, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ28
-  const int32_t t792 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t779;
-  out->attitude[1] = t783;
-  out->attitude[2] = t791;
-  flags[0] = t792;
-  flags[1] = t152;
-  flags[2] = t218;
+  const int32_t t199 = (mpo_step::less_q(t16, 60, t170, 21) ? 1 : 0);  // IQ0
+  const int32_t t200 = (t199 != 0 ? 0 : 1);  // IQ0
+  const int32_t t201 = ((t198 != 0 && t200 != 0) ? 1 : 0);  // IQ0
+  const int32_t t202 = (mpo_step::less_q(t167, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
+  const int32_t t204 = (mpo_step::less_q(t16, 60, t167, 20) ? 1 : 0);  // IQ0
+  const int32_t t205 = (t204 != 0 ? 0 : 1);  // IQ0
+  const int32_t t206 = ((t203 != 0 && t205 != 0) ? 1 : 0);  // IQ0
+  const int32_t t207 = ((t201 != 0 && t206 != 0) ? 1 : 0);  // IQ0
+  const int32_t t208 = (t207 != 0 ? 0 : 1);  // IQ0
+  const int32_t t209 = (t154 != 0 ? 0 : 1);  // IQ0
+  const int32_t t210 = ((t11 != 0 && t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
+  const int32_t t212 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t214 = ((t118 != 0 || t211 != 0) ? 1 : 0);  // IQ0
+  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t216 = ((t148 != 0 && t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t219 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t221 = (mpo_step::less_q(t219, 28, t215, 27) ? 1 : 0);  // IQ0
+  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t224 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t225 = (mpo_step::less_q(t224, 28, t222, 27) ? 1 : 0);  // IQ0
+  const int32_t t226 = (t225 != 0 ? 0 : 1);  // IQ0
+  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
+  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
+  const int32_t t412 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ26
+  const int32_t t415 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ26
+  const int32_t t418 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t420 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t423 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t424 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t425 = mpo_step::div_q(t424, 30, t423, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t428 = static_cast<int32_t>(687194767L);  // IQ35
+  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t437 = mpo_step::div_q(t436, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t446 = mpo_step::neg_q(t436, &s->unexpected_overflows);  // IQ31
+  const int32_t t447 = mpo_step::div_q(t434, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t451 = mpo_step::div_q(t450, 31, t448, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ35
+  const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t461 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
+  const int32_t t462 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
+  const int32_t t463 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
+  const int32_t t464 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
+  const int32_t t465 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
+  const int32_t t466 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
+  const int32_t t467 = static_cast<int32_t>(879609302L);  // IQ39
+  const int32_t t468 = mpo_step::add_q(t461, 40, t467, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t469 = mpo_step::select_q(t216 != 0, t468, 38, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t470 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t471 = mpo_step::select_q(t470 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t472 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t473 = mpo_step::select_q(t472 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t474 = mpo_step::add_q(t464, 40, t467, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t475 = mpo_step::select_q(t148 != 0, t474, 38, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t476 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t477 = mpo_step::select_q(t476 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t478 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t479 = mpo_step::add_q(t466, 38, t478, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t480 = mpo_step::select_q(t214 != 0, t479, 36, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t481 = mpo_step::clamp_q(t469, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t482 = mpo_step::sqrt_q(t481, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t483 = mpo_step::div_q(t311, 29, t482, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 40, t483, 25, 65, mpo_fixed::half_even_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ35
+  const int32_t t487 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 39, t483, 25, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ34
+  const int32_t t489 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t475, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t485, 35, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t490 = mpo_step::sqrt_q(t489, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t491 = mpo_step::div_q(t311, 29, t490, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t492 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t477, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t487, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t492, 39, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ34
+  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t480, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t487, 34, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t494, 34, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t497 = mpo_step::sqrt_q(t496, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t498 = mpo_step::div_q(t311, 29, t497, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t499 = mpo_step::select_q(t216 != 0, t461, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t500 = mpo_step::select_q(t216 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t501 = mpo_step::select_q(t216 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t502 = mpo_step::select_q(t148 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t503 = mpo_step::select_q(t148 != 0, t464, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t504 = mpo_step::select_q(t148 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t505 = mpo_step::select_q(t214 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t506 = mpo_step::select_q(t214 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t507 = mpo_step::select_q(t214 != 0, t466, 38, t16, 60, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t499, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ35
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t502, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t509, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t510, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ35
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t509, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t512, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t513, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ35
+  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t500, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ35
+  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t503, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t517, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t518, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ35
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t517, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t520, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t521, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ35
+  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t501, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ34
+  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t504, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t525, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t526, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ34
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t525, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t528, 34, 67, mpo_fixed::half_even_rounding), 67, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t529, 37, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ34
+  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t515, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ32
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t533, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t534, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ31
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t536, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t533, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t537, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ31
+  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t523, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ32
+  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t541, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t542, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ31
+  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t517, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t544, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t541, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t545, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ31
+  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t531, 34, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ32
+  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t549, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t550, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t525, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t552, 30, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t549, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t553, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
+  const int32_t t556 = mpo_step::sub_q(t311, 29, t539, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t557 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ31
+  const int32_t t558 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ32
+  const int32_t t559 = mpo_step::neg_q(t547, &s->unexpected_overflows);  // IQ31
+  const int32_t t560 = mpo_step::sub_q(t311, 29, t544, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t561 = mpo_step::neg_q(t541, &s->unexpected_overflows);  // IQ32
+  const int32_t t562 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
+  const int32_t t563 = mpo_step::neg_q(t552, &s->unexpected_overflows);  // IQ30
+  const int32_t t564 = mpo_step::sub_q(t311, 29, t549, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t556, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t557, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t558, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ40
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t556, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t557, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t558, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ40
+  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t556, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t557, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t558, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ39
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t559, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t560, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t561, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ40
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t559, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t560, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t561, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ40
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t559, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t560, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t561, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ39
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t562, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t563, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t564, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ39
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t562, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t563, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t564, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ39
+  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t562, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t563, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t564, 29, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ38
+  const int32_t t583 = mpo_step::mul_q(t467, 39, t539, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t584 = mpo_step::mul_q(t467, 39, t536, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t585 = mpo_step::mul_q(t478, 36, t533, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t586 = mpo_step::mul_q(t467, 39, t547, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t587 = mpo_step::mul_q(t467, 39, t544, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t588 = mpo_step::mul_q(t478, 36, t541, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t589 = mpo_step::mul_q(t467, 39, t555, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t590 = mpo_step::mul_q(t467, 39, t552, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t591 = mpo_step::mul_q(t478, 36, t549, 32, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t574, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t557, 31, t575, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 32, t576, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ40
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t539, 31, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 31, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ40
+  const int32_t t596 = mpo_step::add_q(t593, 40, t595, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t597 = mpo_step::clamp_q(t596, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ40
+  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t574, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t575, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t576, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ40
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 31, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 31, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ40
+  const int32_t t602 = mpo_step::add_q(t599, 40, t601, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t603 = mpo_step::clamp_q(t602, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ40
+  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t574, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t575, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t576, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ39
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ40
+  const int32_t t608 = mpo_step::add_q(t605, 39, t607, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t609 = mpo_step::clamp_q(t608, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ39
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t577, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t578, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t579, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ40
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 31, t586, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 31, t587, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t588, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ40
+  const int32_t t614 = mpo_step::add_q(t611, 40, t613, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t615 = mpo_step::clamp_q(t614, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ40
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t578, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t579, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ39
+  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t586, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t587, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t588, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ40
+  const int32_t t620 = mpo_step::add_q(t617, 39, t619, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t621 = mpo_step::clamp_q(t620, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ39
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t581, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t582, 38, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ38
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t589, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t590, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t591, 38, 69, mpo_fixed::half_even_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ39
+  const int32_t t626 = mpo_step::add_q(t623, 38, t625, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t627 = mpo_step::clamp_q(t626, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ38
+  const int32_t t628 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t629 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t630 = mpo_step::mul_q(t453, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t631 = mpo_step::mul_q(t455, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t632 = mpo_step::mul_q(t456, 35, t478, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t633 = mpo_step::mul_q(t458, 35, t478, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t634 = mpo_step::mul_q(t459, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t635 = mpo_step::mul_q(t460, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t636 = mpo_step::dot_finish(mpo_step::dot_term(t597, 40, t628, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t637 = mpo_step::dot_finish(mpo_step::dot_term(t603, 40, t628, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t639 = mpo_step::mul_q(t446, 31, t597, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t640 = mpo_step::mul_q(t446, 31, t603, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t597, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t603, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t643 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t603, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t645 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t597, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 40, t628, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 40, t628, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 27, t636, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t637, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 42, t629, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 38, t630, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 38, t631, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t646 = static_cast<int32_t>(881811074L);  // IQ40
+  const int32_t t647 = (mpo_step::less_q(t646, 40, t645, 28) ? 1 : 0);  // IQ0
+  const int32_t t648 = static_cast<int32_t>(649786250L);  // IQ28
+  const int32_t t649 = (mpo_step::less_q(t648, 28, t645, 28) ? 1 : 0);  // IQ0
+  const int32_t t650 = mpo_step::select_q(t649 != 0, t648, 28, t645, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t651 = (mpo_step::less_q(t650, 28, t646, 40) ? 1 : 0);  // IQ0
+  const int32_t t652 = mpo_step::select_q(t651 != 0, t646, 40, t650, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t653 = mpo_step::div_q(t646, 40, t652, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t654 = mpo_step::sqrt_q(t653, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t655 = mpo_step::select_q(t647 != 0, t654, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t656 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t615, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t639, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t632, 42, t632, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 42, t633, 42, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t657 = (mpo_step::less_q(t646, 40, t656, 39) ? 1 : 0);  // IQ0
+  const int32_t t658 = static_cast<int32_t>(836047807L);  // IQ39
+  const int32_t t659 = (mpo_step::less_q(t658, 39, t656, 39) ? 1 : 0);  // IQ0
+  const int32_t t660 = mpo_step::select_q(t659 != 0, t658, 39, t656, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t661 = (mpo_step::less_q(t660, 39, t646, 40) ? 1 : 0);  // IQ0
+  const int32_t t662 = mpo_step::select_q(t661 != 0, t646, 40, t660, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t663 = mpo_step::div_q(t646, 40, t662, 39, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t664 = mpo_step::sqrt_q(t663, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t665 = mpo_step::select_q(t657 != 0, t664, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t642, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t643, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t634, 38, t634, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t635, 38, t635, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t667 = static_cast<int32_t>(550305845L);  // IQ38
+  const int32_t t668 = (mpo_step::less_q(t667, 38, t666, 28) ? 1 : 0);  // IQ0
+  const int32_t t669 = static_cast<int32_t>(659462799L);  // IQ28
+  const int32_t t670 = (mpo_step::less_q(t669, 28, t666, 28) ? 1 : 0);  // IQ0
+  const int32_t t671 = mpo_step::select_q(t670 != 0, t669, 28, t666, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t672 = (mpo_step::less_q(t671, 28, t667, 38) ? 1 : 0);  // IQ0
+  const int32_t t673 = mpo_step::select_q(t672 != 0, t667, 38, t671, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t674 = mpo_step::div_q(t667, 38, t673, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t675 = mpo_step::sqrt_q(t674, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t676 = mpo_step::select_q(t668 != 0, t675, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t677 = mpo_step::mul_q(t597, 40, t655, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t678 = mpo_step::mul_q(t603, 40, t655, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t679 = mpo_step::mul_q(t609, 39, t655, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t680 = mpo_step::mul_q(t603, 40, t665, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t681 = mpo_step::mul_q(t615, 40, t665, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t682 = mpo_step::mul_q(t621, 39, t665, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t683 = mpo_step::mul_q(t609, 39, t676, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t684 = mpo_step::mul_q(t621, 39, t676, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t685 = mpo_step::mul_q(t627, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t686 = mpo_step::mul_q(t628, 27, t655, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t687 = mpo_step::mul_q(t445, 24, t655, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t688 = mpo_step::mul_q(t446, 31, t665, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t689 = mpo_step::mul_q(t447, 27, t676, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t690 = mpo_step::mul_q(t451, 24, t676, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t691 = mpo_step::mul_q(t636, 34, t655, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t692 = mpo_step::mul_q(t637, 34, t655, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t694 = mpo_step::mul_q(t639, 41, t665, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t695 = mpo_step::mul_q(t640, 41, t665, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t697 = mpo_step::mul_q(t642, 34, t676, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t698 = mpo_step::mul_q(t643, 34, t676, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t700 = mpo_step::mul_q(t629, 42, t655, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t701 = mpo_step::mul_q(t630, 38, t655, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t702 = mpo_step::mul_q(t631, 38, t655, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t703 = mpo_step::mul_q(t632, 42, t665, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t704 = mpo_step::mul_q(t633, 42, t665, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t705 = mpo_step::mul_q(t634, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t706 = mpo_step::mul_q(t635, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 29, t677, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 27, t691, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 24, t692, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t700, 42, t700, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t701, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t702, 38, 58, mpo_fixed::half_even_rounding), 58, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ40
+  const int32_t t709 = (mpo_step::less_q(t646, 40, t708, 40) ? 1 : 0);  // IQ0
+  const int32_t t710 = mpo_step::select_q(t709 != 0, t646, 40, t708, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t711 = static_cast<int32_t>(922337204L);  // IQ59
+  const int32_t t712 = (mpo_step::less_q(t710, 40, t711, 59) ? 1 : 0);  // IQ0
+  const int32_t t713 = mpo_step::select_q(t712 != 0, t711, 59, t710, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t665, 29, t678, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t686, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t688, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 31, t691, 34, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 40, t687, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t703, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t704, 42, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ40
+  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t679, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t691, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t692, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t705, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t706, 38, 58, mpo_fixed::half_even_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ39
+  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t665, 29, t681, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t688, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t688, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 31, t694, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 42, t703, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 42, t704, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ40
+  const int32_t t720 = (mpo_step::less_q(t646, 40, t719, 40) ? 1 : 0);  // IQ0
+  const int32_t t721 = mpo_step::select_q(t720 != 0, t646, 40, t719, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t722 = (mpo_step::less_q(t721, 40, t711, 59) ? 1 : 0);  // IQ0
+  const int32_t t723 = mpo_step::select_q(t722 != 0, t711, 59, t721, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t725 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t682, 39, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t688, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t689, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t694, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 40, t690, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t695, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 42, t705, 38, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 42, t706, 38, 64, mpo_fixed::half_even_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ39
+  const int32_t t727 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t685, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t697, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t698, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 38, t705, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 38, t706, 38, 58, mpo_fixed::half_even_rounding), 58, 38, static_cast<int32_t>(-550305844L), static_cast<int32_t>(550305844L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ38
+  const int32_t t728 = (mpo_step::less_q(t667, 38, t727, 38) ? 1 : 0);  // IQ0
+  const int32_t t729 = mpo_step::select_q(t728 != 0, t667, 38, t727, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t730 = (mpo_step::less_q(t729, 38, t711, 59) ? 1 : 0);  // IQ0
+  const int32_t t731 = mpo_step::select_q(t730 != 0, t711, 59, t729, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t732 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t733 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t734 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t533, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t541, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t735 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t736 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t737 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t533, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t541, 32, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t738 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t739 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t533, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t541, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t549, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t741 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t742 = mpo_step::sub_q(t741, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t743 = (mpo_step::less_q(t219, 28, t741, 27) ? 1 : 0);  // IQ0
+  const int32_t t744 = mpo_step::select_q(t743 != 0, t742, 26, t741, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t745 = mpo_step::add_q(t173, 27, t744, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t746 = (mpo_step::less_q(t224, 28, t744, 26) ? 1 : 0);  // IQ0
+  const int32_t t747 = (t746 != 0 ? 0 : 1);  // IQ0
+  const int32_t t748 = mpo_step::select_q(t747 != 0, t745, 26, t744, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t749 = mpo_step::clamp_q(t748, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ28
+  const int32_t t750 = mpo_step::select_q(t216 != 0, t749, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t751 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t752 = mpo_step::select_q(t148 != 0, t751, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t753 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t754 = mpo_step::sub_q(t753, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t755 = (mpo_step::less_q(t219, 28, t753, 27) ? 1 : 0);  // IQ0
+  const int32_t t756 = mpo_step::select_q(t755 != 0, t754, 26, t753, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t757 = mpo_step::add_q(t173, 27, t756, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t758 = (mpo_step::less_q(t224, 28, t756, 26) ? 1 : 0);  // IQ0
+  const int32_t t759 = (t758 != 0 ? 0 : 1);  // IQ0
+  const int32_t t760 = mpo_step::select_q(t759 != 0, t757, 26, t756, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t761 = mpo_step::clamp_q(t760, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
+  const int32_t t762 = mpo_step::select_q(t214 != 0, t761, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t763 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
+  const int32_t t764 = mpo_step::select_q(t763 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t765 = (mpo_step::less_q(t764, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t766 = mpo_step::select_q(t765 != 0, t149, 29, t764, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t768 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 25, t750, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 25, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 27, t762, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ26
+  const int32_t t770 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t766, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 31, t750, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 31, t752, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 32, t762, 28, 57, mpo_fixed::half_even_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ27
+  const int32_t t772 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 25, t750, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t739, 25, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 27, t762, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ26
+  const int32_t t773 = mpo_step::sub_q(t768, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t774 = (mpo_step::less_q(t219, 28, t768, 26) ? 1 : 0);  // IQ0
+  const int32_t t775 = mpo_step::select_q(t774 != 0, t773, 26, t768, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t776 = mpo_step::add_q(t173, 27, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t777 = (mpo_step::less_q(t224, 28, t775, 26) ? 1 : 0);  // IQ0
+  const int32_t t778 = (t777 != 0 ? 0 : 1);  // IQ0
+  const int32_t t779 = mpo_step::select_q(t778 != 0, t776, 26, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t780 = mpo_step::clamp_q(t779, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
+  const int32_t t781 = (mpo_step::less_q(t151, 29, t770, 27) ? 1 : 0);  // IQ0
+  const int32_t t782 = mpo_step::select_q(t781 != 0, t151, 29, t770, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t783 = (mpo_step::less_q(t782, 27, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t784 = mpo_step::select_q(t783 != 0, t149, 29, t782, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t785 = mpo_step::sub_q(t772, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t786 = (mpo_step::less_q(t219, 28, t772, 26) ? 1 : 0);  // IQ0
+  const int32_t t787 = mpo_step::select_q(t786 != 0, t785, 26, t772, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t788 = mpo_step::add_q(t173, 27, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t789 = (mpo_step::less_q(t224, 28, t787, 26) ? 1 : 0);  // IQ0
+  const int32_t t790 = (t789 != 0 ? 0 : 1);  // IQ0
+  const int32_t t791 = mpo_step::select_q(t790 != 0, t788, 26, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t792 = mpo_step::clamp_q(t791, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
+  const int32_t t793 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t780;
+  out->attitude[1] = t784;
+  out->attitude[2] = t792;
+  flags[0] = t793;
+  flags[1] = t148;
+  flags[2] = t214;
   flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t423, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t426, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t429, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t720, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t722, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t724, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t726, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t728, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t730, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t779, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t783, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t791, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t411, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t713, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t715, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t717, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t723, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t725, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t731, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t780, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t784, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t792, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 79; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

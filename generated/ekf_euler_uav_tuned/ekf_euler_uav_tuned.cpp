@@ -33,116 +33,111 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 22, t68, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 22, t70, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t26, 22, t66, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::add_q(t71, 22, t72, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t74 = mpo_step::add_q(t69, 22, t73, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t75 = mpo_step::mul_q(t28, 22, t65, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t76 = mpo_step::mul_q(t27, 22, t64, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t77 = mpo_step::sub_q(t76, 22, t75, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t78 = mpo_step::atan2_q(t77, 21, t74, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t89 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t90 = mpo_step::add_q(t88, 27, t89, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t97 = mpo_step::add_q(t80, 27, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = (mpo_step::less_q(t90, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t97, 26, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t100 = mpo_step::sub_q(t99, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t99, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t100, 27, t99, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::clamp_q(t103, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t105 = (mpo_step::less_q(t77, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = (mpo_step::less_q(t16, 60, t77, 21) ? 1 : 0);  // IQ0
-  const int32_t t108 = (t107 != 0 ? 0 : 1);  // IQ0
-  const int32_t t109 = ((t106 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t74, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = (mpo_step::less_q(t16, 60, t74, 20) ? 1 : 0);  // IQ0
-  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
-  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
-  const int32_t t115 = ((t109 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
-  const int32_t t117 = ((t11 != 0 && t116 != 0) ? 1 : 0);  // IQ0
-  const int32_t t118 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t119 = mpo_step::sub_q(t104, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = (mpo_step::less_q(t118, 28, t104, 27) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 27, t104, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t122 = mpo_step::add_q(t80, 27, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t123 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t124 = (mpo_step::less_q(t123, 28, t121, 27) ? 1 : 0);  // IQ0
-  const int32_t t125 = (t124 != 0 ? 0 : 1);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t122, 26, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t127 = mpo_step::clamp_q(t126, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t128 = mpo_step::select_q(t117 != 0, t127, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t129 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t130 = static_cast<int32_t>(881811074L);  // IQ41
-  const int32_t t131 = static_cast<int32_t>(550305845L);  // IQ39
-  s->phi = mpo_step::to_format(t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t129, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t128, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t130, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t130, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t131, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
+  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
+  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
+  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
+  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
+  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t126 = static_cast<int32_t>(881811074L);  // IQ41
+  const int32_t t127 = static_cast<int32_t>(550305845L);  // IQ39
+  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t127, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 91; ++i) s->saturations[i] = 0;
 }
 
@@ -182,89 +177,89 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::add_q(t66, 29, t67, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t69 = mpo_step::sub_q(t68, 28, t65, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t70 = mpo_step::mul_q(t58, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t59, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t72 = mpo_step::sub_q(t71, 29, t70, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t76 = mpo_step::add_q(t74, 29, t75, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::add_q(t70, 29, t71, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = mpo_step::add_q(t63, 29, t66, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t81 = mpo_step::add_q(t64, 29, t67, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t82 = mpo_step::sub_q(t81, 28, t80, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t85 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t94 = mpo_step::clamp_q(t69, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t95 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t72, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t96 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t76, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t97 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t78, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t98 = mpo_step::clamp_q(t82, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ29
-  const int32_t t99 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t85, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t68 = mpo_step::add_q(t66, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t69 = mpo_step::sub_q(t68, 28, t65, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t70 = mpo_step::mul_q(t58, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::mul_q(t59, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sub_q(t71, 29, t70, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t76 = mpo_step::add_q(t74, 29, t75, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t78 = mpo_step::add_q(t70, 29, t71, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t80 = mpo_step::add_q(t63, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t81 = mpo_step::add_q(t64, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t82 = mpo_step::sub_q(t81, 28, t80, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t85 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t94 = mpo_step::clamp_q(t69, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t95 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t72, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t96 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t76, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
+  const int32_t t97 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t78, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
+  const int32_t t98 = mpo_step::clamp_q(t82, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ29
+  const int32_t t99 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t85, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
   const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t109 = static_cast<int32_t>(838860800L);  // IQ23
   const int32_t t110 = (mpo_step::less_q(t109, 23, t15, 0) ? 1 : 0);  // IQ0
@@ -272,482 +267,490 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = ((t9 != 0 && t118 != 0) ? 1 : 0);  // IQ0
   const int32_t t120 = static_cast<int32_t>(707047061L);  // IQ37
-  const int32_t t121 = mpo_step::mul_q(t13, 0, t120, 37, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t121 = mpo_step::mul_q(t13, 0, t120, 37, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t122 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t123 = mpo_step::mul_q(t14, 0, t122, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t124 = mpo_step::cos_q(t123, 27, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t121, 20, t124, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t126 = mpo_step::sin_q(t123, 27, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t121, 20, t126, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t131 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 29, t125, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t97, 29, t127, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ20
-  const int32_t t132 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t95, 29, t125, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t98, 29, t127, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ20
-  const int32_t t133 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t96, 29, t125, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t99, 29, t127, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ20
-  const int32_t t134 = mpo_step::mul_q(t20, 27, t132, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t135 = mpo_step::mul_q(t19, 27, t133, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t136 = mpo_step::sub_q(t135, 18, t134, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t137 = mpo_step::mul_q(t18, 27, t133, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t138 = mpo_step::mul_q(t20, 27, t131, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t139 = mpo_step::sub_q(t138, 18, t137, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t140 = mpo_step::mul_q(t19, 27, t131, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t141 = mpo_step::mul_q(t18, 27, t132, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t142 = mpo_step::sub_q(t141, 18, t140, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t143 = mpo_step::clamp_q(t136, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ17
-  const int32_t t144 = mpo_step::clamp_q(t139, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ17
-  const int32_t t145 = mpo_step::clamp_q(t142, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ17
-  const int32_t t146 = mpo_step::sub_q(t22, 22, t143, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t147 = mpo_step::select_q(t119 != 0, t146, 17, t22, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t148 = mpo_step::sub_q(t23, 22, t144, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t149 = mpo_step::select_q(t119 != 0, t148, 17, t23, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t150 = mpo_step::sub_q(t24, 22, t145, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t151 = mpo_step::select_q(t119 != 0, t150, 17, t24, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t123 = mpo_step::mul_q(t14, 0, t122, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t124 = mpo_step::cos_q(t123, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t125 = mpo_step::mul_q(t121, 20, t124, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t126 = mpo_step::sin_q(t123, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t121, 20, t126, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t131 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t97, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
+  const int32_t t132 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t95, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t98, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ20
+  const int32_t t133 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t96, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ20
+  const int32_t t134 = mpo_step::mul_q(t20, 27, t132, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t135 = mpo_step::mul_q(t19, 27, t133, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t136 = mpo_step::sub_q(t135, 18, t134, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t137 = mpo_step::mul_q(t18, 27, t133, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t138 = mpo_step::mul_q(t20, 27, t131, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t139 = mpo_step::sub_q(t138, 18, t137, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t140 = mpo_step::mul_q(t19, 27, t131, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t141 = mpo_step::mul_q(t18, 27, t132, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t142 = mpo_step::sub_q(t141, 18, t140, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t143 = mpo_step::clamp_q(t136, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ17
+  const int32_t t144 = mpo_step::clamp_q(t139, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ17
+  const int32_t t145 = mpo_step::clamp_q(t142, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ17
+  const int32_t t146 = mpo_step::sub_q(t22, 22, t143, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t147 = mpo_step::select_q(t119 != 0, t146, 17, t22, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t148 = mpo_step::sub_q(t23, 22, t144, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t149 = mpo_step::select_q(t119 != 0, t148, 17, t23, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t150 = mpo_step::sub_q(t24, 22, t145, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t151 = mpo_step::select_q(t119 != 0, t150, 17, t24, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t152 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t153 = (mpo_step::less_q(t152, 26, t147, 17) ? 1 : 0);  // IQ0
-  const int32_t t154 = mpo_step::select_q(t153 != 0, t152, 26, t147, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t154 = mpo_step::select_q(t153 != 0, t152, 26, t147, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t155 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t156 = (mpo_step::less_q(t154, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t157 = mpo_step::select_q(t156 != 0, t155, 26, t154, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t157 = mpo_step::select_q(t156 != 0, t155, 26, t154, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t158 = (mpo_step::less_q(t152, 26, t149, 17) ? 1 : 0);  // IQ0
-  const int32_t t159 = mpo_step::select_q(t158 != 0, t152, 26, t149, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t159 = mpo_step::select_q(t158 != 0, t152, 26, t149, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t160 = (mpo_step::less_q(t159, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t161 = mpo_step::select_q(t160 != 0, t155, 26, t159, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t161 = mpo_step::select_q(t160 != 0, t155, 26, t159, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t162 = (mpo_step::less_q(t152, 26, t151, 17) ? 1 : 0);  // IQ0
-  const int32_t t163 = mpo_step::select_q(t162 != 0, t152, 26, t151, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t163 = mpo_step::select_q(t162 != 0, t152, 26, t151, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t164 = (mpo_step::less_q(t163, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t165 = mpo_step::select_q(t164 != 0, t155, 26, t163, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t166 = mpo_step::mul_q(t165, 26, t165, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t167 = mpo_step::mul_q(t161, 26, t161, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t168 = mpo_step::mul_q(t157, 26, t157, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t169 = mpo_step::add_q(t167, 22, t168, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t170 = mpo_step::add_q(t166, 22, t169, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t171 = mpo_step::sqrt_q(t170, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t172 = mpo_step::clamp_q(t171, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ25
-  const int32_t t173 = mpo_step::neg_q(t165, &s->unexpected_overflows);  // IQ26
-  const int32_t t174 = mpo_step::neg_q(t161, &s->unexpected_overflows);  // IQ26
-  const int32_t t175 = mpo_step::atan2_q(t174, 26, t173, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t176 = mpo_step::div_q(t157, 26, t172, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t177 = mpo_step::asin_q(t176, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t178 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t179 = (mpo_step::less_q(t178, 26, t172, 25) ? 1 : 0);  // IQ0
-  const int32_t t180 = (t179 != 0 ? 0 : 1);  // IQ0
-  const int32_t t181 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t182 = (mpo_step::less_q(t172, 25, t181, 26) ? 1 : 0);  // IQ0
-  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
-  const int32_t t184 = ((t180 != 0 && t183 != 0) ? 1 : 0);  // IQ0
-  const int32_t t185 = ((t10 != 0 && t184 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t187 = (mpo_step::less_q(t177, 29, t186, 29) ? 1 : 0);  // IQ0
-  const int32_t t188 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t189 = (mpo_step::less_q(t188, 29, t177, 29) ? 1 : 0);  // IQ0
-  const int32_t t190 = ((t187 != 0 || t189 != 0) ? 1 : 0);  // IQ0
-  const int32_t t191 = ((t185 != 0 && t190 != 0) ? 1 : 0);  // IQ0
-  const int32_t t192 = mpo_step::select_q(t185 != 0, t175, 28, t106, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t193 = mpo_step::select_q(t185 != 0, t177, 29, t105, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t194 = mpo_step::cos_q(t192, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t195 = mpo_step::sin_q(t192, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t196 = mpo_step::cos_q(t193, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t197 = mpo_step::sin_q(t193, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t198 = mpo_step::mul_q(t194, 29, t197, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t199 = mpo_step::mul_q(t28, 22, t198, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t200 = mpo_step::mul_q(t195, 29, t197, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t201 = mpo_step::mul_q(t27, 22, t200, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t202 = mpo_step::mul_q(t26, 22, t196, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t203 = mpo_step::add_q(t201, 22, t202, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t204 = mpo_step::add_q(t199, 22, t203, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t205 = mpo_step::mul_q(t28, 22, t195, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t206 = mpo_step::mul_q(t27, 22, t194, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t207 = mpo_step::sub_q(t206, 22, t205, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t208 = mpo_step::atan2_q(t207, 21, t204, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t209 = mpo_step::neg_q(t208, &s->unexpected_overflows);  // IQ28
-  const int32_t t210 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t211 = mpo_step::add_q(t209, 28, t210, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t212 = (mpo_step::less_q(t209, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t213 = mpo_step::select_q(t212 != 0, t211, 26, t209, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t214 = mpo_step::sub_q(t213, 26, t210, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t215 = (mpo_step::less_q(t213, 26, t210, 27) ? 1 : 0);  // IQ0
-  const int32_t t216 = (t215 != 0 ? 0 : 1);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t216 != 0, t214, 27, t213, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t218 = mpo_step::clamp_q(t217, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ27
-  const int32_t t219 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t220 = mpo_step::add_q(t218, 27, t219, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t226 = mpo_step::add_q(t210, 27, t220, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t227 = (mpo_step::less_q(t220, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t228 = mpo_step::select_q(t227 != 0, t226, 26, t220, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t229 = mpo_step::sub_q(t228, 26, t210, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t230 = (mpo_step::less_q(t228, 26, t210, 27) ? 1 : 0);  // IQ0
+  const int32_t t165 = mpo_step::select_q(t164 != 0, t155, 26, t163, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t167 = mpo_step::sqrt_finish(mpo_step::dot_term(t157, 26, t157, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 26, t161, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t165, 26, t165, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t168 = mpo_step::clamp_q(t167, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ25
+  const int32_t t169 = mpo_step::neg_q(t165, &s->unexpected_overflows);  // IQ26
+  const int32_t t170 = mpo_step::neg_q(t161, &s->unexpected_overflows);  // IQ26
+  const int32_t t171 = mpo_step::atan2_q(t170, 26, t169, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t172 = mpo_step::div_q(t157, 26, t168, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t173 = mpo_step::asin_q(t172, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t174 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t175 = (mpo_step::less_q(t174, 26, t168, 25) ? 1 : 0);  // IQ0
+  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
+  const int32_t t177 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t178 = (mpo_step::less_q(t168, 25, t177, 26) ? 1 : 0);  // IQ0
+  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
+  const int32_t t180 = ((t176 != 0 && t179 != 0) ? 1 : 0);  // IQ0
+  const int32_t t181 = ((t10 != 0 && t180 != 0) ? 1 : 0);  // IQ0
+  const int32_t t182 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t183 = (mpo_step::less_q(t173, 29, t182, 29) ? 1 : 0);  // IQ0
+  const int32_t t184 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t185 = (mpo_step::less_q(t184, 29, t173, 29) ? 1 : 0);  // IQ0
+  const int32_t t186 = ((t183 != 0 || t185 != 0) ? 1 : 0);  // IQ0
+  const int32_t t187 = ((t181 != 0 && t186 != 0) ? 1 : 0);  // IQ0
+  const int32_t t188 = mpo_step::select_q(t181 != 0, t171, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t189 = mpo_step::select_q(t181 != 0, t173, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t190 = mpo_step::cos_q(t188, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t191 = mpo_step::sin_q(t188, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t192 = mpo_step::cos_q(t189, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t193 = mpo_step::sin_q(t189, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t194 = mpo_step::mul_q(t190, 29, t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t195 = mpo_step::mul_q(t28, 22, t194, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t196 = mpo_step::mul_q(t191, 29, t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t197 = mpo_step::mul_q(t27, 22, t196, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t198 = mpo_step::mul_q(t26, 22, t192, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t199 = mpo_step::add_q(t197, 22, t198, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t200 = mpo_step::add_q(t195, 22, t199, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t201 = mpo_step::mul_q(t28, 22, t191, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t202 = mpo_step::mul_q(t27, 22, t190, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t203 = mpo_step::sub_q(t202, 22, t201, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t204 = mpo_step::atan2_q(t203, 21, t200, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t205 = mpo_step::neg_q(t204, &s->unexpected_overflows);  // IQ28
+  const int32_t t206 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t207 = mpo_step::add_q(t205, 28, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t208 = (mpo_step::less_q(t205, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t209 = mpo_step::select_q(t208 != 0, t207, 26, t205, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t210 = mpo_step::sub_q(t209, 26, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t211 = (mpo_step::less_q(t209, 26, t206, 27) ? 1 : 0);  // IQ0
+  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
+  const int32_t t213 = mpo_step::select_q(t212 != 0, t210, 27, t209, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t214 = mpo_step::clamp_q(t213, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ27
+  const int32_t t215 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t216 = mpo_step::add_q(t214, 27, t215, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t222 = mpo_step::add_q(t206, 27, t216, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t223 = (mpo_step::less_q(t216, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t224 = mpo_step::select_q(t223 != 0, t222, 26, t216, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t225 = mpo_step::sub_q(t224, 26, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t226 = (mpo_step::less_q(t224, 26, t206, 27) ? 1 : 0);  // IQ0
+  const int32_t t227 = (t226 != 0 ? 0 : 1);  // IQ0
+  const int32_t t228 = mpo_step::select_q(t227 != 0, t225, 27, t224, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t229 = mpo_step::clamp_q(t228, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ27
+  const int32_t t230 = (mpo_step::less_q(t203, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t231 = (t230 != 0 ? 0 : 1);  // IQ0
-  const int32_t t232 = mpo_step::select_q(t231 != 0, t229, 27, t228, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t233 = mpo_step::clamp_q(t232, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ27
-  const int32_t t234 = (mpo_step::less_q(t207, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t235 = (t234 != 0 ? 0 : 1);  // IQ0
-  const int32_t t236 = (mpo_step::less_q(t16, 60, t207, 21) ? 1 : 0);  // IQ0
-  const int32_t t237 = (t236 != 0 ? 0 : 1);  // IQ0
-  const int32_t t238 = ((t235 != 0 && t237 != 0) ? 1 : 0);  // IQ0
-  const int32_t t239 = (mpo_step::less_q(t204, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t240 = (t239 != 0 ? 0 : 1);  // IQ0
-  const int32_t t241 = (mpo_step::less_q(t16, 60, t204, 20) ? 1 : 0);  // IQ0
-  const int32_t t242 = (t241 != 0 ? 0 : 1);  // IQ0
-  const int32_t t243 = ((t240 != 0 && t242 != 0) ? 1 : 0);  // IQ0
-  const int32_t t244 = ((t238 != 0 && t243 != 0) ? 1 : 0);  // IQ0
-  const int32_t t245 = (t244 != 0 ? 0 : 1);  // IQ0
-  const int32_t t246 = (t191 != 0 ? 0 : 1);  // IQ0
-  const int32_t t247 = ((t11 != 0 && t246 != 0) ? 1 : 0);  // IQ0
-  const int32_t t248 = ((t245 != 0 && t247 != 0) ? 1 : 0);  // IQ0
-  const int32_t t249 = ((t118 != 0 || t248 != 0) ? 1 : 0);  // IQ0
-  const int32_t t250 = mpo_step::select_q(t118 != 0, t123, 27, t233, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t251 = ((t185 != 0 && t246 != 0) ? 1 : 0);  // IQ0
-  const int32_t t252 = mpo_step::select_q(t251 != 0, t175, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t253 = mpo_step::select_q(t185 != 0, t177, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t255 = mpo_step::sub_q(t250, 27, t210, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t256 = (mpo_step::less_q(t254, 28, t250, 27) ? 1 : 0);  // IQ0
-  const int32_t t257 = mpo_step::select_q(t256 != 0, t255, 27, t250, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t258 = mpo_step::add_q(t210, 27, t257, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t259 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t260 = (mpo_step::less_q(t259, 28, t257, 27) ? 1 : 0);  // IQ0
-  const int32_t t261 = (t260 != 0 ? 0 : 1);  // IQ0
-  const int32_t t262 = mpo_step::select_q(t261 != 0, t258, 26, t257, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t263 = mpo_step::clamp_q(t262, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ28
-  const int32_t t264 = mpo_step::select_q(t249 != 0, t263, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t354 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t452 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t453 = mpo_step::select_q(t9 != 0, t18, 27, t452, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t454 = mpo_step::clamp_q(t453, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ26
-  const int32_t t455 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t456 = mpo_step::select_q(t9 != 0, t19, 27, t455, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t457 = mpo_step::clamp_q(t456, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ26
-  const int32_t t458 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t459 = mpo_step::select_q(t9 != 0, t20, 27, t458, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t460 = mpo_step::clamp_q(t459, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ26
-  const int32_t t461 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t462 = mpo_step::mul_q(t460, 26, t461, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t463 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t464 = mpo_step::mul_q(t457, 26, t463, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t465 = mpo_step::add_q(t462, 26, t464, 26, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t466 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t467 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t468 = mpo_step::div_q(t467, 30, t466, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t469 = mpo_step::mul_q(t465, 25, t468, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t470 = mpo_step::add_q(t454, 26, t469, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t471 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t472 = mpo_step::mul_q(t470, 22, t471, 35, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t473 = mpo_step::add_q(t29, 28, t472, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t474 = mpo_step::mul_q(t457, 26, t461, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t475 = mpo_step::mul_q(t460, 26, t463, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t476 = mpo_step::sub_q(t474, 26, t475, 26, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t477 = mpo_step::mul_q(t471, 35, t476, 25, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t478 = mpo_step::add_q(t30, 29, t477, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t479 = mpo_step::mul_q(t465, 25, t471, 35, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t480 = mpo_step::div_q(t479, 31, t466, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t481 = mpo_step::add_q(t31, 28, t480, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t482 = mpo_step::mul_q(t468, 26, t476, 25, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t483 = mpo_step::mul_q(t471, 35, t482, 22, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t484 = mpo_step::add_q(t354, 29, t483, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t485 = mpo_step::mul_q(t468, 26, t468, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t486 = mpo_step::add_q(t354, 29, t485, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t487 = mpo_step::mul_q(t465, 25, t486, 22, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t488 = mpo_step::mul_q(t471, 35, t487, 18, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t489 = mpo_step::neg_q(t479, &s->unexpected_overflows);  // IQ31
-  const int32_t t490 = mpo_step::div_q(t477, 31, t466, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t491 = mpo_step::mul_q(t466, 29, t466, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t492 = mpo_step::mul_q(t465, 25, t467, 30, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t493 = mpo_step::mul_q(t471, 35, t492, 25, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t494 = mpo_step::div_q(t493, 31, t491, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t495 = mpo_step::mul_q(t463, 29, t468, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t496 = mpo_step::mul_q(t471, 35, t495, 26, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t497 = mpo_step::mul_q(t461, 29, t468, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t498 = mpo_step::mul_q(t471, 35, t497, 26, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t499 = mpo_step::mul_q(t461, 29, t471, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t500 = mpo_step::mul_q(t463, 29, t471, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t501 = mpo_step::neg_q(t500, &s->unexpected_overflows);  // IQ35
-  const int32_t t502 = mpo_step::div_q(t500, 35, t466, 29, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t503 = mpo_step::div_q(t499, 35, t466, 29, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t504 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
-  const int32_t t505 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
-  const int32_t t506 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
-  const int32_t t507 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
-  const int32_t t508 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
-  const int32_t t509 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
-  const int32_t t510 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t511 = mpo_step::add_q(t504, 40, t510, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t512 = mpo_step::select_q(t251 != 0, t511, 38, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t513 = ((t185 != 0 && t251 != 0) ? 1 : 0);  // IQ0
-  const int32_t t514 = mpo_step::select_q(t513 != 0, t505, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t515 = ((t249 != 0 && t251 != 0) ? 1 : 0);  // IQ0
-  const int32_t t516 = mpo_step::select_q(t515 != 0, t506, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t517 = mpo_step::add_q(t507, 40, t510, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t518 = mpo_step::select_q(t185 != 0, t517, 38, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t519 = ((t185 != 0 && t249 != 0) ? 1 : 0);  // IQ0
-  const int32_t t520 = mpo_step::select_q(t519 != 0, t508, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t521 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t522 = mpo_step::add_q(t509, 38, t521, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t523 = mpo_step::select_q(t249 != 0, t522, 36, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t524 = mpo_step::clamp_q(t512, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t525 = mpo_step::sqrt_q(t524, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t526 = mpo_step::div_q(t354, 29, t525, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 40, t526, 25, 65, mpo_fixed::half_up_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ35
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t516, 39, t526, 25, 64, mpo_fixed::half_up_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ34
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t354, 29, t518, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t528, 35, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t533 = mpo_step::sqrt_q(t532, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t534 = mpo_step::div_q(t354, 29, t533, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t535 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t520, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t530, 34, 68, mpo_fixed::half_up_rounding), 68, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t535, 39, 64, mpo_fixed::half_up_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ34
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t354, 29, t523, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t530, 34, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t537, 34, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t540 = mpo_step::sqrt_q(t539, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t541 = mpo_step::div_q(t354, 29, t540, 29, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t542 = mpo_step::select_q(t251 != 0, t504, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t543 = mpo_step::select_q(t251 != 0, t505, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t544 = mpo_step::select_q(t251 != 0, t506, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t545 = mpo_step::select_q(t185 != 0, t505, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t546 = mpo_step::select_q(t185 != 0, t507, 40, t16, 60, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t547 = mpo_step::select_q(t185 != 0, t508, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t548 = mpo_step::select_q(t249 != 0, t506, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t549 = mpo_step::select_q(t249 != 0, t508, 39, t16, 60, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t550 = mpo_step::select_q(t249 != 0, t509, 38, t16, 60, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t542, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ35
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t545, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t552, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t553, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ35
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t548, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t552, 35, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t555, 35, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t556, 38, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ35
-  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t543, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ35
-  const int32_t t561 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t546, 40, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t560, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t561, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ35
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t549, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t560, 35, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t563, 35, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t564, 38, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ35
-  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t544, 39, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ34
-  const int32_t t569 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t547, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t568, 34, 68, mpo_fixed::half_up_rounding), 68, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t569, 39, 64, mpo_fixed::half_up_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ34
-  const int32_t t572 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t550, 38, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t568, 34, 67, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t571, 34, 67, mpo_fixed::half_up_rounding), 67, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t572, 37, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ34
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t558, 35, 61, mpo_fixed::half_up_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ32
-  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t555, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t576, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t577, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ31
-  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t552, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t579, 31, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t576, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t580, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ31
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t566, 35, 61, mpo_fixed::half_up_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ32
-  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t563, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t584, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t585, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ31
-  const int32_t t588 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t560, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t587, 31, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t584, 32, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t588, 34, 59, mpo_fixed::half_up_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ31
-  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t541, 26, t574, 34, 60, mpo_fixed::half_up_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ32
-  const int32_t t593 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t571, 34, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t537, 34, t592, 32, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 25, t593, 34, 59, mpo_fixed::half_up_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ30
-  const int32_t t596 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t568, 34, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t528, 35, t595, 30, 63, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t530, 34, t592, 32, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 25, t596, 34, 59, mpo_fixed::half_up_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ30
-  const int32_t t599 = mpo_step::sub_q(t354, 29, t582, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t600 = mpo_step::neg_q(t579, &s->unexpected_overflows);  // IQ31
-  const int32_t t601 = mpo_step::neg_q(t576, &s->unexpected_overflows);  // IQ32
-  const int32_t t602 = mpo_step::neg_q(t590, &s->unexpected_overflows);  // IQ31
-  const int32_t t603 = mpo_step::sub_q(t354, 29, t587, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t604 = mpo_step::neg_q(t584, &s->unexpected_overflows);  // IQ32
-  const int32_t t605 = mpo_step::neg_q(t598, &s->unexpected_overflows);  // IQ30
-  const int32_t t606 = mpo_step::neg_q(t595, &s->unexpected_overflows);  // IQ30
-  const int32_t t607 = mpo_step::sub_q(t354, 29, t592, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 40, t599, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 40, t600, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 39, t601, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ40
-  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 40, t599, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 40, t600, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t601, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ40
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 39, t599, 29, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t600, 31, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 38, t601, 32, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ39
-  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 40, t602, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 40, t603, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 39, t604, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t621 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 40, t602, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 40, t603, 29, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t604, 32, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ40
-  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 39, t602, 31, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t603, 29, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 38, t604, 32, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ39
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 40, t605, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 40, t606, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 39, t607, 29, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ39
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 40, t605, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 40, t606, 30, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t607, 29, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ39
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 39, t605, 30, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 39, t606, 30, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 38, t607, 29, 67, mpo_fixed::half_up_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ38
-  const int32_t t626 = mpo_step::mul_q(t510, 39, t582, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t627 = mpo_step::mul_q(t510, 39, t579, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t628 = mpo_step::mul_q(t521, 36, t576, 32, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t629 = mpo_step::mul_q(t510, 39, t590, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t630 = mpo_step::mul_q(t510, 39, t587, 31, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t631 = mpo_step::mul_q(t521, 36, t584, 32, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t632 = mpo_step::mul_q(t510, 39, t598, 30, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t633 = mpo_step::mul_q(t510, 39, t595, 30, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t634 = mpo_step::mul_q(t521, 36, t592, 32, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t617, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t600, 31, t618, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 32, t619, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ40
-  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 31, t626, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t579, 31, t627, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 32, t628, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ40
-  const int32_t t639 = mpo_step::add_q(t636, 40, t638, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t640 = mpo_step::clamp_q(t639, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ40
-  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t602, 31, t617, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t603, 29, t618, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 32, t619, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ40
-  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t626, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 31, t627, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 32, t628, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ40
-  const int32_t t645 = mpo_step::add_q(t642, 40, t644, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t646 = mpo_step::clamp_q(t645, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ40
-  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t617, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t618, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 29, t619, 39, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ39
-  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 30, t626, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t627, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t592, 32, t628, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ40
-  const int32_t t651 = mpo_step::add_q(t648, 39, t650, 40, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t652 = mpo_step::clamp_q(t651, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ39
-  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t602, 31, t620, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t603, 29, t621, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 32, t622, 39, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ40
-  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t629, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 31, t630, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 32, t631, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ40
-  const int32_t t657 = mpo_step::add_q(t654, 40, t656, 40, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t658 = mpo_step::clamp_q(t657, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ40
-  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t620, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t621, 40, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 29, t622, 39, 68, mpo_fixed::half_up_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ39
-  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 30, t629, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t630, 40, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t592, 32, t631, 39, 70, mpo_fixed::half_up_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ40
-  const int32_t t663 = mpo_step::add_q(t660, 39, t662, 40, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t664 = mpo_step::clamp_q(t663, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ39
-  const int32_t t666 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t623, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t624, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 29, t625, 38, 67, mpo_fixed::half_up_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ38
-  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 30, t632, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t633, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t592, 32, t634, 38, 69, mpo_fixed::half_up_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ39
-  const int32_t t669 = mpo_step::add_q(t666, 38, t668, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t670 = mpo_step::clamp_q(t669, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ38
-  const int32_t t671 = mpo_step::sub_q(t484, 27, t354, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t672 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t673 = mpo_step::mul_q(t496, 32, t521, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t674 = mpo_step::mul_q(t498, 32, t521, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t675 = mpo_step::mul_q(t499, 35, t521, 36, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t676 = mpo_step::mul_q(t501, 35, t521, 36, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t677 = mpo_step::mul_q(t502, 32, t521, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t678 = mpo_step::mul_q(t503, 32, t521, 36, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t679 = mpo_step::dot_finish(mpo_step::dot_term(t640, 40, t671, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t646, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t680 = mpo_step::dot_finish(mpo_step::dot_term(t646, 40, t671, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t658, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t682 = mpo_step::mul_q(t489, 31, t640, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t683 = mpo_step::mul_q(t489, 31, t646, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t685 = mpo_step::dot_finish(mpo_step::dot_term(t490, 27, t640, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t646, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t686 = mpo_step::dot_finish(mpo_step::dot_term(t490, 27, t646, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t658, 40, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t688 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t640, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 40, t671, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 40, t671, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t671, 27, t679, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t646, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t646, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t680, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t672, 42, t672, 42, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t673, 38, t673, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t674, 38, t674, 38, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t689 = static_cast<int32_t>(881811074L);  // IQ40
-  const int32_t t690 = (mpo_step::less_q(t689, 40, t688, 28) ? 1 : 0);  // IQ0
-  const int32_t t691 = static_cast<int32_t>(649786250L);  // IQ28
-  const int32_t t692 = (mpo_step::less_q(t691, 28, t688, 28) ? 1 : 0);  // IQ0
-  const int32_t t693 = mpo_step::select_q(t692 != 0, t691, 28, t688, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t694 = (mpo_step::less_q(t693, 28, t689, 40) ? 1 : 0);  // IQ0
-  const int32_t t695 = mpo_step::select_q(t694 != 0, t689, 40, t693, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t696 = mpo_step::div_q(t689, 40, t695, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t697 = mpo_step::sqrt_q(t696, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t698 = mpo_step::select_q(t690 != 0, t697, 29, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t699 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t658, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t489, 31, t646, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t489, 31, t646, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t489, 31, t682, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t675, 42, t675, 42, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t676, 42, t676, 42, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t700 = (mpo_step::less_q(t689, 40, t699, 39) ? 1 : 0);  // IQ0
-  const int32_t t701 = static_cast<int32_t>(836047807L);  // IQ39
-  const int32_t t702 = (mpo_step::less_q(t701, 39, t699, 39) ? 1 : 0);  // IQ0
-  const int32_t t703 = mpo_step::select_q(t702 != 0, t701, 39, t699, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t704 = (mpo_step::less_q(t703, 39, t689, 40) ? 1 : 0);  // IQ0
-  const int32_t t705 = mpo_step::select_q(t704 != 0, t689, 40, t703, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t706 = mpo_step::div_q(t689, 40, t705, 39, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t707 = mpo_step::sqrt_q(t706, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t708 = mpo_step::select_q(t700 != 0, t707, 29, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t709 = mpo_step::dot_finish(mpo_step::dot_term(t354, 29, t670, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 27, t652, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 27, t652, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 27, t685, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t664, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t664, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t686, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t677, 38, t677, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t678, 38, t678, 38, 58, mpo_fixed::half_up_rounding), 58, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t710 = static_cast<int32_t>(550305845L);  // IQ38
-  const int32_t t711 = (mpo_step::less_q(t710, 38, t709, 28) ? 1 : 0);  // IQ0
-  const int32_t t712 = static_cast<int32_t>(659462799L);  // IQ28
-  const int32_t t713 = (mpo_step::less_q(t712, 28, t709, 28) ? 1 : 0);  // IQ0
-  const int32_t t714 = mpo_step::select_q(t713 != 0, t712, 28, t709, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t715 = (mpo_step::less_q(t714, 28, t710, 38) ? 1 : 0);  // IQ0
-  const int32_t t716 = mpo_step::select_q(t715 != 0, t710, 38, t714, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t717 = mpo_step::div_q(t710, 38, t716, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t718 = mpo_step::sqrt_q(t717, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t719 = mpo_step::select_q(t711 != 0, t718, 29, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t720 = mpo_step::mul_q(t640, 40, t698, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t721 = mpo_step::mul_q(t646, 40, t698, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t722 = mpo_step::mul_q(t652, 39, t698, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t723 = mpo_step::mul_q(t646, 40, t708, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t724 = mpo_step::mul_q(t658, 40, t708, 29, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t725 = mpo_step::mul_q(t664, 39, t708, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t726 = mpo_step::mul_q(t652, 39, t719, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t727 = mpo_step::mul_q(t664, 39, t719, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t728 = mpo_step::mul_q(t670, 38, t719, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t729 = mpo_step::mul_q(t671, 27, t698, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t730 = mpo_step::mul_q(t488, 24, t698, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t731 = mpo_step::mul_q(t489, 31, t708, 29, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t732 = mpo_step::mul_q(t490, 27, t719, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t733 = mpo_step::mul_q(t494, 24, t719, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t734 = mpo_step::mul_q(t679, 34, t698, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t735 = mpo_step::mul_q(t680, 34, t698, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t737 = mpo_step::mul_q(t682, 41, t708, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t738 = mpo_step::mul_q(t683, 41, t708, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t740 = mpo_step::mul_q(t685, 34, t719, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t741 = mpo_step::mul_q(t686, 34, t719, 29, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t743 = mpo_step::mul_q(t672, 42, t698, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t744 = mpo_step::mul_q(t673, 38, t698, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t745 = mpo_step::mul_q(t674, 38, t698, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t746 = mpo_step::mul_q(t675, 42, t708, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t747 = mpo_step::mul_q(t676, 42, t708, 29, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t748 = mpo_step::mul_q(t677, 38, t719, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t749 = mpo_step::mul_q(t678, 38, t719, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t751 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t698, 29, t720, 40, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 40, t729, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 40, t729, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t729, 27, t734, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 40, t730, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 40, t730, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t730, 24, t735, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t743, 42, t743, 42, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t744, 38, t744, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t745, 38, t745, 38, 58, mpo_fixed::half_up_rounding), 58, 40, static_cast<int32_t>(1760L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ40
-  const int32_t t753 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t708, 29, t721, 40, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 40, t729, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 40, t731, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t731, 31, t734, 34, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t724, 40, t730, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t744, 38, t746, 42, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t745, 38, t747, 42, 64, mpo_fixed::half_up_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[79]);  // IQ40
-  const int32_t t755 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t719, 29, t722, 39, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t726, 39, t729, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 40, t732, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t732, 27, t734, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 39, t730, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 40, t733, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 24, t735, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t744, 38, t748, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t745, 38, t749, 38, 58, mpo_fixed::half_up_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_up_rounding, &s->saturations[80]);  // IQ39
-  const int32_t t757 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t708, 29, t724, 40, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 40, t731, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 40, t731, 31, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t731, 31, t737, 41, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t746, 42, t746, 42, 69, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t747, 42, t747, 42, 69, mpo_fixed::half_up_rounding), 69, 40, static_cast<int32_t>(1760L), static_cast<int32_t>(881811074L), mpo_fixed::half_up_rounding, &s->saturations[81]);  // IQ40
-  const int32_t t759 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t719, 29, t725, 39, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t726, 39, t731, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 40, t732, 27, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t732, 27, t737, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t724, 40, t733, 24, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 24, t738, 41, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t746, 42, t748, 38, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t747, 42, t749, 38, 64, mpo_fixed::half_up_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_up_rounding, &s->saturations[82]);  // IQ39
-  const int32_t t761 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t719, 29, t728, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t726, 39, t732, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t726, 39, t732, 27, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t732, 27, t740, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 39, t733, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 39, t733, 24, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 24, t741, 34, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t748, 38, t748, 38, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t749, 38, t749, 38, 58, mpo_fixed::half_up_rounding), 58, 38, static_cast<int32_t>(440L), static_cast<int32_t>(550305844L), mpo_fixed::half_up_rounding, &s->saturations[83]);  // IQ38
-  const int32_t t762 = mpo_step::dot_finish(mpo_step::dot_term(t484, 27, t582, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t590, 31, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t484, 27, t579, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t587, 31, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t764 = mpo_step::dot_finish(mpo_step::dot_term(t484, 27, t576, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t488, 24, t584, 32, 56, mpo_fixed::half_up_rounding), 56, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t765 = mpo_step::dot_finish(mpo_step::dot_term(t489, 31, t582, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t590, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t766 = mpo_step::dot_finish(mpo_step::dot_term(t489, 31, t579, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t587, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t489, 31, t576, 32, 61, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t584, 32, 61, mpo_fixed::half_up_rounding), 61, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t490, 27, t582, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t590, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t598, 30, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t490, 27, t579, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t587, 31, 55, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t595, 30, 55, mpo_fixed::half_up_rounding), 55, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t490, 27, t576, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 24, t584, 32, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t354, 29, t592, 32, 56, mpo_fixed::half_up_rounding), 56, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t771 = mpo_step::sub_q(t252, 28, t29, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t772 = mpo_step::sub_q(t771, 27, t210, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t773 = (mpo_step::less_q(t254, 28, t771, 27) ? 1 : 0);  // IQ0
-  const int32_t t774 = mpo_step::select_q(t773 != 0, t772, 26, t771, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t775 = mpo_step::add_q(t210, 27, t774, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t776 = (mpo_step::less_q(t259, 28, t774, 26) ? 1 : 0);  // IQ0
-  const int32_t t777 = (t776 != 0 ? 0 : 1);  // IQ0
-  const int32_t t778 = mpo_step::select_q(t777 != 0, t775, 26, t774, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t779 = mpo_step::clamp_q(t778, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[84]);  // IQ28
-  const int32_t t780 = mpo_step::select_q(t251 != 0, t779, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t781 = mpo_step::sub_q(t253, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t782 = mpo_step::select_q(t185 != 0, t781, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t783 = mpo_step::sub_q(t264, 28, t31, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t784 = mpo_step::sub_q(t783, 27, t210, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t785 = (mpo_step::less_q(t254, 28, t783, 27) ? 1 : 0);  // IQ0
-  const int32_t t786 = mpo_step::select_q(t785 != 0, t784, 26, t783, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t787 = mpo_step::add_q(t210, 27, t786, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t788 = (mpo_step::less_q(t259, 28, t786, 26) ? 1 : 0);  // IQ0
-  const int32_t t789 = (t788 != 0 ? 0 : 1);  // IQ0
-  const int32_t t790 = mpo_step::select_q(t789 != 0, t787, 26, t786, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t791 = mpo_step::clamp_q(t790, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[85]);  // IQ28
-  const int32_t t792 = mpo_step::select_q(t249 != 0, t791, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t793 = (mpo_step::less_q(t188, 29, t478, 29) ? 1 : 0);  // IQ0
-  const int32_t t794 = mpo_step::select_q(t793 != 0, t188, 29, t478, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t795 = (mpo_step::less_q(t794, 29, t186, 29) ? 1 : 0);  // IQ0
-  const int32_t t796 = mpo_step::select_q(t795 != 0, t186, 29, t794, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t798 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t354, 29, t473, 27, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t762, 25, t780, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t763, 25, t782, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t764, 27, t792, 28, 52, mpo_fixed::half_up_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[86]);  // IQ26
-  const int32_t t800 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t354, 29, t796, 29, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t765, 31, t780, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t766, 31, t782, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t767, 32, t792, 28, 57, mpo_fixed::half_up_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[87]);  // IQ27
-  const int32_t t802 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t354, 29, t481, 27, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t768, 25, t780, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t769, 25, t782, 28, 52, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t770, 27, t792, 28, 52, mpo_fixed::half_up_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_up_rounding, &s->saturations[88]);  // IQ26
-  const int32_t t803 = mpo_step::sub_q(t798, 26, t210, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t804 = (mpo_step::less_q(t254, 28, t798, 26) ? 1 : 0);  // IQ0
-  const int32_t t805 = mpo_step::select_q(t804 != 0, t803, 26, t798, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t806 = mpo_step::add_q(t210, 27, t805, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t807 = (mpo_step::less_q(t259, 28, t805, 26) ? 1 : 0);  // IQ0
-  const int32_t t808 = (t807 != 0 ? 0 : 1);  // IQ0
-  const int32_t t809 = mpo_step::select_q(t808 != 0, t806, 26, t805, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t810 = mpo_step::clamp_q(t809, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[89]);  // IQ28
-  const int32_t t811 = (mpo_step::less_q(t188, 29, t800, 27) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t188, 29, t800, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t813 = (mpo_step::less_q(t812, 27, t186, 29) ? 1 : 0);  // IQ0
-  const int32_t t814 = mpo_step::select_q(t813 != 0, t186, 29, t812, 27, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t815 = mpo_step::sub_q(t802, 26, t210, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t816 = (mpo_step::less_q(t254, 28, t802, 26) ? 1 : 0);  // IQ0
-  const int32_t t817 = mpo_step::select_q(t816 != 0, t815, 26, t802, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t818 = mpo_step::add_q(t210, 27, t817, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t819 = (mpo_step::less_q(t259, 28, t817, 26) ? 1 : 0);  // IQ0
-  const int32_t t820 = (t819 != 0 ? 0 : 1);  // IQ0
-  const int32_t t821 = mpo_step::select_q(t820 != 0, t818, 26, t817, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t822 = mpo_step::clamp_q(t821, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[90]);  // IQ28
-  const int32_t t823 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t810;
-  out->attitude[1] = t814;
-  out->attitude[2] = t822;
-  flags[0] = t823;
-  flags[1] = t185;
-  flags[2] = t249;
+  const int32_t t232 = (mpo_step::less_q(t16, 60, t203, 21) ? 1 : 0);  // IQ0
+  const int32_t t233 = (t232 != 0 ? 0 : 1);  // IQ0
+  const int32_t t234 = ((t231 != 0 && t233 != 0) ? 1 : 0);  // IQ0
+  const int32_t t235 = (mpo_step::less_q(t200, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t236 = (t235 != 0 ? 0 : 1);  // IQ0
+  const int32_t t237 = (mpo_step::less_q(t16, 60, t200, 20) ? 1 : 0);  // IQ0
+  const int32_t t238 = (t237 != 0 ? 0 : 1);  // IQ0
+  const int32_t t239 = ((t236 != 0 && t238 != 0) ? 1 : 0);  // IQ0
+  const int32_t t240 = ((t234 != 0 && t239 != 0) ? 1 : 0);  // IQ0
+  const int32_t t241 = (t240 != 0 ? 0 : 1);  // IQ0
+  const int32_t t242 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t243 = ((t11 != 0 && t242 != 0) ? 1 : 0);  // IQ0
+  const int32_t t244 = ((t241 != 0 && t243 != 0) ? 1 : 0);  // IQ0
+  const int32_t t245 = ((t118 != 0 || t244 != 0) ? 1 : 0);  // IQ0
+  const int32_t t246 = mpo_step::select_q(t118 != 0, t123, 27, t229, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t247 = ((t181 != 0 && t242 != 0) ? 1 : 0);  // IQ0
+  const int32_t t248 = mpo_step::select_q(t247 != 0, t171, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t249 = mpo_step::select_q(t181 != 0, t173, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t250 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t251 = mpo_step::sub_q(t246, 27, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t252 = (mpo_step::less_q(t250, 28, t246, 27) ? 1 : 0);  // IQ0
+  const int32_t t253 = mpo_step::select_q(t252 != 0, t251, 27, t246, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t254 = mpo_step::add_q(t206, 27, t253, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t255 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t256 = (mpo_step::less_q(t255, 28, t253, 27) ? 1 : 0);  // IQ0
+  const int32_t t257 = (t256 != 0 ? 0 : 1);  // IQ0
+  const int32_t t258 = mpo_step::select_q(t257 != 0, t254, 26, t253, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t259 = mpo_step::clamp_q(t258, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ28
+  const int32_t t260 = mpo_step::select_q(t245 != 0, t259, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t342 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t440 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t441 = mpo_step::select_q(t9 != 0, t18, 27, t440, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t442 = mpo_step::clamp_q(t441, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
+  const int32_t t443 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t444 = mpo_step::select_q(t9 != 0, t19, 27, t443, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t445 = mpo_step::clamp_q(t444, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ26
+  const int32_t t446 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t447 = mpo_step::select_q(t9 != 0, t20, 27, t446, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t448 = mpo_step::clamp_q(t447, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ26
+  const int32_t t449 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t450 = mpo_step::mul_q(t448, 26, t449, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t451 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t452 = mpo_step::mul_q(t445, 26, t451, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t453 = mpo_step::add_q(t450, 26, t452, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t454 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t455 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t456 = mpo_step::div_q(t455, 30, t454, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t457 = mpo_step::mul_q(t453, 25, t456, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t458 = mpo_step::add_q(t442, 26, t457, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t459 = static_cast<int32_t>(687194767L);  // IQ35
+  const int32_t t460 = mpo_step::mul_q(t458, 22, t459, 35, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t461 = mpo_step::add_q(t29, 28, t460, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t462 = mpo_step::mul_q(t445, 26, t449, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t463 = mpo_step::mul_q(t448, 26, t451, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t464 = mpo_step::sub_q(t462, 26, t463, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t465 = mpo_step::mul_q(t459, 35, t464, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t466 = mpo_step::add_q(t30, 29, t465, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t467 = mpo_step::mul_q(t453, 25, t459, 35, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t468 = mpo_step::div_q(t467, 31, t454, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t469 = mpo_step::add_q(t31, 28, t468, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t470 = mpo_step::mul_q(t456, 26, t464, 25, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t471 = mpo_step::mul_q(t459, 35, t470, 22, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t472 = mpo_step::add_q(t342, 29, t471, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t473 = mpo_step::mul_q(t456, 26, t456, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t474 = mpo_step::add_q(t342, 29, t473, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t475 = mpo_step::mul_q(t453, 25, t474, 22, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t476 = mpo_step::mul_q(t459, 35, t475, 18, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t477 = mpo_step::neg_q(t467, &s->unexpected_overflows);  // IQ31
+  const int32_t t478 = mpo_step::div_q(t465, 31, t454, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t479 = mpo_step::mul_q(t454, 29, t454, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t480 = mpo_step::mul_q(t453, 25, t455, 30, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t481 = mpo_step::mul_q(t459, 35, t480, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t482 = mpo_step::div_q(t481, 31, t479, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t483 = mpo_step::mul_q(t451, 29, t456, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t484 = mpo_step::mul_q(t459, 35, t483, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t485 = mpo_step::mul_q(t449, 29, t456, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t486 = mpo_step::mul_q(t459, 35, t485, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t487 = mpo_step::mul_q(t449, 29, t459, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t488 = mpo_step::mul_q(t451, 29, t459, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t489 = mpo_step::neg_q(t488, &s->unexpected_overflows);  // IQ35
+  const int32_t t490 = mpo_step::div_q(t488, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t491 = mpo_step::div_q(t487, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t492 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
+  const int32_t t493 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
+  const int32_t t494 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
+  const int32_t t495 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
+  const int32_t t496 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
+  const int32_t t497 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
+  const int32_t t498 = static_cast<int32_t>(879609302L);  // IQ39
+  const int32_t t499 = mpo_step::add_q(t492, 40, t498, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t500 = mpo_step::select_q(t247 != 0, t499, 38, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t501 = ((t181 != 0 && t247 != 0) ? 1 : 0);  // IQ0
+  const int32_t t502 = mpo_step::select_q(t501 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t503 = ((t245 != 0 && t247 != 0) ? 1 : 0);  // IQ0
+  const int32_t t504 = mpo_step::select_q(t503 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t505 = mpo_step::add_q(t495, 40, t498, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t506 = mpo_step::select_q(t181 != 0, t505, 38, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t507 = ((t181 != 0 && t245 != 0) ? 1 : 0);  // IQ0
+  const int32_t t508 = mpo_step::select_q(t507 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t509 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t510 = mpo_step::add_q(t497, 38, t509, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t511 = mpo_step::select_q(t245 != 0, t510, 36, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t512 = mpo_step::clamp_q(t500, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t513 = mpo_step::sqrt_q(t512, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t514 = mpo_step::div_q(t342, 29, t513, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t516 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 40, t514, 25, 65, mpo_fixed::half_even_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ35
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 39, t514, 25, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ34
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t516, 35, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t521 = mpo_step::sqrt_q(t520, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t522 = mpo_step::div_q(t342, 29, t521, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t508, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t518, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t523, 39, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ34
+  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t518, 34, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t525, 34, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t528 = mpo_step::sqrt_q(t527, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t529 = mpo_step::div_q(t342, 29, t528, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t530 = mpo_step::select_q(t247 != 0, t492, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t531 = mpo_step::select_q(t247 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t532 = mpo_step::select_q(t247 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t533 = mpo_step::select_q(t181 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t534 = mpo_step::select_q(t181 != 0, t495, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t535 = mpo_step::select_q(t181 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t536 = mpo_step::select_q(t245 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t537 = mpo_step::select_q(t245 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t538 = mpo_step::select_q(t245 != 0, t497, 38, t16, 60, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t530, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ35
+  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t533, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t540, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t541, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ35
+  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t536, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t540, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t543, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t544, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ35
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t531, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ35
+  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t534, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t548, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t549, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ35
+  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t537, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t548, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t551, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t552, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ35
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t532, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ34
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t535, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t556, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t557, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ34
+  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t538, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t556, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t559, 34, 67, mpo_fixed::half_even_rounding), 67, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t560, 37, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ34
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t546, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ32
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t543, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t564, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t565, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ31
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t540, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t567, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t564, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t568, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ31
+  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t554, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ32
+  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t551, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t572, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t573, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ31
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t548, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t575, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t572, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t576, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ31
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t562, 34, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ32
+  const int32_t t581 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t559, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t580, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t581, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ30
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t556, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t583, 30, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t580, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t584, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ30
+  const int32_t t587 = mpo_step::sub_q(t342, 29, t570, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t588 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ31
+  const int32_t t589 = mpo_step::neg_q(t564, &s->unexpected_overflows);  // IQ32
+  const int32_t t590 = mpo_step::neg_q(t578, &s->unexpected_overflows);  // IQ31
+  const int32_t t591 = mpo_step::sub_q(t342, 29, t575, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t592 = mpo_step::neg_q(t572, &s->unexpected_overflows);  // IQ32
+  const int32_t t593 = mpo_step::neg_q(t586, &s->unexpected_overflows);  // IQ30
+  const int32_t t594 = mpo_step::neg_q(t583, &s->unexpected_overflows);  // IQ30
+  const int32_t t595 = mpo_step::sub_q(t342, 29, t580, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t587, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t588, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t589, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ40
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t587, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t588, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t589, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ40
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t587, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t588, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t589, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ39
+  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t590, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t591, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t592, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t590, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t591, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t592, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ40
+  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t590, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t591, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t592, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ39
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t593, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t594, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t595, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ39
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t593, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t594, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t595, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ39
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t593, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t594, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t595, 29, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ38
+  const int32_t t614 = mpo_step::mul_q(t498, 39, t570, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t615 = mpo_step::mul_q(t498, 39, t567, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t616 = mpo_step::mul_q(t509, 36, t564, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t617 = mpo_step::mul_q(t498, 39, t578, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t618 = mpo_step::mul_q(t498, 39, t575, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t619 = mpo_step::mul_q(t509, 36, t572, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t620 = mpo_step::mul_q(t498, 39, t586, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t621 = mpo_step::mul_q(t498, 39, t583, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t622 = mpo_step::mul_q(t509, 36, t580, 32, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t587, 29, t605, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 31, t606, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 32, t607, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ40
+  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 31, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 31, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ40
+  const int32_t t627 = mpo_step::add_q(t624, 40, t626, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t628 = mpo_step::clamp_q(t627, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ40
+  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t605, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 29, t606, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 32, t607, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ40
+  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t578, 31, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 31, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ40
+  const int32_t t633 = mpo_step::add_q(t630, 40, t632, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t634 = mpo_step::clamp_q(t633, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ40
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t605, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t606, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t607, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ39
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ40
+  const int32_t t639 = mpo_step::add_q(t636, 39, t638, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t640 = mpo_step::clamp_q(t639, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ39
+  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t608, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 29, t609, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 32, t610, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ40
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t578, 31, t617, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 31, t618, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 32, t619, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ40
+  const int32_t t645 = mpo_step::add_q(t642, 40, t644, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t646 = mpo_step::clamp_q(t645, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ40
+  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t608, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t609, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t610, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ39
+  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t617, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t618, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t619, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ40
+  const int32_t t651 = mpo_step::add_q(t648, 39, t650, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t652 = mpo_step::clamp_q(t651, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ39
+  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t611, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t612, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t613, 38, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ38
+  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t620, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t621, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t622, 38, 69, mpo_fixed::half_even_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ39
+  const int32_t t657 = mpo_step::add_q(t654, 38, t656, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t658 = mpo_step::clamp_q(t657, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ38
+  const int32_t t659 = mpo_step::sub_q(t472, 27, t342, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t660 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t661 = mpo_step::mul_q(t484, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t662 = mpo_step::mul_q(t486, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t663 = mpo_step::mul_q(t487, 35, t509, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t664 = mpo_step::mul_q(t489, 35, t509, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t665 = mpo_step::mul_q(t490, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t666 = mpo_step::mul_q(t491, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t628, 40, t659, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t634, 40, t659, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t670 = mpo_step::mul_q(t477, 31, t628, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t671 = mpo_step::mul_q(t477, 31, t634, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t673 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t628, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t634, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t674 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t634, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t646, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t676 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t628, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 40, t659, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 40, t659, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 27, t667, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t668, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t660, 42, t660, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 38, t661, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 38, t662, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t677 = static_cast<int32_t>(881811074L);  // IQ40
+  const int32_t t678 = (mpo_step::less_q(t677, 40, t676, 28) ? 1 : 0);  // IQ0
+  const int32_t t679 = static_cast<int32_t>(649786250L);  // IQ28
+  const int32_t t680 = (mpo_step::less_q(t679, 28, t676, 28) ? 1 : 0);  // IQ0
+  const int32_t t681 = mpo_step::select_q(t680 != 0, t679, 28, t676, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t682 = (mpo_step::less_q(t681, 28, t677, 40) ? 1 : 0);  // IQ0
+  const int32_t t683 = mpo_step::select_q(t682 != 0, t677, 40, t681, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t684 = mpo_step::div_q(t677, 40, t683, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t685 = mpo_step::sqrt_q(t684, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t686 = mpo_step::select_q(t678 != 0, t685, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t687 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t646, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t634, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t634, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t670, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t663, 42, t663, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t664, 42, t664, 42, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t688 = (mpo_step::less_q(t677, 40, t687, 39) ? 1 : 0);  // IQ0
+  const int32_t t689 = static_cast<int32_t>(836047807L);  // IQ39
+  const int32_t t690 = (mpo_step::less_q(t689, 39, t687, 39) ? 1 : 0);  // IQ0
+  const int32_t t691 = mpo_step::select_q(t690 != 0, t689, 39, t687, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t692 = (mpo_step::less_q(t691, 39, t677, 40) ? 1 : 0);  // IQ0
+  const int32_t t693 = mpo_step::select_q(t692 != 0, t677, 40, t691, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t694 = mpo_step::div_q(t677, 40, t693, 39, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t695 = mpo_step::sqrt_q(t694, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t696 = mpo_step::select_q(t688 != 0, t695, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t697 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t658, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t640, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t640, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t673, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t652, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t652, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t674, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t665, 38, t665, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 38, t666, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t698 = static_cast<int32_t>(550305845L);  // IQ38
+  const int32_t t699 = (mpo_step::less_q(t698, 38, t697, 28) ? 1 : 0);  // IQ0
+  const int32_t t700 = static_cast<int32_t>(659462799L);  // IQ28
+  const int32_t t701 = (mpo_step::less_q(t700, 28, t697, 28) ? 1 : 0);  // IQ0
+  const int32_t t702 = mpo_step::select_q(t701 != 0, t700, 28, t697, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t703 = (mpo_step::less_q(t702, 28, t698, 38) ? 1 : 0);  // IQ0
+  const int32_t t704 = mpo_step::select_q(t703 != 0, t698, 38, t702, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t705 = mpo_step::div_q(t698, 38, t704, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t706 = mpo_step::sqrt_q(t705, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t707 = mpo_step::select_q(t699 != 0, t706, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t708 = mpo_step::mul_q(t628, 40, t686, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t709 = mpo_step::mul_q(t634, 40, t686, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t710 = mpo_step::mul_q(t640, 39, t686, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t711 = mpo_step::mul_q(t634, 40, t696, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t712 = mpo_step::mul_q(t646, 40, t696, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t713 = mpo_step::mul_q(t652, 39, t696, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t714 = mpo_step::mul_q(t640, 39, t707, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t715 = mpo_step::mul_q(t652, 39, t707, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t716 = mpo_step::mul_q(t658, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t717 = mpo_step::mul_q(t659, 27, t686, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t718 = mpo_step::mul_q(t476, 24, t686, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t719 = mpo_step::mul_q(t477, 31, t696, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t720 = mpo_step::mul_q(t478, 27, t707, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t721 = mpo_step::mul_q(t482, 24, t707, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t722 = mpo_step::mul_q(t667, 34, t686, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t723 = mpo_step::mul_q(t668, 34, t686, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t725 = mpo_step::mul_q(t670, 41, t696, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t726 = mpo_step::mul_q(t671, 41, t696, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t728 = mpo_step::mul_q(t673, 34, t707, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t729 = mpo_step::mul_q(t674, 34, t707, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t731 = mpo_step::mul_q(t660, 42, t686, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t732 = mpo_step::mul_q(t661, 38, t686, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t733 = mpo_step::mul_q(t662, 38, t686, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t734 = mpo_step::mul_q(t663, 42, t696, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t735 = mpo_step::mul_q(t664, 42, t696, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t736 = mpo_step::mul_q(t665, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t737 = mpo_step::mul_q(t666, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t739 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t686, 29, t708, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 27, t722, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t718, 24, t723, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 42, t731, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t732, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t733, 38, 58, mpo_fixed::half_even_rounding), 58, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ40
+  const int32_t t740 = (mpo_step::less_q(t677, 40, t739, 40) ? 1 : 0);  // IQ0
+  const int32_t t741 = mpo_step::select_q(t740 != 0, t677, 40, t739, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t742 = static_cast<int32_t>(922337204L);  // IQ59
+  const int32_t t743 = (mpo_step::less_q(t741, 40, t742, 59) ? 1 : 0);  // IQ0
+  const int32_t t744 = mpo_step::select_q(t743 != 0, t742, 59, t741, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t746 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t696, 29, t709, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t717, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t719, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t719, 31, t722, 34, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 40, t718, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t734, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t735, 42, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ40
+  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t710, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t722, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t723, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t736, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t737, 38, 58, mpo_fixed::half_even_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ39
+  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t696, 29, t712, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t719, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t719, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t719, 31, t725, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 42, t734, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 42, t735, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ40
+  const int32_t t751 = (mpo_step::less_q(t677, 40, t750, 40) ? 1 : 0);  // IQ0
+  const int32_t t752 = mpo_step::select_q(t751 != 0, t677, 40, t750, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t753 = (mpo_step::less_q(t752, 40, t742, 59) ? 1 : 0);  // IQ0
+  const int32_t t754 = mpo_step::select_q(t753 != 0, t742, 59, t752, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t756 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t713, 39, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t719, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t720, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t725, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 40, t721, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t726, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 42, t736, 38, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 42, t737, 38, 64, mpo_fixed::half_even_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ39
+  const int32_t t758 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t716, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t728, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t729, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 38, t736, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 38, t737, 38, 58, mpo_fixed::half_even_rounding), 58, 38, static_cast<int32_t>(-550305844L), static_cast<int32_t>(550305844L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ38
+  const int32_t t759 = (mpo_step::less_q(t698, 38, t758, 38) ? 1 : 0);  // IQ0
+  const int32_t t760 = mpo_step::select_q(t759 != 0, t698, 38, t758, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t761 = (mpo_step::less_q(t760, 38, t742, 59) ? 1 : 0);  // IQ0
+  const int32_t t762 = mpo_step::select_q(t761 != 0, t742, 59, t760, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t570, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t578, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t764 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t567, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t575, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t765 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t564, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t572, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t766 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t570, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t578, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t575, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t564, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t572, 32, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t570, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t578, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t567, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t575, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t583, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t564, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t572, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t580, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t772 = mpo_step::sub_q(t248, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t773 = mpo_step::sub_q(t772, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t774 = (mpo_step::less_q(t250, 28, t772, 27) ? 1 : 0);  // IQ0
+  const int32_t t775 = mpo_step::select_q(t774 != 0, t773, 26, t772, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t776 = mpo_step::add_q(t206, 27, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t777 = (mpo_step::less_q(t255, 28, t775, 26) ? 1 : 0);  // IQ0
+  const int32_t t778 = (t777 != 0 ? 0 : 1);  // IQ0
+  const int32_t t779 = mpo_step::select_q(t778 != 0, t776, 26, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t780 = mpo_step::clamp_q(t779, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ28
+  const int32_t t781 = mpo_step::select_q(t247 != 0, t780, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t782 = mpo_step::sub_q(t249, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t783 = mpo_step::select_q(t181 != 0, t782, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t784 = mpo_step::sub_q(t260, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t785 = mpo_step::sub_q(t784, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t786 = (mpo_step::less_q(t250, 28, t784, 27) ? 1 : 0);  // IQ0
+  const int32_t t787 = mpo_step::select_q(t786 != 0, t785, 26, t784, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t788 = mpo_step::add_q(t206, 27, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t789 = (mpo_step::less_q(t255, 28, t787, 26) ? 1 : 0);  // IQ0
+  const int32_t t790 = (t789 != 0 ? 0 : 1);  // IQ0
+  const int32_t t791 = mpo_step::select_q(t790 != 0, t788, 26, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t792 = mpo_step::clamp_q(t791, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ28
+  const int32_t t793 = mpo_step::select_q(t245 != 0, t792, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t794 = (mpo_step::less_q(t184, 29, t466, 29) ? 1 : 0);  // IQ0
+  const int32_t t795 = mpo_step::select_q(t794 != 0, t184, 29, t466, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t796 = (mpo_step::less_q(t795, 29, t182, 29) ? 1 : 0);  // IQ0
+  const int32_t t797 = mpo_step::select_q(t796 != 0, t182, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t799 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t461, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 25, t781, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 25, t783, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t765, 27, t793, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
+  const int32_t t801 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t797, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t766, 31, t781, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t767, 31, t783, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t768, 32, t793, 28, 57, mpo_fixed::half_even_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ27
+  const int32_t t803 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t469, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 25, t781, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 25, t783, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 27, t793, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ26
+  const int32_t t804 = mpo_step::sub_q(t799, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t805 = (mpo_step::less_q(t250, 28, t799, 26) ? 1 : 0);  // IQ0
+  const int32_t t806 = mpo_step::select_q(t805 != 0, t804, 26, t799, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t807 = mpo_step::add_q(t206, 27, t806, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t808 = (mpo_step::less_q(t255, 28, t806, 26) ? 1 : 0);  // IQ0
+  const int32_t t809 = (t808 != 0 ? 0 : 1);  // IQ0
+  const int32_t t810 = mpo_step::select_q(t809 != 0, t807, 26, t806, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t811 = mpo_step::clamp_q(t810, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ28
+  const int32_t t812 = (mpo_step::less_q(t184, 29, t801, 27) ? 1 : 0);  // IQ0
+  const int32_t t813 = mpo_step::select_q(t812 != 0, t184, 29, t801, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t814 = (mpo_step::less_q(t813, 27, t182, 29) ? 1 : 0);  // IQ0
+  const int32_t t815 = mpo_step::select_q(t814 != 0, t182, 29, t813, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t816 = mpo_step::sub_q(t803, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t817 = (mpo_step::less_q(t250, 28, t803, 26) ? 1 : 0);  // IQ0
+  const int32_t t818 = mpo_step::select_q(t817 != 0, t816, 26, t803, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t819 = mpo_step::add_q(t206, 27, t818, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t820 = (mpo_step::less_q(t255, 28, t818, 26) ? 1 : 0);  // IQ0
+  const int32_t t821 = (t820 != 0 ? 0 : 1);  // IQ0
+  const int32_t t822 = mpo_step::select_q(t821 != 0, t819, 26, t818, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t823 = mpo_step::clamp_q(t822, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ28
+  const int32_t t824 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t811;
+  out->attitude[1] = t815;
+  out->attitude[2] = t823;
+  flags[0] = t824;
+  flags[1] = t181;
+  flags[2] = t245;
   flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t454, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t457, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t460, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t751, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t753, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t755, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t757, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t759, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t761, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t810, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t814, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t822, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t442, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t445, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t448, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t744, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t746, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t748, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t754, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t756, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t762, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t811, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t823, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 91; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

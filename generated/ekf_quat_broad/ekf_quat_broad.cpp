@@ -33,174 +33,169 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 20, t68, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 20, t70, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t26, 20, t66, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t73 = mpo_step::add_q(t71, 20, t72, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t74 = mpo_step::add_q(t69, 20, t73, 19, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t75 = mpo_step::mul_q(t28, 20, t65, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t76 = mpo_step::mul_q(t27, 20, t64, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t77 = mpo_step::sub_q(t76, 20, t75, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t78 = mpo_step::atan2_q(t77, 19, t74, 18, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t95 = mpo_step::add_q(t80, 27, t88, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = (mpo_step::less_q(t88, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t95, 26, t88, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = mpo_step::sub_q(t97, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t99 = (mpo_step::less_q(t97, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t98, 27, t97, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t102 = mpo_step::clamp_q(t101, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t103 = (mpo_step::less_q(t77, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = (mpo_step::less_q(t16, 60, t77, 19) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = ((t104 != 0 && t106 != 0) ? 1 : 0);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t74, 18, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t16, 60, t74, 18) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = ((t109 != 0 && t111 != 0) ? 1 : 0);  // IQ0
-  const int32_t t113 = ((t107 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
-  const int32_t t115 = ((t11 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t117 = mpo_step::sub_q(t102, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = (mpo_step::less_q(t116, 28, t102, 27) ? 1 : 0);  // IQ0
-  const int32_t t119 = mpo_step::select_q(t118 != 0, t117, 27, t102, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = mpo_step::add_q(t80, 27, t119, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t121 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t122 = (mpo_step::less_q(t121, 28, t119, 27) ? 1 : 0);  // IQ0
-  const int32_t t123 = (t122 != 0 ? 0 : 1);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t120, 26, t119, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t125 = mpo_step::clamp_q(t124, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t126 = mpo_step::select_q(t115 != 0, t125, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t62, 28, t127, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::mul_q(t63, 29, t127, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t130 = mpo_step::mul_q(t126, 28, t127, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::cos_q(t129, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::sin_q(t129, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t135 = mpo_step::cos_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::sin_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t137 = mpo_step::mul_q(t132, 29, t134, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t138 = mpo_step::mul_q(t136, 29, t137, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t139 = mpo_step::mul_q(t131, 29, t133, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t135, 29, t139, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = mpo_step::add_q(t138, 30, t140, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t142 = mpo_step::mul_q(t131, 29, t134, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t143 = mpo_step::mul_q(t136, 29, t142, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t144 = mpo_step::mul_q(t132, 29, t133, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t135, 29, t144, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::sub_q(t145, 29, t143, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t147 = mpo_step::mul_q(t136, 29, t144, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t135, 29, t142, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t149 = mpo_step::add_q(t147, 29, t148, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::mul_q(t135, 29, t137, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t151 = mpo_step::mul_q(t136, 29, t139, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t152 = mpo_step::sub_q(t151, 29, t150, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t153 = mpo_step::clamp_q(t141, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t154 = mpo_step::clamp_q(t146, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t155 = mpo_step::clamp_q(t149, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t156 = mpo_step::clamp_q(t152, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t157 = mpo_step::neg_q(t154, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::neg_q(t155, &s->unexpected_overflows);  // IQ29
-  const int32_t t159 = mpo_step::neg_q(t156, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::mul_q(t127, 30, t157, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t127, 30, t158, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t127, 30, t159, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t127, 30, t153, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t127, 30, t155, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t165 = mpo_step::mul_q(t127, 30, t156, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t166 = mpo_step::mul_q(t127, 30, t154, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t167 = static_cast<int32_t>(730297255L);  // IQ42
-  const int32_t t168 = mpo_step::mul_q(t160, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t169 = mpo_step::mul_q(t161, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t171 = mpo_step::mul_q(t163, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t172 = mpo_step::mul_q(t164, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t173 = mpo_step::mul_q(t165, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t174 = mpo_step::mul_q(t166, 30, t167, 42, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t160, 30, t168, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t161, 30, t169, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t170, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[8]);  // IQ43
-  const int32_t t192 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t168, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t169, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t170, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[9]);  // IQ43
-  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t168, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t169, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t160, 30, t170, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[10]);  // IQ43
-  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t168, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t169, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t170, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[11]);  // IQ43
-  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t171, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t170, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t172, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[12]);  // IQ43
-  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t171, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t170, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t160, 30, t172, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[13]);  // IQ43
-  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t171, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t170, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t172, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[14]);  // IQ43
-  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t173, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t171, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t160, 30, t168, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[15]);  // IQ43
-  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t173, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t171, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t168, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[16]);  // IQ43
-  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t169, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t174, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t171, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &init_saturations[17]);  // IQ43
-  s->q1 = mpo_step::to_format(t153, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t154, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t155, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t156, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t191, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t192, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t193, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t194, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t195, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t196, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t197, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t198, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t199, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t200, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t101 = (mpo_step::less_q(t16, 60, t73, 19) ? 1 : 0);  // IQ0
+  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
+  const int32_t t103 = ((t100 != 0 && t102 != 0) ? 1 : 0);  // IQ0
+  const int32_t t104 = (mpo_step::less_q(t70, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t105 = (t104 != 0 ? 0 : 1);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t16, 60, t70, 18) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = ((t105 != 0 && t107 != 0) ? 1 : 0);  // IQ0
+  const int32_t t109 = ((t103 != 0 && t108 != 0) ? 1 : 0);  // IQ0
+  const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
+  const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
+  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
+  const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
+  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t123 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t127 = mpo_step::cos_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t128 = mpo_step::sin_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t129 = mpo_step::cos_q(t125, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t130 = mpo_step::sin_q(t125, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t131 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t132 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t149 = mpo_step::clamp_q(t137, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t150 = mpo_step::clamp_q(t142, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
+  const int32_t t151 = mpo_step::clamp_q(t145, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
+  const int32_t t152 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
+  const int32_t t153 = mpo_step::neg_q(t150, &s->unexpected_overflows);  // IQ29
+  const int32_t t154 = mpo_step::neg_q(t151, &s->unexpected_overflows);  // IQ29
+  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
+  const int32_t t156 = mpo_step::mul_q(t123, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t157 = mpo_step::mul_q(t123, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t158 = mpo_step::mul_q(t123, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t123, 30, t149, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t123, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t123, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t123, 30, t150, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t163 = static_cast<int32_t>(730297255L);  // IQ42
+  const int32_t t164 = mpo_step::mul_q(t156, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t165 = mpo_step::mul_q(t157, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t168 = mpo_step::mul_q(t160, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t169 = mpo_step::mul_q(t161, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t170 = mpo_step::mul_q(t162, 30, t163, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t187 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t156, 30, t164, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t157, 30, t165, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ43
+  const int32_t t188 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t164, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t165, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t166, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ43
+  const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t164, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t165, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t166, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ43
+  const int32_t t190 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t164, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t165, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t166, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ43
+  const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t167, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t168, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ43
+  const int32_t t192 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t167, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t166, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t168, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ43
+  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t167, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t166, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t168, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ43
+  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t169, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t164, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ43
+  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t169, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t167, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t164, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ43
+  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t165, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t170, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ43
+  s->q1 = mpo_step::to_format(t149, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t187, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t188, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t189, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t190, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t191, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t192, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t193, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t194, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t195, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t196, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 132; ++i) s->saturations[i] = 0;
 }
 
@@ -245,51 +240,51 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
   const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t80 = static_cast<int32_t>(598736896L);  // IQ20
   const int32_t t81 = (mpo_step::less_q(t80, 20, t15, 0) ? 1 : 0);  // IQ0
@@ -297,741 +292,743 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t93 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::mul_q(t103, 26, t103, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t105 = mpo_step::mul_q(t99, 26, t99, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t106 = mpo_step::mul_q(t95, 26, t95, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t107 = mpo_step::add_q(t105, 22, t106, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t108 = mpo_step::add_q(t104, 22, t107, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t109 = mpo_step::sqrt_q(t108, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t110 = mpo_step::clamp_q(t109, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t111 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
-  const int32_t t112 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
-  const int32_t t113 = mpo_step::atan2_q(t112, 26, t111, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t114 = mpo_step::div_q(t95, 26, t110, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t115 = mpo_step::asin_q(t114, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t116 = static_cast<int32_t>(723924455L);  // IQ26
-  const int32_t t117 = (mpo_step::less_q(t116, 26, t110, 25) ? 1 : 0);  // IQ0
-  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
-  const int32_t t119 = static_cast<int32_t>(592301827L);  // IQ26
-  const int32_t t120 = (mpo_step::less_q(t110, 25, t119, 26) ? 1 : 0);  // IQ0
-  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = ((t118 != 0 && t121 != 0) ? 1 : 0);  // IQ0
-  const int32_t t123 = ((t10 != 0 && t122 != 0) ? 1 : 0);  // IQ0
-  const int32_t t124 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t125 = (mpo_step::less_q(t115, 29, t124, 29) ? 1 : 0);  // IQ0
-  const int32_t t126 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t127 = (mpo_step::less_q(t126, 29, t115, 29) ? 1 : 0);  // IQ0
-  const int32_t t128 = ((t125 != 0 || t127 != 0) ? 1 : 0);  // IQ0
-  const int32_t t129 = ((t123 != 0 && t128 != 0) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t123 != 0, t113, 28, t77, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t131 = mpo_step::select_q(t123 != 0, t115, 29, t76, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::cos_q(t130, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::sin_q(t130, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::cos_q(t131, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::sin_q(t131, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t137 = mpo_step::mul_q(t28, 20, t136, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::mul_q(t27, 20, t138, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t140 = mpo_step::mul_q(t26, 20, t134, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t141 = mpo_step::add_q(t139, 20, t140, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t142 = mpo_step::add_q(t137, 20, t141, 19, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t143 = mpo_step::mul_q(t28, 20, t133, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t144 = mpo_step::mul_q(t27, 20, t132, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t145 = mpo_step::sub_q(t144, 20, t143, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t146 = mpo_step::atan2_q(t145, 19, t142, 18, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t147 = mpo_step::neg_q(t146, &s->unexpected_overflows);  // IQ28
-  const int32_t t148 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t149 = mpo_step::add_q(t147, 28, t148, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t150 = (mpo_step::less_q(t147, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t149, 26, t147, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t152 = mpo_step::sub_q(t151, 26, t148, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t153 = (mpo_step::less_q(t151, 26, t148, 27) ? 1 : 0);  // IQ0
-  const int32_t t154 = (t153 != 0 ? 0 : 1);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t154 != 0, t152, 27, t151, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t156 = mpo_step::clamp_q(t155, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t162 = mpo_step::add_q(t148, 27, t156, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t163 = (mpo_step::less_q(t156, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t164 = mpo_step::select_q(t163 != 0, t162, 26, t156, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t165 = mpo_step::sub_q(t164, 26, t148, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t166 = (mpo_step::less_q(t164, 26, t148, 27) ? 1 : 0);  // IQ0
+  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
+  const int32_t t107 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
+  const int32_t t108 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
+  const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t112 = static_cast<int32_t>(723924455L);  // IQ26
+  const int32_t t113 = (mpo_step::less_q(t112, 26, t106, 25) ? 1 : 0);  // IQ0
+  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
+  const int32_t t115 = static_cast<int32_t>(592301827L);  // IQ26
+  const int32_t t116 = (mpo_step::less_q(t106, 25, t115, 26) ? 1 : 0);  // IQ0
+  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
+  const int32_t t118 = ((t114 != 0 && t117 != 0) ? 1 : 0);  // IQ0
+  const int32_t t119 = ((t10 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t121 = (mpo_step::less_q(t111, 29, t120, 29) ? 1 : 0);  // IQ0
+  const int32_t t122 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
+  const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
+  const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t28, 20, t132, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t27, 20, t134, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t136 = mpo_step::mul_q(t26, 20, t130, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t137 = mpo_step::add_q(t135, 20, t136, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t138 = mpo_step::add_q(t133, 20, t137, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t139 = mpo_step::mul_q(t28, 20, t129, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t140 = mpo_step::mul_q(t27, 20, t128, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t141 = mpo_step::sub_q(t140, 20, t139, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t142 = mpo_step::atan2_q(t141, 19, t138, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::neg_q(t142, &s->unexpected_overflows);  // IQ28
+  const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
+  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
+  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
+  const int32_t t158 = mpo_step::add_q(t144, 27, t152, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t159 = (mpo_step::less_q(t152, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t160 = mpo_step::select_q(t159 != 0, t158, 26, t152, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t161 = mpo_step::sub_q(t160, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t162 = (mpo_step::less_q(t160, 26, t144, 27) ? 1 : 0);  // IQ0
+  const int32_t t163 = (t162 != 0 ? 0 : 1);  // IQ0
+  const int32_t t164 = mpo_step::select_q(t163 != 0, t161, 27, t160, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t165 = mpo_step::clamp_q(t164, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
+  const int32_t t166 = (mpo_step::less_q(t141, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t167 = (t166 != 0 ? 0 : 1);  // IQ0
-  const int32_t t168 = mpo_step::select_q(t167 != 0, t165, 27, t164, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t169 = mpo_step::clamp_q(t168, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ27
-  const int32_t t170 = (mpo_step::less_q(t145, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t171 = (t170 != 0 ? 0 : 1);  // IQ0
-  const int32_t t172 = (mpo_step::less_q(t16, 60, t145, 19) ? 1 : 0);  // IQ0
-  const int32_t t173 = (t172 != 0 ? 0 : 1);  // IQ0
-  const int32_t t174 = ((t171 != 0 && t173 != 0) ? 1 : 0);  // IQ0
-  const int32_t t175 = (mpo_step::less_q(t142, 18, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
-  const int32_t t177 = (mpo_step::less_q(t16, 60, t142, 18) ? 1 : 0);  // IQ0
-  const int32_t t178 = (t177 != 0 ? 0 : 1);  // IQ0
-  const int32_t t179 = ((t176 != 0 && t178 != 0) ? 1 : 0);  // IQ0
-  const int32_t t180 = ((t174 != 0 && t179 != 0) ? 1 : 0);  // IQ0
-  const int32_t t181 = (t180 != 0 ? 0 : 1);  // IQ0
-  const int32_t t182 = (t129 != 0 ? 0 : 1);  // IQ0
-  const int32_t t183 = ((t11 != 0 && t182 != 0) ? 1 : 0);  // IQ0
-  const int32_t t184 = ((t181 != 0 && t183 != 0) ? 1 : 0);  // IQ0
-  const int32_t t185 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t186 = mpo_step::mul_q(t14, 0, t185, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t187 = ((t89 != 0 || t184 != 0) ? 1 : 0);  // IQ0
-  const int32_t t188 = mpo_step::select_q(t89 != 0, t186, 27, t169, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t203 = mpo_step::select_q(t187 != 0, t188, 27, t78, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t204 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t205 = mpo_step::mul_q(t130, 28, t204, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t206 = mpo_step::mul_q(t131, 29, t204, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t207 = mpo_step::mul_q(t203, 27, t204, 30, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t208 = mpo_step::cos_q(t205, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t209 = mpo_step::sin_q(t205, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t210 = mpo_step::cos_q(t206, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t211 = mpo_step::sin_q(t206, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t212 = mpo_step::cos_q(t207, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t213 = mpo_step::sin_q(t207, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t214 = mpo_step::mul_q(t209, 29, t211, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t215 = mpo_step::mul_q(t213, 29, t214, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t216 = mpo_step::mul_q(t208, 29, t210, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t217 = mpo_step::mul_q(t212, 29, t216, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t218 = mpo_step::add_q(t215, 30, t217, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t219 = mpo_step::mul_q(t208, 29, t211, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t220 = mpo_step::mul_q(t213, 29, t219, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t221 = mpo_step::mul_q(t209, 29, t210, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t222 = mpo_step::mul_q(t212, 29, t221, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t223 = mpo_step::sub_q(t222, 29, t220, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t224 = mpo_step::mul_q(t213, 29, t221, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::mul_q(t212, 29, t219, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t226 = mpo_step::add_q(t224, 29, t225, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t227 = mpo_step::mul_q(t212, 29, t214, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t228 = mpo_step::mul_q(t213, 29, t216, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t229 = mpo_step::sub_q(t228, 29, t227, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t230 = mpo_step::clamp_q(t218, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t231 = mpo_step::clamp_q(t223, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t232 = mpo_step::clamp_q(t226, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t233 = mpo_step::clamp_q(t229, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t234 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
-  const int32_t t235 = mpo_step::mul_q(t111, 26, t111, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t236 = mpo_step::mul_q(t112, 26, t112, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t237 = mpo_step::mul_q(t234, 26, t234, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t238 = mpo_step::add_q(t236, 22, t237, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t239 = mpo_step::add_q(t235, 22, t238, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t240 = mpo_step::sqrt_q(t239, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t241 = mpo_step::clamp_q(t240, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ25
-  const int32_t t242 = mpo_step::div_q(t234, 26, t241, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t243 = mpo_step::div_q(t112, 26, t241, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t244 = mpo_step::div_q(t111, 26, t241, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t245 = mpo_step::mul_q(t27, 20, t244, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t246 = mpo_step::mul_q(t28, 20, t243, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t247 = mpo_step::sub_q(t246, 20, t245, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t248 = mpo_step::mul_q(t28, 20, t242, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t249 = mpo_step::mul_q(t26, 20, t244, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t250 = mpo_step::sub_q(t249, 20, t248, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t251 = mpo_step::mul_q(t26, 20, t243, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t252 = mpo_step::mul_q(t27, 20, t242, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t253 = mpo_step::sub_q(t252, 20, t251, 20, 19, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t254 = mpo_step::mul_q(t253, 19, t253, 19, 8, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t255 = mpo_step::mul_q(t250, 19, t250, 19, 8, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t256 = mpo_step::mul_q(t247, 19, t247, 19, 8, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t257 = mpo_step::add_q(t255, 8, t256, 8, 7, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ7
-  const int32_t t258 = mpo_step::add_q(t254, 8, t257, 7, 7, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ7
-  const int32_t t259 = mpo_step::sqrt_q(t258, 7, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t260 = mpo_step::clamp_q(t259, 18, 18, static_cast<int32_t>(1L), static_cast<int32_t>(726476215L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ18
-  const int32_t t261 = mpo_step::div_q(t247, 19, t260, 18, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t262 = mpo_step::div_q(t250, 19, t260, 18, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t263 = mpo_step::div_q(t253, 19, t260, 18, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t264 = mpo_step::mul_q(t243, 29, t263, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t265 = mpo_step::mul_q(t244, 29, t262, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t266 = mpo_step::sub_q(t265, 29, t264, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t267 = mpo_step::mul_q(t244, 29, t261, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t268 = mpo_step::mul_q(t242, 29, t263, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t269 = mpo_step::sub_q(t268, 29, t267, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t270 = mpo_step::mul_q(t242, 29, t262, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t271 = mpo_step::mul_q(t243, 29, t261, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t272 = mpo_step::sub_q(t271, 29, t270, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t273 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t274 = mpo_step::add_q(t262, 29, t266, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t275 = mpo_step::add_q(t244, 29, t274, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t276 = mpo_step::add_q(t273, 29, t275, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t277 = mpo_step::sub_q(t266, 28, t262, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t278 = mpo_step::sub_q(t277, 28, t244, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t279 = mpo_step::add_q(t273, 29, t278, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t280 = mpo_step::sub_q(t262, 29, t266, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t281 = mpo_step::sub_q(t280, 28, t244, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t282 = mpo_step::add_q(t273, 29, t281, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t283 = mpo_step::sub_q(t244, 29, t266, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t284 = mpo_step::sub_q(t283, 28, t262, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t285 = mpo_step::add_q(t273, 29, t284, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t286 = (mpo_step::less_q(t276, 27, t285, 27) ? 1 : 0);  // IQ0
-  const int32_t t287 = (t286 != 0 ? 0 : 1);  // IQ0
-  const int32_t t288 = (mpo_step::less_q(t276, 27, t282, 27) ? 1 : 0);  // IQ0
-  const int32_t t289 = (t288 != 0 ? 0 : 1);  // IQ0
-  const int32_t t290 = (mpo_step::less_q(t276, 27, t279, 27) ? 1 : 0);  // IQ0
-  const int32_t t291 = (t290 != 0 ? 0 : 1);  // IQ0
-  const int32_t t292 = ((t289 != 0 && t291 != 0) ? 1 : 0);  // IQ0
-  const int32_t t293 = ((t287 != 0 && t292 != 0) ? 1 : 0);  // IQ0
-  const int32_t t294 = (mpo_step::less_q(t279, 27, t285, 27) ? 1 : 0);  // IQ0
-  const int32_t t295 = (t294 != 0 ? 0 : 1);  // IQ0
-  const int32_t t296 = (mpo_step::less_q(t279, 27, t282, 27) ? 1 : 0);  // IQ0
-  const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
-  const int32_t t298 = ((t295 != 0 && t297 != 0) ? 1 : 0);  // IQ0
-  const int32_t t299 = (t293 != 0 ? 0 : 1);  // IQ0
-  const int32_t t300 = ((t298 != 0 && t299 != 0) ? 1 : 0);  // IQ0
-  const int32_t t301 = (mpo_step::less_q(t282, 27, t285, 27) ? 1 : 0);  // IQ0
-  const int32_t t302 = (t301 != 0 ? 0 : 1);  // IQ0
-  const int32_t t303 = ((t293 != 0 || t300 != 0) ? 1 : 0);  // IQ0
-  const int32_t t304 = (t303 != 0 ? 0 : 1);  // IQ0
-  const int32_t t305 = ((t302 != 0 && t304 != 0) ? 1 : 0);  // IQ0
-  const int32_t t306 = mpo_step::select_q(t305 != 0, t282, 27, t285, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t307 = mpo_step::select_q(t300 != 0, t279, 27, t306, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t308 = mpo_step::select_q(t293 != 0, t276, 27, t307, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t309 = mpo_step::clamp_q(t308, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ27
-  const int32_t t310 = mpo_step::sqrt_q(t309, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t311 = mpo_step::mul_q(t204, 30, t310, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t312 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t313 = mpo_step::mul_q(t311, 29, t312, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t314 = mpo_step::div_q(t273, 29, t313, 27, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t315 = mpo_step::sub_q(t243, 29, t263, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t317 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t315, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t318 = mpo_step::sub_q(t272, 28, t242, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t320 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t318, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t321 = mpo_step::sub_q(t261, 29, t269, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t323 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t321, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t324 = mpo_step::add_q(t261, 29, t269, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t326 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t324, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t327 = mpo_step::add_q(t242, 29, t272, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t329 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t327, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t330 = mpo_step::add_q(t243, 29, t263, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t332 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 30, t330, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t333 = mpo_step::select_q(t305 != 0, t320, 29, t323, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t334 = mpo_step::select_q(t300 != 0, t317, 29, t333, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t335 = mpo_step::select_q(t293 != 0, t311, 29, t334, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t336 = mpo_step::select_q(t305 != 0, t326, 29, t329, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t337 = mpo_step::select_q(t300 != 0, t311, 29, t336, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t338 = mpo_step::select_q(t293 != 0, t317, 29, t337, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t339 = mpo_step::select_q(t305 != 0, t311, 29, t332, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t340 = mpo_step::select_q(t300 != 0, t326, 29, t339, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t341 = mpo_step::select_q(t293 != 0, t320, 29, t340, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t342 = mpo_step::select_q(t305 != 0, t332, 29, t311, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t343 = mpo_step::select_q(t300 != 0, t329, 29, t342, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t344 = mpo_step::select_q(t293 != 0, t323, 29, t343, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t345 = mpo_step::select_q(t129 != 0, t335, 29, t230, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t346 = mpo_step::select_q(t129 != 0, t338, 29, t231, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t347 = mpo_step::select_q(t129 != 0, t341, 29, t232, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t129 != 0, t344, 29, t233, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t349 = ((t123 != 0 || t187 != 0) ? 1 : 0);  // IQ0
-  const int32_t t350 = mpo_step::select_q(t129 != 0, t11, 0, t349, 0, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t351 = mpo_step::mul_q(t29, 29, t345, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t352 = mpo_step::mul_q(t30, 29, t346, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t353 = mpo_step::add_q(t351, 29, t352, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t354 = mpo_step::mul_q(t31, 29, t347, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t355 = mpo_step::add_q(t353, 28, t354, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t356 = mpo_step::mul_q(t32, 29, t348, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t357 = mpo_step::add_q(t355, 28, t356, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t358 = (mpo_step::less_q(t357, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t359 = mpo_step::neg_q(t345, &s->unexpected_overflows);  // IQ29
-  const int32_t t360 = mpo_step::select_q(t358 != 0, t359, 29, t345, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t361 = mpo_step::select_q(t350 != 0, t360, 29, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t362 = mpo_step::neg_q(t346, &s->unexpected_overflows);  // IQ29
-  const int32_t t363 = mpo_step::select_q(t358 != 0, t362, 29, t346, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t364 = mpo_step::select_q(t350 != 0, t363, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t365 = mpo_step::neg_q(t347, &s->unexpected_overflows);  // IQ29
-  const int32_t t366 = mpo_step::select_q(t358 != 0, t365, 29, t347, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t367 = mpo_step::select_q(t350 != 0, t366, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t368 = mpo_step::neg_q(t348, &s->unexpected_overflows);  // IQ29
-  const int32_t t369 = mpo_step::select_q(t358 != 0, t368, 29, t348, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t350 != 0, t369, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t371 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t372 = mpo_step::select_q(t9 != 0, t18, 24, t371, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t373 = mpo_step::clamp_q(t372, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ24
-  const int32_t t374 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t375 = mpo_step::select_q(t9 != 0, t19, 24, t374, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t376 = mpo_step::clamp_q(t375, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ24
-  const int32_t t377 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t378 = mpo_step::select_q(t9 != 0, t20, 24, t377, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t379 = mpo_step::clamp_q(t378, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ24
-  const int32_t t380 = static_cast<int32_t>(962073636L);  // IQ39
-  const int32_t t381 = static_cast<int32_t>(1029826204L);  // IQ60
-  const int32_t t382 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t383 = mpo_step::mul_q(t373, 24, t373, 24, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t384 = mpo_step::mul_q(t376, 24, t376, 24, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t385 = mpo_step::mul_q(t379, 24, t379, 24, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t386 = mpo_step::add_q(t383, 18, t384, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t387 = mpo_step::add_q(t385, 18, t386, 17, 16, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t388 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t389 = mpo_step::mul_q(t387, 16, t388, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t390 = mpo_step::sub_q(t382, 60, t389, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t391 = mpo_step::mul_q(t387, 16, t390, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t392 = mpo_step::sub_q(t381, 60, t391, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t393 = mpo_step::mul_q(t387, 16, t392, 60, 46, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ46
-  const int32_t t394 = mpo_step::sub_q(t380, 39, t393, 46, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t395 = mpo_step::mul_q(t30, 29, t394, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t396 = mpo_step::mul_q(t373, 24, t395, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t397 = mpo_step::mul_q(t31, 29, t394, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t398 = mpo_step::mul_q(t376, 24, t397, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t399 = mpo_step::mul_q(t32, 29, t394, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t400 = mpo_step::mul_q(t379, 24, t399, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t401 = static_cast<int32_t>(862018840L);  // IQ49
-  const int32_t t402 = static_cast<int32_t>(450549L);  // IQ60
-  const int32_t t403 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t404 = mpo_step::mul_q(t387, 16, t403, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t405 = mpo_step::sub_q(t402, 60, t404, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t406 = mpo_step::mul_q(t387, 16, t405, 60, 57, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ57
-  const int32_t t407 = mpo_step::sub_q(t401, 49, t406, 57, 49, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ49
-  const int32_t t408 = mpo_step::mul_q(t387, 16, t407, 49, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t409 = mpo_step::sub_q(t273, 29, t408, 35, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t410 = mpo_step::mul_q(t29, 29, t409, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t411 = mpo_step::add_q(t396, 33, t398, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t412 = mpo_step::add_q(t400, 33, t411, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t413 = mpo_step::sub_q(t412, 31, t410, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t414 = mpo_step::neg_q(t413, &s->unexpected_overflows);  // IQ29
-  const int32_t t415 = mpo_step::mul_q(t29, 29, t394, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t416 = mpo_step::mul_q(t373, 24, t415, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t417 = mpo_step::mul_q(t379, 24, t397, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t418 = mpo_step::mul_q(t376, 24, t399, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t419 = mpo_step::mul_q(t30, 29, t409, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t420 = mpo_step::add_q(t416, 33, t417, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t421 = mpo_step::sub_q(t420, 32, t418, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t422 = mpo_step::add_q(t419, 29, t421, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t423 = mpo_step::mul_q(t376, 24, t415, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t424 = mpo_step::mul_q(t379, 24, t395, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t425 = mpo_step::mul_q(t373, 24, t399, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t426 = mpo_step::mul_q(t31, 29, t409, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t427 = mpo_step::sub_q(t423, 33, t424, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t428 = mpo_step::add_q(t425, 33, t427, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t429 = mpo_step::add_q(t426, 29, t428, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t430 = mpo_step::mul_q(t379, 24, t415, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t431 = mpo_step::mul_q(t376, 24, t395, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t432 = mpo_step::mul_q(t373, 24, t397, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t433 = mpo_step::mul_q(t32, 29, t409, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t434 = mpo_step::add_q(t430, 33, t431, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t435 = mpo_step::sub_q(t434, 32, t432, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t436 = mpo_step::add_q(t433, 29, t435, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t437 = mpo_step::mul_q(t373, 24, t394, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t438 = mpo_step::neg_q(t437, &s->unexpected_overflows);  // IQ33
-  const int32_t t439 = mpo_step::mul_q(t376, 24, t394, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t440 = mpo_step::neg_q(t439, &s->unexpected_overflows);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t379, 24, t394, 39, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t442 = mpo_step::neg_q(t441, &s->unexpected_overflows);  // IQ33
-  const int32_t t443 = mpo_step::mul_q(t30, 29, t380, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t444 = mpo_step::neg_q(t443, &s->unexpected_overflows);  // IQ39
-  const int32_t t445 = mpo_step::mul_q(t31, 29, t380, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t446 = mpo_step::neg_q(t445, &s->unexpected_overflows);  // IQ39
-  const int32_t t447 = mpo_step::mul_q(t32, 29, t380, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t448 = mpo_step::neg_q(t447, &s->unexpected_overflows);  // IQ39
-  const int32_t t449 = mpo_step::mul_q(t29, 29, t380, 39, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t450 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ43
-  const int32_t t451 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ43
-  const int32_t t452 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ43
-  const int32_t t453 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ43
-  const int32_t t454 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ43
-  const int32_t t455 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ43
-  const int32_t t456 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ43
-  const int32_t t457 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ43
-  const int32_t t458 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ43
-  const int32_t t459 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ43
-  const int32_t t460 = static_cast<int32_t>(618475291L);  // IQ38
-  const int32_t t461 = mpo_step::add_q(t450, 43, t460, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t462 = mpo_step::select_q(t350 != 0, t461, 38, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t463 = mpo_step::select_q(t350 != 0, t451, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t464 = mpo_step::select_q(t350 != 0, t452, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t465 = mpo_step::select_q(t350 != 0, t453, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t466 = mpo_step::add_q(t454, 43, t460, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t467 = mpo_step::select_q(t350 != 0, t466, 38, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t468 = mpo_step::select_q(t350 != 0, t455, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t469 = mpo_step::select_q(t350 != 0, t456, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t470 = mpo_step::add_q(t457, 43, t460, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t471 = mpo_step::select_q(t350 != 0, t470, 38, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t472 = mpo_step::select_q(t350 != 0, t458, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t473 = mpo_step::add_q(t459, 43, t460, 38, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t474 = mpo_step::select_q(t350 != 0, t473, 38, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t475 = mpo_step::clamp_q(t462, 29, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ29
-  const int32_t t476 = mpo_step::sqrt_q(t475, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t477 = mpo_step::div_q(t273, 29, t476, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t479 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ39
-  const int32_t t481 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ39
-  const int32_t t483 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ39
-  const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t467, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t479, 39, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t486 = mpo_step::sqrt_q(t485, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t487 = mpo_step::div_q(t273, 29, t486, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t468, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t481, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t488, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ39
-  const int32_t t491 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t469, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t483, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t491, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ39
-  const int32_t t495 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t471, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t481, 39, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t490, 39, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t496 = mpo_step::sqrt_q(t495, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t497 = mpo_step::div_q(t273, 29, t496, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t498 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t472, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t483, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t493, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t498, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ39
-  const int32_t t502 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t474, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t483, 39, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t493, 39, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t500, 39, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ29
-  const int32_t t503 = mpo_step::sqrt_q(t502, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t504 = mpo_step::div_q(t273, 29, t503, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t505 = mpo_step::select_q(t350 != 0, t450, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t506 = mpo_step::select_q(t350 != 0, t454, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t507 = mpo_step::select_q(t350 != 0, t457, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t508 = mpo_step::select_q(t350 != 0, t459, 43, t16, 60, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 25, t505, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ39
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t463, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t510, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t511, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ39
-  const int32_t t514 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t464, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t510, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t513, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t516 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t514, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ39
-  const int32_t t517 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t465, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t510, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t513, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t516, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t517, 43, 68, mpo_fixed::half_up_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ38
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ39
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t506, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t520, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t521, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ39
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t468, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t520, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t523, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t524, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ39
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t469, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t520, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t523, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t526, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t527, 43, 68, mpo_fixed::half_up_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ38
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ39
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t468, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t530, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t531, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ39
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t507, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t530, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t533, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t534, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ39
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t472, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t530, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t533, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t536, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t537, 43, 68, mpo_fixed::half_up_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ38
-  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 43, t477, 25, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ39
-  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t469, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t540, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t541, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ39
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t472, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t540, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t543, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t544, 43, 68, mpo_fixed::half_up_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ39
-  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t508, 43, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t540, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t543, 39, 72, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t546, 39, 72, mpo_fixed::half_up_rounding), 72, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t547, 43, 68, mpo_fixed::half_up_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ38
-  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t519, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ34
-  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t516, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t551, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t552, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ34
-  const int32_t t555 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t513, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t554, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t551, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t555, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ34
-  const int32_t t558 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t510, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t557, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t554, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t551, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 25, t558, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ34
-  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t529, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ34
-  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t526, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t562, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t563, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ34
-  const int32_t t566 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t523, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t565, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t562, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t566, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ34
-  const int32_t t569 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t520, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t568, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t565, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t562, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 25, t569, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ34
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t539, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ34
-  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t536, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t573, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t574, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ34
-  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t533, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t576, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t573, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t577, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ34
-  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t530, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t579, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t576, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t573, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 25, t580, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ34
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 25, t549, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ34
-  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t546, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t500, 39, t584, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 25, t585, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ34
-  const int32_t t588 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t543, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t490, 39, t587, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t493, 39, t584, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t588, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ34
-  const int32_t t591 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t540, 39, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t479, 39, t590, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t481, 39, t587, 34, 68, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t483, 39, t584, 34, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 25, t591, 38, 63, mpo_fixed::half_up_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ34
-  const int32_t t594 = mpo_step::sub_q(t273, 29, t560, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t595 = mpo_step::neg_q(t557, &s->unexpected_overflows);  // IQ34
-  const int32_t t596 = mpo_step::neg_q(t554, &s->unexpected_overflows);  // IQ34
-  const int32_t t597 = mpo_step::neg_q(t551, &s->unexpected_overflows);  // IQ34
-  const int32_t t598 = mpo_step::neg_q(t571, &s->unexpected_overflows);  // IQ34
-  const int32_t t599 = mpo_step::sub_q(t273, 29, t568, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t600 = mpo_step::neg_q(t565, &s->unexpected_overflows);  // IQ34
-  const int32_t t601 = mpo_step::neg_q(t562, &s->unexpected_overflows);  // IQ34
-  const int32_t t602 = mpo_step::neg_q(t582, &s->unexpected_overflows);  // IQ34
-  const int32_t t603 = mpo_step::neg_q(t579, &s->unexpected_overflows);  // IQ34
-  const int32_t t604 = mpo_step::sub_q(t273, 29, t576, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t605 = mpo_step::neg_q(t573, &s->unexpected_overflows);  // IQ34
-  const int32_t t606 = mpo_step::neg_q(t593, &s->unexpected_overflows);  // IQ34
-  const int32_t t607 = mpo_step::neg_q(t590, &s->unexpected_overflows);  // IQ34
-  const int32_t t608 = mpo_step::neg_q(t587, &s->unexpected_overflows);  // IQ34
-  const int32_t t609 = mpo_step::sub_q(t273, 29, t584, 34, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 43, t594, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t451, 43, t595, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 43, t596, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 43, t597, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ43
-  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t594, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 43, t595, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t596, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t597, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ43
-  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t594, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t595, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 43, t596, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t597, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ43
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t594, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t595, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t596, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 43, t597, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ43
-  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 43, t598, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t451, 43, t599, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 43, t600, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 43, t601, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ43
-  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t598, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 43, t599, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t600, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t601, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ43
-  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t598, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t599, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 43, t600, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t601, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ43
-  const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t598, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t599, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t600, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 43, t601, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ43
-  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 43, t602, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t451, 43, t603, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 43, t604, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 43, t605, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ43
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t602, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 43, t603, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t604, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t605, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ43
-  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t602, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t603, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 43, t604, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t605, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ43
-  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t602, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t603, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t604, 29, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 43, t605, 34, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ43
-  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 43, t606, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t451, 43, t607, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t452, 43, t608, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t453, 43, t609, 29, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[79]);  // IQ43
-  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t606, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t454, 43, t607, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t608, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t609, 29, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[80]);  // IQ43
-  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t606, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t455, 43, t607, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t457, 43, t608, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t609, 29, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[81]);  // IQ43
-  const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t606, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t456, 43, t607, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t458, 43, t608, 34, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 43, t609, 29, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[82]);  // IQ43
-  const int32_t t642 = mpo_step::mul_q(t460, 38, t560, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t643 = mpo_step::mul_q(t460, 38, t557, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t644 = mpo_step::mul_q(t460, 38, t554, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t645 = mpo_step::mul_q(t460, 38, t551, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t646 = mpo_step::mul_q(t460, 38, t571, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t647 = mpo_step::mul_q(t460, 38, t568, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t648 = mpo_step::mul_q(t460, 38, t565, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t649 = mpo_step::mul_q(t460, 38, t562, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t650 = mpo_step::mul_q(t460, 38, t582, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t651 = mpo_step::mul_q(t460, 38, t579, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t652 = mpo_step::mul_q(t460, 38, t576, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t653 = mpo_step::mul_q(t460, 38, t573, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t654 = mpo_step::mul_q(t460, 38, t593, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t655 = mpo_step::mul_q(t460, 38, t590, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t656 = mpo_step::mul_q(t460, 38, t587, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t657 = mpo_step::mul_q(t460, 38, t584, 34, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 29, t626, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 34, t627, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t596, 34, t628, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t597, 34, t629, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[83]);  // IQ43
-  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 34, t642, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t557, 34, t643, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t554, 34, t644, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t551, 34, t645, 43, 75, mpo_fixed::half_up_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[84]);  // IQ45
-  const int32_t t662 = mpo_step::add_q(t659, 43, t661, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t663 = mpo_step::clamp_q(t662, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[85]);  // IQ43
-  const int32_t t665 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 34, t626, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t599, 29, t627, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t600, 34, t628, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 34, t629, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[86]);  // IQ43
-  const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 34, t642, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t568, 34, t643, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t565, 34, t644, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t562, 34, t645, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[87]);  // IQ45
-  const int32_t t668 = mpo_step::add_q(t665, 43, t667, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t669 = mpo_step::clamp_q(t668, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[88]);  // IQ43
-  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t602, 34, t626, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t603, 34, t627, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 29, t628, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t605, 34, t629, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[89]);  // IQ43
-  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 34, t642, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t579, 34, t643, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 34, t644, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 34, t645, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[90]);  // IQ45
-  const int32_t t674 = mpo_step::add_q(t671, 43, t673, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t675 = mpo_step::clamp_q(t674, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[91]);  // IQ43
-  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 34, t626, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 34, t627, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t608, 34, t628, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 29, t629, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[92]);  // IQ43
-  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 34, t642, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 34, t643, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 34, t644, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 34, t645, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[93]);  // IQ45
-  const int32_t t680 = mpo_step::add_q(t677, 43, t679, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t681 = mpo_step::clamp_q(t680, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[94]);  // IQ43
-  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 34, t630, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t599, 29, t631, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t600, 34, t632, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 34, t633, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[95]);  // IQ43
-  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 34, t646, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t568, 34, t647, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t565, 34, t648, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t562, 34, t649, 43, 75, mpo_fixed::half_up_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[96]);  // IQ45
-  const int32_t t686 = mpo_step::add_q(t683, 43, t685, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t687 = mpo_step::clamp_q(t686, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[97]);  // IQ43
-  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t602, 34, t630, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t603, 34, t631, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 29, t632, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t605, 34, t633, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[98]);  // IQ43
-  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 34, t646, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t579, 34, t647, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 34, t648, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 34, t649, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[99]);  // IQ45
-  const int32_t t692 = mpo_step::add_q(t689, 43, t691, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t693 = mpo_step::clamp_q(t692, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[100]);  // IQ43
-  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 34, t630, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 34, t631, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t608, 34, t632, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 29, t633, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[101]);  // IQ43
-  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 34, t646, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 34, t647, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 34, t648, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 34, t649, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[102]);  // IQ45
-  const int32_t t698 = mpo_step::add_q(t695, 43, t697, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t699 = mpo_step::clamp_q(t698, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[103]);  // IQ43
-  const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t602, 34, t634, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t603, 34, t635, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 29, t636, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t605, 34, t637, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[104]);  // IQ43
-  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 34, t650, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t579, 34, t651, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 34, t652, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 34, t653, 43, 75, mpo_fixed::half_up_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[105]);  // IQ45
-  const int32_t t704 = mpo_step::add_q(t701, 43, t703, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t705 = mpo_step::clamp_q(t704, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[106]);  // IQ43
-  const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 34, t634, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 34, t635, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t608, 34, t636, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 29, t637, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[107]);  // IQ43
-  const int32_t t709 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 34, t650, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 34, t651, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 34, t652, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 34, t653, 43, 75, mpo_fixed::half_up_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[108]);  // IQ45
-  const int32_t t710 = mpo_step::add_q(t707, 43, t709, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t711 = mpo_step::clamp_q(t710, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[109]);  // IQ43
-  const int32_t t713 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 34, t638, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 34, t639, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t608, 34, t640, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 29, t641, 43, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[110]);  // IQ43
-  const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 34, t654, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 34, t655, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 34, t656, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 34, t657, 43, 75, mpo_fixed::half_up_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[111]);  // IQ45
-  const int32_t t716 = mpo_step::add_q(t713, 43, t715, 45, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t717 = mpo_step::clamp_q(t716, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_up_rounding, &s->saturations[112]);  // IQ43
-  const int32_t t718 = mpo_step::sub_q(t409, 29, t273, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t719 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t720 = mpo_step::mul_q(t444, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t721 = mpo_step::mul_q(t446, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t722 = mpo_step::mul_q(t448, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t723 = mpo_step::mul_q(t449, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t724 = mpo_step::mul_q(t445, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t725 = mpo_step::mul_q(t447, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t726 = mpo_step::mul_q(t443, 39, t719, 36, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t727 = mpo_step::dot_finish(mpo_step::dot_term(t663, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t681, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t728 = mpo_step::dot_finish(mpo_step::dot_term(t669, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t687, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t699, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t729 = mpo_step::dot_finish(mpo_step::dot_term(t675, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t705, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t711, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t730 = mpo_step::dot_finish(mpo_step::dot_term(t681, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t699, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t711, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t717, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t731 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t663, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t669, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t681, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t732 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t687, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t699, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t733 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t705, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t711, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t734 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t681, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t699, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t711, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t717, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t735 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t663, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t675, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t681, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t736 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t687, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t693, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t699, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t737 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t705, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t711, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t738 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t681, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t699, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t711, 43, t718, 35, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t717, 43, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t739 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t663, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t681, 43, t718, 35, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t669, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t687, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t699, 43, t718, 35, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t675, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t693, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t705, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t711, 43, t718, 35, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t681, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t699, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t711, 43, 75, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t717, 43, t718, 35, 75, mpo_fixed::half_up_rounding), 75, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t743 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t663, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t663, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t663, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t718, 35, t727, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t669, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t669, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t728, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t675, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t675, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t729, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t681, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t681, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t730, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 45, t720, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 45, t721, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t722, 45, t722, 45, 72, mpo_fixed::half_up_rounding), 72, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t744 = static_cast<int32_t>(730297255L);  // IQ43
-  const int32_t t745 = (mpo_step::less_q(t744, 43, t743, 42) ? 1 : 0);  // IQ0
-  const int32_t t746 = static_cast<int32_t>(650276424L);  // IQ42
-  const int32_t t747 = (mpo_step::less_q(t746, 42, t743, 42) ? 1 : 0);  // IQ0
-  const int32_t t748 = mpo_step::select_q(t747 != 0, t746, 42, t743, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t749 = (mpo_step::less_q(t748, 42, t744, 43) ? 1 : 0);  // IQ0
-  const int32_t t750 = mpo_step::select_q(t749 != 0, t744, 43, t748, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t751 = mpo_step::div_q(t744, 43, t750, 42, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t752 = mpo_step::sqrt_q(t751, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t753 = mpo_step::select_q(t745 != 0, t752, 29, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t687, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t669, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t669, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t731, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t687, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t687, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t718, 35, t732, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t693, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t693, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t733, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t699, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t699, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t734, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 45, t723, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t722, 45, t722, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t724, 45, t724, 45, 72, mpo_fixed::half_up_rounding), 72, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t755 = (mpo_step::less_q(t744, 43, t754, 42) ? 1 : 0);  // IQ0
-  const int32_t t756 = (mpo_step::less_q(t746, 42, t754, 42) ? 1 : 0);  // IQ0
-  const int32_t t757 = mpo_step::select_q(t756 != 0, t746, 42, t754, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t758 = (mpo_step::less_q(t757, 42, t744, 43) ? 1 : 0);  // IQ0
-  const int32_t t759 = mpo_step::select_q(t758 != 0, t744, 43, t757, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t760 = mpo_step::div_q(t744, 43, t759, 42, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t761 = mpo_step::sqrt_q(t760, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t762 = mpo_step::select_q(t755 != 0, t761, 29, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t705, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t675, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t675, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t735, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t693, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t693, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t736, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t705, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t705, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t718, 35, t737, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t711, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t711, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t738, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t725, 45, t725, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 45, t723, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t720, 45, t720, 45, 72, mpo_fixed::half_up_rounding), 72, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t764 = (mpo_step::less_q(t744, 43, t763, 42) ? 1 : 0);  // IQ0
-  const int32_t t765 = (mpo_step::less_q(t746, 42, t763, 42) ? 1 : 0);  // IQ0
-  const int32_t t766 = mpo_step::select_q(t765 != 0, t746, 42, t763, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t767 = (mpo_step::less_q(t766, 42, t744, 43) ? 1 : 0);  // IQ0
-  const int32_t t768 = mpo_step::select_q(t767 != 0, t744, 43, t766, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t769 = mpo_step::div_q(t744, 43, t768, 42, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t770 = mpo_step::sqrt_q(t769, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t771 = mpo_step::select_q(t764 != 0, t770, 29, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t772 = mpo_step::dot_finish(mpo_step::dot_term(t273, 29, t717, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t681, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t681, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t739, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t699, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t699, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t740, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t711, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t711, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t741, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t717, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t717, 43, t718, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t718, 35, t742, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 45, t721, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t726, 45, t726, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t723, 45, t723, 45, 72, mpo_fixed::half_up_rounding), 72, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t773 = (mpo_step::less_q(t744, 43, t772, 42) ? 1 : 0);  // IQ0
-  const int32_t t774 = (mpo_step::less_q(t746, 42, t772, 42) ? 1 : 0);  // IQ0
-  const int32_t t775 = mpo_step::select_q(t774 != 0, t746, 42, t772, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t776 = (mpo_step::less_q(t775, 42, t744, 43) ? 1 : 0);  // IQ0
-  const int32_t t777 = mpo_step::select_q(t776 != 0, t744, 43, t775, 42, 42, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t778 = mpo_step::div_q(t744, 43, t777, 42, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t779 = mpo_step::sqrt_q(t778, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t780 = mpo_step::select_q(t773 != 0, t779, 29, t273, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t781 = mpo_step::mul_q(t663, 43, t753, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t782 = mpo_step::mul_q(t669, 43, t753, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t783 = mpo_step::mul_q(t675, 43, t753, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t784 = mpo_step::mul_q(t681, 43, t753, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t785 = mpo_step::mul_q(t669, 43, t762, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t786 = mpo_step::mul_q(t687, 43, t762, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t787 = mpo_step::mul_q(t693, 43, t762, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t788 = mpo_step::mul_q(t699, 43, t762, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t789 = mpo_step::mul_q(t675, 43, t771, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t790 = mpo_step::mul_q(t693, 43, t771, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t791 = mpo_step::mul_q(t705, 43, t771, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t792 = mpo_step::mul_q(t711, 43, t771, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t793 = mpo_step::mul_q(t681, 43, t780, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t794 = mpo_step::mul_q(t699, 43, t780, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t795 = mpo_step::mul_q(t711, 43, t780, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t796 = mpo_step::mul_q(t717, 43, t780, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t797 = mpo_step::mul_q(t718, 35, t753, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t798 = mpo_step::mul_q(t438, 33, t753, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t799 = mpo_step::mul_q(t440, 33, t753, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t800 = mpo_step::mul_q(t442, 33, t753, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t801 = mpo_step::mul_q(t437, 33, t762, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t802 = mpo_step::mul_q(t718, 35, t762, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t803 = mpo_step::mul_q(t441, 33, t762, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t804 = mpo_step::mul_q(t440, 33, t762, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t805 = mpo_step::mul_q(t439, 33, t771, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t806 = mpo_step::mul_q(t442, 33, t771, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t807 = mpo_step::mul_q(t718, 35, t771, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t808 = mpo_step::mul_q(t437, 33, t771, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t809 = mpo_step::mul_q(t441, 33, t780, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t810 = mpo_step::mul_q(t439, 33, t780, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t811 = mpo_step::mul_q(t438, 33, t780, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t812 = mpo_step::mul_q(t718, 35, t780, 29, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t813 = mpo_step::mul_q(t727, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t814 = mpo_step::mul_q(t728, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t815 = mpo_step::mul_q(t729, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t816 = mpo_step::mul_q(t730, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t817 = mpo_step::mul_q(t731, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t818 = mpo_step::mul_q(t732, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t819 = mpo_step::mul_q(t733, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t820 = mpo_step::mul_q(t734, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t821 = mpo_step::mul_q(t735, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t822 = mpo_step::mul_q(t736, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t823 = mpo_step::mul_q(t737, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t824 = mpo_step::mul_q(t738, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t825 = mpo_step::mul_q(t739, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t826 = mpo_step::mul_q(t740, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t827 = mpo_step::mul_q(t741, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t828 = mpo_step::mul_q(t742, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t829 = mpo_step::mul_q(t720, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t830 = mpo_step::mul_q(t721, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t831 = mpo_step::mul_q(t722, 45, t753, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t832 = mpo_step::mul_q(t723, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t833 = mpo_step::mul_q(t722, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t834 = mpo_step::mul_q(t724, 45, t762, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t835 = mpo_step::mul_q(t725, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t836 = mpo_step::mul_q(t723, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t837 = mpo_step::mul_q(t720, 45, t771, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t838 = mpo_step::mul_q(t721, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t839 = mpo_step::mul_q(t726, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t840 = mpo_step::mul_q(t723, 45, t780, 29, 45, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t842 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t753, 29, t781, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t781, 43, t797, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t781, 43, t797, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t797, 35, t813, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t782, 43, t798, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t782, 43, t798, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t798, 33, t814, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t783, 43, t799, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t783, 43, t799, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t799, 33, t815, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t784, 43, t800, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t784, 43, t800, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t800, 33, t816, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 45, t829, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 45, t830, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 45, t831, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[113]);  // IQ43
-  const int32_t t844 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t762, 29, t782, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t785, 43, t797, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t781, 43, t801, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t801, 33, t813, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t786, 43, t798, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t782, 43, t802, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t802, 35, t814, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t787, 43, t799, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t783, 43, t803, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t803, 33, t815, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t788, 43, t800, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t784, 43, t804, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t804, 33, t816, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 45, t832, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 45, t833, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 45, t834, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[114]);  // IQ43
-  const int32_t t846 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t771, 29, t783, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t789, 43, t797, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t781, 43, t805, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t805, 33, t813, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t790, 43, t798, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t782, 43, t806, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 33, t814, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t791, 43, t799, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t783, 43, t807, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 35, t815, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t792, 43, t800, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t784, 43, t808, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 33, t816, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 45, t835, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 45, t836, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 45, t837, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[115]);  // IQ43
-  const int32_t t848 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t780, 29, t784, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t793, 43, t797, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t781, 43, t809, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 33, t813, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t794, 43, t798, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t782, 43, t810, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 33, t814, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t795, 43, t799, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t783, 43, t811, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 33, t815, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t796, 43, t800, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t784, 43, t812, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 35, t816, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 45, t838, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 45, t839, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 45, t840, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[116]);  // IQ43
-  const int32_t t850 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t762, 29, t786, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t785, 43, t801, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t785, 43, t801, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t801, 33, t817, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t786, 43, t802, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t786, 43, t802, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t802, 35, t818, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t787, 43, t803, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t787, 43, t803, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t803, 33, t819, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t788, 43, t804, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t788, 43, t804, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t804, 33, t820, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 45, t832, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 45, t833, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 45, t834, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[117]);  // IQ43
-  const int32_t t852 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t771, 29, t787, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t789, 43, t801, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t785, 43, t805, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t805, 33, t817, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t790, 43, t802, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t786, 43, t806, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 33, t818, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t791, 43, t803, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t787, 43, t807, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 35, t819, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t792, 43, t804, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t788, 43, t808, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 33, t820, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 45, t835, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 45, t836, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 45, t837, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[118]);  // IQ43
-  const int32_t t854 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t780, 29, t788, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t793, 43, t801, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t785, 43, t809, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 33, t817, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t794, 43, t802, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t786, 43, t810, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 33, t818, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t795, 43, t803, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t787, 43, t811, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 33, t819, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t796, 43, t804, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t788, 43, t812, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 35, t820, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 45, t838, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 45, t839, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 45, t840, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[119]);  // IQ43
-  const int32_t t856 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t771, 29, t791, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t789, 43, t805, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t789, 43, t805, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t805, 33, t821, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t790, 43, t806, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t790, 43, t806, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 33, t822, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t791, 43, t807, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t791, 43, t807, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 35, t823, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t792, 43, t808, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t792, 43, t808, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 33, t824, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 45, t835, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 45, t836, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 45, t837, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[120]);  // IQ43
-  const int32_t t858 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t780, 29, t792, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t793, 43, t805, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t789, 43, t809, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 33, t821, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t794, 43, t806, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t790, 43, t810, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 33, t822, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t795, 43, t807, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t791, 43, t811, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 33, t823, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t796, 43, t808, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t792, 43, t812, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 35, t824, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 45, t838, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 45, t839, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 45, t840, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[121]);  // IQ43
-  const int32_t t860 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t780, 29, t796, 43, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t793, 43, t809, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t793, 43, t809, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 33, t825, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t794, 43, t810, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t794, 43, t810, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 33, t826, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t795, 43, t811, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t795, 43, t811, 33, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 33, t827, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t796, 43, t812, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t796, 43, t812, 35, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 35, t828, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 45, t838, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 45, t839, 45, 72, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 45, t840, 45, 72, mpo_fixed::half_up_rounding), 72, 43, static_cast<int32_t>(19792L), static_cast<int32_t>(730297255L), mpo_fixed::half_up_rounding, &s->saturations[122]);  // IQ43
-  const int32_t t861 = mpo_step::dot_finish(mpo_step::dot_term(t409, 29, t560, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t571, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t582, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t593, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t862 = mpo_step::dot_finish(mpo_step::dot_term(t409, 29, t557, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t568, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t579, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t590, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t863 = mpo_step::dot_finish(mpo_step::dot_term(t409, 29, t554, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t565, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t576, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t587, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t864 = mpo_step::dot_finish(mpo_step::dot_term(t409, 29, t551, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t562, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t573, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t584, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t865 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t560, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t571, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t582, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t593, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t866 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t557, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t568, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t579, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t590, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t867 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t554, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t565, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t576, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t587, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t868 = mpo_step::dot_finish(mpo_step::dot_term(t437, 33, t551, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t562, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t441, 33, t573, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t440, 33, t584, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t869 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t560, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t571, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t582, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t593, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t870 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t557, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t568, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t579, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t590, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t871 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t554, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t565, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t576, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t587, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t872 = mpo_step::dot_finish(mpo_step::dot_term(t439, 33, t551, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t442, 33, t562, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t573, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t437, 33, t584, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t873 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t560, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t571, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t582, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t593, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t874 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t557, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t568, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t579, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t590, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t875 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t554, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t565, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t576, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t587, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t876 = mpo_step::dot_finish(mpo_step::dot_term(t441, 33, t551, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t439, 33, t562, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t438, 33, t573, 34, 63, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t409, 29, t584, 34, 63, mpo_fixed::half_up_rounding), 63, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t877 = mpo_step::sub_q(t361, 29, t29, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t878 = mpo_step::select_q(t350 != 0, t877, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t879 = mpo_step::sub_q(t364, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t880 = mpo_step::select_q(t350 != 0, t879, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t881 = mpo_step::sub_q(t367, 29, t31, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t882 = mpo_step::select_q(t350 != 0, t881, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t883 = mpo_step::sub_q(t370, 29, t32, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t884 = mpo_step::select_q(t350 != 0, t883, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t886 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t414, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 34, t878, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 34, t880, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 34, t882, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 34, t884, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_up_rounding, &s->saturations[123]);  // IQ29
-  const int32_t t888 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t422, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 34, t878, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t866, 34, t880, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t867, 34, t882, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t868, 34, t884, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_up_rounding, &s->saturations[124]);  // IQ29
-  const int32_t t890 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t429, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t869, 34, t878, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t870, 34, t880, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t871, 34, t882, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t872, 34, t884, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_up_rounding, &s->saturations[125]);  // IQ29
-  const int32_t t892 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t273, 29, t436, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t873, 34, t878, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t874, 34, t880, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t875, 34, t882, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t876, 34, t884, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_up_rounding, &s->saturations[126]);  // IQ29
-  const int32_t t893 = mpo_step::mul_q(t886, 29, t886, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t894 = mpo_step::mul_q(t888, 29, t888, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t895 = mpo_step::add_q(t893, 28, t894, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t896 = mpo_step::mul_q(t890, 29, t890, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t897 = mpo_step::add_q(t895, 27, t896, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t898 = mpo_step::mul_q(t892, 29, t892, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t899 = mpo_step::add_q(t897, 26, t898, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t900 = mpo_step::clamp_q(t899, 26, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[127]);  // IQ27
-  const int32_t t901 = mpo_step::sqrt_q(t900, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t902 = mpo_step::div_q(t273, 29, t901, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t904 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t886, 29, t902, 28, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t906 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t888, 29, t902, 28, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[129]);  // IQ29
-  const int32_t t908 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t890, 29, t902, 28, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[130]);  // IQ29
-  const int32_t t910 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t892, 29, t902, 28, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[131]);  // IQ29
-  const int32_t t911 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t904;
-  out->attitude[1] = t906;
-  out->attitude[2] = t908;
-  out->attitude[3] = t910;
-  flags[0] = t911;
-  flags[1] = t123;
-  flags[2] = t187;
+  const int32_t t168 = (mpo_step::less_q(t16, 60, t141, 19) ? 1 : 0);  // IQ0
+  const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
+  const int32_t t170 = ((t167 != 0 && t169 != 0) ? 1 : 0);  // IQ0
+  const int32_t t171 = (mpo_step::less_q(t138, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t172 = (t171 != 0 ? 0 : 1);  // IQ0
+  const int32_t t173 = (mpo_step::less_q(t16, 60, t138, 18) ? 1 : 0);  // IQ0
+  const int32_t t174 = (t173 != 0 ? 0 : 1);  // IQ0
+  const int32_t t175 = ((t172 != 0 && t174 != 0) ? 1 : 0);  // IQ0
+  const int32_t t176 = ((t170 != 0 && t175 != 0) ? 1 : 0);  // IQ0
+  const int32_t t177 = (t176 != 0 ? 0 : 1);  // IQ0
+  const int32_t t178 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t179 = ((t11 != 0 && t178 != 0) ? 1 : 0);  // IQ0
+  const int32_t t180 = ((t177 != 0 && t179 != 0) ? 1 : 0);  // IQ0
+  const int32_t t181 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t182 = mpo_step::mul_q(t14, 0, t181, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t183 = ((t89 != 0 || t180 != 0) ? 1 : 0);  // IQ0
+  const int32_t t184 = mpo_step::select_q(t89 != 0, t182, 27, t165, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t199 = mpo_step::select_q(t183 != 0, t184, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t200 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t201 = mpo_step::mul_q(t126, 28, t200, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t202 = mpo_step::mul_q(t127, 29, t200, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t203 = mpo_step::mul_q(t199, 27, t200, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t204 = mpo_step::cos_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t205 = mpo_step::sin_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t206 = mpo_step::cos_q(t202, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t207 = mpo_step::sin_q(t202, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t208 = mpo_step::cos_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t209 = mpo_step::sin_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t210 = mpo_step::mul_q(t205, 29, t207, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t211 = mpo_step::mul_q(t209, 29, t210, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t212 = mpo_step::mul_q(t204, 29, t206, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t213 = mpo_step::mul_q(t208, 29, t212, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t214 = mpo_step::add_q(t211, 30, t213, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t215 = mpo_step::mul_q(t204, 29, t207, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t216 = mpo_step::mul_q(t209, 29, t215, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t217 = mpo_step::mul_q(t205, 29, t206, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t218 = mpo_step::mul_q(t208, 29, t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t219 = mpo_step::sub_q(t218, 29, t216, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t220 = mpo_step::mul_q(t209, 29, t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t221 = mpo_step::mul_q(t208, 29, t215, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t222 = mpo_step::add_q(t220, 29, t221, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t223 = mpo_step::mul_q(t208, 29, t210, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t224 = mpo_step::mul_q(t209, 29, t212, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t225 = mpo_step::sub_q(t224, 29, t223, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t226 = mpo_step::clamp_q(t214, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t227 = mpo_step::clamp_q(t219, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t228 = mpo_step::clamp_q(t222, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t229 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t230 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
+  const int32_t t232 = mpo_step::sqrt_finish(mpo_step::dot_term(t230, 26, t230, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t233 = mpo_step::clamp_q(t232, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
+  const int32_t t234 = mpo_step::div_q(t230, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t235 = mpo_step::div_q(t108, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t236 = mpo_step::div_q(t107, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t237 = mpo_step::mul_q(t27, 20, t236, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t238 = mpo_step::mul_q(t28, 20, t235, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t239 = mpo_step::sub_q(t238, 20, t237, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t240 = mpo_step::mul_q(t28, 20, t234, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t241 = mpo_step::mul_q(t26, 20, t236, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t242 = mpo_step::sub_q(t241, 20, t240, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t243 = mpo_step::mul_q(t26, 20, t235, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t244 = mpo_step::mul_q(t27, 20, t234, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t245 = mpo_step::sub_q(t244, 20, t243, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t247 = mpo_step::sqrt_finish(mpo_step::dot_term(t239, 19, t239, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t242, 19, t242, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 19, t245, 19, 37, mpo_fixed::half_even_rounding), 37, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t248 = mpo_step::clamp_q(t247, 18, 18, static_cast<int32_t>(1L), static_cast<int32_t>(726476215L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ18
+  const int32_t t249 = mpo_step::div_q(t239, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t250 = mpo_step::div_q(t242, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t251 = mpo_step::div_q(t245, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t252 = mpo_step::mul_q(t235, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t253 = mpo_step::mul_q(t236, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t254 = mpo_step::sub_q(t253, 29, t252, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t255 = mpo_step::mul_q(t236, 29, t249, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t256 = mpo_step::mul_q(t234, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t257 = mpo_step::sub_q(t256, 29, t255, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t258 = mpo_step::mul_q(t234, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t259 = mpo_step::mul_q(t235, 29, t249, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t260 = mpo_step::sub_q(t259, 29, t258, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t261 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t262 = mpo_step::add_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t263 = mpo_step::add_q(t236, 29, t262, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t264 = mpo_step::add_q(t261, 29, t263, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t265 = mpo_step::sub_q(t254, 28, t250, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t266 = mpo_step::sub_q(t265, 28, t236, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t267 = mpo_step::add_q(t261, 29, t266, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t268 = mpo_step::sub_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t269 = mpo_step::sub_q(t268, 28, t236, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t270 = mpo_step::add_q(t261, 29, t269, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t271 = mpo_step::sub_q(t236, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t272 = mpo_step::sub_q(t271, 28, t250, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t273 = mpo_step::add_q(t261, 29, t272, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t274 = (mpo_step::less_q(t264, 27, t273, 27) ? 1 : 0);  // IQ0
+  const int32_t t275 = (t274 != 0 ? 0 : 1);  // IQ0
+  const int32_t t276 = (mpo_step::less_q(t264, 27, t270, 27) ? 1 : 0);  // IQ0
+  const int32_t t277 = (t276 != 0 ? 0 : 1);  // IQ0
+  const int32_t t278 = (mpo_step::less_q(t264, 27, t267, 27) ? 1 : 0);  // IQ0
+  const int32_t t279 = (t278 != 0 ? 0 : 1);  // IQ0
+  const int32_t t280 = ((t277 != 0 && t279 != 0) ? 1 : 0);  // IQ0
+  const int32_t t281 = ((t275 != 0 && t280 != 0) ? 1 : 0);  // IQ0
+  const int32_t t282 = (mpo_step::less_q(t267, 27, t273, 27) ? 1 : 0);  // IQ0
+  const int32_t t283 = (t282 != 0 ? 0 : 1);  // IQ0
+  const int32_t t284 = (mpo_step::less_q(t267, 27, t270, 27) ? 1 : 0);  // IQ0
+  const int32_t t285 = (t284 != 0 ? 0 : 1);  // IQ0
+  const int32_t t286 = ((t283 != 0 && t285 != 0) ? 1 : 0);  // IQ0
+  const int32_t t287 = (t281 != 0 ? 0 : 1);  // IQ0
+  const int32_t t288 = ((t286 != 0 && t287 != 0) ? 1 : 0);  // IQ0
+  const int32_t t289 = (mpo_step::less_q(t270, 27, t273, 27) ? 1 : 0);  // IQ0
+  const int32_t t290 = (t289 != 0 ? 0 : 1);  // IQ0
+  const int32_t t291 = ((t281 != 0 || t288 != 0) ? 1 : 0);  // IQ0
+  const int32_t t292 = (t291 != 0 ? 0 : 1);  // IQ0
+  const int32_t t293 = ((t290 != 0 && t292 != 0) ? 1 : 0);  // IQ0
+  const int32_t t294 = mpo_step::select_q(t293 != 0, t270, 27, t273, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t295 = mpo_step::select_q(t288 != 0, t267, 27, t294, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t296 = mpo_step::select_q(t281 != 0, t264, 27, t295, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t297 = mpo_step::clamp_q(t296, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
+  const int32_t t298 = mpo_step::sqrt_q(t297, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t299 = mpo_step::mul_q(t200, 30, t298, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t300 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t301 = mpo_step::mul_q(t299, 29, t300, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t302 = mpo_step::div_q(t261, 29, t301, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t303 = mpo_step::sub_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t305 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t303, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t306 = mpo_step::sub_q(t260, 28, t234, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t308 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t306, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
+  const int32_t t309 = mpo_step::sub_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t311 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t309, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t312 = mpo_step::add_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t314 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t312, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t315 = mpo_step::add_q(t234, 29, t260, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t317 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t315, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t318 = mpo_step::add_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t320 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t318, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t321 = mpo_step::select_q(t293 != 0, t308, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t322 = mpo_step::select_q(t288 != 0, t305, 29, t321, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t323 = mpo_step::select_q(t281 != 0, t299, 29, t322, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t324 = mpo_step::select_q(t293 != 0, t314, 29, t317, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t325 = mpo_step::select_q(t288 != 0, t299, 29, t324, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t326 = mpo_step::select_q(t281 != 0, t305, 29, t325, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t327 = mpo_step::select_q(t293 != 0, t299, 29, t320, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t328 = mpo_step::select_q(t288 != 0, t314, 29, t327, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t329 = mpo_step::select_q(t281 != 0, t308, 29, t328, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t330 = mpo_step::select_q(t293 != 0, t320, 29, t299, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t331 = mpo_step::select_q(t288 != 0, t317, 29, t330, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t332 = mpo_step::select_q(t281 != 0, t311, 29, t331, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t333 = mpo_step::select_q(t125 != 0, t323, 29, t226, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t334 = mpo_step::select_q(t125 != 0, t326, 29, t227, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t335 = mpo_step::select_q(t125 != 0, t329, 29, t228, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t336 = mpo_step::select_q(t125 != 0, t332, 29, t229, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t337 = ((t119 != 0 || t183 != 0) ? 1 : 0);  // IQ0
+  const int32_t t338 = mpo_step::select_q(t125 != 0, t11, 0, t337, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t339 = mpo_step::mul_q(t29, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t340 = mpo_step::mul_q(t30, 29, t334, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t341 = mpo_step::add_q(t339, 29, t340, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t342 = mpo_step::mul_q(t31, 29, t335, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t343 = mpo_step::add_q(t341, 28, t342, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t344 = mpo_step::mul_q(t32, 29, t336, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t345 = mpo_step::add_q(t343, 28, t344, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t346 = (mpo_step::less_q(t345, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t347 = mpo_step::neg_q(t333, &s->unexpected_overflows);  // IQ29
+  const int32_t t348 = mpo_step::select_q(t346 != 0, t347, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t349 = mpo_step::select_q(t338 != 0, t348, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t350 = mpo_step::neg_q(t334, &s->unexpected_overflows);  // IQ29
+  const int32_t t351 = mpo_step::select_q(t346 != 0, t350, 29, t334, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t338 != 0, t351, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t353 = mpo_step::neg_q(t335, &s->unexpected_overflows);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t346 != 0, t353, 29, t335, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t338 != 0, t354, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t356 = mpo_step::neg_q(t336, &s->unexpected_overflows);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t346 != 0, t356, 29, t336, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t338 != 0, t357, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t359 = s->gyro_held_x;  // gyro_held_x  // IQ24
+  const int32_t t360 = mpo_step::select_q(t9 != 0, t18, 24, t359, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t361 = mpo_step::clamp_q(t360, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
+  const int32_t t362 = s->gyro_held_y;  // gyro_held_y  // IQ24
+  const int32_t t363 = mpo_step::select_q(t9 != 0, t19, 24, t362, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t364 = mpo_step::clamp_q(t363, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
+  const int32_t t365 = s->gyro_held_z;  // gyro_held_z  // IQ24
+  const int32_t t366 = mpo_step::select_q(t9 != 0, t20, 24, t365, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t367 = mpo_step::clamp_q(t366, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ24
+  const int32_t t368 = static_cast<int32_t>(962073636L);  // IQ39
+  const int32_t t369 = static_cast<int32_t>(1029826204L);  // IQ60
+  const int32_t t370 = static_cast<int32_t>(158L);  // IQ60
+  const int32_t t371 = mpo_step::mul_q(t361, 24, t361, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t372 = mpo_step::mul_q(t364, 24, t364, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t373 = mpo_step::mul_q(t367, 24, t367, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t374 = mpo_step::add_q(t371, 18, t372, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t375 = mpo_step::add_q(t373, 18, t374, 17, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
+  const int32_t t376 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t377 = mpo_step::mul_q(t375, 16, t376, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t378 = mpo_step::sub_q(t370, 60, t377, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t379 = mpo_step::mul_q(t375, 16, t378, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t380 = mpo_step::sub_q(t369, 60, t379, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t381 = mpo_step::mul_q(t375, 16, t380, 60, 46, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ46
+  const int32_t t382 = mpo_step::sub_q(t368, 39, t381, 46, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t383 = mpo_step::mul_q(t30, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t384 = mpo_step::mul_q(t361, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t385 = mpo_step::mul_q(t31, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t386 = mpo_step::mul_q(t364, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t387 = mpo_step::mul_q(t32, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t388 = mpo_step::mul_q(t367, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t389 = static_cast<int32_t>(862018840L);  // IQ49
+  const int32_t t390 = static_cast<int32_t>(450549L);  // IQ60
+  const int32_t t391 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t392 = mpo_step::mul_q(t375, 16, t391, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t393 = mpo_step::sub_q(t390, 60, t392, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t394 = mpo_step::mul_q(t375, 16, t393, 60, 57, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ57
+  const int32_t t395 = mpo_step::sub_q(t389, 49, t394, 57, 49, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ49
+  const int32_t t396 = mpo_step::mul_q(t375, 16, t395, 49, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t397 = mpo_step::sub_q(t261, 29, t396, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t398 = mpo_step::mul_q(t29, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t399 = mpo_step::add_q(t384, 33, t386, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t400 = mpo_step::add_q(t388, 33, t399, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t401 = mpo_step::sub_q(t400, 31, t398, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t402 = mpo_step::neg_q(t401, &s->unexpected_overflows);  // IQ29
+  const int32_t t403 = mpo_step::mul_q(t29, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t404 = mpo_step::mul_q(t361, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t405 = mpo_step::mul_q(t367, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t406 = mpo_step::mul_q(t364, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t30, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t408 = mpo_step::add_q(t404, 33, t405, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t409 = mpo_step::sub_q(t408, 32, t406, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t410 = mpo_step::add_q(t407, 29, t409, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t411 = mpo_step::mul_q(t364, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t412 = mpo_step::mul_q(t367, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t413 = mpo_step::mul_q(t361, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t414 = mpo_step::mul_q(t31, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t415 = mpo_step::sub_q(t411, 33, t412, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t416 = mpo_step::add_q(t413, 33, t415, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t417 = mpo_step::add_q(t414, 29, t416, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t418 = mpo_step::mul_q(t367, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t419 = mpo_step::mul_q(t364, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t420 = mpo_step::mul_q(t361, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t421 = mpo_step::mul_q(t32, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t422 = mpo_step::add_q(t418, 33, t419, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t423 = mpo_step::sub_q(t422, 32, t420, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t424 = mpo_step::add_q(t421, 29, t423, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t425 = mpo_step::mul_q(t361, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t426 = mpo_step::neg_q(t425, &s->unexpected_overflows);  // IQ33
+  const int32_t t427 = mpo_step::mul_q(t364, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t428 = mpo_step::neg_q(t427, &s->unexpected_overflows);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t367, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t430 = mpo_step::neg_q(t429, &s->unexpected_overflows);  // IQ33
+  const int32_t t431 = mpo_step::mul_q(t30, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t432 = mpo_step::neg_q(t431, &s->unexpected_overflows);  // IQ39
+  const int32_t t433 = mpo_step::mul_q(t31, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t434 = mpo_step::neg_q(t433, &s->unexpected_overflows);  // IQ39
+  const int32_t t435 = mpo_step::mul_q(t32, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t436 = mpo_step::neg_q(t435, &s->unexpected_overflows);  // IQ39
+  const int32_t t437 = mpo_step::mul_q(t29, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t438 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ43
+  const int32_t t439 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ43
+  const int32_t t440 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ43
+  const int32_t t441 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ43
+  const int32_t t442 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ43
+  const int32_t t443 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ43
+  const int32_t t444 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ43
+  const int32_t t445 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ43
+  const int32_t t446 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ43
+  const int32_t t447 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ43
+  const int32_t t448 = static_cast<int32_t>(618475291L);  // IQ38
+  const int32_t t449 = mpo_step::add_q(t438, 43, t448, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t450 = mpo_step::select_q(t338 != 0, t449, 38, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t451 = mpo_step::select_q(t338 != 0, t439, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t452 = mpo_step::select_q(t338 != 0, t440, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t453 = mpo_step::select_q(t338 != 0, t441, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t454 = mpo_step::add_q(t442, 43, t448, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t455 = mpo_step::select_q(t338 != 0, t454, 38, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t456 = mpo_step::select_q(t338 != 0, t443, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t457 = mpo_step::select_q(t338 != 0, t444, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t458 = mpo_step::add_q(t445, 43, t448, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t459 = mpo_step::select_q(t338 != 0, t458, 38, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t460 = mpo_step::select_q(t338 != 0, t446, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t461 = mpo_step::add_q(t447, 43, t448, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t462 = mpo_step::select_q(t338 != 0, t461, 38, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t463 = mpo_step::clamp_q(t450, 29, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t464 = mpo_step::sqrt_q(t463, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t465 = mpo_step::div_q(t261, 29, t464, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t467 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ39
+  const int32_t t469 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ39
+  const int32_t t471 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ39
+  const int32_t t473 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t455, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t467, 39, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t474 = mpo_step::sqrt_q(t473, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t475 = mpo_step::div_q(t261, 29, t474, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t476 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t456, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t469, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t478 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t476, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ39
+  const int32_t t479 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t457, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t471, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t481 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t479, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ39
+  const int32_t t483 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t469, 39, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t478, 39, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t484 = mpo_step::sqrt_q(t483, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t485 = mpo_step::div_q(t261, 29, t484, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t486 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t460, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t471, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t481, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t488 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t486, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ39
+  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t462, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t471, 39, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t481, 39, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t488, 39, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(603980L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t491 = mpo_step::sqrt_q(t490, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t492 = mpo_step::div_q(t261, 29, t491, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t493 = mpo_step::select_q(t338 != 0, t438, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t494 = mpo_step::select_q(t338 != 0, t442, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t495 = mpo_step::select_q(t338 != 0, t445, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t496 = mpo_step::select_q(t338 != 0, t447, 43, t16, 60, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 25, t493, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ39
+  const int32_t t499 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t451, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t498, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t499, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ39
+  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t452, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t498, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t501, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t504 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t502, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ39
+  const int32_t t505 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t453, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t498, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t501, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t504, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t507 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t505, 43, 68, mpo_fixed::half_even_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ38
+  const int32_t t508 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ39
+  const int32_t t509 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t494, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t508, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t511 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t509, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ39
+  const int32_t t512 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t456, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t508, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t511, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t514 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t512, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ39
+  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t457, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t508, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t511, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t514, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t515, 43, 68, mpo_fixed::half_even_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ38
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t452, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ39
+  const int32_t t519 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t456, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t518, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t519, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ39
+  const int32_t t522 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t495, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t518, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t521, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t522, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ39
+  const int32_t t525 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t460, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t518, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t521, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t524, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t525, 43, 68, mpo_fixed::half_even_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ38
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 43, t465, 25, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ39
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t457, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t528, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t529, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ39
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t460, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t528, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t531, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t532, 43, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ39
+  const int32_t t535 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t496, 43, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t528, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t531, 39, 72, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t534, 39, 72, mpo_fixed::half_even_rounding), 72, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t535, 43, 68, mpo_fixed::half_even_rounding), 68, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ38
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t507, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ34
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t504, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t539, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t540, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ34
+  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t501, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t542, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t539, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t543, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ34
+  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t498, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t545, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t542, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t539, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 25, t546, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ34
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t517, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ34
+  const int32_t t551 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t514, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t550, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t551, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ34
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t511, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t553, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t550, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t554, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ34
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t508, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t556, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t553, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t550, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 25, t557, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ34
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t527, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ34
+  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t524, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t561, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t562, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ34
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t521, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t564, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t561, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t565, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ34
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t518, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t567, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t564, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t561, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 25, t568, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ34
+  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 25, t537, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ34
+  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t534, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 39, t572, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 25, t573, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ34
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t531, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 39, t575, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t481, 39, t572, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 25, t576, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ34
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t528, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t467, 39, t578, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 39, t575, 34, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 39, t572, 34, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 25, t579, 38, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1650076045L), static_cast<int32_t>(1650076045L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ34
+  const int32_t t582 = mpo_step::sub_q(t261, 29, t548, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t583 = mpo_step::neg_q(t545, &s->unexpected_overflows);  // IQ34
+  const int32_t t584 = mpo_step::neg_q(t542, &s->unexpected_overflows);  // IQ34
+  const int32_t t585 = mpo_step::neg_q(t539, &s->unexpected_overflows);  // IQ34
+  const int32_t t586 = mpo_step::neg_q(t559, &s->unexpected_overflows);  // IQ34
+  const int32_t t587 = mpo_step::sub_q(t261, 29, t556, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t588 = mpo_step::neg_q(t553, &s->unexpected_overflows);  // IQ34
+  const int32_t t589 = mpo_step::neg_q(t550, &s->unexpected_overflows);  // IQ34
+  const int32_t t590 = mpo_step::neg_q(t570, &s->unexpected_overflows);  // IQ34
+  const int32_t t591 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ34
+  const int32_t t592 = mpo_step::sub_q(t261, 29, t564, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t593 = mpo_step::neg_q(t561, &s->unexpected_overflows);  // IQ34
+  const int32_t t594 = mpo_step::neg_q(t581, &s->unexpected_overflows);  // IQ34
+  const int32_t t595 = mpo_step::neg_q(t578, &s->unexpected_overflows);  // IQ34
+  const int32_t t596 = mpo_step::neg_q(t575, &s->unexpected_overflows);  // IQ34
+  const int32_t t597 = mpo_step::sub_q(t261, 29, t572, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 43, t582, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 43, t583, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 43, t584, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 43, t585, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ43
+  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 43, t582, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 43, t583, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t584, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t585, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ43
+  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 43, t582, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t583, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 43, t584, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t585, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ43
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 43, t582, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t583, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t584, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 43, t585, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ43
+  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 43, t586, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 43, t587, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 43, t588, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 43, t589, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ43
+  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 43, t586, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 43, t587, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t588, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t589, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ43
+  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 43, t586, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t587, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 43, t588, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t589, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ43
+  const int32_t t621 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 43, t586, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t587, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t588, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 43, t589, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ43
+  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 43, t590, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 43, t591, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 43, t592, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 43, t593, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ43
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 43, t590, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 43, t591, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t592, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t593, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ43
+  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 43, t590, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t591, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 43, t592, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t593, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ43
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 43, t590, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t591, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t592, 29, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 43, t593, 34, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ43
+  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 43, t594, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 43, t595, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 43, t596, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 43, t597, 29, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ43
+  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 43, t594, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 43, t595, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t596, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t597, 29, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ43
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 43, t594, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 43, t595, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 43, t596, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t597, 29, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ43
+  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 43, t594, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 43, t595, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 43, t596, 34, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 43, t597, 29, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ43
+  const int32_t t630 = mpo_step::mul_q(t448, 38, t548, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t631 = mpo_step::mul_q(t448, 38, t545, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t632 = mpo_step::mul_q(t448, 38, t542, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t633 = mpo_step::mul_q(t448, 38, t539, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t634 = mpo_step::mul_q(t448, 38, t559, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t635 = mpo_step::mul_q(t448, 38, t556, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t636 = mpo_step::mul_q(t448, 38, t553, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t637 = mpo_step::mul_q(t448, 38, t550, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t638 = mpo_step::mul_q(t448, 38, t570, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t639 = mpo_step::mul_q(t448, 38, t567, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t640 = mpo_step::mul_q(t448, 38, t564, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t641 = mpo_step::mul_q(t448, 38, t561, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t642 = mpo_step::mul_q(t448, 38, t581, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t643 = mpo_step::mul_q(t448, 38, t578, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t644 = mpo_step::mul_q(t448, 38, t575, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t645 = mpo_step::mul_q(t448, 38, t572, 34, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t647 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 29, t614, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 34, t615, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 34, t616, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t585, 34, t617, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ43
+  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t548, 34, t630, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 34, t631, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 34, t632, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 34, t633, 43, 75, mpo_fixed::half_even_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ45
+  const int32_t t650 = mpo_step::add_q(t647, 43, t649, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t651 = mpo_step::clamp_q(t650, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ43
+  const int32_t t653 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 34, t614, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t615, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 34, t616, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 34, t617, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ43
+  const int32_t t655 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 34, t630, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t556, 34, t631, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 34, t632, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t550, 34, t633, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ45
+  const int32_t t656 = mpo_step::add_q(t653, 43, t655, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t657 = mpo_step::clamp_q(t656, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ43
+  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 34, t614, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 34, t615, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 29, t616, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 34, t617, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ43
+  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 34, t630, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 34, t631, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 34, t632, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 34, t633, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ45
+  const int32_t t662 = mpo_step::add_q(t659, 43, t661, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t663 = mpo_step::clamp_q(t662, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ43
+  const int32_t t665 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 34, t614, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 34, t615, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 34, t616, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 29, t617, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ43
+  const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 34, t630, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 34, t631, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 34, t632, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 34, t633, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ45
+  const int32_t t668 = mpo_step::add_q(t665, 43, t667, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t669 = mpo_step::clamp_q(t668, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ43
+  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 34, t618, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t619, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 34, t620, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 34, t621, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ43
+  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 34, t634, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t556, 34, t635, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 34, t636, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t550, 34, t637, 43, 75, mpo_fixed::half_even_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ45
+  const int32_t t674 = mpo_step::add_q(t671, 43, t673, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t675 = mpo_step::clamp_q(t674, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ43
+  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 34, t618, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 34, t619, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 29, t620, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 34, t621, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ43
+  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 34, t634, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 34, t635, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 34, t636, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 34, t637, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ45
+  const int32_t t680 = mpo_step::add_q(t677, 43, t679, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t681 = mpo_step::clamp_q(t680, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ43
+  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 34, t618, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 34, t619, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 34, t620, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 29, t621, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ43
+  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 34, t634, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 34, t635, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 34, t636, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 34, t637, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ45
+  const int32_t t686 = mpo_step::add_q(t683, 43, t685, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t687 = mpo_step::clamp_q(t686, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ43
+  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 34, t622, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 34, t623, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 29, t624, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 34, t625, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ43
+  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 34, t638, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 34, t639, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 34, t640, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 34, t641, 43, 75, mpo_fixed::half_even_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ45
+  const int32_t t692 = mpo_step::add_q(t689, 43, t691, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t693 = mpo_step::clamp_q(t692, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ43
+  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 34, t622, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 34, t623, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 34, t624, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 29, t625, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ43
+  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 34, t638, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 34, t639, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 34, t640, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 34, t641, 43, 75, mpo_fixed::half_even_rounding), 75, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ45
+  const int32_t t698 = mpo_step::add_q(t695, 43, t697, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t699 = mpo_step::clamp_q(t698, 43, 43, static_cast<int32_t>(-730297985L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ43
+  const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 34, t626, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 34, t627, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 34, t628, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 29, t629, 43, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ43
+  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 34, t642, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 34, t643, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 34, t644, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 34, t645, 43, 75, mpo_fixed::half_even_rounding), 75, 45, static_cast<int32_t>(-2921L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ45
+  const int32_t t704 = mpo_step::add_q(t701, 43, t703, 45, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t705 = mpo_step::clamp_q(t704, 43, 43, static_cast<int32_t>(-730L), static_cast<int32_t>(730297985L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ43
+  const int32_t t706 = mpo_step::sub_q(t397, 29, t261, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t707 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t708 = mpo_step::mul_q(t432, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t709 = mpo_step::mul_q(t434, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t710 = mpo_step::mul_q(t436, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t711 = mpo_step::mul_q(t437, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t712 = mpo_step::mul_q(t433, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t713 = mpo_step::mul_q(t435, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t714 = mpo_step::mul_q(t431, 39, t707, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t715 = mpo_step::dot_finish(mpo_step::dot_term(t651, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t669, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t716 = mpo_step::dot_finish(mpo_step::dot_term(t657, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t717 = mpo_step::dot_finish(mpo_step::dot_term(t663, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t693, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t718 = mpo_step::dot_finish(mpo_step::dot_term(t669, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t687, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t699, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t719 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t651, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t657, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t669, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t720 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t721 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t693, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t699, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t722 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t669, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t723 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t651, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t663, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t669, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t724 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t675, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t687, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t725 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t699, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t726 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t669, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 43, t706, 35, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t705, 43, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t727 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t651, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 43, t706, 35, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t728 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t657, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t675, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 43, t706, 35, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t729 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t663, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t693, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 43, t706, 35, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t730 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t669, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t687, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 43, 75, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 43, t706, 35, 75, mpo_fixed::half_even_rounding), 75, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t731 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t651, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 35, t715, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t657, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t657, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t716, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t663, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t663, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t669, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t669, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t718, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 45, t708, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 45, t709, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 45, t710, 45, 72, mpo_fixed::half_even_rounding), 72, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t732 = static_cast<int32_t>(730297255L);  // IQ43
+  const int32_t t733 = (mpo_step::less_q(t732, 43, t731, 42) ? 1 : 0);  // IQ0
+  const int32_t t734 = static_cast<int32_t>(650276424L);  // IQ42
+  const int32_t t735 = (mpo_step::less_q(t734, 42, t731, 42) ? 1 : 0);  // IQ0
+  const int32_t t736 = mpo_step::select_q(t735 != 0, t734, 42, t731, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t737 = (mpo_step::less_q(t736, 42, t732, 43) ? 1 : 0);  // IQ0
+  const int32_t t738 = mpo_step::select_q(t737 != 0, t732, 43, t736, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t739 = mpo_step::div_q(t732, 43, t738, 42, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t740 = mpo_step::sqrt_q(t739, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t741 = mpo_step::select_q(t733 != 0, t740, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t675, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t657, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t657, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t719, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 35, t720, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t721, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t722, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 45, t711, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 45, t710, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 45, t712, 45, 72, mpo_fixed::half_even_rounding), 72, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t743 = (mpo_step::less_q(t732, 43, t742, 42) ? 1 : 0);  // IQ0
+  const int32_t t744 = (mpo_step::less_q(t734, 42, t742, 42) ? 1 : 0);  // IQ0
+  const int32_t t745 = mpo_step::select_q(t744 != 0, t734, 42, t742, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t746 = (mpo_step::less_q(t745, 42, t732, 43) ? 1 : 0);  // IQ0
+  const int32_t t747 = mpo_step::select_q(t746 != 0, t732, 43, t745, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t748 = mpo_step::div_q(t732, 43, t747, 42, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t749 = mpo_step::sqrt_q(t748, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t750 = mpo_step::select_q(t743 != 0, t749, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t693, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t663, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t663, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t723, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t681, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t681, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t724, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 35, t725, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t699, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t699, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t726, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t713, 45, t713, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 45, t711, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 45, t708, 45, 72, mpo_fixed::half_even_rounding), 72, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t752 = (mpo_step::less_q(t732, 43, t751, 42) ? 1 : 0);  // IQ0
+  const int32_t t753 = (mpo_step::less_q(t734, 42, t751, 42) ? 1 : 0);  // IQ0
+  const int32_t t754 = mpo_step::select_q(t753 != 0, t734, 42, t751, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t755 = (mpo_step::less_q(t754, 42, t732, 43) ? 1 : 0);  // IQ0
+  const int32_t t756 = mpo_step::select_q(t755 != 0, t732, 43, t754, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t757 = mpo_step::div_q(t732, 43, t756, 42, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t758 = mpo_step::sqrt_q(t757, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t759 = mpo_step::select_q(t752 != 0, t758, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t760 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t705, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t669, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t669, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t727, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t687, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t687, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t728, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t729, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 43, t706, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 35, t730, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 45, t709, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 45, t714, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 45, t711, 45, 72, mpo_fixed::half_even_rounding), 72, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t761 = (mpo_step::less_q(t732, 43, t760, 42) ? 1 : 0);  // IQ0
+  const int32_t t762 = (mpo_step::less_q(t734, 42, t760, 42) ? 1 : 0);  // IQ0
+  const int32_t t763 = mpo_step::select_q(t762 != 0, t734, 42, t760, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t764 = (mpo_step::less_q(t763, 42, t732, 43) ? 1 : 0);  // IQ0
+  const int32_t t765 = mpo_step::select_q(t764 != 0, t732, 43, t763, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t766 = mpo_step::div_q(t732, 43, t765, 42, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t767 = mpo_step::sqrt_q(t766, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t768 = mpo_step::select_q(t761 != 0, t767, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t769 = mpo_step::mul_q(t651, 43, t741, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t770 = mpo_step::mul_q(t657, 43, t741, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t771 = mpo_step::mul_q(t663, 43, t741, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t772 = mpo_step::mul_q(t669, 43, t741, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t773 = mpo_step::mul_q(t657, 43, t750, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t774 = mpo_step::mul_q(t675, 43, t750, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t775 = mpo_step::mul_q(t681, 43, t750, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t776 = mpo_step::mul_q(t687, 43, t750, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t777 = mpo_step::mul_q(t663, 43, t759, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t778 = mpo_step::mul_q(t681, 43, t759, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t779 = mpo_step::mul_q(t693, 43, t759, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t780 = mpo_step::mul_q(t699, 43, t759, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t781 = mpo_step::mul_q(t669, 43, t768, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t782 = mpo_step::mul_q(t687, 43, t768, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t783 = mpo_step::mul_q(t699, 43, t768, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t784 = mpo_step::mul_q(t705, 43, t768, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t785 = mpo_step::mul_q(t706, 35, t741, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t786 = mpo_step::mul_q(t426, 33, t741, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t787 = mpo_step::mul_q(t428, 33, t741, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t788 = mpo_step::mul_q(t430, 33, t741, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t789 = mpo_step::mul_q(t425, 33, t750, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t790 = mpo_step::mul_q(t706, 35, t750, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t791 = mpo_step::mul_q(t429, 33, t750, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t792 = mpo_step::mul_q(t428, 33, t750, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t793 = mpo_step::mul_q(t427, 33, t759, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t794 = mpo_step::mul_q(t430, 33, t759, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t795 = mpo_step::mul_q(t706, 35, t759, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t796 = mpo_step::mul_q(t425, 33, t759, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t797 = mpo_step::mul_q(t429, 33, t768, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t798 = mpo_step::mul_q(t427, 33, t768, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t799 = mpo_step::mul_q(t426, 33, t768, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t800 = mpo_step::mul_q(t706, 35, t768, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t801 = mpo_step::mul_q(t715, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t802 = mpo_step::mul_q(t716, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t803 = mpo_step::mul_q(t717, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t804 = mpo_step::mul_q(t718, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t805 = mpo_step::mul_q(t719, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t806 = mpo_step::mul_q(t720, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t807 = mpo_step::mul_q(t721, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t808 = mpo_step::mul_q(t722, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t809 = mpo_step::mul_q(t723, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t810 = mpo_step::mul_q(t724, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t811 = mpo_step::mul_q(t725, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t812 = mpo_step::mul_q(t726, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t813 = mpo_step::mul_q(t727, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t814 = mpo_step::mul_q(t728, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t815 = mpo_step::mul_q(t729, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t816 = mpo_step::mul_q(t730, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t817 = mpo_step::mul_q(t708, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t818 = mpo_step::mul_q(t709, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t819 = mpo_step::mul_q(t710, 45, t741, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t820 = mpo_step::mul_q(t711, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t821 = mpo_step::mul_q(t710, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t822 = mpo_step::mul_q(t712, 45, t750, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t823 = mpo_step::mul_q(t713, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t824 = mpo_step::mul_q(t711, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t825 = mpo_step::mul_q(t708, 45, t759, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t826 = mpo_step::mul_q(t709, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t827 = mpo_step::mul_q(t714, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t828 = mpo_step::mul_q(t711, 45, t768, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t830 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t741, 29, t769, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 43, t785, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 43, t785, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t785, 35, t801, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 43, t786, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 43, t786, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t786, 33, t802, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 43, t787, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 43, t787, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t787, 33, t803, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t772, 43, t788, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t772, 43, t788, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t788, 33, t804, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 45, t817, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 45, t818, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 45, t819, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ43
+  const int32_t t831 = (mpo_step::less_q(t732, 43, t830, 43) ? 1 : 0);  // IQ0
+  const int32_t t832 = mpo_step::select_q(t831 != 0, t732, 43, t830, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t833 = static_cast<int32_t>(648518346L);  // IQ58
+  const int32_t t834 = (mpo_step::less_q(t832, 43, t833, 58) ? 1 : 0);  // IQ0
+  const int32_t t835 = mpo_step::select_q(t834 != 0, t833, 58, t832, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t837 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t750, 29, t770, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t773, 43, t785, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 43, t789, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t789, 33, t801, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t774, 43, t786, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 43, t790, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t790, 35, t802, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t775, 43, t787, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 43, t791, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t791, 33, t803, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 43, t788, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t772, 43, t792, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t792, 33, t804, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 45, t820, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 45, t821, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 45, t822, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ43
+  const int32_t t839 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t759, 29, t771, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 43, t785, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 43, t793, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t793, 33, t801, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t786, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 43, t794, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 33, t802, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t787, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 43, t795, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 35, t803, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t788, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t772, 43, t796, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 33, t804, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 45, t823, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 45, t824, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 45, t825, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ43
+  const int32_t t841 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t768, 29, t772, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t785, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 43, t797, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 33, t801, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t786, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 43, t798, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 33, t802, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t787, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 43, t799, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 33, t803, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t788, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t772, 43, t800, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 35, t804, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 45, t826, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 45, t827, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 45, t828, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ43
+  const int32_t t843 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t750, 29, t774, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t773, 43, t789, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t773, 43, t789, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t789, 33, t805, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t774, 43, t790, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t774, 43, t790, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t790, 35, t806, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t775, 43, t791, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t775, 43, t791, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t791, 33, t807, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 43, t792, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 43, t792, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t792, 33, t808, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 45, t820, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 45, t821, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 45, t822, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ43
+  const int32_t t844 = (mpo_step::less_q(t732, 43, t843, 43) ? 1 : 0);  // IQ0
+  const int32_t t845 = mpo_step::select_q(t844 != 0, t732, 43, t843, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t846 = (mpo_step::less_q(t845, 43, t833, 58) ? 1 : 0);  // IQ0
+  const int32_t t847 = mpo_step::select_q(t846 != 0, t833, 58, t845, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t849 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t759, 29, t775, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 43, t789, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t773, 43, t793, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t793, 33, t805, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t790, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t774, 43, t794, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 33, t806, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t791, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t775, 43, t795, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 35, t807, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t792, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 43, t796, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 33, t808, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 45, t823, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 45, t824, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 45, t825, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ43
+  const int32_t t851 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t768, 29, t776, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t789, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t773, 43, t797, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 33, t805, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t790, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t774, 43, t798, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 33, t806, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t791, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t775, 43, t799, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 33, t807, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t792, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 43, t800, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 35, t808, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 45, t826, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 45, t827, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 45, t828, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ43
+  const int32_t t853 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t759, 29, t779, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 43, t793, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 43, t793, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t793, 33, t809, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t794, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t794, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 33, t810, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t795, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t795, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 35, t811, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t796, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t796, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 33, t812, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 45, t823, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 45, t824, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 45, t825, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ43
+  const int32_t t854 = (mpo_step::less_q(t732, 43, t853, 43) ? 1 : 0);  // IQ0
+  const int32_t t855 = mpo_step::select_q(t854 != 0, t732, 43, t853, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t856 = (mpo_step::less_q(t855, 43, t833, 58) ? 1 : 0);  // IQ0
+  const int32_t t857 = mpo_step::select_q(t856 != 0, t833, 58, t855, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t859 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t768, 29, t780, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t793, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 43, t797, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 33, t809, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t794, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t798, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 33, t810, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t795, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t799, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 33, t811, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t796, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t800, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 35, t812, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 45, t826, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 45, t827, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 45, t828, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ43
+  const int32_t t861 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t768, 29, t784, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t797, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t797, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 33, t813, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t798, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t798, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 33, t814, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t799, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t799, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 33, t815, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t800, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t800, 35, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 35, t816, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 45, t826, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 45, t827, 45, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 45, t828, 45, 72, mpo_fixed::half_even_rounding), 72, 43, static_cast<int32_t>(-730297255L), static_cast<int32_t>(730297255L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ43
+  const int32_t t862 = (mpo_step::less_q(t732, 43, t861, 43) ? 1 : 0);  // IQ0
+  const int32_t t863 = mpo_step::select_q(t862 != 0, t732, 43, t861, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t864 = (mpo_step::less_q(t863, 43, t833, 58) ? 1 : 0);  // IQ0
+  const int32_t t865 = mpo_step::select_q(t864 != 0, t833, 58, t863, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t866 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t548, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t559, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t570, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t581, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t867 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t545, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t556, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t567, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t578, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t868 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t542, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t553, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t564, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t575, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t869 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t539, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t550, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t561, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t572, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t870 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t548, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t559, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t570, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t581, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t871 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t545, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t556, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t567, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t578, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t872 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t542, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t553, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t564, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t575, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t873 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t539, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t550, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t561, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t572, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t874 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t548, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t559, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t570, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t581, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t875 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t545, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t556, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t567, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t578, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t876 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t542, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t553, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t564, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t575, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t877 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t539, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t550, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t561, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t572, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t878 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t548, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t559, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t570, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t581, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t879 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t545, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t556, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t567, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t578, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t880 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t542, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t553, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t564, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t575, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t881 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t539, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t550, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t561, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t572, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t882 = mpo_step::sub_q(t349, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t883 = mpo_step::select_q(t338 != 0, t882, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t884 = mpo_step::sub_q(t352, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t885 = mpo_step::select_q(t338 != 0, t884, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t886 = mpo_step::sub_q(t355, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t887 = mpo_step::select_q(t338 != 0, t886, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t888 = mpo_step::sub_q(t358, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t889 = mpo_step::select_q(t338 != 0, t888, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t891 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t402, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 34, t883, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 34, t885, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 34, t887, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 34, t889, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
+  const int32_t t893 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t410, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 34, t883, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 34, t885, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 34, t887, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 34, t889, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
+  const int32_t t895 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t417, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 34, t883, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 34, t885, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 34, t887, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 34, t889, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
+  const int32_t t897 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t424, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 34, t883, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 34, t885, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 34, t887, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 34, t889, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
+  const int32_t t898 = mpo_step::mul_q(t891, 29, t891, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t899 = mpo_step::mul_q(t893, 29, t893, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t900 = mpo_step::add_q(t898, 28, t899, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t901 = mpo_step::mul_q(t895, 29, t895, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t902 = mpo_step::add_q(t900, 27, t901, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t903 = mpo_step::mul_q(t897, 29, t897, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t904 = mpo_step::add_q(t902, 26, t903, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t905 = mpo_step::clamp_q(t904, 26, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ27
+  const int32_t t906 = mpo_step::sqrt_q(t905, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t907 = mpo_step::div_q(t261, 29, t906, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t909 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t891, 29, t907, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
+  const int32_t t911 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t893, 29, t907, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ29
+  const int32_t t913 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t895, 29, t907, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
+  const int32_t t915 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t897, 29, t907, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
+  const int32_t t916 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t909;
+  out->attitude[1] = t911;
+  out->attitude[2] = t913;
+  out->attitude[3] = t915;
+  flags[0] = t916;
+  flags[1] = t119;
+  flags[2] = t183;
   flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t373, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t376, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t379, 24, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t842, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t844, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t846, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t848, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t850, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t852, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t854, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t856, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t858, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t860, 43, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t904, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t906, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t908, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t910, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t361, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t364, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t367, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t835, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t837, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t839, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t841, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t847, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t849, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t851, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t857, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t859, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t865, 43, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t909, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t911, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t913, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t915, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 132; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

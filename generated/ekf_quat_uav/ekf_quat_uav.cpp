@@ -33,180 +33,175 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 22, t68, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 22, t70, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t26, 22, t66, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::add_q(t71, 22, t72, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t74 = mpo_step::add_q(t69, 22, t73, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t75 = mpo_step::mul_q(t28, 22, t65, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t76 = mpo_step::mul_q(t27, 22, t64, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t77 = mpo_step::sub_q(t76, 22, t75, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t78 = mpo_step::atan2_q(t77, 21, t74, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t89 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t90 = mpo_step::add_q(t88, 27, t89, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t97 = mpo_step::add_q(t80, 27, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = (mpo_step::less_q(t90, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t97, 26, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t100 = mpo_step::sub_q(t99, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t99, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t100, 27, t99, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::clamp_q(t103, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t105 = (mpo_step::less_q(t77, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = (mpo_step::less_q(t16, 60, t77, 21) ? 1 : 0);  // IQ0
-  const int32_t t108 = (t107 != 0 ? 0 : 1);  // IQ0
-  const int32_t t109 = ((t106 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t74, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = (mpo_step::less_q(t16, 60, t74, 20) ? 1 : 0);  // IQ0
-  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
-  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
-  const int32_t t115 = ((t109 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
-  const int32_t t117 = ((t11 != 0 && t116 != 0) ? 1 : 0);  // IQ0
-  const int32_t t118 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t119 = mpo_step::sub_q(t104, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = (mpo_step::less_q(t118, 28, t104, 27) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 27, t104, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t122 = mpo_step::add_q(t80, 27, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t123 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t124 = (mpo_step::less_q(t123, 28, t121, 27) ? 1 : 0);  // IQ0
-  const int32_t t125 = (t124 != 0 ? 0 : 1);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t122, 26, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t127 = mpo_step::clamp_q(t126, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t128 = mpo_step::select_q(t117 != 0, t127, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t129 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t130 = mpo_step::mul_q(t62, 28, t129, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::mul_q(t63, 29, t129, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t132 = mpo_step::mul_q(t128, 28, t129, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::cos_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::sin_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::cos_q(t131, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::sin_q(t131, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t137 = mpo_step::cos_q(t132, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::sin_q(t132, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::mul_q(t134, 29, t136, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t138, 29, t139, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t133, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t142 = mpo_step::mul_q(t137, 29, t141, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::add_q(t140, 30, t142, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t133, 29, t136, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t145 = mpo_step::mul_q(t138, 29, t144, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t146 = mpo_step::mul_q(t134, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t147 = mpo_step::mul_q(t137, 29, t146, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t145, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t149 = mpo_step::mul_q(t138, 29, t146, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::mul_q(t137, 29, t144, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t151 = mpo_step::add_q(t149, 29, t150, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t152 = mpo_step::mul_q(t137, 29, t139, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t153 = mpo_step::mul_q(t138, 29, t141, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t154 = mpo_step::sub_q(t153, 29, t152, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t155 = mpo_step::clamp_q(t143, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t156 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t157 = mpo_step::clamp_q(t151, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t158 = mpo_step::clamp_q(t154, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t159 = mpo_step::neg_q(t156, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::neg_q(t157, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::neg_q(t158, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t129, 30, t159, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t129, 30, t160, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t129, 30, t161, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t165 = mpo_step::mul_q(t129, 30, t155, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t166 = mpo_step::mul_q(t129, 30, t157, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t167 = mpo_step::mul_q(t129, 30, t158, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t168 = mpo_step::mul_q(t129, 30, t156, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t169 = static_cast<int32_t>(1046657485L);  // IQ37
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t171 = mpo_step::mul_q(t163, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t172 = static_cast<int32_t>(690639331L);  // IQ35
-  const int32_t t173 = mpo_step::mul_q(t164, 30, t172, 35, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t174 = mpo_step::mul_q(t165, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t175 = mpo_step::mul_q(t164, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t176 = mpo_step::mul_q(t166, 30, t172, 35, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t177 = mpo_step::mul_q(t167, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t178 = mpo_step::mul_q(t162, 30, t172, 35, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t179 = mpo_step::mul_q(t168, 30, t169, 37, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t180 = mpo_step::mul_q(t165, 30, t172, 35, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t162, 30, t170, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t171, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t173, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[8]);  // IQ36
-  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t170, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t171, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t173, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[9]);  // IQ36
-  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t170, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t171, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t173, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[10]);  // IQ36
-  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t170, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t171, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t173, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[11]);  // IQ36
-  const int32_t t201 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t174, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t175, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t176, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[12]);  // IQ36
-  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t174, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t175, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t176, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[13]);  // IQ36
-  const int32_t t203 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t174, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t175, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t176, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[14]);  // IQ36
-  const int32_t t204 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t177, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t174, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t178, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[15]);  // IQ36
-  const int32_t t205 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t177, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t174, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t178, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[16]);  // IQ36
-  const int32_t t206 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t171, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t179, 38, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t180, 36, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &init_saturations[17]);  // IQ36
-  s->q1 = mpo_step::to_format(t155, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t156, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t157, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t158, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t197, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t198, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t199, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t200, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t201, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t202, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t203, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t204, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t205, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t206, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
+  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
+  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
+  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
+  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
+  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
+  const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
+  const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
+  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
+  const int32_t t156 = mpo_step::neg_q(t153, &s->unexpected_overflows);  // IQ29
+  const int32_t t157 = mpo_step::neg_q(t154, &s->unexpected_overflows);  // IQ29
+  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t165 = static_cast<int32_t>(1046657485L);  // IQ37
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t168 = static_cast<int32_t>(690639331L);  // IQ35
+  const int32_t t169 = mpo_step::mul_q(t160, 30, t168, 35, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t170 = mpo_step::mul_q(t161, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t171 = mpo_step::mul_q(t160, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t172 = mpo_step::mul_q(t162, 30, t168, 35, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t173 = mpo_step::mul_q(t163, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t174 = mpo_step::mul_q(t158, 30, t168, 35, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t175 = mpo_step::mul_q(t164, 30, t165, 37, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t176 = mpo_step::mul_q(t161, 30, t168, 35, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t158, 30, t166, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t169, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ36
+  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t166, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t167, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t169, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ36
+  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t166, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t167, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t169, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ36
+  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t166, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t167, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t169, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ36
+  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t170, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t171, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t172, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ36
+  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t170, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t171, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t172, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ36
+  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t170, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t171, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t172, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ36
+  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t173, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t170, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t174, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ36
+  const int32_t t201 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t173, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t170, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t174, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ36
+  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t167, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t175, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t176, 36, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ36
+  s->q1 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t153, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t154, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t193, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t194, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t195, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t196, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t197, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t198, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t199, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t200, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t201, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t202, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 132; ++i) s->saturations[i] = 0;
 }
 
@@ -251,51 +246,51 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
   const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t80 = static_cast<int32_t>(838860800L);  // IQ23
   const int32_t t81 = (mpo_step::less_q(t80, 23, t15, 0) ? 1 : 0);  // IQ0
@@ -303,766 +298,768 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t93 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::mul_q(t103, 26, t103, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t105 = mpo_step::mul_q(t99, 26, t99, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t106 = mpo_step::mul_q(t95, 26, t95, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t107 = mpo_step::add_q(t105, 22, t106, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t108 = mpo_step::add_q(t104, 22, t107, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t109 = mpo_step::sqrt_q(t108, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t110 = mpo_step::clamp_q(t109, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t111 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
-  const int32_t t112 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
-  const int32_t t113 = mpo_step::atan2_q(t112, 26, t111, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t114 = mpo_step::div_q(t95, 26, t110, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t115 = mpo_step::asin_q(t114, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t116 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t117 = (mpo_step::less_q(t116, 26, t110, 25) ? 1 : 0);  // IQ0
-  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
-  const int32_t t119 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t120 = (mpo_step::less_q(t110, 25, t119, 26) ? 1 : 0);  // IQ0
-  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = ((t118 != 0 && t121 != 0) ? 1 : 0);  // IQ0
-  const int32_t t123 = ((t10 != 0 && t122 != 0) ? 1 : 0);  // IQ0
-  const int32_t t124 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t125 = (mpo_step::less_q(t115, 29, t124, 29) ? 1 : 0);  // IQ0
-  const int32_t t126 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t127 = (mpo_step::less_q(t126, 29, t115, 29) ? 1 : 0);  // IQ0
-  const int32_t t128 = ((t125 != 0 || t127 != 0) ? 1 : 0);  // IQ0
-  const int32_t t129 = ((t123 != 0 && t128 != 0) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t123 != 0, t113, 28, t77, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t131 = mpo_step::select_q(t123 != 0, t115, 29, t76, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::cos_q(t130, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::sin_q(t130, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::cos_q(t131, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::sin_q(t131, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t137 = mpo_step::mul_q(t28, 22, t136, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::mul_q(t27, 22, t138, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t140 = mpo_step::mul_q(t26, 22, t134, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t141 = mpo_step::add_q(t139, 22, t140, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t142 = mpo_step::add_q(t137, 22, t141, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t143 = mpo_step::mul_q(t28, 22, t133, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t144 = mpo_step::mul_q(t27, 22, t132, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t145 = mpo_step::sub_q(t144, 22, t143, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t146 = mpo_step::atan2_q(t145, 21, t142, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t147 = mpo_step::neg_q(t146, &s->unexpected_overflows);  // IQ28
-  const int32_t t148 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t149 = mpo_step::add_q(t147, 28, t148, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t150 = (mpo_step::less_q(t147, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t149, 26, t147, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t152 = mpo_step::sub_q(t151, 26, t148, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t153 = (mpo_step::less_q(t151, 26, t148, 27) ? 1 : 0);  // IQ0
-  const int32_t t154 = (t153 != 0 ? 0 : 1);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t154 != 0, t152, 27, t151, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t156 = mpo_step::clamp_q(t155, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t157 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t158 = mpo_step::add_q(t156, 27, t157, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t164 = mpo_step::add_q(t148, 27, t158, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t165 = (mpo_step::less_q(t158, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t166 = mpo_step::select_q(t165 != 0, t164, 26, t158, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t167 = mpo_step::sub_q(t166, 26, t148, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t168 = (mpo_step::less_q(t166, 26, t148, 27) ? 1 : 0);  // IQ0
+  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
+  const int32_t t107 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
+  const int32_t t108 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
+  const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t112 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t113 = (mpo_step::less_q(t112, 26, t106, 25) ? 1 : 0);  // IQ0
+  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
+  const int32_t t115 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t116 = (mpo_step::less_q(t106, 25, t115, 26) ? 1 : 0);  // IQ0
+  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
+  const int32_t t118 = ((t114 != 0 && t117 != 0) ? 1 : 0);  // IQ0
+  const int32_t t119 = ((t10 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t121 = (mpo_step::less_q(t111, 29, t120, 29) ? 1 : 0);  // IQ0
+  const int32_t t122 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
+  const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
+  const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t142 = mpo_step::atan2_q(t141, 21, t138, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::neg_q(t142, &s->unexpected_overflows);  // IQ28
+  const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
+  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
+  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
+  const int32_t t153 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t161 = (mpo_step::less_q(t154, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t164 = (mpo_step::less_q(t162, 26, t144, 27) ? 1 : 0);  // IQ0
+  const int32_t t165 = (t164 != 0 ? 0 : 1);  // IQ0
+  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t167 = mpo_step::clamp_q(t166, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
+  const int32_t t168 = (mpo_step::less_q(t141, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
-  const int32_t t170 = mpo_step::select_q(t169 != 0, t167, 27, t166, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t171 = mpo_step::clamp_q(t170, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ27
-  const int32_t t172 = (mpo_step::less_q(t145, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t173 = (t172 != 0 ? 0 : 1);  // IQ0
-  const int32_t t174 = (mpo_step::less_q(t16, 60, t145, 21) ? 1 : 0);  // IQ0
-  const int32_t t175 = (t174 != 0 ? 0 : 1);  // IQ0
-  const int32_t t176 = ((t173 != 0 && t175 != 0) ? 1 : 0);  // IQ0
-  const int32_t t177 = (mpo_step::less_q(t142, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t178 = (t177 != 0 ? 0 : 1);  // IQ0
-  const int32_t t179 = (mpo_step::less_q(t16, 60, t142, 20) ? 1 : 0);  // IQ0
-  const int32_t t180 = (t179 != 0 ? 0 : 1);  // IQ0
-  const int32_t t181 = ((t178 != 0 && t180 != 0) ? 1 : 0);  // IQ0
-  const int32_t t182 = ((t176 != 0 && t181 != 0) ? 1 : 0);  // IQ0
-  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
-  const int32_t t184 = (t129 != 0 ? 0 : 1);  // IQ0
-  const int32_t t185 = ((t11 != 0 && t184 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = ((t183 != 0 && t185 != 0) ? 1 : 0);  // IQ0
-  const int32_t t187 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t188 = mpo_step::mul_q(t14, 0, t187, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t189 = ((t89 != 0 || t186 != 0) ? 1 : 0);  // IQ0
-  const int32_t t190 = mpo_step::select_q(t89 != 0, t188, 27, t171, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t205 = mpo_step::select_q(t189 != 0, t190, 27, t78, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t206 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t207 = mpo_step::mul_q(t130, 28, t206, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t208 = mpo_step::mul_q(t131, 29, t206, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t209 = mpo_step::mul_q(t205, 27, t206, 30, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t210 = mpo_step::cos_q(t207, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t211 = mpo_step::sin_q(t207, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t212 = mpo_step::cos_q(t208, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t213 = mpo_step::sin_q(t208, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t214 = mpo_step::cos_q(t209, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t215 = mpo_step::sin_q(t209, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t216 = mpo_step::mul_q(t211, 29, t213, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t217 = mpo_step::mul_q(t215, 29, t216, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t218 = mpo_step::mul_q(t210, 29, t212, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t219 = mpo_step::mul_q(t214, 29, t218, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t220 = mpo_step::add_q(t217, 30, t219, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t221 = mpo_step::mul_q(t210, 29, t213, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t222 = mpo_step::mul_q(t215, 29, t221, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t223 = mpo_step::mul_q(t211, 29, t212, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t224 = mpo_step::mul_q(t214, 29, t223, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::sub_q(t224, 29, t222, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t226 = mpo_step::mul_q(t215, 29, t223, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t227 = mpo_step::mul_q(t214, 29, t221, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t228 = mpo_step::add_q(t226, 29, t227, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t229 = mpo_step::mul_q(t214, 29, t216, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t230 = mpo_step::mul_q(t215, 29, t218, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t231 = mpo_step::sub_q(t230, 29, t229, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t232 = mpo_step::clamp_q(t220, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t233 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t234 = mpo_step::clamp_q(t228, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t235 = mpo_step::clamp_q(t231, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t236 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
-  const int32_t t237 = mpo_step::mul_q(t111, 26, t111, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t238 = mpo_step::mul_q(t112, 26, t112, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t239 = mpo_step::mul_q(t236, 26, t236, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t240 = mpo_step::add_q(t238, 22, t239, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t241 = mpo_step::add_q(t237, 22, t240, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t242 = mpo_step::sqrt_q(t241, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t243 = mpo_step::clamp_q(t242, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ25
-  const int32_t t244 = mpo_step::div_q(t236, 26, t243, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t245 = mpo_step::div_q(t112, 26, t243, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t246 = mpo_step::div_q(t111, 26, t243, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t247 = mpo_step::mul_q(t27, 22, t246, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t248 = mpo_step::mul_q(t28, 22, t245, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t249 = mpo_step::sub_q(t248, 22, t247, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t250 = mpo_step::mul_q(t28, 22, t244, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t251 = mpo_step::mul_q(t26, 22, t246, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t252 = mpo_step::sub_q(t251, 22, t250, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t253 = mpo_step::mul_q(t26, 22, t245, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t254 = mpo_step::mul_q(t27, 22, t244, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t255 = mpo_step::sub_q(t254, 22, t253, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t256 = mpo_step::mul_q(t255, 21, t255, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t257 = mpo_step::mul_q(t252, 21, t252, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t258 = mpo_step::mul_q(t249, 21, t249, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t259 = mpo_step::add_q(t257, 12, t258, 12, 11, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ11
-  const int32_t t260 = mpo_step::add_q(t256, 12, t259, 11, 10, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ10
-  const int32_t t261 = mpo_step::sqrt_q(t260, 10, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t262 = mpo_step::clamp_q(t261, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ20
-  const int32_t t263 = mpo_step::div_q(t249, 21, t262, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t264 = mpo_step::div_q(t252, 21, t262, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t265 = mpo_step::div_q(t255, 21, t262, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t266 = mpo_step::mul_q(t245, 29, t265, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t267 = mpo_step::mul_q(t246, 29, t264, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t268 = mpo_step::sub_q(t267, 29, t266, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t269 = mpo_step::mul_q(t246, 29, t263, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t270 = mpo_step::mul_q(t244, 29, t265, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t271 = mpo_step::sub_q(t270, 29, t269, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t272 = mpo_step::mul_q(t244, 29, t264, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t273 = mpo_step::mul_q(t245, 29, t263, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t274 = mpo_step::sub_q(t273, 29, t272, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t275 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t276 = mpo_step::mul_q(t263, 29, t275, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t277 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t278 = mpo_step::mul_q(t268, 28, t277, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t279 = mpo_step::sub_q(t278, 29, t276, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t280 = mpo_step::mul_q(t263, 29, t277, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t281 = mpo_step::mul_q(t268, 28, t275, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t283 = mpo_step::mul_q(t264, 29, t275, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t284 = mpo_step::mul_q(t271, 28, t277, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t285 = mpo_step::sub_q(t284, 29, t283, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t286 = mpo_step::mul_q(t264, 29, t277, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t287 = mpo_step::mul_q(t271, 28, t275, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t288 = mpo_step::add_q(t286, 30, t287, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t289 = mpo_step::mul_q(t265, 29, t275, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t290 = mpo_step::mul_q(t274, 28, t277, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t291 = mpo_step::sub_q(t290, 29, t289, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t292 = mpo_step::mul_q(t265, 29, t277, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t293 = mpo_step::mul_q(t274, 28, t275, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t294 = mpo_step::add_q(t292, 30, t293, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t295 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t296 = mpo_step::add_q(t279, 28, t288, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t297 = mpo_step::add_q(t246, 29, t296, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t298 = mpo_step::add_q(t295, 29, t297, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t299 = mpo_step::sub_q(t279, 28, t288, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t300 = mpo_step::sub_q(t299, 28, t246, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t301 = mpo_step::add_q(t295, 29, t300, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t302 = mpo_step::sub_q(t288, 29, t279, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t303 = mpo_step::sub_q(t302, 28, t246, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t304 = mpo_step::add_q(t295, 29, t303, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t305 = mpo_step::sub_q(t246, 29, t279, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t306 = mpo_step::sub_q(t305, 28, t288, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t307 = mpo_step::add_q(t295, 29, t306, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t308 = (mpo_step::less_q(t298, 27, t307, 27) ? 1 : 0);  // IQ0
-  const int32_t t309 = (t308 != 0 ? 0 : 1);  // IQ0
-  const int32_t t310 = (mpo_step::less_q(t298, 27, t304, 27) ? 1 : 0);  // IQ0
-  const int32_t t311 = (t310 != 0 ? 0 : 1);  // IQ0
-  const int32_t t312 = (mpo_step::less_q(t298, 27, t301, 27) ? 1 : 0);  // IQ0
-  const int32_t t313 = (t312 != 0 ? 0 : 1);  // IQ0
-  const int32_t t314 = ((t311 != 0 && t313 != 0) ? 1 : 0);  // IQ0
-  const int32_t t315 = ((t309 != 0 && t314 != 0) ? 1 : 0);  // IQ0
-  const int32_t t316 = (mpo_step::less_q(t301, 27, t307, 27) ? 1 : 0);  // IQ0
-  const int32_t t317 = (t316 != 0 ? 0 : 1);  // IQ0
-  const int32_t t318 = (mpo_step::less_q(t301, 27, t304, 27) ? 1 : 0);  // IQ0
-  const int32_t t319 = (t318 != 0 ? 0 : 1);  // IQ0
-  const int32_t t320 = ((t317 != 0 && t319 != 0) ? 1 : 0);  // IQ0
-  const int32_t t321 = (t315 != 0 ? 0 : 1);  // IQ0
-  const int32_t t322 = ((t320 != 0 && t321 != 0) ? 1 : 0);  // IQ0
-  const int32_t t323 = (mpo_step::less_q(t304, 27, t307, 27) ? 1 : 0);  // IQ0
-  const int32_t t324 = (t323 != 0 ? 0 : 1);  // IQ0
-  const int32_t t325 = ((t315 != 0 || t322 != 0) ? 1 : 0);  // IQ0
-  const int32_t t326 = (t325 != 0 ? 0 : 1);  // IQ0
-  const int32_t t327 = ((t324 != 0 && t326 != 0) ? 1 : 0);  // IQ0
-  const int32_t t328 = mpo_step::select_q(t327 != 0, t304, 27, t307, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t329 = mpo_step::select_q(t322 != 0, t301, 27, t328, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t330 = mpo_step::select_q(t315 != 0, t298, 27, t329, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t331 = mpo_step::clamp_q(t330, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ27
-  const int32_t t332 = mpo_step::sqrt_q(t331, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t333 = mpo_step::mul_q(t206, 30, t332, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t334 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t335 = mpo_step::mul_q(t333, 29, t334, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t336 = mpo_step::div_q(t295, 29, t335, 27, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t337 = mpo_step::sub_q(t245, 29, t294, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t337, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t340 = mpo_step::sub_q(t291, 28, t244, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t340, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t343 = mpo_step::sub_q(t282, 29, t285, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t345 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t343, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t346 = mpo_step::add_q(t282, 29, t285, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t348 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t346, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t349 = mpo_step::add_q(t244, 29, t291, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t351 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t349, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t352 = mpo_step::add_q(t245, 29, t294, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t354 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t336, 30, t352, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t327 != 0, t342, 29, t345, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t356 = mpo_step::select_q(t322 != 0, t339, 29, t355, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t315 != 0, t333, 29, t356, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t327 != 0, t348, 29, t351, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t359 = mpo_step::select_q(t322 != 0, t333, 29, t358, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t360 = mpo_step::select_q(t315 != 0, t339, 29, t359, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t361 = mpo_step::select_q(t327 != 0, t333, 29, t354, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t362 = mpo_step::select_q(t322 != 0, t348, 29, t361, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t363 = mpo_step::select_q(t315 != 0, t342, 29, t362, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t364 = mpo_step::select_q(t327 != 0, t354, 29, t333, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t365 = mpo_step::select_q(t322 != 0, t351, 29, t364, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t366 = mpo_step::select_q(t315 != 0, t345, 29, t365, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t367 = mpo_step::select_q(t129 != 0, t357, 29, t232, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t368 = mpo_step::select_q(t129 != 0, t360, 29, t233, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t369 = mpo_step::select_q(t129 != 0, t363, 29, t234, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t129 != 0, t366, 29, t235, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t371 = ((t123 != 0 || t189 != 0) ? 1 : 0);  // IQ0
-  const int32_t t372 = mpo_step::select_q(t129 != 0, t11, 0, t371, 0, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t373 = mpo_step::mul_q(t29, 29, t367, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t374 = mpo_step::mul_q(t30, 29, t368, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t375 = mpo_step::add_q(t373, 29, t374, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t376 = mpo_step::mul_q(t31, 29, t369, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t377 = mpo_step::add_q(t375, 28, t376, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t378 = mpo_step::mul_q(t32, 29, t370, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t379 = mpo_step::add_q(t377, 28, t378, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t380 = (mpo_step::less_q(t379, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t381 = mpo_step::neg_q(t367, &s->unexpected_overflows);  // IQ29
-  const int32_t t382 = mpo_step::select_q(t380 != 0, t381, 29, t367, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t383 = mpo_step::select_q(t372 != 0, t382, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t384 = mpo_step::neg_q(t368, &s->unexpected_overflows);  // IQ29
-  const int32_t t385 = mpo_step::select_q(t380 != 0, t384, 29, t368, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t386 = mpo_step::select_q(t372 != 0, t385, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t387 = mpo_step::neg_q(t369, &s->unexpected_overflows);  // IQ29
-  const int32_t t388 = mpo_step::select_q(t380 != 0, t387, 29, t369, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t389 = mpo_step::select_q(t372 != 0, t388, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t390 = mpo_step::neg_q(t370, &s->unexpected_overflows);  // IQ29
-  const int32_t t391 = mpo_step::select_q(t380 != 0, t390, 29, t370, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t392 = mpo_step::select_q(t372 != 0, t391, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t393 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t394 = mpo_step::select_q(t9 != 0, t18, 27, t393, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t395 = mpo_step::clamp_q(t394, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ26
-  const int32_t t396 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t397 = mpo_step::select_q(t9 != 0, t19, 27, t396, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t398 = mpo_step::clamp_q(t397, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ26
-  const int32_t t399 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t400 = mpo_step::select_q(t9 != 0, t20, 27, t399, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t401 = mpo_step::clamp_q(t400, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ26
-  const int32_t t402 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t403 = static_cast<int32_t>(750599938L);  // IQ52
-  const int32_t t404 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t405 = mpo_step::mul_q(t395, 26, t395, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t406 = mpo_step::mul_q(t398, 26, t398, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t407 = mpo_step::mul_q(t401, 26, t401, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t408 = mpo_step::add_q(t405, 23, t406, 23, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t409 = mpo_step::add_q(t407, 23, t408, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t410 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t411 = mpo_step::mul_q(t409, 21, t410, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t412 = mpo_step::sub_q(t404, 60, t411, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t413 = mpo_step::mul_q(t409, 21, t412, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t414 = mpo_step::sub_q(t403, 52, t413, 60, 52, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t415 = mpo_step::mul_q(t409, 21, t414, 52, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t416 = mpo_step::sub_q(t402, 36, t415, 44, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t417 = mpo_step::mul_q(t30, 29, t416, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t418 = mpo_step::mul_q(t395, 26, t417, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t419 = mpo_step::mul_q(t31, 29, t416, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t420 = mpo_step::mul_q(t398, 26, t419, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t421 = mpo_step::mul_q(t32, 29, t416, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t422 = mpo_step::mul_q(t401, 26, t421, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t423 = static_cast<int32_t>(879609302L);  // IQ44
-  const int32_t t424 = static_cast<int32_t>(480383960L);  // IQ60
-  const int32_t t425 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t426 = mpo_step::mul_q(t409, 21, t425, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t427 = mpo_step::sub_q(t424, 60, t426, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t428 = mpo_step::mul_q(t409, 21, t427, 60, 53, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t429 = mpo_step::sub_q(t423, 44, t428, 53, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t430 = mpo_step::mul_q(t409, 21, t429, 44, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t431 = mpo_step::sub_q(t295, 29, t430, 36, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t432 = mpo_step::mul_q(t29, 29, t431, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t433 = mpo_step::add_q(t418, 33, t420, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t434 = mpo_step::add_q(t422, 33, t433, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t435 = mpo_step::sub_q(t434, 31, t432, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t436 = mpo_step::neg_q(t435, &s->unexpected_overflows);  // IQ29
-  const int32_t t437 = mpo_step::mul_q(t29, 29, t416, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t438 = mpo_step::mul_q(t395, 26, t437, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t439 = mpo_step::mul_q(t401, 26, t419, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t440 = mpo_step::mul_q(t398, 26, t421, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t30, 29, t431, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t442 = mpo_step::add_q(t438, 33, t439, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t443 = mpo_step::sub_q(t442, 32, t440, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t444 = mpo_step::add_q(t441, 29, t443, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t445 = mpo_step::mul_q(t398, 26, t437, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t446 = mpo_step::mul_q(t401, 26, t417, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t447 = mpo_step::mul_q(t395, 26, t421, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t448 = mpo_step::mul_q(t31, 29, t431, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t449 = mpo_step::sub_q(t445, 33, t446, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t450 = mpo_step::add_q(t447, 33, t449, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t451 = mpo_step::add_q(t448, 29, t450, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t452 = mpo_step::mul_q(t401, 26, t437, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t453 = mpo_step::mul_q(t398, 26, t417, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t454 = mpo_step::mul_q(t395, 26, t419, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t455 = mpo_step::mul_q(t32, 29, t431, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t456 = mpo_step::add_q(t452, 33, t453, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t457 = mpo_step::sub_q(t456, 32, t454, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t458 = mpo_step::add_q(t455, 29, t457, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t459 = mpo_step::mul_q(t395, 26, t416, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t460 = mpo_step::neg_q(t459, &s->unexpected_overflows);  // IQ33
-  const int32_t t461 = mpo_step::mul_q(t398, 26, t416, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t462 = mpo_step::neg_q(t461, &s->unexpected_overflows);  // IQ33
-  const int32_t t463 = mpo_step::mul_q(t401, 26, t416, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t464 = mpo_step::neg_q(t463, &s->unexpected_overflows);  // IQ33
-  const int32_t t465 = mpo_step::mul_q(t30, 29, t402, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t466 = mpo_step::neg_q(t465, &s->unexpected_overflows);  // IQ36
-  const int32_t t467 = mpo_step::mul_q(t31, 29, t402, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t468 = mpo_step::neg_q(t467, &s->unexpected_overflows);  // IQ36
-  const int32_t t469 = mpo_step::mul_q(t32, 29, t402, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t470 = mpo_step::neg_q(t469, &s->unexpected_overflows);  // IQ36
-  const int32_t t471 = mpo_step::mul_q(t29, 29, t402, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t472 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ36
-  const int32_t t473 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ36
-  const int32_t t474 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ36
-  const int32_t t475 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ36
-  const int32_t t476 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ36
-  const int32_t t477 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ36
-  const int32_t t478 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ36
-  const int32_t t479 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ36
-  const int32_t t480 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ36
-  const int32_t t481 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ36
-  const int32_t t482 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t483 = mpo_step::add_q(t472, 36, t482, 39, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t484 = mpo_step::select_q(t372 != 0, t483, 36, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t485 = mpo_step::select_q(t372 != 0, t473, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t486 = mpo_step::select_q(t372 != 0, t474, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t487 = mpo_step::select_q(t372 != 0, t475, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t488 = mpo_step::add_q(t402, 36, t476, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t489 = mpo_step::select_q(t372 != 0, t488, 35, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t490 = mpo_step::select_q(t372 != 0, t477, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t491 = mpo_step::select_q(t372 != 0, t478, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t492 = mpo_step::add_q(t402, 36, t479, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t493 = mpo_step::select_q(t372 != 0, t492, 35, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t494 = mpo_step::select_q(t372 != 0, t480, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t495 = mpo_step::add_q(t402, 36, t481, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t496 = mpo_step::select_q(t372 != 0, t495, 35, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t497 = mpo_step::clamp_q(t484, 29, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ29
-  const int32_t t498 = mpo_step::sqrt_q(t497, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t499 = mpo_step::div_q(t295, 29, t498, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ31
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ31
-  const int32_t t505 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ31
-  const int32_t t507 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t489, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t501, 31, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t508 = mpo_step::sqrt_q(t507, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t509 = mpo_step::div_q(t295, 29, t508, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t490, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t503, 31, 62, mpo_fixed::half_up_rounding), 62, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t510, 33, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t491, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t505, 31, 62, mpo_fixed::half_up_rounding), 62, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t513, 33, 57, mpo_fixed::half_up_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ29
-  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t493, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t503, 31, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t512, 29, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t518 = mpo_step::sqrt_q(t517, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t519 = mpo_step::div_q(t295, 29, t518, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t520 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t494, 36, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t505, 31, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t515, 29, 58, mpo_fixed::half_up_rounding), 58, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t520, 29, 53, mpo_fixed::half_up_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t496, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t505, 31, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t515, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t522, 29, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ29
-  const int32_t t525 = mpo_step::sqrt_q(t524, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t526 = mpo_step::div_q(t295, 29, t525, 29, 24, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t527 = mpo_step::select_q(t372 != 0, t472, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t528 = mpo_step::select_q(t372 != 0, t476, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t529 = mpo_step::select_q(t372 != 0, t479, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t530 = mpo_step::select_q(t372 != 0, t481, 36, t16, 60, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 25, t527, 36, 61, mpo_fixed::half_up_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ33
-  const int32_t t533 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t485, 36, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t532, 33, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t533, 34, 58, mpo_fixed::half_up_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ33
-  const int32_t t536 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t486, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t532, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t535, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t536, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ33
-  const int32_t t539 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t487, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t532, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t535, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t538, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t539, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ33
-  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ33
-  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t528, 36, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t542, 33, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t543, 34, 58, mpo_fixed::half_up_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ33
-  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t490, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t542, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t545, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t546, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ33
-  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t491, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t542, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t545, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t548, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t549, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ33
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ33
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t490, 36, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t552, 33, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t553, 34, 58, mpo_fixed::half_up_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ33
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t529, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t552, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t555, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t556, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ33
-  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t494, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t552, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t555, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t558, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t559, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ33
-  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 36, t499, 25, 61, mpo_fixed::half_up_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ33
-  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t491, 36, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t562, 33, 64, mpo_fixed::half_up_rounding), 64, 34, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t563, 34, 58, mpo_fixed::half_up_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ33
-  const int32_t t566 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t494, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t562, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t565, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t566, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ33
-  const int32_t t569 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t530, 36, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t562, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t565, 33, 62, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t568, 33, 62, mpo_fixed::half_up_rounding), 62, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t569, 32, 56, mpo_fixed::half_up_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ33
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t541, 33, 57, mpo_fixed::half_up_rounding), 57, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ31
-  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t538, 33, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t573, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t574, 31, 55, mpo_fixed::half_up_rounding), 55, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ31
-  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t535, 33, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t576, 31, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t573, 31, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t577, 30, 54, mpo_fixed::half_up_rounding), 54, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ31
-  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t532, 33, 61, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t579, 31, 61, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t576, 31, 61, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t573, 31, 61, mpo_fixed::half_up_rounding), 61, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 25, t580, 31, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ29
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t551, 33, 57, mpo_fixed::half_up_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ30
-  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t548, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t584, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t585, 30, 54, mpo_fixed::half_up_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ30
-  const int32_t t588 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t545, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t587, 30, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t584, 30, 59, mpo_fixed::half_up_rounding), 59, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t588, 29, 53, mpo_fixed::half_up_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ30
-  const int32_t t591 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t542, 33, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t590, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t587, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t584, 30, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 25, t591, 30, 55, mpo_fixed::half_up_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t561, 33, 57, mpo_fixed::half_up_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ30
-  const int32_t t596 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t558, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t595, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t596, 30, 54, mpo_fixed::half_up_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ30
-  const int32_t t599 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t555, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t598, 30, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t595, 30, 59, mpo_fixed::half_up_rounding), 59, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t599, 29, 53, mpo_fixed::half_up_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t602 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t552, 33, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t601, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t598, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t595, 30, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t604 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 25, t602, 30, 55, mpo_fixed::half_up_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ29
-  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 24, t571, 33, 57, mpo_fixed::half_up_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t607 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t568, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t522, 29, t606, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 24, t607, 30, 54, mpo_fixed::half_up_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ30
-  const int32_t t610 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t565, 33, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t512, 29, t609, 30, 59, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t515, 29, t606, 30, 59, mpo_fixed::half_up_rounding), 59, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 24, t610, 29, 53, mpo_fixed::half_up_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t613 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t562, 33, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t501, 31, t612, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t503, 31, t609, 30, 60, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t505, 31, t606, 30, 60, mpo_fixed::half_up_rounding), 60, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 25, t613, 30, 55, mpo_fixed::half_up_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ29
-  const int32_t t616 = mpo_step::sub_q(t295, 29, t582, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t617 = mpo_step::neg_q(t579, &s->unexpected_overflows);  // IQ31
-  const int32_t t618 = mpo_step::neg_q(t576, &s->unexpected_overflows);  // IQ31
-  const int32_t t619 = mpo_step::neg_q(t573, &s->unexpected_overflows);  // IQ31
-  const int32_t t620 = mpo_step::neg_q(t593, &s->unexpected_overflows);  // IQ29
-  const int32_t t621 = mpo_step::sub_q(t295, 29, t590, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t622 = mpo_step::neg_q(t587, &s->unexpected_overflows);  // IQ30
-  const int32_t t623 = mpo_step::neg_q(t584, &s->unexpected_overflows);  // IQ30
-  const int32_t t624 = mpo_step::neg_q(t604, &s->unexpected_overflows);  // IQ29
-  const int32_t t625 = mpo_step::neg_q(t601, &s->unexpected_overflows);  // IQ30
-  const int32_t t626 = mpo_step::sub_q(t295, 29, t598, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t627 = mpo_step::neg_q(t595, &s->unexpected_overflows);  // IQ30
-  const int32_t t628 = mpo_step::neg_q(t615, &s->unexpected_overflows);  // IQ29
-  const int32_t t629 = mpo_step::neg_q(t612, &s->unexpected_overflows);  // IQ30
-  const int32_t t630 = mpo_step::neg_q(t609, &s->unexpected_overflows);  // IQ30
-  const int32_t t631 = mpo_step::sub_q(t295, 29, t606, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 36, t616, 28, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t473, 36, t617, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 36, t618, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 36, t619, 31, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ36
-  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t616, 28, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 36, t617, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t618, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t619, 31, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ36
-  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t616, 28, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t617, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t479, 36, t618, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t619, 31, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ36
-  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t616, 28, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t617, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t618, 31, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t481, 36, t619, 31, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ36
-  const int32_t t652 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 36, t620, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t473, 36, t621, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 36, t622, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 36, t623, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ36
-  const int32_t t653 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t620, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 36, t621, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t622, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t623, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ36
-  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t620, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t621, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t479, 36, t622, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t623, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ36
-  const int32_t t655 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t620, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t621, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t622, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t481, 36, t623, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ36
-  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 36, t624, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t473, 36, t625, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 36, t626, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 36, t627, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ36
-  const int32_t t657 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t624, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 36, t625, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t626, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t627, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ36
-  const int32_t t658 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t624, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t625, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t479, 36, t626, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t627, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ36
-  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t624, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t625, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t626, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t481, 36, t627, 30, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ36
-  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 36, t628, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t473, 36, t629, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t474, 36, t630, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t475, 36, t631, 29, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[79]);  // IQ36
-  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t628, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t476, 36, t629, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t630, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t631, 29, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[80]);  // IQ36
-  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t628, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t477, 36, t629, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t479, 36, t630, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t631, 29, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[81]);  // IQ36
-  const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t628, 29, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t478, 36, t629, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t480, 36, t630, 30, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t481, 36, t631, 29, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[82]);  // IQ36
-  const int32_t t664 = mpo_step::mul_q(t482, 39, t582, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t665 = mpo_step::mul_q(t402, 36, t579, 31, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t666 = mpo_step::mul_q(t402, 36, t576, 31, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t667 = mpo_step::mul_q(t402, 36, t573, 31, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t668 = mpo_step::mul_q(t482, 39, t593, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t669 = mpo_step::mul_q(t402, 36, t590, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t670 = mpo_step::mul_q(t402, 36, t587, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t671 = mpo_step::mul_q(t402, 36, t584, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t672 = mpo_step::mul_q(t482, 39, t604, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t673 = mpo_step::mul_q(t402, 36, t601, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t674 = mpo_step::mul_q(t402, 36, t598, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t675 = mpo_step::mul_q(t402, 36, t595, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t676 = mpo_step::mul_q(t482, 39, t615, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t677 = mpo_step::mul_q(t402, 36, t612, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t678 = mpo_step::mul_q(t402, 36, t609, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t679 = mpo_step::mul_q(t402, 36, t606, 30, 37, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 28, t648, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t617, 31, t649, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t618, 31, t650, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t619, 31, t651, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[83]);  // IQ36
-  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 29, t664, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t579, 31, t665, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t576, 31, t666, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t573, 31, t667, 38, 67, mpo_fixed::half_up_rounding), 67, 37, static_cast<int32_t>(-1381L), static_cast<int32_t>(1381280043L), mpo_fixed::half_up_rounding, &s->saturations[84]);  // IQ37
-  const int32_t t684 = mpo_step::add_q(t681, 36, t683, 37, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t685 = mpo_step::clamp_q(t684, 36, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[85]);  // IQ36
-  const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t620, 29, t648, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t621, 29, t649, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t622, 30, t650, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t623, 30, t651, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[86]);  // IQ36
-  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 29, t664, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 30, t665, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 30, t666, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 30, t667, 38, 67, mpo_fixed::half_up_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_up_rounding, &s->saturations[87]);  // IQ37
-  const int32_t t690 = mpo_step::add_q(t687, 36, t689, 37, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t691 = mpo_step::clamp_q(t690, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[88]);  // IQ36
-  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t648, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t625, 30, t649, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 29, t650, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t627, 30, t651, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[89]);  // IQ36
-  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t664, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 30, t665, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t598, 30, t666, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t667, 38, 67, mpo_fixed::half_up_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_up_rounding, &s->saturations[90]);  // IQ37
-  const int32_t t696 = mpo_step::add_q(t693, 36, t695, 37, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t697 = mpo_step::clamp_q(t696, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[91]);  // IQ36
-  const int32_t t699 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t648, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 30, t649, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t630, 30, t650, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t631, 29, t651, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[92]);  // IQ36
-  const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t664, 39, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t612, 30, t665, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 30, t666, 38, 67, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t667, 38, 67, mpo_fixed::half_up_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_up_rounding, &s->saturations[93]);  // IQ37
-  const int32_t t702 = mpo_step::add_q(t699, 36, t701, 37, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t703 = mpo_step::clamp_q(t702, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[94]);  // IQ36
-  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t620, 29, t652, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t621, 29, t653, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t622, 30, t654, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t623, 30, t655, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[95]);  // IQ36
-  const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 29, t668, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t590, 30, t669, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t587, 30, t670, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t584, 30, t671, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[96]);  // IQ36
-  const int32_t t708 = mpo_step::add_q(t705, 36, t707, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t709 = mpo_step::clamp_q(t708, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[97]);  // IQ36
-  const int32_t t711 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t652, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t625, 30, t653, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 29, t654, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t627, 30, t655, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[98]);  // IQ36
-  const int32_t t713 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t668, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 30, t669, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t598, 30, t670, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t671, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[99]);  // IQ36
-  const int32_t t714 = mpo_step::add_q(t711, 36, t713, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t715 = mpo_step::clamp_q(t714, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[100]);  // IQ36
-  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t652, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 30, t653, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t630, 30, t654, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t631, 29, t655, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[101]);  // IQ36
-  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t668, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t612, 30, t669, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 30, t670, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t671, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[102]);  // IQ36
-  const int32_t t720 = mpo_step::add_q(t717, 36, t719, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t721 = mpo_step::clamp_q(t720, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[103]);  // IQ36
-  const int32_t t723 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t656, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t625, 30, t657, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 29, t658, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t627, 30, t659, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[104]);  // IQ36
-  const int32_t t725 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t672, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t601, 30, t673, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t598, 30, t674, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t595, 30, t675, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[105]);  // IQ36
-  const int32_t t726 = mpo_step::add_q(t723, 36, t725, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t727 = mpo_step::clamp_q(t726, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[106]);  // IQ36
-  const int32_t t729 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t656, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 30, t657, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t630, 30, t658, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t631, 29, t659, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[107]);  // IQ36
-  const int32_t t731 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t672, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t612, 30, t673, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 30, t674, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t675, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[108]);  // IQ36
-  const int32_t t732 = mpo_step::add_q(t729, 36, t731, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t733 = mpo_step::clamp_q(t732, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[109]);  // IQ36
-  const int32_t t735 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t660, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 30, t661, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t630, 30, t662, 36, 64, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t631, 29, t663, 36, 64, mpo_fixed::half_up_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[110]);  // IQ36
-  const int32_t t737 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t676, 39, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t612, 30, t677, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t609, 30, t678, 37, 66, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t606, 30, t679, 37, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[111]);  // IQ36
-  const int32_t t738 = mpo_step::add_q(t735, 36, t737, 36, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t739 = mpo_step::clamp_q(t738, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_up_rounding, &s->saturations[112]);  // IQ36
-  const int32_t t740 = mpo_step::sub_q(t431, 29, t295, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t741 = mpo_step::mul_q(t402, 36, t466, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t742 = mpo_step::mul_q(t402, 36, t468, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t743 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t744 = mpo_step::mul_q(t470, 36, t743, 33, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t745 = mpo_step::mul_q(t402, 36, t471, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t746 = mpo_step::mul_q(t402, 36, t470, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t747 = mpo_step::mul_q(t467, 36, t743, 33, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t748 = mpo_step::mul_q(t402, 36, t469, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t749 = mpo_step::mul_q(t466, 36, t743, 33, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t750 = mpo_step::mul_q(t402, 36, t465, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t751 = mpo_step::mul_q(t471, 36, t743, 33, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t685, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t703, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t691, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t709, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t721, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t697, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t727, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t733, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t703, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t721, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t733, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t739, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t685, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t691, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t703, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t757 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t709, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t721, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t758 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t715, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t727, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t733, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t759 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t703, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t733, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t739, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t760 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t685, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t697, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t703, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t761 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t709, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t715, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t721, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t762 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t733, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t703, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t721, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 36, t740, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t739, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t764 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t685, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t703, 36, t740, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t765 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t691, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t709, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t721, 36, t740, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t766 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t697, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t715, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t727, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t733, 36, t740, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t703, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t721, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t733, 36, 68, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t739, 36, t740, 36, 68, mpo_fixed::half_up_rounding), 68, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t685, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t685, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t685, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 36, t752, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t691, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t691, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t753, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t697, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t697, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t754, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t703, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t703, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t755, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t741, 43, t741, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t742, 43, t742, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t744, 39, t744, 39, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t769 = static_cast<int32_t>(690639331L);  // IQ36
-  const int32_t t770 = (mpo_step::less_q(t769, 36, t768, 35) ? 1 : 0);  // IQ0
-  const int32_t t771 = static_cast<int32_t>(570898251L);  // IQ35
-  const int32_t t772 = (mpo_step::less_q(t771, 35, t768, 35) ? 1 : 0);  // IQ0
-  const int32_t t773 = mpo_step::select_q(t772 != 0, t771, 35, t768, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t774 = (mpo_step::less_q(t773, 35, t769, 36) ? 1 : 0);  // IQ0
-  const int32_t t775 = mpo_step::select_q(t774 != 0, t769, 36, t773, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t776 = mpo_step::div_q(t769, 36, t775, 35, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t777 = mpo_step::sqrt_q(t776, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t778 = mpo_step::select_q(t770 != 0, t777, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t709, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t691, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t691, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t756, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t709, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t709, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 36, t757, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t715, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t715, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t758, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t721, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t721, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t759, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t745, 43, t745, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t746, 43, t746, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t747, 39, t747, 39, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t780 = (mpo_step::less_q(t769, 36, t779, 35) ? 1 : 0);  // IQ0
-  const int32_t t781 = (mpo_step::less_q(t771, 35, t779, 35) ? 1 : 0);  // IQ0
-  const int32_t t782 = mpo_step::select_q(t781 != 0, t771, 35, t779, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t783 = (mpo_step::less_q(t782, 35, t769, 36) ? 1 : 0);  // IQ0
-  const int32_t t784 = mpo_step::select_q(t783 != 0, t769, 36, t782, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t785 = mpo_step::div_q(t769, 36, t784, 35, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t786 = mpo_step::sqrt_q(t785, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t787 = mpo_step::select_q(t780 != 0, t786, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t727, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t697, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t697, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t760, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t715, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t715, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t761, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t727, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 36, t762, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t733, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t733, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t763, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t748, 43, t748, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t745, 43, t745, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t749, 39, t749, 39, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t789 = (mpo_step::less_q(t769, 36, t788, 35) ? 1 : 0);  // IQ0
-  const int32_t t790 = (mpo_step::less_q(t771, 35, t788, 35) ? 1 : 0);  // IQ0
-  const int32_t t791 = mpo_step::select_q(t790 != 0, t771, 35, t788, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t792 = (mpo_step::less_q(t791, 35, t769, 36) ? 1 : 0);  // IQ0
-  const int32_t t793 = mpo_step::select_q(t792 != 0, t769, 36, t791, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t794 = mpo_step::div_q(t769, 36, t793, 35, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t795 = mpo_step::sqrt_q(t794, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t796 = mpo_step::select_q(t789 != 0, t795, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t797 = mpo_step::dot_finish(mpo_step::dot_term(t295, 29, t739, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t703, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t703, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t764, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t721, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t721, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t765, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t733, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t733, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t766, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t739, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t739, 36, t740, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 36, t767, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t742, 43, t742, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t750, 43, t750, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t751, 39, t751, 39, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t798 = (mpo_step::less_q(t769, 36, t797, 35) ? 1 : 0);  // IQ0
-  const int32_t t799 = (mpo_step::less_q(t771, 35, t797, 35) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t771, 35, t797, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t801 = (mpo_step::less_q(t800, 35, t769, 36) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t769, 36, t800, 35, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t803 = mpo_step::div_q(t769, 36, t802, 35, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t804 = mpo_step::sqrt_q(t803, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t805 = mpo_step::select_q(t798 != 0, t804, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t806 = mpo_step::mul_q(t685, 36, t778, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t807 = mpo_step::mul_q(t691, 36, t778, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t808 = mpo_step::mul_q(t697, 36, t778, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t809 = mpo_step::mul_q(t703, 36, t778, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t810 = mpo_step::mul_q(t691, 36, t787, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t811 = mpo_step::mul_q(t709, 36, t787, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t812 = mpo_step::mul_q(t715, 36, t787, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t813 = mpo_step::mul_q(t721, 36, t787, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t814 = mpo_step::mul_q(t697, 36, t796, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t815 = mpo_step::mul_q(t715, 36, t796, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t816 = mpo_step::mul_q(t727, 36, t796, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t817 = mpo_step::mul_q(t733, 36, t796, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t818 = mpo_step::mul_q(t703, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t819 = mpo_step::mul_q(t721, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t820 = mpo_step::mul_q(t733, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t821 = mpo_step::mul_q(t739, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t822 = mpo_step::mul_q(t740, 36, t778, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t823 = mpo_step::mul_q(t460, 33, t778, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t824 = mpo_step::mul_q(t462, 33, t778, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t825 = mpo_step::mul_q(t464, 33, t778, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t826 = mpo_step::mul_q(t459, 33, t787, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t827 = mpo_step::mul_q(t740, 36, t787, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t828 = mpo_step::mul_q(t463, 33, t787, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t829 = mpo_step::mul_q(t462, 33, t787, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t830 = mpo_step::mul_q(t461, 33, t796, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t831 = mpo_step::mul_q(t464, 33, t796, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t832 = mpo_step::mul_q(t740, 36, t796, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t833 = mpo_step::mul_q(t459, 33, t796, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t834 = mpo_step::mul_q(t463, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t835 = mpo_step::mul_q(t461, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t836 = mpo_step::mul_q(t460, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t837 = mpo_step::mul_q(t740, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t838 = mpo_step::mul_q(t752, 38, t778, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t839 = mpo_step::mul_q(t753, 38, t778, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t840 = mpo_step::mul_q(t754, 38, t778, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t841 = mpo_step::mul_q(t755, 38, t778, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t842 = mpo_step::mul_q(t756, 38, t787, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t843 = mpo_step::mul_q(t757, 38, t787, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t844 = mpo_step::mul_q(t758, 38, t787, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t845 = mpo_step::mul_q(t759, 38, t787, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t846 = mpo_step::mul_q(t760, 38, t796, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t847 = mpo_step::mul_q(t761, 38, t796, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t848 = mpo_step::mul_q(t762, 38, t796, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t849 = mpo_step::mul_q(t763, 38, t796, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t850 = mpo_step::mul_q(t764, 38, t805, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t851 = mpo_step::mul_q(t765, 38, t805, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t852 = mpo_step::mul_q(t766, 38, t805, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t853 = mpo_step::mul_q(t767, 38, t805, 29, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t854 = mpo_step::mul_q(t741, 43, t778, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t855 = mpo_step::mul_q(t742, 43, t778, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t856 = mpo_step::mul_q(t744, 39, t778, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t857 = mpo_step::mul_q(t745, 43, t787, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t858 = mpo_step::mul_q(t746, 43, t787, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t859 = mpo_step::mul_q(t747, 39, t787, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t860 = mpo_step::mul_q(t748, 43, t796, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t861 = mpo_step::mul_q(t745, 43, t796, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t862 = mpo_step::mul_q(t749, 39, t796, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t863 = mpo_step::mul_q(t742, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t864 = mpo_step::mul_q(t750, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t865 = mpo_step::mul_q(t751, 39, t805, 29, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t867 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t778, 29, t806, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 36, t822, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 36, t822, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t822, 36, t838, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 36, t823, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 36, t823, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t823, 33, t839, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 36, t824, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 36, t824, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t824, 33, t840, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 36, t825, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 36, t825, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t825, 33, t841, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 43, t854, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 43, t855, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 39, t856, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[113]);  // IQ36
-  const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t787, 29, t807, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 36, t822, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 36, t826, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t826, 33, t838, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 36, t823, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 36, t827, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t827, 36, t839, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 36, t824, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 36, t828, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t828, 33, t840, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t813, 36, t825, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 36, t829, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 33, t841, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 43, t857, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 43, t858, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 39, t859, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[114]);  // IQ36
-  const int32_t t871 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t808, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t814, 36, t822, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 36, t830, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 33, t838, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t815, 36, t823, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 36, t831, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 33, t839, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t816, 36, t824, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 36, t832, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 36, t840, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t817, 36, t825, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 36, t833, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 33, t841, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 43, t860, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 43, t861, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 39, t862, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[115]);  // IQ36
-  const int32_t t873 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t809, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t818, 36, t822, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t806, 36, t834, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 33, t838, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t819, 36, t823, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t807, 36, t835, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 33, t839, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t820, 36, t824, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t808, 36, t836, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 33, t840, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t821, 36, t825, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t809, 36, t837, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 36, t841, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 43, t863, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 43, t864, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 39, t865, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[116]);  // IQ36
-  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t787, 29, t811, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 36, t826, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 36, t826, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t826, 33, t842, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 36, t827, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 36, t827, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t827, 36, t843, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 36, t828, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 36, t828, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t828, 33, t844, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t813, 36, t829, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t813, 36, t829, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t829, 33, t845, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t857, 43, t857, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 43, t858, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 39, t859, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[117]);  // IQ36
-  const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t812, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t814, 36, t826, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 36, t830, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 33, t842, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t815, 36, t827, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 36, t831, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 33, t843, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t816, 36, t828, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 36, t832, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 36, t844, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t817, 36, t829, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t813, 36, t833, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 33, t845, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t857, 43, t860, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 43, t861, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 39, t862, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[118]);  // IQ36
-  const int32_t t879 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t813, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t818, 36, t826, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t810, 36, t834, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 33, t842, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t819, 36, t827, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t811, 36, t835, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 33, t843, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t820, 36, t828, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t812, 36, t836, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 33, t844, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t821, 36, t829, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t813, 36, t837, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 36, t845, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t857, 43, t863, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 43, t864, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 39, t865, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[119]);  // IQ36
-  const int32_t t881 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t816, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t814, 36, t830, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t814, 36, t830, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t830, 33, t846, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t815, 36, t831, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t815, 36, t831, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t831, 33, t847, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t816, 36, t832, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t816, 36, t832, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t832, 36, t848, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t817, 36, t833, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t817, 36, t833, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t833, 33, t849, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t860, 43, t860, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 43, t861, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 39, t862, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[120]);  // IQ36
-  const int32_t t883 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t817, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t818, 36, t830, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t814, 36, t834, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 33, t846, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t819, 36, t831, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t815, 36, t835, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 33, t847, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t820, 36, t832, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t816, 36, t836, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 33, t848, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t821, 36, t833, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t817, 36, t837, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 36, t849, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t860, 43, t863, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 43, t864, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 39, t865, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[121]);  // IQ36
-  const int32_t t885 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t821, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t818, 36, t834, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t818, 36, t834, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 33, t850, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t819, 36, t835, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t819, 36, t835, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 33, t851, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t820, 36, t836, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t820, 36, t836, 33, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 33, t852, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t821, 36, t837, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t821, 36, t837, 36, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 36, t853, 38, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 43, t863, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 43, t864, 43, 65, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 39, t865, 39, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(69L), static_cast<int32_t>(690639331L), mpo_fixed::half_up_rounding, &s->saturations[122]);  // IQ36
-  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t431, 29, t582, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t593, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t604, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t615, 29, 58, mpo_fixed::half_up_rounding), 58, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t431, 29, t579, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t590, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t601, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t612, 30, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t431, 29, t576, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t587, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t598, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t609, 30, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t889 = mpo_step::dot_finish(mpo_step::dot_term(t431, 29, t573, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t584, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t595, 30, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t606, 30, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t890 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t582, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t593, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t604, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t615, 29, 58, mpo_fixed::half_up_rounding), 58, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t579, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t590, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t601, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t612, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t576, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t587, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t598, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t609, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t893 = mpo_step::dot_finish(mpo_step::dot_term(t459, 33, t573, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t584, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t463, 33, t595, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 33, t606, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t894 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t582, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t593, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t604, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t615, 29, 58, mpo_fixed::half_up_rounding), 58, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t895 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t579, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t590, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t601, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t612, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t896 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t576, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t587, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t598, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t609, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t897 = mpo_step::dot_finish(mpo_step::dot_term(t461, 33, t573, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t464, 33, t584, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t595, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t459, 33, t606, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t898 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t582, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t593, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t604, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t615, 29, 58, mpo_fixed::half_up_rounding), 58, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t899 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t579, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t590, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t601, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t612, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t900 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t576, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t587, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t598, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t609, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t901 = mpo_step::dot_finish(mpo_step::dot_term(t463, 33, t573, 31, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t461, 33, t584, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t460, 33, t595, 30, 59, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t431, 29, t606, 30, 59, mpo_fixed::half_up_rounding), 59, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t902 = mpo_step::sub_q(t383, 29, t29, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t903 = mpo_step::select_q(t372 != 0, t902, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t904 = mpo_step::sub_q(t386, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t905 = mpo_step::select_q(t372 != 0, t904, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t906 = mpo_step::sub_q(t389, 29, t31, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t907 = mpo_step::select_q(t372 != 0, t906, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t908 = mpo_step::sub_q(t392, 29, t32, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t909 = mpo_step::select_q(t372 != 0, t908, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t911 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t436, 29, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t886, 29, t903, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t887, 31, t905, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t888, 31, t907, 28, 57, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t889, 31, t909, 28, 57, mpo_fixed::half_up_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[123]);  // IQ28
-  const int32_t t913 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t444, 29, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t890, 29, t903, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t891, 30, t905, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t892, 30, t907, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t893, 30, t909, 28, 56, mpo_fixed::half_up_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[124]);  // IQ28
-  const int32_t t915 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t451, 29, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t894, 29, t903, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t895, 30, t905, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t896, 30, t907, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t897, 30, t909, 28, 56, mpo_fixed::half_up_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[125]);  // IQ28
-  const int32_t t917 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t295, 29, t458, 29, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t898, 29, t903, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t899, 30, t905, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t900, 30, t907, 28, 56, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t901, 30, t909, 28, 56, mpo_fixed::half_up_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[126]);  // IQ28
-  const int32_t t918 = mpo_step::mul_q(t911, 28, t911, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t919 = mpo_step::mul_q(t913, 28, t913, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t920 = mpo_step::add_q(t918, 27, t919, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t921 = mpo_step::mul_q(t915, 28, t915, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t922 = mpo_step::add_q(t920, 26, t921, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t923 = mpo_step::mul_q(t917, 28, t917, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t924 = mpo_step::add_q(t922, 26, t923, 27, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t925 = mpo_step::clamp_q(t924, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[127]);  // IQ27
-  const int32_t t926 = mpo_step::sqrt_q(t925, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t927 = mpo_step::div_q(t295, 29, t926, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t929 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t911, 28, t927, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t931 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t913, 28, t927, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[129]);  // IQ29
-  const int32_t t933 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t915, 28, t927, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[130]);  // IQ29
-  const int32_t t935 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t917, 28, t927, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[131]);  // IQ29
-  const int32_t t936 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t929;
-  out->attitude[1] = t931;
-  out->attitude[2] = t933;
-  out->attitude[3] = t935;
-  flags[0] = t936;
-  flags[1] = t123;
-  flags[2] = t189;
+  const int32_t t170 = (mpo_step::less_q(t16, 60, t141, 21) ? 1 : 0);  // IQ0
+  const int32_t t171 = (t170 != 0 ? 0 : 1);  // IQ0
+  const int32_t t172 = ((t169 != 0 && t171 != 0) ? 1 : 0);  // IQ0
+  const int32_t t173 = (mpo_step::less_q(t138, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t174 = (t173 != 0 ? 0 : 1);  // IQ0
+  const int32_t t175 = (mpo_step::less_q(t16, 60, t138, 20) ? 1 : 0);  // IQ0
+  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
+  const int32_t t177 = ((t174 != 0 && t176 != 0) ? 1 : 0);  // IQ0
+  const int32_t t178 = ((t172 != 0 && t177 != 0) ? 1 : 0);  // IQ0
+  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
+  const int32_t t180 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t181 = ((t11 != 0 && t180 != 0) ? 1 : 0);  // IQ0
+  const int32_t t182 = ((t179 != 0 && t181 != 0) ? 1 : 0);  // IQ0
+  const int32_t t183 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t185 = ((t89 != 0 || t182 != 0) ? 1 : 0);  // IQ0
+  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t202 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t206 = mpo_step::cos_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t207 = mpo_step::sin_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t208 = mpo_step::cos_q(t204, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t209 = mpo_step::sin_q(t204, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t210 = mpo_step::cos_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t211 = mpo_step::sin_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t228 = mpo_step::clamp_q(t216, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t229 = mpo_step::clamp_q(t221, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t230 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t231 = mpo_step::clamp_q(t227, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t232 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
+  const int32_t t234 = mpo_step::sqrt_finish(mpo_step::dot_term(t232, 26, t232, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t235 = mpo_step::clamp_q(t234, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
+  const int32_t t236 = mpo_step::div_q(t232, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t237 = mpo_step::div_q(t108, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t238 = mpo_step::div_q(t107, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t249 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 21, t241, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t244, 21, t244, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t247, 21, t247, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t250 = mpo_step::clamp_q(t249, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
+  const int32_t t251 = mpo_step::div_q(t241, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t252 = mpo_step::div_q(t244, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t253 = mpo_step::div_q(t247, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t263 = static_cast<int32_t>(748662130L);  // IQ33
+  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t265 = static_cast<int32_t>(1069655912L);  // IQ30
+  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t296 = (mpo_step::less_q(t286, 27, t295, 27) ? 1 : 0);  // IQ0
+  const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
+  const int32_t t298 = (mpo_step::less_q(t286, 27, t292, 27) ? 1 : 0);  // IQ0
+  const int32_t t299 = (t298 != 0 ? 0 : 1);  // IQ0
+  const int32_t t300 = (mpo_step::less_q(t286, 27, t289, 27) ? 1 : 0);  // IQ0
+  const int32_t t301 = (t300 != 0 ? 0 : 1);  // IQ0
+  const int32_t t302 = ((t299 != 0 && t301 != 0) ? 1 : 0);  // IQ0
+  const int32_t t303 = ((t297 != 0 && t302 != 0) ? 1 : 0);  // IQ0
+  const int32_t t304 = (mpo_step::less_q(t289, 27, t295, 27) ? 1 : 0);  // IQ0
+  const int32_t t305 = (t304 != 0 ? 0 : 1);  // IQ0
+  const int32_t t306 = (mpo_step::less_q(t289, 27, t292, 27) ? 1 : 0);  // IQ0
+  const int32_t t307 = (t306 != 0 ? 0 : 1);  // IQ0
+  const int32_t t308 = ((t305 != 0 && t307 != 0) ? 1 : 0);  // IQ0
+  const int32_t t309 = (t303 != 0 ? 0 : 1);  // IQ0
+  const int32_t t310 = ((t308 != 0 && t309 != 0) ? 1 : 0);  // IQ0
+  const int32_t t311 = (mpo_step::less_q(t292, 27, t295, 27) ? 1 : 0);  // IQ0
+  const int32_t t312 = (t311 != 0 ? 0 : 1);  // IQ0
+  const int32_t t313 = ((t303 != 0 || t310 != 0) ? 1 : 0);  // IQ0
+  const int32_t t314 = (t313 != 0 ? 0 : 1);  // IQ0
+  const int32_t t315 = ((t312 != 0 && t314 != 0) ? 1 : 0);  // IQ0
+  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t319 = mpo_step::clamp_q(t318, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
+  const int32_t t320 = mpo_step::sqrt_q(t319, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t322 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t324 = mpo_step::div_q(t283, 29, t323, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t327 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t325, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t330 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t328, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
+  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t333 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t331, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t359 = ((t119 != 0 || t185 != 0) ? 1 : 0);  // IQ0
+  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t368 = (mpo_step::less_q(t367, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t369 = mpo_step::neg_q(t355, &s->unexpected_overflows);  // IQ29
+  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t372 = mpo_step::neg_q(t356, &s->unexpected_overflows);  // IQ29
+  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t375 = mpo_step::neg_q(t357, &s->unexpected_overflows);  // IQ29
+  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t378 = mpo_step::neg_q(t358, &s->unexpected_overflows);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t381 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t383 = mpo_step::clamp_q(t382, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
+  const int32_t t384 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t386 = mpo_step::clamp_q(t385, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
+  const int32_t t387 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t389 = mpo_step::clamp_q(t388, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
+  const int32_t t390 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t391 = static_cast<int32_t>(750599938L);  // IQ52
+  const int32_t t392 = static_cast<int32_t>(960768L);  // IQ60
+  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t398 = static_cast<int32_t>(2L);  // IQ60
+  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
+  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t411 = static_cast<int32_t>(879609302L);  // IQ44
+  const int32_t t412 = static_cast<int32_t>(480383960L);  // IQ60
+  const int32_t t413 = static_cast<int32_t>(1601L);  // IQ60
+  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
+  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t424 = mpo_step::neg_q(t423, &s->unexpected_overflows);  // IQ29
+  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t448 = mpo_step::neg_q(t447, &s->unexpected_overflows);  // IQ33
+  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t450 = mpo_step::neg_q(t449, &s->unexpected_overflows);  // IQ33
+  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t452 = mpo_step::neg_q(t451, &s->unexpected_overflows);  // IQ33
+  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t454 = mpo_step::neg_q(t453, &s->unexpected_overflows);  // IQ36
+  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t456 = mpo_step::neg_q(t455, &s->unexpected_overflows);  // IQ36
+  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ36
+  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t460 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ36
+  const int32_t t461 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ36
+  const int32_t t462 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ36
+  const int32_t t463 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ36
+  const int32_t t464 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ36
+  const int32_t t465 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ36
+  const int32_t t466 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ36
+  const int32_t t467 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ36
+  const int32_t t468 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ36
+  const int32_t t469 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ36
+  const int32_t t470 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t471 = mpo_step::add_q(t460, 36, t470, 39, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t472 = mpo_step::select_q(t360 != 0, t471, 36, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t473 = mpo_step::select_q(t360 != 0, t461, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t474 = mpo_step::select_q(t360 != 0, t462, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t475 = mpo_step::select_q(t360 != 0, t463, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t476 = mpo_step::add_q(t390, 36, t464, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t477 = mpo_step::select_q(t360 != 0, t476, 35, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::select_q(t360 != 0, t465, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t479 = mpo_step::select_q(t360 != 0, t466, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t480 = mpo_step::add_q(t390, 36, t467, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t481 = mpo_step::select_q(t360 != 0, t480, 35, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t482 = mpo_step::select_q(t360 != 0, t468, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t483 = mpo_step::add_q(t390, 36, t469, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t484 = mpo_step::select_q(t360 != 0, t483, 35, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t485 = mpo_step::clamp_q(t472, 29, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t486 = mpo_step::sqrt_q(t485, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t487 = mpo_step::div_q(t283, 29, t486, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t489 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ31
+  const int32_t t491 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ31
+  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ31
+  const int32_t t495 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t477, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t489, 31, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t496 = mpo_step::sqrt_q(t495, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t497 = mpo_step::div_q(t283, 29, t496, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t498 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t491, 31, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t498, 33, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t479, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t493, 31, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t501, 33, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
+  const int32_t t505 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t491, 31, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t500, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t506 = mpo_step::sqrt_q(t505, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t507 = mpo_step::div_q(t283, 29, t506, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t508 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 36, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t493, 31, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t503, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t508, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t484, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t493, 31, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t503, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268436L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t513 = mpo_step::sqrt_q(t512, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t514 = mpo_step::div_q(t283, 29, t513, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t515 = mpo_step::select_q(t360 != 0, t460, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t516 = mpo_step::select_q(t360 != 0, t464, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t517 = mpo_step::select_q(t360 != 0, t467, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t518 = mpo_step::select_q(t360 != 0, t469, 36, t16, 60, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t515, 36, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ33
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t473, 36, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t520, 33, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t521, 34, 58, mpo_fixed::half_even_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ33
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t474, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t520, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t523, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t524, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ33
+  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t475, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t520, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t523, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t526, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t527, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ33
+  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ33
+  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t516, 36, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t530, 33, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t531, 34, 58, mpo_fixed::half_even_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ33
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t530, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t533, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t534, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ33
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t479, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t530, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t533, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t536, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t537, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ33
+  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ33
+  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 36, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t540, 33, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t541, 34, 58, mpo_fixed::half_even_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ33
+  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t517, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t540, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t543, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t544, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ33
+  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t540, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t543, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t546, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t547, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ33
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 36, t487, 25, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ33
+  const int32_t t551 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t479, 36, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t550, 33, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t551, 34, 58, mpo_fixed::half_even_rounding), 58, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ33
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t550, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t553, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t554, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ33
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t518, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t550, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t553, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t556, 33, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t557, 32, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-861144481L), static_cast<int32_t>(861144481L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ33
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t529, 33, 57, mpo_fixed::half_even_rounding), 57, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ31
+  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t526, 33, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t561, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t562, 31, 55, mpo_fixed::half_even_rounding), 55, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ31
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t523, 33, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t564, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t561, 31, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t565, 30, 54, mpo_fixed::half_even_rounding), 54, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ31
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t520, 33, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t567, 31, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t564, 31, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t561, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t568, 31, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t539, 33, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ30
+  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t536, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t572, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t573, 30, 54, mpo_fixed::half_even_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ30
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t533, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t575, 30, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t572, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t576, 29, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ30
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t530, 33, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t578, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t575, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t572, 30, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t579, 30, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t549, 33, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ30
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t584, 30, 54, mpo_fixed::half_even_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t586, 30, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t587, 29, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
+  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t540, 33, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t589, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t586, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t583, 30, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t590, 30, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 24, t559, 33, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
+  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t556, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t510, 29, t594, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 24, t595, 30, 54, mpo_fixed::half_even_rounding), 54, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
+  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t553, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t500, 29, t597, 30, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 29, t594, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t497, 24, t598, 29, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-538215301L), static_cast<int32_t>(538215301L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
+  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t550, 33, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 31, t600, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t491, 31, t597, 30, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t493, 31, t594, 30, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 25, t601, 30, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-850993111L), static_cast<int32_t>(850993111L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t604 = mpo_step::sub_q(t283, 29, t570, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t605 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ31
+  const int32_t t606 = mpo_step::neg_q(t564, &s->unexpected_overflows);  // IQ31
+  const int32_t t607 = mpo_step::neg_q(t561, &s->unexpected_overflows);  // IQ31
+  const int32_t t608 = mpo_step::neg_q(t581, &s->unexpected_overflows);  // IQ29
+  const int32_t t609 = mpo_step::sub_q(t283, 29, t578, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t610 = mpo_step::neg_q(t575, &s->unexpected_overflows);  // IQ30
+  const int32_t t611 = mpo_step::neg_q(t572, &s->unexpected_overflows);  // IQ30
+  const int32_t t612 = mpo_step::neg_q(t592, &s->unexpected_overflows);  // IQ29
+  const int32_t t613 = mpo_step::neg_q(t589, &s->unexpected_overflows);  // IQ30
+  const int32_t t614 = mpo_step::sub_q(t283, 29, t586, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t615 = mpo_step::neg_q(t583, &s->unexpected_overflows);  // IQ30
+  const int32_t t616 = mpo_step::neg_q(t603, &s->unexpected_overflows);  // IQ29
+  const int32_t t617 = mpo_step::neg_q(t600, &s->unexpected_overflows);  // IQ30
+  const int32_t t618 = mpo_step::neg_q(t597, &s->unexpected_overflows);  // IQ30
+  const int32_t t619 = mpo_step::sub_q(t283, 29, t594, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 36, t604, 28, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 36, t605, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 36, t606, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 36, t607, 31, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ36
+  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 36, t604, 28, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 36, t605, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t606, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t607, 31, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ36
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 36, t604, 28, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t605, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 36, t606, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t607, 31, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ36
+  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 36, t604, 28, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t605, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t606, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 36, t607, 31, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ36
+  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 36, t608, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 36, t609, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 36, t610, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 36, t611, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ36
+  const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 36, t608, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 36, t609, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t610, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t611, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ36
+  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 36, t608, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t609, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 36, t610, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t611, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ36
+  const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 36, t608, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t609, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t610, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 36, t611, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ36
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 36, t612, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 36, t613, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 36, t614, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 36, t615, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ36
+  const int32_t t645 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 36, t612, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 36, t613, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t614, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t615, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ36
+  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 36, t612, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t613, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 36, t614, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t615, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ36
+  const int32_t t647 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 36, t612, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t613, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t614, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 36, t615, 30, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ36
+  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 36, t616, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 36, t617, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 36, t618, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 36, t619, 29, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ36
+  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 36, t616, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 36, t617, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t618, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t619, 29, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ36
+  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 36, t616, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 36, t617, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 36, t618, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t619, 29, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ36
+  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 36, t616, 29, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 36, t617, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 36, t618, 30, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 36, t619, 29, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ36
+  const int32_t t652 = mpo_step::mul_q(t470, 39, t570, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t653 = mpo_step::mul_q(t390, 36, t567, 31, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t654 = mpo_step::mul_q(t390, 36, t564, 31, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t655 = mpo_step::mul_q(t390, 36, t561, 31, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t656 = mpo_step::mul_q(t470, 39, t581, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t657 = mpo_step::mul_q(t390, 36, t578, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t658 = mpo_step::mul_q(t390, 36, t575, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t659 = mpo_step::mul_q(t390, 36, t572, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t660 = mpo_step::mul_q(t470, 39, t592, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t661 = mpo_step::mul_q(t390, 36, t589, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t662 = mpo_step::mul_q(t390, 36, t586, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t663 = mpo_step::mul_q(t390, 36, t583, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t664 = mpo_step::mul_q(t470, 39, t603, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t665 = mpo_step::mul_q(t390, 36, t600, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t666 = mpo_step::mul_q(t390, 36, t597, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t667 = mpo_step::mul_q(t390, 36, t594, 30, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t669 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 28, t636, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t605, 31, t637, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 31, t638, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 31, t639, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ36
+  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 29, t652, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 31, t653, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 31, t654, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 31, t655, 38, 67, mpo_fixed::half_even_rounding), 67, 37, static_cast<int32_t>(-1381L), static_cast<int32_t>(1381280043L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ37
+  const int32_t t672 = mpo_step::add_q(t669, 36, t671, 37, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t673 = mpo_step::clamp_q(t672, 36, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ36
+  const int32_t t675 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 29, t636, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t637, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 30, t638, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 30, t639, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ36
+  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 29, t652, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t653, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t654, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 30, t655, 38, 67, mpo_fixed::half_even_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ37
+  const int32_t t678 = mpo_step::add_q(t675, 36, t677, 37, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t679 = mpo_step::clamp_q(t678, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ36
+  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t612, 29, t636, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t637, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 29, t638, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 30, t639, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ36
+  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 29, t652, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t653, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t654, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t655, 38, 67, mpo_fixed::half_even_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ37
+  const int32_t t684 = mpo_step::add_q(t681, 36, t683, 37, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t685 = mpo_step::clamp_q(t684, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ36
+  const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 29, t636, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 30, t637, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t638, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 29, t639, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ36
+  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t603, 29, t652, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t653, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t654, 38, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t655, 38, 67, mpo_fixed::half_even_rounding), 67, 37, static_cast<int32_t>(-1381280043L), static_cast<int32_t>(1381280043L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ37
+  const int32_t t690 = mpo_step::add_q(t687, 36, t689, 37, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t691 = mpo_step::clamp_q(t690, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ36
+  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 29, t640, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t641, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 30, t642, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 30, t643, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ36
+  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 29, t656, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t657, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t658, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 30, t659, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ36
+  const int32_t t696 = mpo_step::add_q(t693, 36, t695, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t697 = mpo_step::clamp_q(t696, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ36
+  const int32_t t699 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t612, 29, t640, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t641, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 29, t642, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 30, t643, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ36
+  const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 29, t656, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t657, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t658, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t659, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ36
+  const int32_t t702 = mpo_step::add_q(t699, 36, t701, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t703 = mpo_step::clamp_q(t702, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ36
+  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 29, t640, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 30, t641, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t642, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 29, t643, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ36
+  const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t603, 29, t656, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t657, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t658, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t659, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ36
+  const int32_t t708 = mpo_step::add_q(t705, 36, t707, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t709 = mpo_step::clamp_q(t708, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ36
+  const int32_t t711 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t612, 29, t644, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t645, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 29, t646, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 30, t647, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ36
+  const int32_t t713 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 29, t660, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t661, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t662, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t663, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ36
+  const int32_t t714 = mpo_step::add_q(t711, 36, t713, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t715 = mpo_step::clamp_q(t714, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ36
+  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 29, t644, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 30, t645, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t646, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 29, t647, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ36
+  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t603, 29, t660, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t661, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t662, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t663, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ36
+  const int32_t t720 = mpo_step::add_q(t717, 36, t719, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t721 = mpo_step::clamp_q(t720, 35, 36, static_cast<int32_t>(-690640021L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ36
+  const int32_t t723 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 29, t648, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 30, t649, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t650, 36, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 29, t651, 36, 64, mpo_fixed::half_even_rounding), 64, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ36
+  const int32_t t725 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t603, 29, t664, 39, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t665, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t666, 37, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t667, 37, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ36
+  const int32_t t726 = mpo_step::add_q(t723, 36, t725, 36, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t727 = mpo_step::clamp_q(t726, 35, 36, static_cast<int32_t>(-690L), static_cast<int32_t>(690640021L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ36
+  const int32_t t728 = mpo_step::sub_q(t419, 29, t283, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t729 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t730 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t731 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t732 = mpo_step::mul_q(t458, 36, t731, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t733 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t734 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t735 = mpo_step::mul_q(t455, 36, t731, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t736 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t737 = mpo_step::mul_q(t454, 36, t731, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t738 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t739 = mpo_step::mul_q(t459, 36, t731, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t673, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t691, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t679, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t697, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t709, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t685, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t715, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t721, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t743 = mpo_step::dot_finish(mpo_step::dot_term(t691, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t709, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t721, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t727, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t744 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t673, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t691, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t745 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t697, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t709, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t746 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t715, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t721, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t747 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t691, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t721, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t727, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t748 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t673, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t691, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t749 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t697, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t709, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t750 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t721, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t691, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t709, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 36, t728, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t727, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t673, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t691, 36, t728, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t679, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t697, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 36, t728, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t685, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t703, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t715, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 36, t728, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t691, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t709, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t721, 36, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 36, t728, 36, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t673, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 36, t740, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t679, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t679, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t741, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t685, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t685, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t742, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t691, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t691, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t743, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 43, t729, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t730, 43, t730, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 39, t732, 39, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t757 = static_cast<int32_t>(690639331L);  // IQ36
+  const int32_t t758 = (mpo_step::less_q(t757, 36, t756, 35) ? 1 : 0);  // IQ0
+  const int32_t t759 = static_cast<int32_t>(570898251L);  // IQ35
+  const int32_t t760 = (mpo_step::less_q(t759, 35, t756, 35) ? 1 : 0);  // IQ0
+  const int32_t t761 = mpo_step::select_q(t760 != 0, t759, 35, t756, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t762 = (mpo_step::less_q(t761, 35, t757, 36) ? 1 : 0);  // IQ0
+  const int32_t t763 = mpo_step::select_q(t762 != 0, t757, 36, t761, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t764 = mpo_step::div_q(t757, 36, t763, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t765 = mpo_step::sqrt_q(t764, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t766 = mpo_step::select_q(t758 != 0, t765, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t697, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t679, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t679, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t744, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t697, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t697, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 36, t745, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t703, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t703, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t746, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t709, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t709, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t747, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 43, t733, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 43, t734, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 39, t735, 39, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t768 = (mpo_step::less_q(t757, 36, t767, 35) ? 1 : 0);  // IQ0
+  const int32_t t769 = (mpo_step::less_q(t759, 35, t767, 35) ? 1 : 0);  // IQ0
+  const int32_t t770 = mpo_step::select_q(t769 != 0, t759, 35, t767, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t771 = (mpo_step::less_q(t770, 35, t757, 36) ? 1 : 0);  // IQ0
+  const int32_t t772 = mpo_step::select_q(t771 != 0, t757, 36, t770, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t773 = mpo_step::div_q(t757, 36, t772, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t774 = mpo_step::sqrt_q(t773, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t775 = mpo_step::select_q(t768 != 0, t774, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t776 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t715, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t685, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t685, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t748, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t703, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t703, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t749, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 36, t750, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t721, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t721, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t751, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 43, t736, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 43, t733, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 39, t737, 39, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t777 = (mpo_step::less_q(t757, 36, t776, 35) ? 1 : 0);  // IQ0
+  const int32_t t778 = (mpo_step::less_q(t759, 35, t776, 35) ? 1 : 0);  // IQ0
+  const int32_t t779 = mpo_step::select_q(t778 != 0, t759, 35, t776, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t780 = (mpo_step::less_q(t779, 35, t757, 36) ? 1 : 0);  // IQ0
+  const int32_t t781 = mpo_step::select_q(t780 != 0, t757, 36, t779, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t782 = mpo_step::div_q(t757, 36, t781, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t783 = mpo_step::sqrt_q(t782, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t784 = mpo_step::select_q(t777 != 0, t783, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t727, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t691, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t691, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t752, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t709, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t709, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t753, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t721, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t721, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t754, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 36, t728, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 36, t755, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t730, 43, t730, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 43, t738, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t739, 39, t739, 39, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t786 = (mpo_step::less_q(t757, 36, t785, 35) ? 1 : 0);  // IQ0
+  const int32_t t787 = (mpo_step::less_q(t759, 35, t785, 35) ? 1 : 0);  // IQ0
+  const int32_t t788 = mpo_step::select_q(t787 != 0, t759, 35, t785, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t789 = (mpo_step::less_q(t788, 35, t757, 36) ? 1 : 0);  // IQ0
+  const int32_t t790 = mpo_step::select_q(t789 != 0, t757, 36, t788, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t791 = mpo_step::div_q(t757, 36, t790, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t792 = mpo_step::sqrt_q(t791, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t793 = mpo_step::select_q(t786 != 0, t792, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t794 = mpo_step::mul_q(t673, 36, t766, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t795 = mpo_step::mul_q(t679, 36, t766, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t796 = mpo_step::mul_q(t685, 36, t766, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t797 = mpo_step::mul_q(t691, 36, t766, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t798 = mpo_step::mul_q(t679, 36, t775, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t799 = mpo_step::mul_q(t697, 36, t775, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t800 = mpo_step::mul_q(t703, 36, t775, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t801 = mpo_step::mul_q(t709, 36, t775, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t802 = mpo_step::mul_q(t685, 36, t784, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t803 = mpo_step::mul_q(t703, 36, t784, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t804 = mpo_step::mul_q(t715, 36, t784, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t805 = mpo_step::mul_q(t721, 36, t784, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t806 = mpo_step::mul_q(t691, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t807 = mpo_step::mul_q(t709, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t808 = mpo_step::mul_q(t721, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t809 = mpo_step::mul_q(t727, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t810 = mpo_step::mul_q(t728, 36, t766, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t811 = mpo_step::mul_q(t448, 33, t766, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t812 = mpo_step::mul_q(t450, 33, t766, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t813 = mpo_step::mul_q(t452, 33, t766, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t814 = mpo_step::mul_q(t447, 33, t775, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t815 = mpo_step::mul_q(t728, 36, t775, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t816 = mpo_step::mul_q(t451, 33, t775, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t817 = mpo_step::mul_q(t450, 33, t775, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t818 = mpo_step::mul_q(t449, 33, t784, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t819 = mpo_step::mul_q(t452, 33, t784, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t820 = mpo_step::mul_q(t728, 36, t784, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t821 = mpo_step::mul_q(t447, 33, t784, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t822 = mpo_step::mul_q(t451, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t823 = mpo_step::mul_q(t449, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t824 = mpo_step::mul_q(t448, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t825 = mpo_step::mul_q(t728, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t826 = mpo_step::mul_q(t740, 38, t766, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t827 = mpo_step::mul_q(t741, 38, t766, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t828 = mpo_step::mul_q(t742, 38, t766, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t829 = mpo_step::mul_q(t743, 38, t766, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t830 = mpo_step::mul_q(t744, 38, t775, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t831 = mpo_step::mul_q(t745, 38, t775, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t832 = mpo_step::mul_q(t746, 38, t775, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t833 = mpo_step::mul_q(t747, 38, t775, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t834 = mpo_step::mul_q(t748, 38, t784, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t835 = mpo_step::mul_q(t749, 38, t784, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t836 = mpo_step::mul_q(t750, 38, t784, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t837 = mpo_step::mul_q(t751, 38, t784, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t838 = mpo_step::mul_q(t752, 38, t793, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t839 = mpo_step::mul_q(t753, 38, t793, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t840 = mpo_step::mul_q(t754, 38, t793, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t841 = mpo_step::mul_q(t755, 38, t793, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t842 = mpo_step::mul_q(t729, 43, t766, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t843 = mpo_step::mul_q(t730, 43, t766, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t844 = mpo_step::mul_q(t732, 39, t766, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t845 = mpo_step::mul_q(t733, 43, t775, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t846 = mpo_step::mul_q(t734, 43, t775, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t847 = mpo_step::mul_q(t735, 39, t775, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t848 = mpo_step::mul_q(t736, 43, t784, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t849 = mpo_step::mul_q(t733, 43, t784, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t850 = mpo_step::mul_q(t737, 39, t784, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t851 = mpo_step::mul_q(t730, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t852 = mpo_step::mul_q(t738, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t853 = mpo_step::mul_q(t739, 39, t793, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t855 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t766, 29, t794, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 36, t810, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 36, t810, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 36, t826, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 36, t811, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 36, t811, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t811, 33, t827, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 36, t812, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 36, t812, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 33, t828, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 36, t813, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 36, t813, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 33, t829, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 43, t842, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 43, t843, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 39, t844, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ36
+  const int32_t t856 = (mpo_step::less_q(t757, 36, t855, 36) ? 1 : 0);  // IQ0
+  const int32_t t857 = mpo_step::select_q(t856 != 0, t757, 36, t855, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t858 = static_cast<int32_t>(576460752L);  // IQ59
+  const int32_t t859 = (mpo_step::less_q(t857, 36, t858, 59) ? 1 : 0);  // IQ0
+  const int32_t t860 = mpo_step::select_q(t859 != 0, t858, 59, t857, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t862 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t775, 29, t795, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 36, t810, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 36, t814, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t814, 33, t826, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 36, t811, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 36, t815, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t815, 36, t827, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 36, t812, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 36, t816, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 33, t828, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t801, 36, t813, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 36, t817, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 33, t829, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 43, t845, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 43, t846, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 39, t847, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ36
+  const int32_t t864 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t784, 29, t796, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t802, 36, t810, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 36, t818, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 33, t826, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t803, 36, t811, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 36, t819, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 33, t827, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t804, 36, t812, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 36, t820, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 36, t828, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t805, 36, t813, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 36, t821, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 33, t829, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 43, t848, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 43, t849, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 39, t850, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ36
+  const int32_t t866 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t797, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t806, 36, t810, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t794, 36, t822, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 33, t826, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t807, 36, t811, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t795, 36, t823, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 33, t827, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t808, 36, t812, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t796, 36, t824, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 33, t828, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 36, t813, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t797, 36, t825, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 36, t829, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 43, t851, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 43, t852, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 39, t853, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ36
+  const int32_t t868 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t775, 29, t799, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 36, t814, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 36, t814, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t814, 33, t830, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 36, t815, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 36, t815, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t815, 36, t831, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 36, t816, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 36, t816, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 33, t832, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t801, 36, t817, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t801, 36, t817, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 33, t833, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 43, t845, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 43, t846, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 39, t847, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ36
+  const int32_t t869 = (mpo_step::less_q(t757, 36, t868, 36) ? 1 : 0);  // IQ0
+  const int32_t t870 = mpo_step::select_q(t869 != 0, t757, 36, t868, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t871 = (mpo_step::less_q(t870, 36, t858, 59) ? 1 : 0);  // IQ0
+  const int32_t t872 = mpo_step::select_q(t871 != 0, t858, 59, t870, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t874 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t784, 29, t800, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t802, 36, t814, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 36, t818, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 33, t830, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t803, 36, t815, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 36, t819, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 33, t831, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t804, 36, t816, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 36, t820, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 36, t832, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t805, 36, t817, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t801, 36, t821, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 33, t833, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 43, t848, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 43, t849, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 39, t850, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ36
+  const int32_t t876 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t801, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t806, 36, t814, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t798, 36, t822, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 33, t830, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t807, 36, t815, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t799, 36, t823, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 33, t831, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t808, 36, t816, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t800, 36, t824, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 33, t832, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 36, t817, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t801, 36, t825, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 36, t833, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 43, t851, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 43, t852, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 39, t853, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ36
+  const int32_t t878 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t784, 29, t804, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t802, 36, t818, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t802, 36, t818, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 33, t834, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t803, 36, t819, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t803, 36, t819, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 33, t835, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t804, 36, t820, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t804, 36, t820, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 36, t836, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t805, 36, t821, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t805, 36, t821, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 33, t837, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 43, t848, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 43, t849, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 39, t850, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ36
+  const int32_t t879 = (mpo_step::less_q(t757, 36, t878, 36) ? 1 : 0);  // IQ0
+  const int32_t t880 = mpo_step::select_q(t879 != 0, t757, 36, t878, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t881 = (mpo_step::less_q(t880, 36, t858, 59) ? 1 : 0);  // IQ0
+  const int32_t t882 = mpo_step::select_q(t881 != 0, t858, 59, t880, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t884 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t805, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t806, 36, t818, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t802, 36, t822, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 33, t834, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t807, 36, t819, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t803, 36, t823, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 33, t835, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t808, 36, t820, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t804, 36, t824, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 33, t836, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 36, t821, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t805, 36, t825, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 36, t837, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 43, t851, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 43, t852, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 39, t853, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ36
+  const int32_t t886 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t809, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t806, 36, t822, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t806, 36, t822, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 33, t838, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t807, 36, t823, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t807, 36, t823, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 33, t839, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t808, 36, t824, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t808, 36, t824, 33, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 33, t840, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 36, t825, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 36, t825, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 36, t841, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 43, t851, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 43, t852, 43, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 39, t853, 39, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-690639331L), static_cast<int32_t>(690639331L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ36
+  const int32_t t887 = (mpo_step::less_q(t757, 36, t886, 36) ? 1 : 0);  // IQ0
+  const int32_t t888 = mpo_step::select_q(t887 != 0, t757, 36, t886, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t889 = (mpo_step::less_q(t888, 36, t858, 59) ? 1 : 0);  // IQ0
+  const int32_t t890 = mpo_step::select_q(t889 != 0, t858, 59, t888, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t570, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t592, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t603, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t578, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t589, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t600, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t893 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t564, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t575, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t586, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t597, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t894 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t561, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t572, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t583, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t594, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t895 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t570, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t592, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t603, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t896 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t897 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t898 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t561, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t583, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t594, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t899 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t570, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t592, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t603, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t900 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t901 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t902 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t561, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t583, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t594, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t903 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t570, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t592, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t603, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t904 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t905 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t906 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t561, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t583, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t594, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t907 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t908 = mpo_step::select_q(t360 != 0, t907, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t909 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t910 = mpo_step::select_q(t360 != 0, t909, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t911 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t912 = mpo_step::select_q(t360 != 0, t911, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t913 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t914 = mpo_step::select_q(t360 != 0, t913, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t916 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t424, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 29, t908, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 31, t910, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 31, t912, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 31, t914, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ28
+  const int32_t t918 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t432, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 29, t908, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t910, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t912, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 30, t914, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ28
+  const int32_t t920 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t439, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 29, t908, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t910, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t912, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t914, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ28
+  const int32_t t922 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t446, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 29, t908, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t910, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t912, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 30, t914, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ28
+  const int32_t t923 = mpo_step::mul_q(t916, 28, t916, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t924 = mpo_step::mul_q(t918, 28, t918, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t925 = mpo_step::add_q(t923, 27, t924, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t926 = mpo_step::mul_q(t920, 28, t920, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t927 = mpo_step::add_q(t925, 26, t926, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t928 = mpo_step::mul_q(t922, 28, t922, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t929 = mpo_step::add_q(t927, 26, t928, 27, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t930 = mpo_step::clamp_q(t929, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ27
+  const int32_t t931 = mpo_step::sqrt_q(t930, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t932 = mpo_step::div_q(t283, 29, t931, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t934 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t916, 28, t932, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
+  const int32_t t936 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t918, 28, t932, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ29
+  const int32_t t938 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t920, 28, t932, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
+  const int32_t t940 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t922, 28, t932, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
+  const int32_t t941 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t934;
+  out->attitude[1] = t936;
+  out->attitude[2] = t938;
+  out->attitude[3] = t940;
+  flags[0] = t941;
+  flags[1] = t119;
+  flags[2] = t185;
   flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t395, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t398, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t401, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t867, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t869, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t871, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t873, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t875, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t877, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t879, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t881, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t883, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t885, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t929, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t931, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t933, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t935, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t383, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t386, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t389, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t860, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t862, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t864, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t866, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t872, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t874, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t876, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t882, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t884, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t890, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t934, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t936, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t938, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t940, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 132; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

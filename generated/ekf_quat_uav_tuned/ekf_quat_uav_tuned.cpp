@@ -33,176 +33,171 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t43 = mpo_step::mul_q(t42, 26, t42, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t44 = mpo_step::mul_q(t38, 26, t38, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t45 = mpo_step::mul_q(t34, 26, t34, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t46 = mpo_step::add_q(t44, 22, t45, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t47 = mpo_step::add_q(t43, 22, t46, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t48 = mpo_step::sqrt_q(t47, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t49 = mpo_step::clamp_q(t48, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t50 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t51 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
-  const int32_t t52 = mpo_step::atan2_q(t51, 26, t50, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::div_q(t34, 26, t49, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t54 = mpo_step::asin_q(t53, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::select_q(t10 != 0, t52, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::select_q(t10 != 0, t54, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::cos_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::sin_q(t62, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::cos_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::sin_q(t63, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::mul_q(t64, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t69 = mpo_step::mul_q(t28, 22, t68, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t70 = mpo_step::mul_q(t65, 29, t67, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t27, 22, t70, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t26, 22, t66, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::add_q(t71, 22, t72, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t74 = mpo_step::add_q(t69, 22, t73, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t75 = mpo_step::mul_q(t28, 22, t65, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t76 = mpo_step::mul_q(t27, 22, t64, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t77 = mpo_step::sub_q(t76, 22, t75, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t78 = mpo_step::atan2_q(t77, 21, t74, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = mpo_step::neg_q(t78, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t81 = mpo_step::add_q(t79, 28, t80, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t82 = (mpo_step::less_q(t79, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 26, t79, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t84 = mpo_step::sub_q(t83, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t85 = (mpo_step::less_q(t83, 26, t80, 27) ? 1 : 0);  // IQ0
-  const int32_t t86 = (t85 != 0 ? 0 : 1);  // IQ0
-  const int32_t t87 = mpo_step::select_q(t86 != 0, t84, 27, t83, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t88 = mpo_step::clamp_q(t87, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t89 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t90 = mpo_step::add_q(t88, 27, t89, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t97 = mpo_step::add_q(t80, 27, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t98 = (mpo_step::less_q(t90, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t97, 26, t90, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t100 = mpo_step::sub_q(t99, 26, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t99, 26, t80, 27) ? 1 : 0);  // IQ0
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
+  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
+  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
+  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t100, 27, t99, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t104 = mpo_step::clamp_q(t103, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t105 = (mpo_step::less_q(t77, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t106 = (t105 != 0 ? 0 : 1);  // IQ0
-  const int32_t t107 = (mpo_step::less_q(t16, 60, t77, 21) ? 1 : 0);  // IQ0
-  const int32_t t108 = (t107 != 0 ? 0 : 1);  // IQ0
-  const int32_t t109 = ((t106 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (mpo_step::less_q(t74, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = (mpo_step::less_q(t16, 60, t74, 20) ? 1 : 0);  // IQ0
-  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
-  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
-  const int32_t t115 = ((t109 != 0 && t114 != 0) ? 1 : 0);  // IQ0
-  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
-  const int32_t t117 = ((t11 != 0 && t116 != 0) ? 1 : 0);  // IQ0
-  const int32_t t118 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t119 = mpo_step::sub_q(t104, 27, t80, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t120 = (mpo_step::less_q(t118, 28, t104, 27) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 27, t104, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t122 = mpo_step::add_q(t80, 27, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t123 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t124 = (mpo_step::less_q(t123, 28, t121, 27) ? 1 : 0);  // IQ0
-  const int32_t t125 = (t124 != 0 ? 0 : 1);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t122, 26, t121, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t127 = mpo_step::clamp_q(t126, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t128 = mpo_step::select_q(t117 != 0, t127, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t129 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t130 = mpo_step::mul_q(t62, 28, t129, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::mul_q(t63, 29, t129, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t132 = mpo_step::mul_q(t128, 28, t129, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::cos_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::sin_q(t130, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::cos_q(t131, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::sin_q(t131, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t137 = mpo_step::cos_q(t132, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::sin_q(t132, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::mul_q(t134, 29, t136, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t138, 29, t139, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t133, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t142 = mpo_step::mul_q(t137, 29, t141, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::add_q(t140, 30, t142, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t133, 29, t136, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t145 = mpo_step::mul_q(t138, 29, t144, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t146 = mpo_step::mul_q(t134, 29, t135, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t147 = mpo_step::mul_q(t137, 29, t146, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t145, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t149 = mpo_step::mul_q(t138, 29, t146, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::mul_q(t137, 29, t144, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t151 = mpo_step::add_q(t149, 29, t150, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t152 = mpo_step::mul_q(t137, 29, t139, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t153 = mpo_step::mul_q(t138, 29, t141, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t154 = mpo_step::sub_q(t153, 29, t152, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t155 = mpo_step::clamp_q(t143, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t156 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t157 = mpo_step::clamp_q(t151, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t158 = mpo_step::clamp_q(t154, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t159 = mpo_step::neg_q(t156, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::neg_q(t157, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::neg_q(t158, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t129, 30, t159, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t129, 30, t160, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t129, 30, t161, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t165 = mpo_step::mul_q(t129, 30, t155, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t166 = mpo_step::mul_q(t129, 30, t157, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t167 = mpo_step::mul_q(t129, 30, t158, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t168 = mpo_step::mul_q(t129, 30, t156, 29, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t169 = static_cast<int32_t>(880709501L);  // IQ40
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t171 = mpo_step::mul_q(t163, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t172 = mpo_step::mul_q(t164, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t173 = mpo_step::mul_q(t165, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t174 = mpo_step::mul_q(t166, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t175 = mpo_step::mul_q(t167, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t176 = mpo_step::mul_q(t168, 30, t169, 40, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t162, 30, t170, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t163, 30, t171, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t172, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[8]);  // IQ41
-  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t170, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t171, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t172, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[9]);  // IQ41
-  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t170, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t171, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t172, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[10]);  // IQ41
-  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t170, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t171, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t172, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[11]);  // IQ41
-  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t173, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t164, 30, t172, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t166, 30, t174, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[12]);  // IQ41
-  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t173, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t172, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t174, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[13]);  // IQ41
-  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t173, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t172, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t174, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[14]);  // IQ41
-  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t175, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t173, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t162, 30, t170, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[15]);  // IQ41
-  const int32_t t201 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t175, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t173, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t170, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[16]);  // IQ41
-  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t171, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t168, 30, t176, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t165, 30, t173, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &init_saturations[17]);  // IQ41
-  s->q1 = mpo_step::to_format(t155, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t156, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t157, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t158, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t193, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t194, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t195, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t196, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t197, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t198, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t199, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t200, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t201, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t202, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
+  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
+  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
+  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
+  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
+  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
+  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
+  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
+  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
+  const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
+  const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
+  const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
+  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
+  const int32_t t156 = mpo_step::neg_q(t153, &s->unexpected_overflows);  // IQ29
+  const int32_t t157 = mpo_step::neg_q(t154, &s->unexpected_overflows);  // IQ29
+  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t165 = static_cast<int32_t>(880709501L);  // IQ40
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t168 = mpo_step::mul_q(t160, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t169 = mpo_step::mul_q(t161, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t170 = mpo_step::mul_q(t162, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t171 = mpo_step::mul_q(t163, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t172 = mpo_step::mul_q(t164, 30, t165, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t158, 30, t166, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t168, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ41
+  const int32_t t190 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t166, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t167, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t168, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ41
+  const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t166, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t167, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t168, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ41
+  const int32_t t192 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t166, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t167, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t168, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ41
+  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t169, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t168, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t170, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ41
+  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t169, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t168, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t170, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ41
+  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t169, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t168, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t170, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ41
+  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t171, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t169, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ41
+  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t171, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t169, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t166, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ41
+  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t167, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t172, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t169, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ41
+  s->q1 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t153, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t154, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t189, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t190, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t191, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t192, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t193, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t194, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t195, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t196, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t197, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t198, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   for (int i = 0; i < 142; ++i) s->saturations[i] = 0;
 }
 
@@ -247,61 +242,61 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t43 = mpo_step::sub_q(t42, 29, t41, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::add_q(t45, 29, t46, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t51 = mpo_step::add_q(t34, 29, t37, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t52 = mpo_step::add_q(t35, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::sub_q(t52, 28, t51, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t56 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t66 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t43, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t67 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t47, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t69 = mpo_step::clamp_q(t53, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t70 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t56, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[8]);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t43 = mpo_step::sub_q(t42, 29, t41, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::add_q(t45, 29, t46, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t51 = mpo_step::add_q(t34, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t52 = mpo_step::add_q(t35, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t53 = mpo_step::sub_q(t52, 28, t51, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t56 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
+  const int32_t t66 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t43, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
+  const int32_t t67 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t47, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
+  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t69 = mpo_step::clamp_q(t53, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t70 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t56, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
+  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
+  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ29
   const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
   const int32_t t80 = static_cast<int32_t>(838860800L);  // IQ23
   const int32_t t81 = (mpo_step::less_q(t80, 23, t15, 0) ? 1 : 0);  // IQ0
@@ -309,791 +304,793 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = ((t9 != 0 && t89 != 0) ? 1 : 0);  // IQ0
   const int32_t t91 = static_cast<int32_t>(707047061L);  // IQ37
-  const int32_t t92 = mpo_step::mul_q(t13, 0, t91, 37, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t92 = mpo_step::mul_q(t13, 0, t91, 37, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t93 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t94 = mpo_step::mul_q(t14, 0, t93, 42, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t95 = mpo_step::cos_q(t94, 27, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t96 = mpo_step::mul_q(t92, 20, t95, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t97 = mpo_step::sin_q(t94, 27, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t98 = mpo_step::mul_q(t92, 20, t97, 29, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t102 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t65, 29, t96, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t68, 29, t98, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[10]);  // IQ20
-  const int32_t t103 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t66, 29, t96, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t69, 29, t98, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[11]);  // IQ20
-  const int32_t t104 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t67, 29, t96, 20, 49, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t70, 29, t98, 20, 49, mpo_fixed::half_up_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_up_rounding, &s->saturations[12]);  // IQ20
-  const int32_t t105 = mpo_step::mul_q(t20, 27, t103, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t106 = mpo_step::mul_q(t19, 27, t104, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t107 = mpo_step::sub_q(t106, 18, t105, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t108 = mpo_step::mul_q(t18, 27, t104, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t109 = mpo_step::mul_q(t20, 27, t102, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t110 = mpo_step::sub_q(t109, 18, t108, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t111 = mpo_step::mul_q(t19, 27, t102, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t112 = mpo_step::mul_q(t18, 27, t103, 20, 18, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t113 = mpo_step::sub_q(t112, 18, t111, 18, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t114 = mpo_step::clamp_q(t107, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[13]);  // IQ17
-  const int32_t t115 = mpo_step::clamp_q(t110, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[14]);  // IQ17
-  const int32_t t116 = mpo_step::clamp_q(t113, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_up_rounding, &s->saturations[15]);  // IQ17
-  const int32_t t117 = mpo_step::sub_q(t22, 22, t114, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t118 = mpo_step::select_q(t90 != 0, t117, 17, t22, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t119 = mpo_step::sub_q(t23, 22, t115, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t120 = mpo_step::select_q(t90 != 0, t119, 17, t23, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t121 = mpo_step::sub_q(t24, 22, t116, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t122 = mpo_step::select_q(t90 != 0, t121, 17, t24, 22, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t94 = mpo_step::mul_q(t14, 0, t93, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::cos_q(t94, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t96 = mpo_step::mul_q(t92, 20, t95, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t97 = mpo_step::sin_q(t94, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t98 = mpo_step::mul_q(t92, 20, t97, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t102 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t65, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t68, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ20
+  const int32_t t103 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t66, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t69, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ20
+  const int32_t t104 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t67, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t70, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ20
+  const int32_t t105 = mpo_step::mul_q(t20, 27, t103, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t106 = mpo_step::mul_q(t19, 27, t104, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t107 = mpo_step::sub_q(t106, 18, t105, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t108 = mpo_step::mul_q(t18, 27, t104, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t109 = mpo_step::mul_q(t20, 27, t102, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t110 = mpo_step::sub_q(t109, 18, t108, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t111 = mpo_step::mul_q(t19, 27, t102, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t112 = mpo_step::mul_q(t18, 27, t103, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t113 = mpo_step::sub_q(t112, 18, t111, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t114 = mpo_step::clamp_q(t107, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ17
+  const int32_t t115 = mpo_step::clamp_q(t110, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ17
+  const int32_t t116 = mpo_step::clamp_q(t113, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ17
+  const int32_t t117 = mpo_step::sub_q(t22, 22, t114, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t118 = mpo_step::select_q(t90 != 0, t117, 17, t22, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t119 = mpo_step::sub_q(t23, 22, t115, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t120 = mpo_step::select_q(t90 != 0, t119, 17, t23, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t121 = mpo_step::sub_q(t24, 22, t116, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t122 = mpo_step::select_q(t90 != 0, t121, 17, t24, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t123 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t124 = (mpo_step::less_q(t123, 26, t118, 17) ? 1 : 0);  // IQ0
-  const int32_t t125 = mpo_step::select_q(t124 != 0, t123, 26, t118, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t125 = mpo_step::select_q(t124 != 0, t123, 26, t118, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t126 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t127 = (mpo_step::less_q(t125, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t126, 26, t125, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t126, 26, t125, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t123, 26, t120, 17) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t123, 26, t120, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t123, 26, t120, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t131 = (mpo_step::less_q(t130, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t126, 26, t130, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t126, 26, t130, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t133 = (mpo_step::less_q(t123, 26, t122, 17) ? 1 : 0);  // IQ0
-  const int32_t t134 = mpo_step::select_q(t133 != 0, t123, 26, t122, 17, 17, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t134 = mpo_step::select_q(t133 != 0, t123, 26, t122, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t135 = (mpo_step::less_q(t134, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t136 = mpo_step::select_q(t135 != 0, t126, 26, t134, 17, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t137 = mpo_step::mul_q(t136, 26, t136, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t138 = mpo_step::mul_q(t132, 26, t132, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t139 = mpo_step::mul_q(t128, 26, t128, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t140 = mpo_step::add_q(t138, 22, t139, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t141 = mpo_step::add_q(t137, 22, t140, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t142 = mpo_step::sqrt_q(t141, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t143 = mpo_step::clamp_q(t142, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_up_rounding, &s->saturations[16]);  // IQ25
-  const int32_t t144 = mpo_step::neg_q(t136, &s->unexpected_overflows);  // IQ26
-  const int32_t t145 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
-  const int32_t t146 = mpo_step::atan2_q(t145, 26, t144, 26, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t147 = mpo_step::div_q(t128, 26, t143, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::asin_q(t147, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t149 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t150 = (mpo_step::less_q(t149, 26, t143, 25) ? 1 : 0);  // IQ0
-  const int32_t t151 = (t150 != 0 ? 0 : 1);  // IQ0
-  const int32_t t152 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t153 = (mpo_step::less_q(t143, 25, t152, 26) ? 1 : 0);  // IQ0
-  const int32_t t154 = (t153 != 0 ? 0 : 1);  // IQ0
-  const int32_t t155 = ((t151 != 0 && t154 != 0) ? 1 : 0);  // IQ0
-  const int32_t t156 = ((t10 != 0 && t155 != 0) ? 1 : 0);  // IQ0
-  const int32_t t157 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t158 = (mpo_step::less_q(t148, 29, t157, 29) ? 1 : 0);  // IQ0
-  const int32_t t159 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t160 = (mpo_step::less_q(t159, 29, t148, 29) ? 1 : 0);  // IQ0
-  const int32_t t161 = ((t158 != 0 || t160 != 0) ? 1 : 0);  // IQ0
-  const int32_t t162 = ((t156 != 0 && t161 != 0) ? 1 : 0);  // IQ0
-  const int32_t t163 = mpo_step::select_q(t156 != 0, t146, 28, t77, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t164 = mpo_step::select_q(t156 != 0, t148, 29, t76, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t165 = mpo_step::cos_q(t163, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t166 = mpo_step::sin_q(t163, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t167 = mpo_step::cos_q(t164, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t168 = mpo_step::sin_q(t164, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t169 = mpo_step::mul_q(t165, 29, t168, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t170 = mpo_step::mul_q(t28, 22, t169, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t171 = mpo_step::mul_q(t166, 29, t168, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t172 = mpo_step::mul_q(t27, 22, t171, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t173 = mpo_step::mul_q(t26, 22, t167, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t174 = mpo_step::add_q(t172, 22, t173, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t175 = mpo_step::add_q(t170, 22, t174, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t176 = mpo_step::mul_q(t28, 22, t166, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t177 = mpo_step::mul_q(t27, 22, t165, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t178 = mpo_step::sub_q(t177, 22, t176, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t179 = mpo_step::atan2_q(t178, 21, t175, 20, 28, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t180 = mpo_step::neg_q(t179, &s->unexpected_overflows);  // IQ28
-  const int32_t t181 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t182 = mpo_step::add_q(t180, 28, t181, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t183 = (mpo_step::less_q(t180, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t183 != 0, t182, 26, t180, 28, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t185 = mpo_step::sub_q(t184, 26, t181, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t186 = (mpo_step::less_q(t184, 26, t181, 27) ? 1 : 0);  // IQ0
-  const int32_t t187 = (t186 != 0 ? 0 : 1);  // IQ0
-  const int32_t t188 = mpo_step::select_q(t187 != 0, t185, 27, t184, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t189 = mpo_step::clamp_q(t188, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[17]);  // IQ27
-  const int32_t t190 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t191 = mpo_step::add_q(t189, 27, t190, 33, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t197 = mpo_step::add_q(t181, 27, t191, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t198 = (mpo_step::less_q(t191, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t199 = mpo_step::select_q(t198 != 0, t197, 26, t191, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t200 = mpo_step::sub_q(t199, 26, t181, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t201 = (mpo_step::less_q(t199, 26, t181, 27) ? 1 : 0);  // IQ0
+  const int32_t t136 = mpo_step::select_q(t135 != 0, t126, 26, t134, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t138 = mpo_step::sqrt_finish(mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t136, 26, t136, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t139 = mpo_step::clamp_q(t138, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ25
+  const int32_t t140 = mpo_step::neg_q(t136, &s->unexpected_overflows);  // IQ26
+  const int32_t t141 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
+  const int32_t t142 = mpo_step::atan2_q(t141, 26, t140, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::div_q(t128, 26, t139, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::asin_q(t143, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t145 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t146 = (mpo_step::less_q(t145, 26, t139, 25) ? 1 : 0);  // IQ0
+  const int32_t t147 = (t146 != 0 ? 0 : 1);  // IQ0
+  const int32_t t148 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t149 = (mpo_step::less_q(t139, 25, t148, 26) ? 1 : 0);  // IQ0
+  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
+  const int32_t t151 = ((t147 != 0 && t150 != 0) ? 1 : 0);  // IQ0
+  const int32_t t152 = ((t10 != 0 && t151 != 0) ? 1 : 0);  // IQ0
+  const int32_t t153 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t154 = (mpo_step::less_q(t144, 29, t153, 29) ? 1 : 0);  // IQ0
+  const int32_t t155 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t156 = (mpo_step::less_q(t155, 29, t144, 29) ? 1 : 0);  // IQ0
+  const int32_t t157 = ((t154 != 0 || t156 != 0) ? 1 : 0);  // IQ0
+  const int32_t t158 = ((t152 != 0 && t157 != 0) ? 1 : 0);  // IQ0
+  const int32_t t159 = mpo_step::select_q(t152 != 0, t142, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t160 = mpo_step::select_q(t152 != 0, t144, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t161 = mpo_step::cos_q(t159, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t162 = mpo_step::sin_q(t159, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t163 = mpo_step::cos_q(t160, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t164 = mpo_step::sin_q(t160, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t165 = mpo_step::mul_q(t161, 29, t164, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t166 = mpo_step::mul_q(t28, 22, t165, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t167 = mpo_step::mul_q(t162, 29, t164, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t168 = mpo_step::mul_q(t27, 22, t167, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t169 = mpo_step::mul_q(t26, 22, t163, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t170 = mpo_step::add_q(t168, 22, t169, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t171 = mpo_step::add_q(t166, 22, t170, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t172 = mpo_step::mul_q(t28, 22, t162, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t173 = mpo_step::mul_q(t27, 22, t161, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t174 = mpo_step::sub_q(t173, 22, t172, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t175 = mpo_step::atan2_q(t174, 21, t171, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t176 = mpo_step::neg_q(t175, &s->unexpected_overflows);  // IQ28
+  const int32_t t177 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t178 = mpo_step::add_q(t176, 28, t177, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t179 = (mpo_step::less_q(t176, 28, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t178, 26, t176, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t181 = mpo_step::sub_q(t180, 26, t177, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t182 = (mpo_step::less_q(t180, 26, t177, 27) ? 1 : 0);  // IQ0
+  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
+  const int32_t t184 = mpo_step::select_q(t183 != 0, t181, 27, t180, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t185 = mpo_step::clamp_q(t184, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ27
+  const int32_t t186 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t187 = mpo_step::add_q(t185, 27, t186, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t193 = mpo_step::add_q(t177, 27, t187, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t194 = (mpo_step::less_q(t187, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t195 = mpo_step::select_q(t194 != 0, t193, 26, t187, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t196 = mpo_step::sub_q(t195, 26, t177, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t197 = (mpo_step::less_q(t195, 26, t177, 27) ? 1 : 0);  // IQ0
+  const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
+  const int32_t t199 = mpo_step::select_q(t198 != 0, t196, 27, t195, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t200 = mpo_step::clamp_q(t199, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ27
+  const int32_t t201 = (mpo_step::less_q(t174, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t202 = (t201 != 0 ? 0 : 1);  // IQ0
-  const int32_t t203 = mpo_step::select_q(t202 != 0, t200, 27, t199, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t204 = mpo_step::clamp_q(t203, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_up_rounding, &s->saturations[18]);  // IQ27
-  const int32_t t205 = (mpo_step::less_q(t178, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t206 = (t205 != 0 ? 0 : 1);  // IQ0
-  const int32_t t207 = (mpo_step::less_q(t16, 60, t178, 21) ? 1 : 0);  // IQ0
-  const int32_t t208 = (t207 != 0 ? 0 : 1);  // IQ0
-  const int32_t t209 = ((t206 != 0 && t208 != 0) ? 1 : 0);  // IQ0
-  const int32_t t210 = (mpo_step::less_q(t175, 20, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t211 = (t210 != 0 ? 0 : 1);  // IQ0
-  const int32_t t212 = (mpo_step::less_q(t16, 60, t175, 20) ? 1 : 0);  // IQ0
-  const int32_t t213 = (t212 != 0 ? 0 : 1);  // IQ0
-  const int32_t t214 = ((t211 != 0 && t213 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = ((t209 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t216 = (t215 != 0 ? 0 : 1);  // IQ0
-  const int32_t t217 = (t162 != 0 ? 0 : 1);  // IQ0
-  const int32_t t218 = ((t11 != 0 && t217 != 0) ? 1 : 0);  // IQ0
-  const int32_t t219 = ((t216 != 0 && t218 != 0) ? 1 : 0);  // IQ0
-  const int32_t t220 = ((t89 != 0 || t219 != 0) ? 1 : 0);  // IQ0
-  const int32_t t221 = mpo_step::select_q(t89 != 0, t94, 27, t204, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t236 = mpo_step::select_q(t220 != 0, t221, 27, t78, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t237 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t238 = mpo_step::mul_q(t163, 28, t237, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t239 = mpo_step::mul_q(t164, 29, t237, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t240 = mpo_step::mul_q(t236, 27, t237, 30, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t241 = mpo_step::cos_q(t238, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t242 = mpo_step::sin_q(t238, 29, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t243 = mpo_step::cos_q(t239, 30, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t244 = mpo_step::sin_q(t239, 30, 30, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t245 = mpo_step::cos_q(t240, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t246 = mpo_step::sin_q(t240, 28, 29, tables, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t247 = mpo_step::mul_q(t242, 29, t244, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t248 = mpo_step::mul_q(t246, 29, t247, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t249 = mpo_step::mul_q(t241, 29, t243, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t250 = mpo_step::mul_q(t245, 29, t249, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t251 = mpo_step::add_q(t248, 30, t250, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::mul_q(t241, 29, t244, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t253 = mpo_step::mul_q(t246, 29, t252, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t254 = mpo_step::mul_q(t242, 29, t243, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t255 = mpo_step::mul_q(t245, 29, t254, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t256 = mpo_step::sub_q(t255, 29, t253, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t257 = mpo_step::mul_q(t246, 29, t254, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t258 = mpo_step::mul_q(t245, 29, t252, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t259 = mpo_step::add_q(t257, 29, t258, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t260 = mpo_step::mul_q(t245, 29, t247, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t261 = mpo_step::mul_q(t246, 29, t249, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t263 = mpo_step::clamp_q(t251, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t264 = mpo_step::clamp_q(t256, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t265 = mpo_step::clamp_q(t259, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t266 = mpo_step::clamp_q(t262, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[22]);  // IQ29
-  const int32_t t267 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
-  const int32_t t268 = mpo_step::mul_q(t144, 26, t144, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t269 = mpo_step::mul_q(t145, 26, t145, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t270 = mpo_step::mul_q(t267, 26, t267, 26, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t271 = mpo_step::add_q(t269, 22, t270, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t272 = mpo_step::add_q(t268, 22, t271, 21, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t273 = mpo_step::sqrt_q(t272, 20, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t274 = mpo_step::clamp_q(t273, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[23]);  // IQ25
-  const int32_t t275 = mpo_step::div_q(t267, 26, t274, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t276 = mpo_step::div_q(t145, 26, t274, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t277 = mpo_step::div_q(t144, 26, t274, 25, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t278 = mpo_step::mul_q(t27, 22, t277, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t279 = mpo_step::mul_q(t28, 22, t276, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t280 = mpo_step::sub_q(t279, 22, t278, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t281 = mpo_step::mul_q(t28, 22, t275, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t282 = mpo_step::mul_q(t26, 22, t277, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t283 = mpo_step::sub_q(t282, 22, t281, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t284 = mpo_step::mul_q(t26, 22, t276, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t285 = mpo_step::mul_q(t27, 22, t275, 29, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t286 = mpo_step::sub_q(t285, 22, t284, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t287 = mpo_step::mul_q(t286, 21, t286, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t288 = mpo_step::mul_q(t283, 21, t283, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t289 = mpo_step::mul_q(t280, 21, t280, 21, 12, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ12
-  const int32_t t290 = mpo_step::add_q(t288, 12, t289, 12, 11, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ11
-  const int32_t t291 = mpo_step::add_q(t287, 12, t290, 11, 10, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ10
-  const int32_t t292 = mpo_step::sqrt_q(t291, 10, 20, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t293 = mpo_step::clamp_q(t292, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_up_rounding, &s->saturations[24]);  // IQ20
-  const int32_t t294 = mpo_step::div_q(t280, 21, t293, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t295 = mpo_step::div_q(t283, 21, t293, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t296 = mpo_step::div_q(t286, 21, t293, 20, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t297 = mpo_step::mul_q(t276, 29, t296, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t298 = mpo_step::mul_q(t277, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t299 = mpo_step::sub_q(t298, 29, t297, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t300 = mpo_step::mul_q(t277, 29, t294, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t301 = mpo_step::mul_q(t275, 29, t296, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t302 = mpo_step::sub_q(t301, 29, t300, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t303 = mpo_step::mul_q(t275, 29, t295, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t304 = mpo_step::mul_q(t276, 29, t294, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t305 = mpo_step::sub_q(t304, 29, t303, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t306 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t307 = mpo_step::mul_q(t294, 29, t306, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t308 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t309 = mpo_step::mul_q(t299, 28, t308, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t310 = mpo_step::sub_q(t309, 29, t307, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t311 = mpo_step::mul_q(t294, 29, t308, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t312 = mpo_step::mul_q(t299, 28, t306, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t313 = mpo_step::add_q(t311, 30, t312, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t314 = mpo_step::mul_q(t295, 29, t306, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t315 = mpo_step::mul_q(t302, 28, t308, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t316 = mpo_step::sub_q(t315, 29, t314, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t317 = mpo_step::mul_q(t295, 29, t308, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t318 = mpo_step::mul_q(t302, 28, t306, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t319 = mpo_step::add_q(t317, 30, t318, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t320 = mpo_step::mul_q(t296, 29, t306, 33, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t321 = mpo_step::mul_q(t305, 28, t308, 30, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t322 = mpo_step::sub_q(t321, 29, t320, 33, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t323 = mpo_step::mul_q(t296, 29, t308, 30, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t324 = mpo_step::mul_q(t305, 28, t306, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t325 = mpo_step::add_q(t323, 30, t324, 32, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t326 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t327 = mpo_step::add_q(t310, 28, t319, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t328 = mpo_step::add_q(t277, 29, t327, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t329 = mpo_step::add_q(t326, 29, t328, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t330 = mpo_step::sub_q(t310, 28, t319, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t331 = mpo_step::sub_q(t330, 28, t277, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t332 = mpo_step::add_q(t326, 29, t331, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t333 = mpo_step::sub_q(t319, 29, t310, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t334 = mpo_step::sub_q(t333, 28, t277, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t335 = mpo_step::add_q(t326, 29, t334, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t336 = mpo_step::sub_q(t277, 29, t310, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t337 = mpo_step::sub_q(t336, 28, t319, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t338 = mpo_step::add_q(t326, 29, t337, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t339 = (mpo_step::less_q(t329, 27, t338, 27) ? 1 : 0);  // IQ0
-  const int32_t t340 = (t339 != 0 ? 0 : 1);  // IQ0
-  const int32_t t341 = (mpo_step::less_q(t329, 27, t335, 27) ? 1 : 0);  // IQ0
-  const int32_t t342 = (t341 != 0 ? 0 : 1);  // IQ0
-  const int32_t t343 = (mpo_step::less_q(t329, 27, t332, 27) ? 1 : 0);  // IQ0
-  const int32_t t344 = (t343 != 0 ? 0 : 1);  // IQ0
-  const int32_t t345 = ((t342 != 0 && t344 != 0) ? 1 : 0);  // IQ0
-  const int32_t t346 = ((t340 != 0 && t345 != 0) ? 1 : 0);  // IQ0
-  const int32_t t347 = (mpo_step::less_q(t332, 27, t338, 27) ? 1 : 0);  // IQ0
-  const int32_t t348 = (t347 != 0 ? 0 : 1);  // IQ0
-  const int32_t t349 = (mpo_step::less_q(t332, 27, t335, 27) ? 1 : 0);  // IQ0
-  const int32_t t350 = (t349 != 0 ? 0 : 1);  // IQ0
-  const int32_t t351 = ((t348 != 0 && t350 != 0) ? 1 : 0);  // IQ0
-  const int32_t t352 = (t346 != 0 ? 0 : 1);  // IQ0
-  const int32_t t353 = ((t351 != 0 && t352 != 0) ? 1 : 0);  // IQ0
-  const int32_t t354 = (mpo_step::less_q(t335, 27, t338, 27) ? 1 : 0);  // IQ0
-  const int32_t t355 = (t354 != 0 ? 0 : 1);  // IQ0
-  const int32_t t356 = ((t346 != 0 || t353 != 0) ? 1 : 0);  // IQ0
-  const int32_t t357 = (t356 != 0 ? 0 : 1);  // IQ0
-  const int32_t t358 = ((t355 != 0 && t357 != 0) ? 1 : 0);  // IQ0
-  const int32_t t359 = mpo_step::select_q(t358 != 0, t335, 27, t338, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t360 = mpo_step::select_q(t353 != 0, t332, 27, t359, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t361 = mpo_step::select_q(t346 != 0, t329, 27, t360, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t362 = mpo_step::clamp_q(t361, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[25]);  // IQ27
-  const int32_t t363 = mpo_step::sqrt_q(t362, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t364 = mpo_step::mul_q(t237, 30, t363, 28, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t365 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t366 = mpo_step::mul_q(t364, 29, t365, 27, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t367 = mpo_step::div_q(t326, 29, t366, 27, 30, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t368 = mpo_step::sub_q(t276, 29, t325, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t370 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t368, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t371 = mpo_step::sub_q(t322, 28, t275, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t373 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t371, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t374 = mpo_step::sub_q(t313, 29, t316, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t376 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t374, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t377 = mpo_step::add_q(t313, 29, t316, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t379 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t377, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t380 = mpo_step::add_q(t275, 29, t322, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t382 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t380, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t383 = mpo_step::add_q(t276, 29, t325, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t385 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t367, 30, t383, 28, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[31]);  // IQ29
-  const int32_t t386 = mpo_step::select_q(t358 != 0, t373, 29, t376, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t387 = mpo_step::select_q(t353 != 0, t370, 29, t386, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t388 = mpo_step::select_q(t346 != 0, t364, 29, t387, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t389 = mpo_step::select_q(t358 != 0, t379, 29, t382, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t390 = mpo_step::select_q(t353 != 0, t364, 29, t389, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t391 = mpo_step::select_q(t346 != 0, t370, 29, t390, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t392 = mpo_step::select_q(t358 != 0, t364, 29, t385, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t393 = mpo_step::select_q(t353 != 0, t379, 29, t392, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t394 = mpo_step::select_q(t346 != 0, t373, 29, t393, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t395 = mpo_step::select_q(t358 != 0, t385, 29, t364, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t396 = mpo_step::select_q(t353 != 0, t382, 29, t395, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t397 = mpo_step::select_q(t346 != 0, t376, 29, t396, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t398 = mpo_step::select_q(t162 != 0, t388, 29, t263, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t399 = mpo_step::select_q(t162 != 0, t391, 29, t264, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t400 = mpo_step::select_q(t162 != 0, t394, 29, t265, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t401 = mpo_step::select_q(t162 != 0, t397, 29, t266, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t402 = ((t156 != 0 || t220 != 0) ? 1 : 0);  // IQ0
-  const int32_t t403 = mpo_step::select_q(t162 != 0, t11, 0, t402, 0, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t404 = mpo_step::mul_q(t29, 29, t398, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t405 = mpo_step::mul_q(t30, 29, t399, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t406 = mpo_step::add_q(t404, 29, t405, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t407 = mpo_step::mul_q(t31, 29, t400, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t408 = mpo_step::add_q(t406, 28, t407, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t409 = mpo_step::mul_q(t32, 29, t401, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t410 = mpo_step::add_q(t408, 28, t409, 29, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t411 = (mpo_step::less_q(t410, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t412 = mpo_step::neg_q(t398, &s->unexpected_overflows);  // IQ29
-  const int32_t t413 = mpo_step::select_q(t411 != 0, t412, 29, t398, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t414 = mpo_step::select_q(t403 != 0, t413, 29, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t415 = mpo_step::neg_q(t399, &s->unexpected_overflows);  // IQ29
-  const int32_t t416 = mpo_step::select_q(t411 != 0, t415, 29, t399, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t417 = mpo_step::select_q(t403 != 0, t416, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t418 = mpo_step::neg_q(t400, &s->unexpected_overflows);  // IQ29
-  const int32_t t419 = mpo_step::select_q(t411 != 0, t418, 29, t400, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t420 = mpo_step::select_q(t403 != 0, t419, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::neg_q(t401, &s->unexpected_overflows);  // IQ29
-  const int32_t t422 = mpo_step::select_q(t411 != 0, t421, 29, t401, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t423 = mpo_step::select_q(t403 != 0, t422, 29, t16, 60, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t424 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t425 = mpo_step::select_q(t9 != 0, t18, 27, t424, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::clamp_q(t425, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[32]);  // IQ26
-  const int32_t t427 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t428 = mpo_step::select_q(t9 != 0, t19, 27, t427, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t429 = mpo_step::clamp_q(t428, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[33]);  // IQ26
-  const int32_t t430 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t431 = mpo_step::select_q(t9 != 0, t20, 27, t430, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t432 = mpo_step::clamp_q(t431, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_up_rounding, &s->saturations[34]);  // IQ26
-  const int32_t t433 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t434 = static_cast<int32_t>(750599938L);  // IQ52
-  const int32_t t435 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t436 = mpo_step::mul_q(t426, 26, t426, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t437 = mpo_step::mul_q(t429, 26, t429, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t438 = mpo_step::mul_q(t432, 26, t432, 26, 23, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t439 = mpo_step::add_q(t436, 23, t437, 23, 22, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t440 = mpo_step::add_q(t438, 23, t439, 22, 21, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t441 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t442 = mpo_step::mul_q(t440, 21, t441, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t443 = mpo_step::sub_q(t435, 60, t442, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t444 = mpo_step::mul_q(t440, 21, t443, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t445 = mpo_step::sub_q(t434, 52, t444, 60, 52, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t446 = mpo_step::mul_q(t440, 21, t445, 52, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t447 = mpo_step::sub_q(t433, 36, t446, 44, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t448 = mpo_step::mul_q(t30, 29, t447, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t449 = mpo_step::mul_q(t426, 26, t448, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t450 = mpo_step::mul_q(t31, 29, t447, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t451 = mpo_step::mul_q(t429, 26, t450, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t452 = mpo_step::mul_q(t32, 29, t447, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t453 = mpo_step::mul_q(t432, 26, t452, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t454 = static_cast<int32_t>(879609302L);  // IQ44
-  const int32_t t455 = static_cast<int32_t>(480383960L);  // IQ60
-  const int32_t t456 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t457 = mpo_step::mul_q(t440, 21, t456, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t458 = mpo_step::sub_q(t455, 60, t457, 60, 60, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t459 = mpo_step::mul_q(t440, 21, t458, 60, 53, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t460 = mpo_step::sub_q(t454, 44, t459, 53, 44, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t461 = mpo_step::mul_q(t440, 21, t460, 44, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t462 = mpo_step::sub_q(t326, 29, t461, 36, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t463 = mpo_step::mul_q(t29, 29, t462, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t464 = mpo_step::add_q(t449, 33, t451, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t465 = mpo_step::add_q(t453, 33, t464, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t466 = mpo_step::sub_q(t465, 31, t463, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t467 = mpo_step::neg_q(t466, &s->unexpected_overflows);  // IQ29
-  const int32_t t468 = mpo_step::mul_q(t29, 29, t447, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t469 = mpo_step::mul_q(t426, 26, t468, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t470 = mpo_step::mul_q(t432, 26, t450, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t471 = mpo_step::mul_q(t429, 26, t452, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t472 = mpo_step::mul_q(t30, 29, t462, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t473 = mpo_step::add_q(t469, 33, t470, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t474 = mpo_step::sub_q(t473, 32, t471, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t475 = mpo_step::add_q(t472, 29, t474, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t476 = mpo_step::mul_q(t429, 26, t468, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t477 = mpo_step::mul_q(t432, 26, t448, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t478 = mpo_step::mul_q(t426, 26, t452, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t479 = mpo_step::mul_q(t31, 29, t462, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t480 = mpo_step::sub_q(t476, 33, t477, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t481 = mpo_step::add_q(t478, 33, t480, 32, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t482 = mpo_step::add_q(t479, 29, t481, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t483 = mpo_step::mul_q(t432, 26, t468, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t484 = mpo_step::mul_q(t429, 26, t448, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t485 = mpo_step::mul_q(t426, 26, t450, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t486 = mpo_step::mul_q(t32, 29, t462, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t487 = mpo_step::add_q(t483, 33, t484, 33, 32, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t488 = mpo_step::sub_q(t487, 32, t485, 33, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t489 = mpo_step::add_q(t486, 29, t488, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t490 = mpo_step::mul_q(t426, 26, t447, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t491 = mpo_step::neg_q(t490, &s->unexpected_overflows);  // IQ33
-  const int32_t t492 = mpo_step::mul_q(t429, 26, t447, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t493 = mpo_step::neg_q(t492, &s->unexpected_overflows);  // IQ33
-  const int32_t t494 = mpo_step::mul_q(t432, 26, t447, 36, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t495 = mpo_step::neg_q(t494, &s->unexpected_overflows);  // IQ33
-  const int32_t t496 = mpo_step::mul_q(t30, 29, t433, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t497 = mpo_step::neg_q(t496, &s->unexpected_overflows);  // IQ36
-  const int32_t t498 = mpo_step::mul_q(t31, 29, t433, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t499 = mpo_step::neg_q(t498, &s->unexpected_overflows);  // IQ36
-  const int32_t t500 = mpo_step::mul_q(t32, 29, t433, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t501 = mpo_step::neg_q(t500, &s->unexpected_overflows);  // IQ36
-  const int32_t t502 = mpo_step::mul_q(t29, 29, t433, 36, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t503 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ41
-  const int32_t t504 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ41
-  const int32_t t505 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ41
-  const int32_t t506 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ41
-  const int32_t t507 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ41
-  const int32_t t508 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ41
-  const int32_t t509 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ41
-  const int32_t t510 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ41
-  const int32_t t511 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ41
-  const int32_t t512 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ41
-  const int32_t t513 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t514 = mpo_step::add_q(t503, 41, t513, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t515 = mpo_step::select_q(t403 != 0, t514, 38, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t516 = mpo_step::select_q(t403 != 0, t504, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t517 = mpo_step::select_q(t403 != 0, t505, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t518 = mpo_step::select_q(t403 != 0, t506, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t519 = mpo_step::add_q(t507, 41, t513, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t520 = mpo_step::select_q(t403 != 0, t519, 38, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t521 = mpo_step::select_q(t403 != 0, t508, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t522 = mpo_step::select_q(t403 != 0, t509, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t523 = mpo_step::add_q(t510, 41, t513, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t524 = mpo_step::select_q(t403 != 0, t523, 38, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t525 = mpo_step::select_q(t403 != 0, t511, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t526 = mpo_step::add_q(t512, 41, t513, 39, 38, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t527 = mpo_step::select_q(t403 != 0, t526, 38, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t528 = mpo_step::clamp_q(t515, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t529 = mpo_step::sqrt_q(t528, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t530 = mpo_step::div_q(t326, 29, t529, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t516, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[36]);  // IQ36
-  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[37]);  // IQ36
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[38]);  // IQ36
-  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t520, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t532, 36, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t539 = mpo_step::sqrt_q(t538, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t540 = mpo_step::div_q(t326, 29, t539, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t521, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t534, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t541, 40, 65, mpo_fixed::half_up_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[40]);  // IQ36
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t522, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t536, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t544, 40, 65, mpo_fixed::half_up_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[41]);  // IQ36
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t524, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t534, 36, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t543, 36, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t549 = mpo_step::sqrt_q(t548, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t550 = mpo_step::div_q(t326, 29, t549, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t551 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t525, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t536, 36, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t546, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t551, 40, 65, mpo_fixed::half_up_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_up_rounding, &s->saturations[43]);  // IQ35
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t527, 29, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t536, 36, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t546, 36, 58, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t553, 35, 58, mpo_fixed::half_up_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_up_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t556 = mpo_step::sqrt_q(t555, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t557 = mpo_step::div_q(t326, 29, t556, 29, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t558 = mpo_step::select_q(t403 != 0, t503, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t559 = mpo_step::select_q(t403 != 0, t507, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t560 = mpo_step::select_q(t403 != 0, t510, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t561 = mpo_step::select_q(t403 != 0, t512, 41, t16, 60, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 25, t558, 41, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[45]);  // IQ36
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t516, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t563, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t564, 40, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[46]);  // IQ36
-  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t517, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t563, 36, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t566, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t567, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[47]);  // IQ35
-  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t518, 41, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t563, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t566, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t569, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t570, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[48]);  // IQ35
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t516, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[49]);  // IQ36
-  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t559, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t573, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t574, 40, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[50]);  // IQ36
-  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t521, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t573, 36, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t576, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t577, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[51]);  // IQ35
-  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t522, 41, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t573, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t576, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t579, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t580, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[52]);  // IQ35
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[53]);  // IQ36
-  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t521, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t583, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t584, 40, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[54]);  // IQ36
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t560, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t583, 36, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t586, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t587, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[55]);  // IQ35
-  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t525, 41, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t583, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t586, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t589, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t590, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[56]);  // IQ35
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 41, t530, 25, 66, mpo_fixed::half_up_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[57]);  // IQ36
-  const int32_t t594 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t522, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t593, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t596 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t594, 40, 65, mpo_fixed::half_up_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_up_rounding, &s->saturations[58]);  // IQ36
-  const int32_t t597 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t525, 41, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t593, 36, 70, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t596, 36, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t597, 40, 65, mpo_fixed::half_up_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[59]);  // IQ35
-  const int32_t t600 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t561, 41, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t593, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t596, 36, 69, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t599, 35, 69, mpo_fixed::half_up_rounding), 69, 39, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t602 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t600, 39, 64, mpo_fixed::half_up_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_up_rounding, &s->saturations[60]);  // IQ35
-  const int32_t t604 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t572, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[61]);  // IQ31
-  const int32_t t605 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t569, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t604, 31, 64, mpo_fixed::half_up_rounding), 64, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t605, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[62]);  // IQ31
-  const int32_t t608 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t566, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t607, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t604, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t608, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[63]);  // IQ31
-  const int32_t t611 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t563, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t610, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t607, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t604, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 25, t611, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[64]);  // IQ31
-  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t582, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[65]);  // IQ31
-  const int32_t t616 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t579, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t615, 31, 64, mpo_fixed::half_up_rounding), 64, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t616, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[66]);  // IQ31
-  const int32_t t619 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t576, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t618, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t615, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t621 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t619, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[67]);  // IQ31
-  const int32_t t622 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t573, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t621, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t618, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t615, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 25, t622, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[68]);  // IQ31
-  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t592, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[69]);  // IQ31
-  const int32_t t627 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t589, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t626, 31, 64, mpo_fixed::half_up_rounding), 64, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t627, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[70]);  // IQ31
-  const int32_t t630 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t586, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t629, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t626, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t630, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[71]);  // IQ31
-  const int32_t t633 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t583, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t632, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t629, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t626, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 25, t633, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[72]);  // IQ31
-  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 25, t602, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[73]);  // IQ31
-  const int32_t t638 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t599, 35, 64, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t553, 35, t637, 31, 64, mpo_fixed::half_up_rounding), 64, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 25, t638, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[74]);  // IQ31
-  const int32_t t641 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t596, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t543, 36, t640, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t546, 36, t637, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 25, t641, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[75]);  // IQ31
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t593, 36, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t532, 36, t643, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t534, 36, t640, 31, 65, mpo_fixed::half_up_rounding) - mpo_step::dot_term(t536, 36, t637, 31, 65, mpo_fixed::half_up_rounding), 65, 35, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 25, t644, 35, 60, mpo_fixed::half_up_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_up_rounding, &s->saturations[76]);  // IQ31
-  const int32_t t647 = mpo_step::sub_q(t326, 29, t613, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t648 = mpo_step::neg_q(t610, &s->unexpected_overflows);  // IQ31
-  const int32_t t649 = mpo_step::neg_q(t607, &s->unexpected_overflows);  // IQ31
-  const int32_t t650 = mpo_step::neg_q(t604, &s->unexpected_overflows);  // IQ31
-  const int32_t t651 = mpo_step::neg_q(t624, &s->unexpected_overflows);  // IQ31
-  const int32_t t652 = mpo_step::sub_q(t326, 29, t621, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t653 = mpo_step::neg_q(t618, &s->unexpected_overflows);  // IQ31
-  const int32_t t654 = mpo_step::neg_q(t615, &s->unexpected_overflows);  // IQ31
-  const int32_t t655 = mpo_step::neg_q(t635, &s->unexpected_overflows);  // IQ31
-  const int32_t t656 = mpo_step::neg_q(t632, &s->unexpected_overflows);  // IQ31
-  const int32_t t657 = mpo_step::sub_q(t326, 29, t629, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t658 = mpo_step::neg_q(t626, &s->unexpected_overflows);  // IQ31
-  const int32_t t659 = mpo_step::neg_q(t646, &s->unexpected_overflows);  // IQ31
-  const int32_t t660 = mpo_step::neg_q(t643, &s->unexpected_overflows);  // IQ31
-  const int32_t t661 = mpo_step::neg_q(t640, &s->unexpected_overflows);  // IQ31
-  const int32_t t662 = mpo_step::sub_q(t326, 29, t637, 31, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 41, t647, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t504, 41, t648, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 41, t649, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 41, t650, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[77]);  // IQ41
-  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t647, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 41, t648, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t649, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t650, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[78]);  // IQ41
-  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t647, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t648, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t510, 41, t649, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t650, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[79]);  // IQ41
-  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t647, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t648, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t649, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t512, 41, t650, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[80]);  // IQ41
-  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 41, t651, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t504, 41, t652, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 41, t653, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 41, t654, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[81]);  // IQ41
-  const int32_t t684 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t651, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 41, t652, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t653, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t654, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[82]);  // IQ41
-  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t651, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t652, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t510, 41, t653, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t654, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[83]);  // IQ41
-  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t651, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t652, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t653, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t512, 41, t654, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[84]);  // IQ41
-  const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 41, t655, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t504, 41, t656, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 41, t657, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 41, t658, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[85]);  // IQ41
-  const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t655, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 41, t656, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t657, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t658, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[86]);  // IQ41
-  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t655, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t656, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t510, 41, t657, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t658, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[87]);  // IQ41
-  const int32_t t690 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t655, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t656, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t657, 29, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t512, 41, t658, 31, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[88]);  // IQ41
-  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 41, t659, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t504, 41, t660, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t505, 41, t661, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t506, 41, t662, 29, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[89]);  // IQ41
-  const int32_t t692 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t659, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t507, 41, t660, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t661, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t662, 29, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[90]);  // IQ41
-  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t659, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t508, 41, t660, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t510, 41, t661, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t662, 29, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[91]);  // IQ41
-  const int32_t t694 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t659, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t509, 41, t660, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t511, 41, t661, 31, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t512, 41, t662, 29, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[92]);  // IQ41
-  const int32_t t695 = mpo_step::mul_q(t513, 39, t613, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t696 = mpo_step::mul_q(t513, 39, t610, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t697 = mpo_step::mul_q(t513, 39, t607, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t698 = mpo_step::mul_q(t513, 39, t604, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t699 = mpo_step::mul_q(t513, 39, t624, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t700 = mpo_step::mul_q(t513, 39, t621, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t701 = mpo_step::mul_q(t513, 39, t618, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t702 = mpo_step::mul_q(t513, 39, t615, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t703 = mpo_step::mul_q(t513, 39, t635, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t704 = mpo_step::mul_q(t513, 39, t632, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t705 = mpo_step::mul_q(t513, 39, t629, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t706 = mpo_step::mul_q(t513, 39, t626, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t707 = mpo_step::mul_q(t513, 39, t646, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t708 = mpo_step::mul_q(t513, 39, t643, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t709 = mpo_step::mul_q(t513, 39, t640, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t710 = mpo_step::mul_q(t513, 39, t637, 31, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t712 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t647, 29, t679, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t648, 31, t680, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t649, 31, t681, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t650, 31, t682, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[93]);  // IQ41
-  const int32_t t714 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t613, 31, t695, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t610, 31, t696, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t607, 31, t697, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t604, 31, t698, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[94]);  // IQ41
-  const int32_t t715 = mpo_step::add_q(t712, 41, t714, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t716 = mpo_step::clamp_q(t715, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[95]);  // IQ41
-  const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t651, 31, t679, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t652, 29, t680, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t653, 31, t681, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t654, 31, t682, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[96]);  // IQ41
-  const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 31, t695, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t621, 31, t696, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t618, 31, t697, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t615, 31, t698, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[97]);  // IQ41
-  const int32_t t721 = mpo_step::add_q(t718, 41, t720, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t722 = mpo_step::clamp_q(t721, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[98]);  // IQ41
-  const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 31, t679, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t656, 31, t680, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t657, 29, t681, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t658, 31, t682, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[99]);  // IQ41
-  const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t635, 31, t695, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t632, 31, t696, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 31, t697, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 31, t698, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[100]);  // IQ41
-  const int32_t t727 = mpo_step::add_q(t724, 41, t726, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t728 = mpo_step::clamp_q(t727, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[101]);  // IQ41
-  const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t659, 31, t679, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t660, 31, t680, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t661, 31, t681, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t662, 29, t682, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[102]);  // IQ41
-  const int32_t t732 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t646, 31, t695, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t643, 31, t696, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 31, t697, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t637, 31, t698, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[103]);  // IQ41
-  const int32_t t733 = mpo_step::add_q(t730, 41, t732, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t734 = mpo_step::clamp_q(t733, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[104]);  // IQ41
-  const int32_t t736 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t651, 31, t683, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t652, 29, t684, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t653, 31, t685, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t654, 31, t686, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[105]);  // IQ41
-  const int32_t t738 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 31, t699, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t621, 31, t700, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t618, 31, t701, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t615, 31, t702, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[106]);  // IQ41
-  const int32_t t739 = mpo_step::add_q(t736, 41, t738, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t740 = mpo_step::clamp_q(t739, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[107]);  // IQ41
-  const int32_t t742 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 31, t683, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t656, 31, t684, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t657, 29, t685, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t658, 31, t686, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[108]);  // IQ41
-  const int32_t t744 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t635, 31, t699, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t632, 31, t700, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 31, t701, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 31, t702, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[109]);  // IQ41
-  const int32_t t745 = mpo_step::add_q(t742, 41, t744, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t746 = mpo_step::clamp_q(t745, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[110]);  // IQ41
-  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t659, 31, t683, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t660, 31, t684, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t661, 31, t685, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t662, 29, t686, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[111]);  // IQ41
-  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t646, 31, t699, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t643, 31, t700, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 31, t701, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t637, 31, t702, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[112]);  // IQ41
-  const int32_t t751 = mpo_step::add_q(t748, 41, t750, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t752 = mpo_step::clamp_q(t751, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[113]);  // IQ41
-  const int32_t t754 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 31, t687, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t656, 31, t688, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t657, 29, t689, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t658, 31, t690, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[114]);  // IQ41
-  const int32_t t756 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t635, 31, t703, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t632, 31, t704, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t629, 31, t705, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t626, 31, t706, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[115]);  // IQ41
-  const int32_t t757 = mpo_step::add_q(t754, 41, t756, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t758 = mpo_step::clamp_q(t757, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[116]);  // IQ41
-  const int32_t t760 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t659, 31, t687, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t660, 31, t688, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t661, 31, t689, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t662, 29, t690, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[117]);  // IQ41
-  const int32_t t762 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t646, 31, t703, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t643, 31, t704, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 31, t705, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t637, 31, t706, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[118]);  // IQ41
-  const int32_t t763 = mpo_step::add_q(t760, 41, t762, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t764 = mpo_step::clamp_q(t763, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[119]);  // IQ41
-  const int32_t t766 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t659, 31, t691, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t660, 31, t692, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t661, 31, t693, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t662, 29, t694, 41, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[120]);  // IQ41
-  const int32_t t768 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t646, 31, t707, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t643, 31, t708, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t640, 31, t709, 41, 71, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t637, 31, t710, 41, 71, mpo_fixed::half_up_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[121]);  // IQ41
-  const int32_t t769 = mpo_step::add_q(t766, 41, t768, 41, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t770 = mpo_step::clamp_q(t769, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_up_rounding, &s->saturations[122]);  // IQ41
-  const int32_t t771 = mpo_step::sub_q(t462, 29, t326, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t772 = mpo_step::mul_q(t433, 36, t497, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t773 = mpo_step::mul_q(t433, 36, t499, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t774 = mpo_step::mul_q(t433, 36, t501, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t775 = mpo_step::mul_q(t433, 36, t502, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t776 = mpo_step::mul_q(t433, 36, t498, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t777 = mpo_step::mul_q(t433, 36, t500, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t778 = mpo_step::mul_q(t433, 36, t496, 36, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t716, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t734, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t722, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t740, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t752, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t728, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t758, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t764, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t734, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t752, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t764, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t770, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t716, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t722, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t734, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t784 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t752, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t746, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t758, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t764, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t786 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t734, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t752, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t764, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t770, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t787 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t716, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t728, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t734, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t740, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t746, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t752, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t789 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t758, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t764, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t790 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t734, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t752, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t764, 41, t771, 36, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t770, 41, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t791 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t716, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t734, 41, t771, 36, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t792 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t722, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t740, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t752, 41, t771, 36, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t793 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t728, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t746, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t758, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t764, 41, t771, 36, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t794 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t734, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t752, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t764, 41, 73, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t770, 41, t771, 36, 73, mpo_fixed::half_up_rounding), 73, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t795 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t716, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t716, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t716, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t771, 36, t779, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t722, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t722, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t780, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t728, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t728, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t781, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t734, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t734, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t782, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t772, 43, t772, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t773, 43, t773, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t774, 43, t774, 43, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t796 = static_cast<int32_t>(880709501L);  // IQ41
-  const int32_t t797 = (mpo_step::less_q(t796, 41, t795, 40) ? 1 : 0);  // IQ0
-  const int32_t t798 = static_cast<int32_t>(728002890L);  // IQ40
-  const int32_t t799 = (mpo_step::less_q(t798, 40, t795, 40) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t798, 40, t795, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t801 = (mpo_step::less_q(t800, 40, t796, 41) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t796, 41, t800, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t803 = mpo_step::div_q(t796, 41, t802, 40, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t804 = mpo_step::sqrt_q(t803, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t805 = mpo_step::select_q(t797 != 0, t804, 29, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t806 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t740, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t722, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t722, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t783, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t740, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t771, 36, t784, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t746, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t746, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t785, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t752, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t752, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t786, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t775, 43, t775, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t774, 43, t774, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t776, 43, t776, 43, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t807 = (mpo_step::less_q(t796, 41, t806, 40) ? 1 : 0);  // IQ0
-  const int32_t t808 = (mpo_step::less_q(t798, 40, t806, 40) ? 1 : 0);  // IQ0
-  const int32_t t809 = mpo_step::select_q(t808 != 0, t798, 40, t806, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t810 = (mpo_step::less_q(t809, 40, t796, 41) ? 1 : 0);  // IQ0
-  const int32_t t811 = mpo_step::select_q(t810 != 0, t796, 41, t809, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t812 = mpo_step::div_q(t796, 41, t811, 40, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t813 = mpo_step::sqrt_q(t812, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t814 = mpo_step::select_q(t807 != 0, t813, 29, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t815 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t758, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t728, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t728, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t787, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t746, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t746, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t788, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t758, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t758, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t771, 36, t789, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t764, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t764, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t790, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t777, 43, t777, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t775, 43, t775, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t772, 43, t772, 43, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t816 = (mpo_step::less_q(t796, 41, t815, 40) ? 1 : 0);  // IQ0
-  const int32_t t817 = static_cast<int32_t>(728002890L);  // IQ40
-  const int32_t t818 = (mpo_step::less_q(t817, 40, t815, 40) ? 1 : 0);  // IQ0
-  const int32_t t819 = mpo_step::select_q(t818 != 0, t817, 40, t815, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t820 = (mpo_step::less_q(t819, 40, t796, 41) ? 1 : 0);  // IQ0
-  const int32_t t821 = mpo_step::select_q(t820 != 0, t796, 41, t819, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t822 = mpo_step::div_q(t796, 41, t821, 40, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t823 = mpo_step::sqrt_q(t822, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t824 = mpo_step::select_q(t816 != 0, t823, 29, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t825 = mpo_step::dot_finish(mpo_step::dot_term(t326, 29, t770, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t734, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t734, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t791, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t752, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t752, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t792, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t764, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t764, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t793, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t770, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t770, 41, t771, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t771, 36, t794, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t773, 43, t773, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t778, 43, t778, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t775, 43, t775, 43, 70, mpo_fixed::half_up_rounding), 70, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t826 = (mpo_step::less_q(t796, 41, t825, 40) ? 1 : 0);  // IQ0
-  const int32_t t827 = (mpo_step::less_q(t817, 40, t825, 40) ? 1 : 0);  // IQ0
-  const int32_t t828 = mpo_step::select_q(t827 != 0, t817, 40, t825, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t829 = (mpo_step::less_q(t828, 40, t796, 41) ? 1 : 0);  // IQ0
-  const int32_t t830 = mpo_step::select_q(t829 != 0, t796, 41, t828, 40, 40, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t831 = mpo_step::div_q(t796, 41, t830, 40, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t832 = mpo_step::sqrt_q(t831, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t833 = mpo_step::select_q(t826 != 0, t832, 29, t326, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t834 = mpo_step::mul_q(t716, 41, t805, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t835 = mpo_step::mul_q(t722, 41, t805, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t836 = mpo_step::mul_q(t728, 41, t805, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t837 = mpo_step::mul_q(t734, 41, t805, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t838 = mpo_step::mul_q(t722, 41, t814, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t839 = mpo_step::mul_q(t740, 41, t814, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t840 = mpo_step::mul_q(t746, 41, t814, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t841 = mpo_step::mul_q(t752, 41, t814, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t842 = mpo_step::mul_q(t728, 41, t824, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t843 = mpo_step::mul_q(t746, 41, t824, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t844 = mpo_step::mul_q(t758, 41, t824, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t845 = mpo_step::mul_q(t764, 41, t824, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t846 = mpo_step::mul_q(t734, 41, t833, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t847 = mpo_step::mul_q(t752, 41, t833, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t848 = mpo_step::mul_q(t764, 41, t833, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t849 = mpo_step::mul_q(t770, 41, t833, 29, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t850 = mpo_step::mul_q(t771, 36, t805, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t851 = mpo_step::mul_q(t491, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t852 = mpo_step::mul_q(t493, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t853 = mpo_step::mul_q(t495, 33, t805, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t854 = mpo_step::mul_q(t490, 33, t814, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t855 = mpo_step::mul_q(t771, 36, t814, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t856 = mpo_step::mul_q(t494, 33, t814, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t857 = mpo_step::mul_q(t493, 33, t814, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t858 = mpo_step::mul_q(t492, 33, t824, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t859 = mpo_step::mul_q(t495, 33, t824, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t860 = mpo_step::mul_q(t771, 36, t824, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t861 = mpo_step::mul_q(t490, 33, t824, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t862 = mpo_step::mul_q(t494, 33, t833, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t863 = mpo_step::mul_q(t492, 33, t833, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t864 = mpo_step::mul_q(t491, 33, t833, 29, 33, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t865 = mpo_step::mul_q(t771, 36, t833, 29, 36, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t866 = mpo_step::mul_q(t779, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t867 = mpo_step::mul_q(t780, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t868 = mpo_step::mul_q(t781, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t869 = mpo_step::mul_q(t782, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t870 = mpo_step::mul_q(t783, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t871 = mpo_step::mul_q(t784, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t872 = mpo_step::mul_q(t785, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t873 = mpo_step::mul_q(t786, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t874 = mpo_step::mul_q(t787, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t875 = mpo_step::mul_q(t788, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t876 = mpo_step::mul_q(t789, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t877 = mpo_step::mul_q(t790, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t878 = mpo_step::mul_q(t791, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t879 = mpo_step::mul_q(t792, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t880 = mpo_step::mul_q(t793, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t881 = mpo_step::mul_q(t794, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t882 = mpo_step::mul_q(t772, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t883 = mpo_step::mul_q(t773, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t884 = mpo_step::mul_q(t774, 43, t805, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t885 = mpo_step::mul_q(t775, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t886 = mpo_step::mul_q(t774, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t887 = mpo_step::mul_q(t776, 43, t814, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t888 = mpo_step::mul_q(t777, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t889 = mpo_step::mul_q(t775, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t890 = mpo_step::mul_q(t772, 43, t824, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t891 = mpo_step::mul_q(t773, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t892 = mpo_step::mul_q(t778, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t893 = mpo_step::mul_q(t775, 43, t833, 29, 43, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t895 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t834, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 41, t850, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 41, t850, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t850, 36, t866, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 41, t851, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 41, t851, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t851, 33, t867, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 41, t852, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 41, t852, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t852, 33, t868, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 41, t853, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 41, t853, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t853, 33, t869, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t882, 43, t882, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t883, 43, t883, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t884, 43, t884, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[123]);  // IQ41
-  const int32_t t897 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t814, 29, t835, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 41, t850, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 41, t854, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 33, t866, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 41, t851, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 41, t855, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 36, t867, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 41, t852, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 41, t856, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 33, t868, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t841, 41, t853, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 41, t857, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t857, 33, t869, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t882, 43, t885, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t883, 43, t886, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t884, 43, t887, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[124]);  // IQ41
-  const int32_t t899 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t836, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t842, 41, t850, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 41, t858, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 33, t866, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t843, 41, t851, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 41, t859, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 33, t867, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t844, 41, t852, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 41, t860, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t860, 36, t868, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t845, 41, t853, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 41, t861, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 33, t869, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t882, 43, t888, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t883, 43, t889, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t884, 43, t890, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[125]);  // IQ41
-  const int32_t t901 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t833, 29, t837, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t846, 41, t850, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t834, 41, t862, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 33, t866, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t847, 41, t851, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t835, 41, t863, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 33, t867, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t848, 41, t852, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t836, 41, t864, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 33, t868, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t849, 41, t853, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t837, 41, t865, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 36, t869, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t882, 43, t891, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t883, 43, t892, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t884, 43, t893, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[126]);  // IQ41
-  const int32_t t903 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t814, 29, t839, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 41, t854, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 41, t854, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t854, 33, t870, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 41, t855, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 41, t855, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t855, 36, t871, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 41, t856, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 41, t856, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t856, 33, t872, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t841, 41, t857, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t841, 41, t857, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t857, 33, t873, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t885, 43, t885, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t886, 43, t886, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t887, 43, t887, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[127]);  // IQ41
-  const int32_t t905 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t840, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t842, 41, t854, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 41, t858, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 33, t870, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t843, 41, t855, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 41, t859, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 33, t871, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t844, 41, t856, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 41, t860, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t860, 36, t872, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t845, 41, t857, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t841, 41, t861, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 33, t873, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t885, 43, t888, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t886, 43, t889, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t887, 43, t890, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[128]);  // IQ41
-  const int32_t t907 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t833, 29, t841, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t846, 41, t854, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t838, 41, t862, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 33, t870, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t847, 41, t855, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t839, 41, t863, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 33, t871, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t848, 41, t856, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t840, 41, t864, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 33, t872, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t849, 41, t857, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t841, 41, t865, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 36, t873, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t885, 43, t891, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t886, 43, t892, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t887, 43, t893, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[129]);  // IQ41
-  const int32_t t909 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t844, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t842, 41, t858, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t842, 41, t858, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t858, 33, t874, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t843, 41, t859, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t843, 41, t859, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t859, 33, t875, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t844, 41, t860, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t844, 41, t860, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t860, 36, t876, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t845, 41, t861, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t845, 41, t861, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t861, 33, t877, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t888, 43, t888, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t889, 43, t889, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t890, 43, t890, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[130]);  // IQ41
-  const int32_t t911 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t833, 29, t845, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t846, 41, t858, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t842, 41, t862, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 33, t874, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t847, 41, t859, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t843, 41, t863, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 33, t875, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t848, 41, t860, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t844, 41, t864, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 33, t876, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t849, 41, t861, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t845, 41, t865, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 36, t877, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t888, 43, t891, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t889, 43, t892, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t890, 43, t893, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[131]);  // IQ41
-  const int32_t t913 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t833, 29, t849, 41, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t846, 41, t862, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t846, 41, t862, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t862, 33, t878, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t847, 41, t863, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t847, 41, t863, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t863, 33, t879, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t848, 41, t864, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t848, 41, t864, 33, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t864, 33, t880, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t849, 41, t865, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t849, 41, t865, 36, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t865, 36, t881, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t891, 43, t891, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t892, 43, t892, 43, 70, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t893, 43, t893, 43, 70, mpo_fixed::half_up_rounding), 70, 41, static_cast<int32_t>(3519L), static_cast<int32_t>(880709501L), mpo_fixed::half_up_rounding, &s->saturations[132]);  // IQ41
-  const int32_t t914 = mpo_step::dot_finish(mpo_step::dot_term(t462, 29, t613, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t624, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t635, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t646, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t915 = mpo_step::dot_finish(mpo_step::dot_term(t462, 29, t610, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t621, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t632, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t643, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t916 = mpo_step::dot_finish(mpo_step::dot_term(t462, 29, t607, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t618, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t629, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t640, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t917 = mpo_step::dot_finish(mpo_step::dot_term(t462, 29, t604, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t615, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t626, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t637, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t918 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t613, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t624, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t635, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t646, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t919 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t610, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t621, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t632, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t643, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t920 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t607, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t618, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t629, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t640, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t921 = mpo_step::dot_finish(mpo_step::dot_term(t490, 33, t604, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t615, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t494, 33, t626, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t493, 33, t637, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t922 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t613, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t624, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t635, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t646, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t923 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t610, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t621, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t632, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t643, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t924 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t607, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t618, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t629, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t640, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t925 = mpo_step::dot_finish(mpo_step::dot_term(t492, 33, t604, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t495, 33, t615, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t626, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t490, 33, t637, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t926 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t613, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t624, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t635, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t646, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t927 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t610, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t621, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t632, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t643, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t928 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t607, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t618, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t629, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t640, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t929 = mpo_step::dot_finish(mpo_step::dot_term(t494, 33, t604, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t492, 33, t615, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t491, 33, t626, 31, 60, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t462, 29, t637, 31, 60, mpo_fixed::half_up_rounding), 60, 31, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t930 = mpo_step::sub_q(t414, 29, t29, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t931 = mpo_step::select_q(t403 != 0, t930, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t932 = mpo_step::sub_q(t417, 29, t30, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t933 = mpo_step::select_q(t403 != 0, t932, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t934 = mpo_step::sub_q(t420, 29, t31, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t935 = mpo_step::select_q(t403 != 0, t934, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t936 = mpo_step::sub_q(t423, 29, t32, 29, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t937 = mpo_step::select_q(t403 != 0, t936, 28, t16, 60, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t939 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t467, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t914, 31, t931, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t915, 31, t933, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t916, 31, t935, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t917, 31, t937, 28, 58, mpo_fixed::half_up_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[133]);  // IQ28
-  const int32_t t941 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t475, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t918, 31, t931, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t919, 31, t933, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t920, 31, t935, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t921, 31, t937, 28, 58, mpo_fixed::half_up_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[134]);  // IQ28
-  const int32_t t943 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t482, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t922, 31, t931, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t923, 31, t933, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t924, 31, t935, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t925, 31, t937, 28, 58, mpo_fixed::half_up_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[135]);  // IQ28
-  const int32_t t945 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t326, 29, t489, 29, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t926, 31, t931, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t927, 31, t933, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t928, 31, t935, 28, 58, mpo_fixed::half_up_rounding) + mpo_step::dot_term(t929, 31, t937, 28, 58, mpo_fixed::half_up_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[136]);  // IQ28
-  const int32_t t946 = mpo_step::mul_q(t939, 28, t939, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t947 = mpo_step::mul_q(t941, 28, t941, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t948 = mpo_step::add_q(t946, 27, t947, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t949 = mpo_step::mul_q(t943, 28, t943, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t950 = mpo_step::add_q(t948, 26, t949, 27, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t951 = mpo_step::mul_q(t945, 28, t945, 28, 27, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t952 = mpo_step::add_q(t950, 26, t951, 27, 25, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t953 = mpo_step::clamp_q(t952, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[137]);  // IQ27
-  const int32_t t954 = mpo_step::sqrt_q(t953, 27, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t955 = mpo_step::div_q(t326, 29, t954, 28, 28, mpo_fixed::half_up_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t957 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t939, 28, t955, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[138]);  // IQ29
-  const int32_t t959 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t941, 28, t955, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[139]);  // IQ29
-  const int32_t t961 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t943, 28, t955, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[140]);  // IQ29
-  const int32_t t963 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t945, 28, t955, 28, 56, mpo_fixed::half_up_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_up_rounding, &s->saturations[141]);  // IQ29
-  const int32_t t964 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t957;
-  out->attitude[1] = t959;
-  out->attitude[2] = t961;
-  out->attitude[3] = t963;
-  flags[0] = t964;
-  flags[1] = t156;
-  flags[2] = t220;
+  const int32_t t203 = (mpo_step::less_q(t16, 60, t174, 21) ? 1 : 0);  // IQ0
+  const int32_t t204 = (t203 != 0 ? 0 : 1);  // IQ0
+  const int32_t t205 = ((t202 != 0 && t204 != 0) ? 1 : 0);  // IQ0
+  const int32_t t206 = (mpo_step::less_q(t171, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
+  const int32_t t208 = (mpo_step::less_q(t16, 60, t171, 20) ? 1 : 0);  // IQ0
+  const int32_t t209 = (t208 != 0 ? 0 : 1);  // IQ0
+  const int32_t t210 = ((t207 != 0 && t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t211 = ((t205 != 0 && t210 != 0) ? 1 : 0);  // IQ0
+  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
+  const int32_t t213 = (t158 != 0 ? 0 : 1);  // IQ0
+  const int32_t t214 = ((t11 != 0 && t213 != 0) ? 1 : 0);  // IQ0
+  const int32_t t215 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t216 = ((t89 != 0 || t215 != 0) ? 1 : 0);  // IQ0
+  const int32_t t217 = mpo_step::select_q(t89 != 0, t94, 27, t200, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t232 = mpo_step::select_q(t216 != 0, t217, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t233 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t234 = mpo_step::mul_q(t159, 28, t233, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t235 = mpo_step::mul_q(t160, 29, t233, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t236 = mpo_step::mul_q(t232, 27, t233, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t237 = mpo_step::cos_q(t234, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t238 = mpo_step::sin_q(t234, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t239 = mpo_step::cos_q(t235, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t240 = mpo_step::sin_q(t235, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t241 = mpo_step::cos_q(t236, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t242 = mpo_step::sin_q(t236, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t243 = mpo_step::mul_q(t238, 29, t240, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t244 = mpo_step::mul_q(t242, 29, t243, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t245 = mpo_step::mul_q(t237, 29, t239, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t246 = mpo_step::mul_q(t241, 29, t245, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t247 = mpo_step::add_q(t244, 30, t246, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t248 = mpo_step::mul_q(t237, 29, t240, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t249 = mpo_step::mul_q(t242, 29, t248, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t250 = mpo_step::mul_q(t238, 29, t239, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t251 = mpo_step::mul_q(t241, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t252 = mpo_step::sub_q(t251, 29, t249, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t253 = mpo_step::mul_q(t242, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t254 = mpo_step::mul_q(t241, 29, t248, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t255 = mpo_step::add_q(t253, 29, t254, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t256 = mpo_step::mul_q(t241, 29, t243, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t257 = mpo_step::mul_q(t242, 29, t245, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t258 = mpo_step::sub_q(t257, 29, t256, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t259 = mpo_step::clamp_q(t247, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t260 = mpo_step::clamp_q(t252, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t261 = mpo_step::clamp_q(t255, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t262 = mpo_step::clamp_q(t258, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
+  const int32_t t263 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t265 = mpo_step::sqrt_finish(mpo_step::dot_term(t263, 26, t263, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 26, t141, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t140, 26, t140, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t266 = mpo_step::clamp_q(t265, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ25
+  const int32_t t267 = mpo_step::div_q(t263, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t268 = mpo_step::div_q(t141, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t269 = mpo_step::div_q(t140, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t270 = mpo_step::mul_q(t27, 22, t269, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t271 = mpo_step::mul_q(t28, 22, t268, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t272 = mpo_step::sub_q(t271, 22, t270, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t273 = mpo_step::mul_q(t28, 22, t267, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t274 = mpo_step::mul_q(t26, 22, t269, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t275 = mpo_step::sub_q(t274, 22, t273, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t276 = mpo_step::mul_q(t26, 22, t268, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t277 = mpo_step::mul_q(t27, 22, t267, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t278 = mpo_step::sub_q(t277, 22, t276, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t280 = mpo_step::sqrt_finish(mpo_step::dot_term(t272, 21, t272, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t275, 21, t275, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t278, 21, t278, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t281 = mpo_step::clamp_q(t280, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ20
+  const int32_t t282 = mpo_step::div_q(t272, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t283 = mpo_step::div_q(t275, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t284 = mpo_step::div_q(t278, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t285 = mpo_step::mul_q(t268, 29, t284, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t286 = mpo_step::mul_q(t269, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t287 = mpo_step::sub_q(t286, 29, t285, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t288 = mpo_step::mul_q(t269, 29, t282, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t289 = mpo_step::mul_q(t267, 29, t284, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t290 = mpo_step::sub_q(t289, 29, t288, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t291 = mpo_step::mul_q(t267, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t292 = mpo_step::mul_q(t268, 29, t282, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t293 = mpo_step::sub_q(t292, 29, t291, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t294 = static_cast<int32_t>(748662130L);  // IQ33
+  const int32_t t295 = mpo_step::mul_q(t282, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t296 = static_cast<int32_t>(1069655912L);  // IQ30
+  const int32_t t297 = mpo_step::mul_q(t287, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t298 = mpo_step::sub_q(t297, 29, t295, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t299 = mpo_step::mul_q(t282, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t300 = mpo_step::mul_q(t287, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t301 = mpo_step::add_q(t299, 30, t300, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t302 = mpo_step::mul_q(t283, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t303 = mpo_step::mul_q(t290, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t304 = mpo_step::sub_q(t303, 29, t302, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t305 = mpo_step::mul_q(t283, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t306 = mpo_step::mul_q(t290, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t307 = mpo_step::add_q(t305, 30, t306, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t308 = mpo_step::mul_q(t284, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t309 = mpo_step::mul_q(t293, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t310 = mpo_step::sub_q(t309, 29, t308, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t311 = mpo_step::mul_q(t284, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t312 = mpo_step::mul_q(t293, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t313 = mpo_step::add_q(t311, 30, t312, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t314 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t315 = mpo_step::add_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t316 = mpo_step::add_q(t269, 29, t315, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t317 = mpo_step::add_q(t314, 29, t316, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t318 = mpo_step::sub_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t319 = mpo_step::sub_q(t318, 28, t269, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t320 = mpo_step::add_q(t314, 29, t319, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t321 = mpo_step::sub_q(t307, 29, t298, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t322 = mpo_step::sub_q(t321, 28, t269, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t323 = mpo_step::add_q(t314, 29, t322, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t324 = mpo_step::sub_q(t269, 29, t298, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t325 = mpo_step::sub_q(t324, 28, t307, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t326 = mpo_step::add_q(t314, 29, t325, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t327 = (mpo_step::less_q(t317, 27, t326, 27) ? 1 : 0);  // IQ0
+  const int32_t t328 = (t327 != 0 ? 0 : 1);  // IQ0
+  const int32_t t329 = (mpo_step::less_q(t317, 27, t323, 27) ? 1 : 0);  // IQ0
+  const int32_t t330 = (t329 != 0 ? 0 : 1);  // IQ0
+  const int32_t t331 = (mpo_step::less_q(t317, 27, t320, 27) ? 1 : 0);  // IQ0
+  const int32_t t332 = (t331 != 0 ? 0 : 1);  // IQ0
+  const int32_t t333 = ((t330 != 0 && t332 != 0) ? 1 : 0);  // IQ0
+  const int32_t t334 = ((t328 != 0 && t333 != 0) ? 1 : 0);  // IQ0
+  const int32_t t335 = (mpo_step::less_q(t320, 27, t326, 27) ? 1 : 0);  // IQ0
+  const int32_t t336 = (t335 != 0 ? 0 : 1);  // IQ0
+  const int32_t t337 = (mpo_step::less_q(t320, 27, t323, 27) ? 1 : 0);  // IQ0
+  const int32_t t338 = (t337 != 0 ? 0 : 1);  // IQ0
+  const int32_t t339 = ((t336 != 0 && t338 != 0) ? 1 : 0);  // IQ0
+  const int32_t t340 = (t334 != 0 ? 0 : 1);  // IQ0
+  const int32_t t341 = ((t339 != 0 && t340 != 0) ? 1 : 0);  // IQ0
+  const int32_t t342 = (mpo_step::less_q(t323, 27, t326, 27) ? 1 : 0);  // IQ0
+  const int32_t t343 = (t342 != 0 ? 0 : 1);  // IQ0
+  const int32_t t344 = ((t334 != 0 || t341 != 0) ? 1 : 0);  // IQ0
+  const int32_t t345 = (t344 != 0 ? 0 : 1);  // IQ0
+  const int32_t t346 = ((t343 != 0 && t345 != 0) ? 1 : 0);  // IQ0
+  const int32_t t347 = mpo_step::select_q(t346 != 0, t323, 27, t326, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t348 = mpo_step::select_q(t341 != 0, t320, 27, t347, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t349 = mpo_step::select_q(t334 != 0, t317, 27, t348, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t350 = mpo_step::clamp_q(t349, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ27
+  const int32_t t351 = mpo_step::sqrt_q(t350, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t352 = mpo_step::mul_q(t233, 30, t351, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t353 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t354 = mpo_step::mul_q(t352, 29, t353, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t355 = mpo_step::div_q(t314, 29, t354, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t356 = mpo_step::sub_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t358 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t356, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t359 = mpo_step::sub_q(t310, 28, t267, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t361 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t359, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t362 = mpo_step::sub_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t364 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t362, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t365 = mpo_step::add_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t367 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t365, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t368 = mpo_step::add_q(t267, 29, t310, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t370 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t368, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t371 = mpo_step::add_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t373 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t371, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
+  const int32_t t374 = mpo_step::select_q(t346 != 0, t361, 29, t364, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t375 = mpo_step::select_q(t341 != 0, t358, 29, t374, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t376 = mpo_step::select_q(t334 != 0, t352, 29, t375, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t377 = mpo_step::select_q(t346 != 0, t367, 29, t370, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t378 = mpo_step::select_q(t341 != 0, t352, 29, t377, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t334 != 0, t358, 29, t378, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t346 != 0, t352, 29, t373, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t381 = mpo_step::select_q(t341 != 0, t367, 29, t380, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t382 = mpo_step::select_q(t334 != 0, t361, 29, t381, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t383 = mpo_step::select_q(t346 != 0, t373, 29, t352, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t384 = mpo_step::select_q(t341 != 0, t370, 29, t383, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t385 = mpo_step::select_q(t334 != 0, t364, 29, t384, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t386 = mpo_step::select_q(t158 != 0, t376, 29, t259, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t387 = mpo_step::select_q(t158 != 0, t379, 29, t260, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t388 = mpo_step::select_q(t158 != 0, t382, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t389 = mpo_step::select_q(t158 != 0, t385, 29, t262, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t390 = ((t152 != 0 || t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t391 = mpo_step::select_q(t158 != 0, t11, 0, t390, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t392 = mpo_step::mul_q(t29, 29, t386, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t393 = mpo_step::mul_q(t30, 29, t387, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t394 = mpo_step::add_q(t392, 29, t393, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t395 = mpo_step::mul_q(t31, 29, t388, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t396 = mpo_step::add_q(t394, 28, t395, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t397 = mpo_step::mul_q(t32, 29, t389, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t398 = mpo_step::add_q(t396, 28, t397, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t399 = (mpo_step::less_q(t398, 27, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t400 = mpo_step::neg_q(t386, &s->unexpected_overflows);  // IQ29
+  const int32_t t401 = mpo_step::select_q(t399 != 0, t400, 29, t386, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t402 = mpo_step::select_q(t391 != 0, t401, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t403 = mpo_step::neg_q(t387, &s->unexpected_overflows);  // IQ29
+  const int32_t t404 = mpo_step::select_q(t399 != 0, t403, 29, t387, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t405 = mpo_step::select_q(t391 != 0, t404, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t406 = mpo_step::neg_q(t388, &s->unexpected_overflows);  // IQ29
+  const int32_t t407 = mpo_step::select_q(t399 != 0, t406, 29, t388, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t408 = mpo_step::select_q(t391 != 0, t407, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t409 = mpo_step::neg_q(t389, &s->unexpected_overflows);  // IQ29
+  const int32_t t410 = mpo_step::select_q(t399 != 0, t409, 29, t389, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t411 = mpo_step::select_q(t391 != 0, t410, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t412 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t413 = mpo_step::select_q(t9 != 0, t18, 27, t412, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ26
+  const int32_t t415 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t416 = mpo_step::select_q(t9 != 0, t19, 27, t415, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
+  const int32_t t418 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t419 = mpo_step::select_q(t9 != 0, t20, 27, t418, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t420 = mpo_step::clamp_q(t419, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ26
+  const int32_t t421 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t422 = static_cast<int32_t>(750599938L);  // IQ52
+  const int32_t t423 = static_cast<int32_t>(960768L);  // IQ60
+  const int32_t t424 = mpo_step::mul_q(t414, 26, t414, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t425 = mpo_step::mul_q(t417, 26, t417, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t426 = mpo_step::mul_q(t420, 26, t420, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t427 = mpo_step::add_q(t424, 23, t425, 23, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t428 = mpo_step::add_q(t426, 23, t427, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t429 = static_cast<int32_t>(2L);  // IQ60
+  const int32_t t430 = mpo_step::mul_q(t428, 21, t429, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t431 = mpo_step::sub_q(t423, 60, t430, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t432 = mpo_step::mul_q(t428, 21, t431, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t433 = mpo_step::sub_q(t422, 52, t432, 60, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
+  const int32_t t434 = mpo_step::mul_q(t428, 21, t433, 52, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t435 = mpo_step::sub_q(t421, 36, t434, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t436 = mpo_step::mul_q(t30, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t437 = mpo_step::mul_q(t414, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t31, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t439 = mpo_step::mul_q(t417, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t440 = mpo_step::mul_q(t32, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t441 = mpo_step::mul_q(t420, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t442 = static_cast<int32_t>(879609302L);  // IQ44
+  const int32_t t443 = static_cast<int32_t>(480383960L);  // IQ60
+  const int32_t t444 = static_cast<int32_t>(1601L);  // IQ60
+  const int32_t t445 = mpo_step::mul_q(t428, 21, t444, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t446 = mpo_step::sub_q(t443, 60, t445, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
+  const int32_t t447 = mpo_step::mul_q(t428, 21, t446, 60, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
+  const int32_t t448 = mpo_step::sub_q(t442, 44, t447, 53, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t449 = mpo_step::mul_q(t428, 21, t448, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t450 = mpo_step::sub_q(t314, 29, t449, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t451 = mpo_step::mul_q(t29, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t452 = mpo_step::add_q(t437, 33, t439, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t453 = mpo_step::add_q(t441, 33, t452, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t454 = mpo_step::sub_q(t453, 31, t451, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t455 = mpo_step::neg_q(t454, &s->unexpected_overflows);  // IQ29
+  const int32_t t456 = mpo_step::mul_q(t29, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t457 = mpo_step::mul_q(t414, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t458 = mpo_step::mul_q(t420, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t459 = mpo_step::mul_q(t417, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t460 = mpo_step::mul_q(t30, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t461 = mpo_step::add_q(t457, 33, t458, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t462 = mpo_step::sub_q(t461, 32, t459, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t463 = mpo_step::add_q(t460, 29, t462, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t464 = mpo_step::mul_q(t417, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t465 = mpo_step::mul_q(t420, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t466 = mpo_step::mul_q(t414, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t467 = mpo_step::mul_q(t31, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t468 = mpo_step::sub_q(t464, 33, t465, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t469 = mpo_step::add_q(t466, 33, t468, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t470 = mpo_step::add_q(t467, 29, t469, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t471 = mpo_step::mul_q(t420, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t472 = mpo_step::mul_q(t417, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t473 = mpo_step::mul_q(t414, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t474 = mpo_step::mul_q(t32, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t475 = mpo_step::add_q(t471, 33, t472, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t476 = mpo_step::sub_q(t475, 32, t473, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t477 = mpo_step::add_q(t474, 29, t476, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::mul_q(t414, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t479 = mpo_step::neg_q(t478, &s->unexpected_overflows);  // IQ33
+  const int32_t t480 = mpo_step::mul_q(t417, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t481 = mpo_step::neg_q(t480, &s->unexpected_overflows);  // IQ33
+  const int32_t t482 = mpo_step::mul_q(t420, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t483 = mpo_step::neg_q(t482, &s->unexpected_overflows);  // IQ33
+  const int32_t t484 = mpo_step::mul_q(t30, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t485 = mpo_step::neg_q(t484, &s->unexpected_overflows);  // IQ36
+  const int32_t t486 = mpo_step::mul_q(t31, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t487 = mpo_step::neg_q(t486, &s->unexpected_overflows);  // IQ36
+  const int32_t t488 = mpo_step::mul_q(t32, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t489 = mpo_step::neg_q(t488, &s->unexpected_overflows);  // IQ36
+  const int32_t t490 = mpo_step::mul_q(t29, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t491 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ41
+  const int32_t t492 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ41
+  const int32_t t493 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ41
+  const int32_t t494 = s->ekf_P_0_3;  // ekf_P_0_3  // IQ41
+  const int32_t t495 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ41
+  const int32_t t496 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ41
+  const int32_t t497 = s->ekf_P_1_3;  // ekf_P_1_3  // IQ41
+  const int32_t t498 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ41
+  const int32_t t499 = s->ekf_P_2_3;  // ekf_P_2_3  // IQ41
+  const int32_t t500 = s->ekf_P_3_3;  // ekf_P_3_3  // IQ41
+  const int32_t t501 = static_cast<int32_t>(879609302L);  // IQ39
+  const int32_t t502 = mpo_step::add_q(t491, 41, t501, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t503 = mpo_step::select_q(t391 != 0, t502, 38, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t504 = mpo_step::select_q(t391 != 0, t492, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t505 = mpo_step::select_q(t391 != 0, t493, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t506 = mpo_step::select_q(t391 != 0, t494, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t507 = mpo_step::add_q(t495, 41, t501, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t508 = mpo_step::select_q(t391 != 0, t507, 38, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t509 = mpo_step::select_q(t391 != 0, t496, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t510 = mpo_step::select_q(t391 != 0, t497, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t511 = mpo_step::add_q(t498, 41, t501, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t512 = mpo_step::select_q(t391 != 0, t511, 38, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t513 = mpo_step::select_q(t391 != 0, t499, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t514 = mpo_step::add_q(t500, 41, t501, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t515 = mpo_step::select_q(t391 != 0, t514, 38, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t516 = mpo_step::clamp_q(t503, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t517 = mpo_step::sqrt_q(t516, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t518 = mpo_step::div_q(t314, 29, t517, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ36
+  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ36
+  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ36
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t508, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t520, 36, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t527 = mpo_step::sqrt_q(t526, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t528 = mpo_step::div_q(t314, 29, t527, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t509, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t522, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t529, 40, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ36
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t510, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t524, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t532, 40, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ36
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t522, 36, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t531, 36, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t537 = mpo_step::sqrt_q(t536, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t538 = mpo_step::div_q(t314, 29, t537, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t539 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t513, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t524, 36, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t534, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t539, 40, 65, mpo_fixed::half_even_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ35
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t515, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t524, 36, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t534, 36, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t541, 35, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t544 = mpo_step::sqrt_q(t543, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t545 = mpo_step::div_q(t314, 29, t544, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t546 = mpo_step::select_q(t391 != 0, t491, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t547 = mpo_step::select_q(t391 != 0, t495, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t548 = mpo_step::select_q(t391 != 0, t498, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t549 = mpo_step::select_q(t391 != 0, t500, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 25, t546, 41, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ36
+  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t504, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t551, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t552, 40, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ36
+  const int32_t t555 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t505, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t551, 36, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t554, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t555, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ35
+  const int32_t t558 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t506, 41, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t551, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t554, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t557, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t558, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ35
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ36
+  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t547, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t561, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t562, 40, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ36
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t509, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t561, 36, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t564, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t565, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ35
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t510, 41, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t561, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t564, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t567, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t568, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ35
+  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t505, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ36
+  const int32_t t572 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t509, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t571, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t572, 40, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ36
+  const int32_t t575 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t548, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t571, 36, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t574, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t575, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ35
+  const int32_t t578 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t513, 41, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t571, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t574, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t577, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t578, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ35
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 41, t518, 25, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ36
+  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t510, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t581, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t582, 40, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-1375250171L), static_cast<int32_t>(1375250171L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ36
+  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t513, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t581, 36, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t584, 36, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t585, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ35
+  const int32_t t588 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t549, 41, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t581, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t584, 36, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t587, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t588, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-687625085L), static_cast<int32_t>(687625085L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ35
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t560, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ31
+  const int32_t t593 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t557, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t592, 31, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t593, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ31
+  const int32_t t596 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t554, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t595, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t592, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t596, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ31
+  const int32_t t599 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t551, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t598, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t595, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t592, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 25, t599, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ31
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t570, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ31
+  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t567, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t603, 31, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t604, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ31
+  const int32_t t607 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t564, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t606, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t603, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t607, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ31
+  const int32_t t610 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t561, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t609, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t606, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t603, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 25, t610, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ31
+  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t580, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ31
+  const int32_t t615 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t577, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t614, 31, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t615, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ31
+  const int32_t t618 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t574, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t617, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t614, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t618, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ31
+  const int32_t t621 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t571, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t620, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t617, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t614, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 25, t621, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ31
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 25, t590, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ31
+  const int32_t t626 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t587, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t541, 35, t625, 31, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 25, t626, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ31
+  const int32_t t629 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t584, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t531, 36, t628, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t534, 36, t625, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 25, t629, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ31
+  const int32_t t632 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t581, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t520, 36, t631, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 36, t628, 31, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 36, t625, 31, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t518, 25, t632, 35, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-537207098L), static_cast<int32_t>(537207098L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ31
+  const int32_t t635 = mpo_step::sub_q(t314, 29, t601, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t636 = mpo_step::neg_q(t598, &s->unexpected_overflows);  // IQ31
+  const int32_t t637 = mpo_step::neg_q(t595, &s->unexpected_overflows);  // IQ31
+  const int32_t t638 = mpo_step::neg_q(t592, &s->unexpected_overflows);  // IQ31
+  const int32_t t639 = mpo_step::neg_q(t612, &s->unexpected_overflows);  // IQ31
+  const int32_t t640 = mpo_step::sub_q(t314, 29, t609, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t641 = mpo_step::neg_q(t606, &s->unexpected_overflows);  // IQ31
+  const int32_t t642 = mpo_step::neg_q(t603, &s->unexpected_overflows);  // IQ31
+  const int32_t t643 = mpo_step::neg_q(t623, &s->unexpected_overflows);  // IQ31
+  const int32_t t644 = mpo_step::neg_q(t620, &s->unexpected_overflows);  // IQ31
+  const int32_t t645 = mpo_step::sub_q(t314, 29, t617, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t646 = mpo_step::neg_q(t614, &s->unexpected_overflows);  // IQ31
+  const int32_t t647 = mpo_step::neg_q(t634, &s->unexpected_overflows);  // IQ31
+  const int32_t t648 = mpo_step::neg_q(t631, &s->unexpected_overflows);  // IQ31
+  const int32_t t649 = mpo_step::neg_q(t628, &s->unexpected_overflows);  // IQ31
+  const int32_t t650 = mpo_step::sub_q(t314, 29, t625, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 41, t635, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t492, 41, t636, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 41, t637, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 41, t638, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ41
+  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 41, t635, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 41, t636, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t637, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t638, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ41
+  const int32_t t669 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 41, t635, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t636, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 41, t637, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t638, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ41
+  const int32_t t670 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 41, t635, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t636, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t637, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t500, 41, t638, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ41
+  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 41, t639, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t492, 41, t640, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 41, t641, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 41, t642, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ41
+  const int32_t t672 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 41, t639, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 41, t640, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t641, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t642, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ41
+  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 41, t639, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t640, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 41, t641, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t642, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ41
+  const int32_t t674 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 41, t639, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t640, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t641, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t500, 41, t642, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ41
+  const int32_t t675 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 41, t643, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t492, 41, t644, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 41, t645, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 41, t646, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ41
+  const int32_t t676 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 41, t643, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 41, t644, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t645, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t646, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ41
+  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 41, t643, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t644, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 41, t645, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t646, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ41
+  const int32_t t678 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 41, t643, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t644, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t645, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t500, 41, t646, 31, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ41
+  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 41, t647, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t492, 41, t648, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 41, t649, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 41, t650, 29, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ41
+  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 41, t647, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 41, t648, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t649, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t650, 29, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ41
+  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 41, t647, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 41, t648, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 41, t649, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t650, 29, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ41
+  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 41, t647, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 41, t648, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 41, t649, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t500, 41, t650, 29, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ41
+  const int32_t t683 = mpo_step::mul_q(t501, 39, t601, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t684 = mpo_step::mul_q(t501, 39, t598, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t685 = mpo_step::mul_q(t501, 39, t595, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t686 = mpo_step::mul_q(t501, 39, t592, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t687 = mpo_step::mul_q(t501, 39, t612, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t688 = mpo_step::mul_q(t501, 39, t609, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t689 = mpo_step::mul_q(t501, 39, t606, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t690 = mpo_step::mul_q(t501, 39, t603, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t691 = mpo_step::mul_q(t501, 39, t623, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t692 = mpo_step::mul_q(t501, 39, t620, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t693 = mpo_step::mul_q(t501, 39, t617, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t694 = mpo_step::mul_q(t501, 39, t614, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t695 = mpo_step::mul_q(t501, 39, t634, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t696 = mpo_step::mul_q(t501, 39, t631, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t697 = mpo_step::mul_q(t501, 39, t628, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t698 = mpo_step::mul_q(t501, 39, t625, 31, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t635, 29, t667, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t636, 31, t668, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t637, 31, t669, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t638, 31, t670, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ41
+  const int32_t t702 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t601, 31, t683, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 31, t684, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 31, t685, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 31, t686, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ41
+  const int32_t t703 = mpo_step::add_q(t700, 41, t702, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t704 = mpo_step::clamp_q(t703, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ41
+  const int32_t t706 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t639, 31, t667, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t668, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t641, 31, t669, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 31, t670, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ41
+  const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t612, 31, t683, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 31, t684, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 31, t685, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 31, t686, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ41
+  const int32_t t709 = mpo_step::add_q(t706, 41, t708, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t710 = mpo_step::clamp_q(t709, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ41
+  const int32_t t712 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 31, t667, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 31, t668, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 29, t669, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 31, t670, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ41
+  const int32_t t714 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t623, 31, t683, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 31, t684, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 31, t685, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 31, t686, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ41
+  const int32_t t715 = mpo_step::add_q(t712, 41, t714, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t716 = mpo_step::clamp_q(t715, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ41
+  const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t647, 31, t667, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 31, t668, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 31, t669, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 29, t670, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ41
+  const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t634, 31, t683, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 31, t684, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 31, t685, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 31, t686, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ41
+  const int32_t t721 = mpo_step::add_q(t718, 41, t720, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t722 = mpo_step::clamp_q(t721, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ41
+  const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t639, 31, t671, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t672, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t641, 31, t673, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 31, t674, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ41
+  const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t612, 31, t687, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 31, t688, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 31, t689, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 31, t690, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ41
+  const int32_t t727 = mpo_step::add_q(t724, 41, t726, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t728 = mpo_step::clamp_q(t727, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ41
+  const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 31, t671, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 31, t672, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 29, t673, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 31, t674, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ41
+  const int32_t t732 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t623, 31, t687, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 31, t688, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 31, t689, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 31, t690, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ41
+  const int32_t t733 = mpo_step::add_q(t730, 41, t732, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t734 = mpo_step::clamp_q(t733, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ41
+  const int32_t t736 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t647, 31, t671, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 31, t672, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 31, t673, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 29, t674, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ41
+  const int32_t t738 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t634, 31, t687, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 31, t688, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 31, t689, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 31, t690, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ41
+  const int32_t t739 = mpo_step::add_q(t736, 41, t738, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t740 = mpo_step::clamp_q(t739, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ41
+  const int32_t t742 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 31, t675, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 31, t676, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 29, t677, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 31, t678, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ41
+  const int32_t t744 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t623, 31, t691, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 31, t692, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 31, t693, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 31, t694, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ41
+  const int32_t t745 = mpo_step::add_q(t742, 41, t744, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t746 = mpo_step::clamp_q(t745, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ41
+  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t647, 31, t675, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 31, t676, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 31, t677, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 29, t678, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ41
+  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t634, 31, t691, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 31, t692, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 31, t693, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 31, t694, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ41
+  const int32_t t751 = mpo_step::add_q(t748, 41, t750, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t752 = mpo_step::clamp_q(t751, 40, 41, static_cast<int32_t>(-880710381L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ41
+  const int32_t t754 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t647, 31, t679, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 31, t680, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 31, t681, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 29, t682, 41, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ41
+  const int32_t t756 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t634, 31, t695, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 31, t696, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 31, t697, 41, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 31, t698, 41, 71, mpo_fixed::half_even_rounding), 71, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ41
+  const int32_t t757 = mpo_step::add_q(t754, 41, t756, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t758 = mpo_step::clamp_q(t757, 40, 41, static_cast<int32_t>(-880L), static_cast<int32_t>(880710381L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ41
+  const int32_t t759 = mpo_step::sub_q(t450, 29, t314, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t760 = mpo_step::mul_q(t421, 36, t485, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t761 = mpo_step::mul_q(t421, 36, t487, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t762 = mpo_step::mul_q(t421, 36, t489, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t763 = mpo_step::mul_q(t421, 36, t490, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t764 = mpo_step::mul_q(t421, 36, t486, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t765 = mpo_step::mul_q(t421, 36, t488, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t766 = mpo_step::mul_q(t421, 36, t484, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t704, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t722, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t710, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t716, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t746, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t722, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t740, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t752, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t758, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t704, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t722, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t772 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t740, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t773 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t746, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t752, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t774 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t722, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t775 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t704, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t722, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t776 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t728, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t740, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t777 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t752, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t778 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t722, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 41, t759, 36, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t758, 41, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t704, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 41, t759, 36, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t710, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t728, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 41, t759, 36, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t716, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t734, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t746, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 41, t759, 36, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t722, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t740, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 41, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 41, t759, 36, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t704, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t759, 36, t767, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t710, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t710, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t768, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t716, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t716, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t769, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t722, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t722, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t770, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t760, 43, t760, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t761, 43, t761, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t762, 43, t762, 43, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t784 = static_cast<int32_t>(880709501L);  // IQ41
+  const int32_t t785 = (mpo_step::less_q(t784, 41, t783, 40) ? 1 : 0);  // IQ0
+  const int32_t t786 = static_cast<int32_t>(728002890L);  // IQ40
+  const int32_t t787 = (mpo_step::less_q(t786, 40, t783, 40) ? 1 : 0);  // IQ0
+  const int32_t t788 = mpo_step::select_q(t787 != 0, t786, 40, t783, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t789 = (mpo_step::less_q(t788, 40, t784, 41) ? 1 : 0);  // IQ0
+  const int32_t t790 = mpo_step::select_q(t789 != 0, t784, 41, t788, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t791 = mpo_step::div_q(t784, 41, t790, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t792 = mpo_step::sqrt_q(t791, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t793 = mpo_step::select_q(t785 != 0, t792, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t794 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t728, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t710, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t710, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t771, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t759, 36, t772, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t734, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t734, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t773, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t740, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t740, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t774, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 43, t763, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t762, 43, t762, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 43, t764, 43, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t795 = (mpo_step::less_q(t784, 41, t794, 40) ? 1 : 0);  // IQ0
+  const int32_t t796 = (mpo_step::less_q(t786, 40, t794, 40) ? 1 : 0);  // IQ0
+  const int32_t t797 = mpo_step::select_q(t796 != 0, t786, 40, t794, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t798 = (mpo_step::less_q(t797, 40, t784, 41) ? 1 : 0);  // IQ0
+  const int32_t t799 = mpo_step::select_q(t798 != 0, t784, 41, t797, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t800 = mpo_step::div_q(t784, 41, t799, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t801 = mpo_step::sqrt_q(t800, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t802 = mpo_step::select_q(t795 != 0, t801, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t803 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t746, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t716, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t716, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t775, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t734, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t734, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t776, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t759, 36, t777, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t752, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t752, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t778, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t765, 43, t765, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 43, t763, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t760, 43, t760, 43, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t804 = (mpo_step::less_q(t784, 41, t803, 40) ? 1 : 0);  // IQ0
+  const int32_t t805 = static_cast<int32_t>(728002890L);  // IQ40
+  const int32_t t806 = (mpo_step::less_q(t805, 40, t803, 40) ? 1 : 0);  // IQ0
+  const int32_t t807 = mpo_step::select_q(t806 != 0, t805, 40, t803, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t808 = (mpo_step::less_q(t807, 40, t784, 41) ? 1 : 0);  // IQ0
+  const int32_t t809 = mpo_step::select_q(t808 != 0, t784, 41, t807, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t810 = mpo_step::div_q(t784, 41, t809, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t811 = mpo_step::sqrt_q(t810, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t812 = mpo_step::select_q(t804 != 0, t811, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t813 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t758, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t722, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t722, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t779, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t740, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t740, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t780, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t781, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 41, t759, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t759, 36, t782, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t761, 43, t761, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t766, 43, t766, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 43, t763, 43, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t814 = (mpo_step::less_q(t784, 41, t813, 40) ? 1 : 0);  // IQ0
+  const int32_t t815 = (mpo_step::less_q(t805, 40, t813, 40) ? 1 : 0);  // IQ0
+  const int32_t t816 = mpo_step::select_q(t815 != 0, t805, 40, t813, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t817 = (mpo_step::less_q(t816, 40, t784, 41) ? 1 : 0);  // IQ0
+  const int32_t t818 = mpo_step::select_q(t817 != 0, t784, 41, t816, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t819 = mpo_step::div_q(t784, 41, t818, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t820 = mpo_step::sqrt_q(t819, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t821 = mpo_step::select_q(t814 != 0, t820, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t822 = mpo_step::mul_q(t704, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t823 = mpo_step::mul_q(t710, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t824 = mpo_step::mul_q(t716, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t825 = mpo_step::mul_q(t722, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t826 = mpo_step::mul_q(t710, 41, t802, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t827 = mpo_step::mul_q(t728, 41, t802, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t828 = mpo_step::mul_q(t734, 41, t802, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t829 = mpo_step::mul_q(t740, 41, t802, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t830 = mpo_step::mul_q(t716, 41, t812, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t831 = mpo_step::mul_q(t734, 41, t812, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t832 = mpo_step::mul_q(t746, 41, t812, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t833 = mpo_step::mul_q(t752, 41, t812, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t834 = mpo_step::mul_q(t722, 41, t821, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t835 = mpo_step::mul_q(t740, 41, t821, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t836 = mpo_step::mul_q(t752, 41, t821, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t837 = mpo_step::mul_q(t758, 41, t821, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t838 = mpo_step::mul_q(t759, 36, t793, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t839 = mpo_step::mul_q(t479, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t840 = mpo_step::mul_q(t481, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t841 = mpo_step::mul_q(t483, 33, t793, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t842 = mpo_step::mul_q(t478, 33, t802, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t843 = mpo_step::mul_q(t759, 36, t802, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t844 = mpo_step::mul_q(t482, 33, t802, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t845 = mpo_step::mul_q(t481, 33, t802, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t846 = mpo_step::mul_q(t480, 33, t812, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t847 = mpo_step::mul_q(t483, 33, t812, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t848 = mpo_step::mul_q(t759, 36, t812, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t849 = mpo_step::mul_q(t478, 33, t812, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t850 = mpo_step::mul_q(t482, 33, t821, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t851 = mpo_step::mul_q(t480, 33, t821, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t852 = mpo_step::mul_q(t479, 33, t821, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t853 = mpo_step::mul_q(t759, 36, t821, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t854 = mpo_step::mul_q(t767, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t855 = mpo_step::mul_q(t768, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t856 = mpo_step::mul_q(t769, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t857 = mpo_step::mul_q(t770, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t858 = mpo_step::mul_q(t771, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t859 = mpo_step::mul_q(t772, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t860 = mpo_step::mul_q(t773, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t861 = mpo_step::mul_q(t774, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t862 = mpo_step::mul_q(t775, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t863 = mpo_step::mul_q(t776, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t864 = mpo_step::mul_q(t777, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t865 = mpo_step::mul_q(t778, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t866 = mpo_step::mul_q(t779, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t867 = mpo_step::mul_q(t780, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t868 = mpo_step::mul_q(t781, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t869 = mpo_step::mul_q(t782, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t870 = mpo_step::mul_q(t760, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t871 = mpo_step::mul_q(t761, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t872 = mpo_step::mul_q(t762, 43, t793, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t873 = mpo_step::mul_q(t763, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t874 = mpo_step::mul_q(t762, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t875 = mpo_step::mul_q(t764, 43, t802, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t876 = mpo_step::mul_q(t765, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t877 = mpo_step::mul_q(t763, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t878 = mpo_step::mul_q(t760, 43, t812, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t879 = mpo_step::mul_q(t761, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t880 = mpo_step::mul_q(t766, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t881 = mpo_step::mul_q(t763, 43, t821, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t883 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t822, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 41, t838, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 41, t838, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 36, t854, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 41, t839, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 41, t839, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 33, t855, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 41, t840, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 41, t840, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 33, t856, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 41, t841, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 41, t841, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 33, t857, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 43, t870, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 43, t871, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 43, t872, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ41
+  const int32_t t884 = (mpo_step::less_q(t784, 41, t883, 41) ? 1 : 0);  // IQ0
+  const int32_t t885 = mpo_step::select_q(t884 != 0, t784, 41, t883, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t886 = static_cast<int32_t>(922337204L);  // IQ59
+  const int32_t t887 = (mpo_step::less_q(t885, 41, t886, 59) ? 1 : 0);  // IQ0
+  const int32_t t888 = mpo_step::select_q(t887 != 0, t886, 59, t885, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t890 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t802, 29, t823, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 41, t838, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 41, t842, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 33, t854, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 41, t839, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 41, t843, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 36, t855, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 41, t840, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 41, t844, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 33, t856, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 41, t841, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 41, t845, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 33, t857, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 43, t873, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 43, t874, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 43, t875, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ41
+  const int32_t t892 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t812, 29, t824, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 41, t838, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 41, t846, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 33, t854, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 41, t839, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 41, t847, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 33, t855, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 41, t840, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 41, t848, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 36, t856, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 41, t841, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 41, t849, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 33, t857, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 43, t876, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 43, t877, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 43, t878, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ41
+  const int32_t t894 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t821, 29, t825, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 41, t838, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 41, t850, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 33, t854, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 41, t839, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 41, t851, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 33, t855, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 41, t840, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 41, t852, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 33, t856, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 41, t841, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 41, t853, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 36, t857, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 43, t879, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 43, t880, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 43, t881, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ41
+  const int32_t t896 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t802, 29, t827, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 41, t842, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 41, t842, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 33, t858, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 41, t843, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 41, t843, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 36, t859, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 41, t844, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 41, t844, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 33, t860, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 41, t845, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 41, t845, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 33, t861, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 43, t873, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 43, t874, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 43, t875, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ41
+  const int32_t t897 = (mpo_step::less_q(t784, 41, t896, 41) ? 1 : 0);  // IQ0
+  const int32_t t898 = mpo_step::select_q(t897 != 0, t784, 41, t896, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t899 = (mpo_step::less_q(t898, 41, t886, 59) ? 1 : 0);  // IQ0
+  const int32_t t900 = mpo_step::select_q(t899 != 0, t886, 59, t898, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t902 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t812, 29, t828, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 41, t842, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 41, t846, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 33, t858, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 41, t843, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 41, t847, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 33, t859, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 41, t844, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 41, t848, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 36, t860, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 41, t845, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 41, t849, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 33, t861, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 43, t876, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 43, t877, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 43, t878, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ41
+  const int32_t t904 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t821, 29, t829, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 41, t842, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 41, t850, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 33, t858, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 41, t843, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 41, t851, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 33, t859, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 41, t844, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 41, t852, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 33, t860, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 41, t845, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 41, t853, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 36, t861, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 43, t879, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 43, t880, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 43, t881, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ41
+  const int32_t t906 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t812, 29, t832, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 41, t846, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 41, t846, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 33, t862, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 41, t847, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 41, t847, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 33, t863, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 41, t848, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 41, t848, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 36, t864, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 41, t849, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 41, t849, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 33, t865, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 43, t876, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 43, t877, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 43, t878, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ41
+  const int32_t t907 = (mpo_step::less_q(t784, 41, t906, 41) ? 1 : 0);  // IQ0
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t784, 41, t906, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t909 = (mpo_step::less_q(t908, 41, t886, 59) ? 1 : 0);  // IQ0
+  const int32_t t910 = mpo_step::select_q(t909 != 0, t886, 59, t908, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t912 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t821, 29, t833, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 41, t846, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 41, t850, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 33, t862, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 41, t847, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 41, t851, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 33, t863, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 41, t848, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 41, t852, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 33, t864, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 41, t849, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 41, t853, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 36, t865, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 43, t879, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 43, t880, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 43, t881, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ41
+  const int32_t t914 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t821, 29, t837, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 41, t850, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 41, t850, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 33, t866, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 41, t851, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 41, t851, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 33, t867, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 41, t852, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 41, t852, 33, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 33, t868, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 41, t853, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 41, t853, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 36, t869, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 43, t879, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 43, t880, 43, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 43, t881, 43, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-880709501L), static_cast<int32_t>(880709501L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ41
+  const int32_t t915 = (mpo_step::less_q(t784, 41, t914, 41) ? 1 : 0);  // IQ0
+  const int32_t t916 = mpo_step::select_q(t915 != 0, t784, 41, t914, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t917 = (mpo_step::less_q(t916, 41, t886, 59) ? 1 : 0);  // IQ0
+  const int32_t t918 = mpo_step::select_q(t917 != 0, t886, 59, t916, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t919 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t601, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t612, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t623, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t634, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t920 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t598, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t609, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t620, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t631, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t921 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t595, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t606, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t617, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t628, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t922 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t592, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t603, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t614, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t625, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t923 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t601, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t612, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t623, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t634, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t924 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t598, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t609, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t620, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t631, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t925 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t595, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t606, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t617, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t628, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t926 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t592, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t603, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t614, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t625, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t927 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t601, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t612, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t623, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t634, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t928 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t598, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t609, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t620, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t631, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t929 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t595, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t606, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t617, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t628, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t930 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t592, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t603, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t614, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t625, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t931 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t601, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t612, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t623, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t634, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t932 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t598, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t609, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t620, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t631, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t933 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t595, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t606, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t617, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t628, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t934 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t592, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t603, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t614, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t625, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t935 = mpo_step::sub_q(t402, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t936 = mpo_step::select_q(t391 != 0, t935, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t937 = mpo_step::sub_q(t405, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t938 = mpo_step::select_q(t391 != 0, t937, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t939 = mpo_step::sub_q(t408, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t940 = mpo_step::select_q(t391 != 0, t939, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t941 = mpo_step::sub_q(t411, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t942 = mpo_step::select_q(t391 != 0, t941, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t944 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t455, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 31, t936, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 31, t938, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 31, t940, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 31, t942, 28, 58, mpo_fixed::half_even_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ28
+  const int32_t t946 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t463, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 31, t936, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t924, 31, t938, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t925, 31, t940, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t926, 31, t942, 28, 58, mpo_fixed::half_even_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ28
+  const int32_t t948 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t470, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t927, 31, t936, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t928, 31, t938, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t929, 31, t940, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t930, 31, t942, 28, 58, mpo_fixed::half_even_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ28
+  const int32_t t950 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t477, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t931, 31, t936, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t932, 31, t938, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t933, 31, t940, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t934, 31, t942, 28, 58, mpo_fixed::half_even_rounding), 58, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ28
+  const int32_t t951 = mpo_step::mul_q(t944, 28, t944, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t952 = mpo_step::mul_q(t946, 28, t946, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t953 = mpo_step::add_q(t951, 27, t952, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t954 = mpo_step::mul_q(t948, 28, t948, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t955 = mpo_step::add_q(t953, 26, t954, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t956 = mpo_step::mul_q(t950, 28, t950, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t957 = mpo_step::add_q(t955, 26, t956, 27, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t958 = mpo_step::clamp_q(t957, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ27
+  const int32_t t959 = mpo_step::sqrt_q(t958, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t960 = mpo_step::div_q(t314, 29, t959, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t962 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t944, 28, t960, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
+  const int32_t t964 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t946, 28, t960, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
+  const int32_t t966 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t948, 28, t960, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ29
+  const int32_t t968 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t950, 28, t960, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ29
+  const int32_t t969 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t962;
+  out->attitude[1] = t964;
+  out->attitude[2] = t966;
+  out->attitude[3] = t968;
+  flags[0] = t969;
+  flags[1] = t152;
+  flags[2] = t216;
   flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t426, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t429, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t432, 26, 26, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t895, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t897, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t899, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_3 = mpo_step::to_format(t901, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t903, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t905, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_3 = mpo_step::to_format(t907, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t909, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_3 = mpo_step::to_format(t911, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->ekf_P_3_3 = mpo_step::to_format(t913, 41, 41, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t957, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t959, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t961, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t963, 29, 29, mpo_fixed::half_up_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t420, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_0 = mpo_step::to_format(t888, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_1 = mpo_step::to_format(t890, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_2 = mpo_step::to_format(t892, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_0_3 = mpo_step::to_format(t894, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_1 = mpo_step::to_format(t900, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_2 = mpo_step::to_format(t902, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_1_3 = mpo_step::to_format(t904, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_2 = mpo_step::to_format(t910, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_2_3 = mpo_step::to_format(t912, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_P_3_3 = mpo_step::to_format(t918, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t962, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t964, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t966, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t968, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
   for (int i = 0; i < 142; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);

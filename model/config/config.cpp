@@ -47,7 +47,12 @@ ConfigError::ConfigError(std::string file, int line, std::string key, const std:
 const char* to_string(EstimatorKind kind) { return kind == EstimatorKind::mpo ? "mpo" : "ekf"; }
 const char* to_string(Form form) { return form == Form::quat ? "quat" : "euler"; }
 const char* to_string(FixedRounding rounding) {
-  return rounding == FixedRounding::half_up ? "half_up" : "floor";
+  switch (rounding) {
+    case FixedRounding::half_up: return "half_up";
+    case FixedRounding::floor: return "floor";
+    case FixedRounding::half_even: return "half_even";
+  }
+  return "?";
 }
 const char* to_string(OverflowPolicy overflow) {
   return overflow == OverflowPolicy::saturate ? "saturate" : "trap";
@@ -512,10 +517,10 @@ void read_fixed_point(const Section& root, FixedPointParams& f) {
                    {});
   const FixedPointParams defaults;  // config.hpp holds the one copy of the defaults
   f.present = true;
-  // No default rounding: floor (_IQmpy) and half up (_IQrmpy) give different programs.
+  // No default rounding: each choice gives a different program.
   if (s->table->get("rounding") == nullptr) fail_missing(*s, "rounding", "key");
-  f.rounding = choice(*s, "rounding", {"half_up", "floor"}, 0) == 0 ? FixedRounding::half_up
-                                                                    : FixedRounding::floor;
+  static const FixedRounding kRoundings[] = {FixedRounding::half_up, FixedRounding::floor, FixedRounding::half_even};
+  f.rounding = kRoundings[choice(*s, "rounding", {"half_up", "floor", "half_even"}, 0)];
   f.headroom_bits = integer(*s, "headroom_bits", kHeadroom, defaults.headroom_bits);
   f.overflow = choice(*s, "overflow", {"saturate", "trap"}, 0) == 0 ? OverflowPolicy::saturate
                                                                    : OverflowPolicy::trap;

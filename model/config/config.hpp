@@ -68,12 +68,14 @@ struct GpsSwitchParams {
 
 // The generator's fixed-point choices (issue 3, DESIGN.md section 6): the [fixed_point]
 // table of SCHEMA.md. The reference ignores them; codegen/ reads them.
-enum class FixedRounding { half_up, floor };  // IQmath _IQrmpy (adds half an LSB) / _IQmpy
+// half_even: ties to the even neighbour (unbiased); half_up: IQmath _IQrmpy (adds half an
+// LSB, ties up); floor: IQmath _IQmpy.
+enum class FixedRounding { half_up, floor, half_even };
 enum class OverflowPolicy { saturate, trap };  // saturate and count (target) / trap (host proofs)
 
 struct FixedPointParams {
   bool present = false;  // the file (or its base) has a [fixed_point] table
-  FixedRounding rounding = FixedRounding::half_up;
+  FixedRounding rounding = FixedRounding::half_even;  // the key is required; this is what the files state
   int headroom_bits = 1;  // >= 1 bit above every analysed range
   OverflowPolicy overflow = OverflowPolicy::saturate;
   // Error bounds each designed math function must meet, absolute (rad for atan2, asin).

@@ -26,9 +26,11 @@ int rebuild(ir::Graph& out, const ir::Node& n, const std::vector<int>& a) {
     case Op::sin: return out.sin(a[0]);
     case Op::cos: return out.cos(a[0]);
     case Op::clamp: return out.clamp(a[0], n.bounds);
-    case Op::dot: {
+    case Op::dot:
+    case Op::norm: {
       std::vector<ir::DotTerm> terms;
       for (size_t k = 0; k + 1 < a.size(); k += 2) terms.push_back(ir::DotTerm{a[k], a[k + 1], n.name[k / 2] == '-'});
+      if (n.op == Op::norm) return out.sqrt(out.dot(terms));
       return n.bounds.bounded() ? out.dot(terms, n.bounds) : out.dot(terms);
     }
     case Op::less: return out.less(a[0], a[1]);

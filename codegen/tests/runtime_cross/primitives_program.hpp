@@ -109,12 +109,14 @@ template <int First, int Last, class Out> struct run_multiply {
     run_multiply<First, Last - 1, Out>::all();
     run_multiply_one<Last, mpo_fixed::floor_rounding, Out>("mul_floor");
     run_multiply_one<Last, mpo_fixed::half_up_rounding, Out>("mul_half_up");
+    run_multiply_one<Last, mpo_fixed::half_even_rounding, Out>("mul_half_even");
   }
 };
 template <int First, class Out> struct run_multiply<First, First, Out> {
   static void all() {
     run_multiply_one<First, mpo_fixed::floor_rounding, Out>("mul_floor");
     run_multiply_one<First, mpo_fixed::half_up_rounding, Out>("mul_half_up");
+    run_multiply_one<First, mpo_fixed::half_even_rounding, Out>("mul_half_even");
   }
 };
 
@@ -131,12 +133,14 @@ template <int First, int Last, class Out> struct run_rescale {
     run_rescale<First, Last - 1, Out>::all();
     run_rescale_one<Last, mpo_fixed::floor_rounding, Out>("rescale_floor");
     run_rescale_one<Last, mpo_fixed::half_up_rounding, Out>("rescale_half_up");
+    run_rescale_one<Last, mpo_fixed::half_even_rounding, Out>("rescale_half_even");
   }
 };
 template <int First, class Out> struct run_rescale<First, First, Out> {
   static void all() {
     run_rescale_one<First, mpo_fixed::floor_rounding, Out>("rescale_floor");
     run_rescale_one<First, mpo_fixed::half_up_rounding, Out>("rescale_half_up");
+    run_rescale_one<First, mpo_fixed::half_even_rounding, Out>("rescale_half_even");
   }
 };
 

@@ -49,12 +49,15 @@ static const int32_t kMin = -2147483647 - 1;
    up: a bias the state integration accumulates. half_even has none. */
 enum Rounding { floor_rounding = 0, half_up_rounding = 1, half_even_rounding = 2 };
 
-/* v / 2^s, 1 <= s <= 62, rounded to nearest with ties to even: adding 2^(s-1) - 1 plus the
-   lowest kept bit carries exactly when the dropped part exceeds half, or equals half
-   below an odd kept part. |v| <= 2^62, so the sum cannot overflow. */
+/* v / 2^s, 1 <= s <= 62, rounded to nearest with ties to even: rounded half up, except
+   that an exact tie (the dropped part is exactly half) lands on the even one of the two
+   neighbours, which is the half-up result with its lowest bit cleared. |v| <= 2^62, so
+   v + 2^(s-1) cannot overflow. (One 64-bit shift: on a 16-bit int target a second shift
+   for the kept LSB would double the step's code.) */
 inline int64_t shift_right_half_even(int64_t v, int s) {
-  const int64_t kept_lsb = (v >> s) & 1;
-  return (v + ((static_cast<int64_t>(1) << (s - 1)) - 1) + kept_lsb) >> s;
+  const int64_t half = static_cast<int64_t>(1) << (s - 1);
+  const int64_t q = (v + half) >> s;
+  return (v & ((half << 1) - 1)) == half ? (q & ~static_cast<int64_t>(1)) : q;
 }
 
 /* A designed saturation (a clamp into a proven or declared range, DESIGN.md 6): counted,

@@ -44,8 +44,10 @@ Wide two_stage_exact(const std::vector<Term>& terms, int nacc, int nr, Rounding 
   Wide acc = 0;
   for (const Term& t : terms) {
     const int s = t.na + t.nb - nacc;
+    // Terms are aligned half up when the sum rounds half even (mpo_step::dot_term).
+    const Rounding term_rounding = r == mpo_fixed::half_even_rounding ? mpo_fixed::half_up_rounding : r;
     const Wide term = s > 62 ? (r == mpo_fixed::floor_rounding && static_cast<Wide>(t.a) * t.b < 0 ? -1 : 0)
-                             : scale_exact(static_cast<Wide>(t.a) * t.b, s, r);
+                             : scale_exact(static_cast<Wide>(t.a) * t.b, s, term_rounding);
     acc += t.minus ? -term : term;
   }
   return scale_exact(acc, nacc - nr, r);

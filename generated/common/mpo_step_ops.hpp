@@ -35,9 +35,13 @@ inline int64_t shift64(int64_t v, int shift, Rounding rounding) {
 /* One term of a dot product (a MAC): the exact 64-bit product of IQna and IQnb words moved
    to the accumulator's IQnacc, nacc <= na + nb (a right shift, rounded; a term more than
    62 bits below the accumulator's LSB is 0). The generator chooses nacc so that the sum
-   of the terms cannot overflow int64_t. */
+   of the terms cannot overflow int64_t. With half_even the terms are aligned half up: a
+   product of two words ties only when its dropped bits are exactly 10...0, and the tie
+   test per term doubled the step's code on a 16-bit target; the sum's one rounding to the
+   result (dot_finish) is half even. */
 inline int64_t dot_term(int32_t a, int na, int32_t b, int nb, int nacc, Rounding rounding) {
-  return shift64(static_cast<int64_t>(a) * static_cast<int64_t>(b), nacc - (na + nb), rounding);
+  const Rounding term = rounding == mpo_fixed::half_even_rounding ? mpo_fixed::half_up_rounding : rounding;
+  return shift64(static_cast<int64_t>(a) * static_cast<int64_t>(b), nacc - (na + nb), term);
 }
 
 /* The accumulated sum (IQnacc) rounded once to IQnr, nr <= nacc, saturated and counted. */

@@ -5,7 +5,8 @@
 # runs init and SAMPLES steps under simavr on the vector file's first inputs and every
 # word must equal the bit-true model's. This is what catches a product that overflows a
 # 16-bit int, which no host build can. A configuration that does not fit is reported with
-# its sizes, not run.
+# its sizes and fails the run (issue 3: every configuration runs under simavr), after the
+# others have been tried.
 set -euo pipefail
 SOURCE_ROOT="$1"; tool_dir="$2"; vectors="$3"; work="$4"; samples="$5"; shift 5
 source "$SOURCE_ROOT/verification/cross/scripts/cross_common.sh"
@@ -21,6 +22,7 @@ frame() {
   grep ${3:-} -e "${2:-.}" "$1" | awk -F'\t' 'BEGIN { m = 0 } $2 + 0 > m { m = $2 + 0 } END { print m }'
 }
 
+unfit=""
 for config in "$@"; do
   require_config "$config"
   start=$(now_ms)
@@ -39,6 +41,7 @@ for config in "$@"; do
     read -r text data bss _ < <(avr-size "$base.o" | tail -n 1)
     echo "DOES NOT FIT $config: the link fails (object text $text, data $data, bss $bss bytes; flash $flash_bytes):"
     grep -m 3 -i 'overflow\|error' "$base.link.log" || true
+    unfit="$unfit $config"
     continue
   fi
   read -r text data bss _ < <(avr-size "$base.elf" | tail -n 1)
@@ -47,6 +50,7 @@ for config in "$@"; do
   sizes="flash $flash of $flash_bytes, SRAM $((data + bss)) static + stack estimate $stack (step $step_frame, helper $helper_frame, driver $driver_frame) = $sram of $sram_bytes"
   if [ "$flash" -gt "$flash_bytes" ] || [ "$sram" -gt "$sram_bytes" ]; then
     echo "DOES NOT FIT $config: $sizes"
+    unfit="$unfit $config"
     continue
   fi
   status=0
@@ -60,3 +64,7 @@ for config in "$@"; do
   verdict=$("$tool_dir/compare_vectors" "$vectors/$config.vec" "$base.out" "$samples")
   echo "$verdict under simavr [$sizes; $(($(now_ms) - start)) ms]"
 done
+if [ -n "$unfit" ]; then
+  echo "FAIL: did not fit the ATmega2560, so not run under simavr:$unfit" >&2
+  exit 1
+fi

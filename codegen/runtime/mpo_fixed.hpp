@@ -230,8 +230,6 @@ inline uint32_t isqrt32_from(uint32_t x, uint32_t bit) {
   return result;
 }
 
-inline uint32_t isqrt32(uint32_t x) { return isqrt32_from(x, static_cast<uint32_t>(1) << 30); }
-
 /* floor(sqrt(x)) for x >= 2^30: the 8-bit root s of the high half bit by bit, then one
    Newton step r = s 2^8 + (x - s^2 2^16) / (2 s 2^8), never below the root and, as
    s 2^8 >= 2^15 is within 2^8 of it, less than 2^16 / 2^16 = 1 above it. Checked on every

@@ -633,11 +633,11 @@ TEST(MpoFixedIsqrt64, FullRangeEdges) {
 TEST(MpoFixedIsqrt32, EverySquareAndItsNeighbours) {
   for (uint32_t r = 0; r < 65536u; ++r) {
     const uint32_t sq = r * r;
-    ASSERT_EQ(mpo_fixed::isqrt32(sq), r);
+    ASSERT_EQ(mpo_fixed::isqrt32_from(sq, 1u << 30), r);
     if (sq > 0) {
-      ASSERT_EQ(mpo_fixed::isqrt32(sq - 1), r - 1);
+      ASSERT_EQ(mpo_fixed::isqrt32_from(sq - 1, 1u << 30), r - 1);
     }
-    ASSERT_EQ(mpo_fixed::isqrt32(sq + 2 * r), r);  // (r + 1)^2 - 1, <= 2^32 - 1 for r <= 65535
+    ASSERT_EQ(mpo_fixed::isqrt32_from(sq + 2 * r, 1u << 30), r);  // (r + 1)^2 - 1, <= 2^32 - 1 for r <= 65535
   }
 }
 
@@ -654,7 +654,7 @@ TEST(MpoFixedIsqrt32, NormalizedMatchesTheBitwiseRoot) {
   }
   for (uint64_t x = 1u << 30; x <= 0xFFFFFFFFu; x += 97) {
     const uint32_t w = static_cast<uint32_t>(x);
-    ASSERT_EQ(mpo_fixed::isqrt32_normalized(w), mpo_fixed::isqrt32(w)) << w;
+    ASSERT_EQ(mpo_fixed::isqrt32_normalized(w), mpo_fixed::isqrt32_from(w, 1u << 30)) << w;
   }
 }
 

@@ -232,8 +232,9 @@ inline uint32_t isqrt32_from(uint32_t x, uint32_t bit) {
 
 /* floor(sqrt(x)) for x >= 2^30: the 8-bit root s of the high half bit by bit, then one
    Newton step r = s 2^8 + (x - s^2 2^16) / (2 s 2^8), never below the root and, as
-   s 2^8 >= 2^15 is within 2^8 of it, less than 2^16 / 2^16 = 1 above it. Checked on every
-   input (codegen/tests). */
+   s 2^8 >= 2^15 is within 2^8 of it, less than 2^16 / 2^16 = 1 above it. Tested on every
+   square and its neighbours and a stride through the range (codegen/tests); a one-off run
+   over all 3.2e9 inputs found no error. */
 inline uint32_t isqrt32_normalized(uint32_t x) {
   const uint32_t s = isqrt32_from(x >> 16, static_cast<uint32_t>(1) << 14); /* in [2^7, 2^8) */
   const uint32_t rest = x - ((s * s) << 16);                                 /* in [0, (2s + 1) 2^16) */

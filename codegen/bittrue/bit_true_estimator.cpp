@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "codegen/step/step_inputs.hpp"
 
@@ -56,9 +57,10 @@ std::vector<int32_t> BitTrueEstimator::generated_outputs() const {
 }
 
 void BitTrueEstimator::step(const SensorCounts& counts) {
-  const BitTrueResult r = step_.step(input_words(step_, graph_.graph, counts), states_, counters_);
-  states_ = r.next_states;
-  outputs_ = r.outputs;
+  BitTrueResult r = step_.step(input_words(step_, graph_.graph, counts), states_, counters_);
+  states_ = std::move(r.next_states);
+  outputs_ = std::move(r.outputs);
+  node_words_ = std::move(r.words);
 }
 
 }  // namespace mpo::ir

@@ -23,6 +23,9 @@ class BitTrueEstimator {
 
   const std::vector<int32_t>& state_words() const { return states_; }    // StepGraph::state_names order
   const std::vector<int32_t>& output_words() const { return outputs_; }  // the step graph's outputs, last step
+  // Every node's word in the last step (0 for dead nodes): what the harness measures each
+  // signal's headroom against its Q format with.
+  const std::vector<int32_t>& step_node_words() const { return node_words_; }
   // Per saturating signal of the step, then the unexpected-overflow counter.
   const std::vector<uint16_t>& counters() const { return counters_; }
   const BitTrueModel& step_model() const { return step_; }
@@ -40,6 +43,7 @@ class BitTrueEstimator {
   BitTrueModel init_;
   std::vector<int32_t> states_;
   std::vector<int32_t> outputs_;
+  std::vector<int32_t> node_words_;
   std::vector<uint16_t> counters_;
 };
 

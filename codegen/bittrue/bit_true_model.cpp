@@ -15,20 +15,51 @@ mpo_fixed::Rounding runtime_rounding(Rounding rounding) {
 }
 
 BitTrueModel::BitTrueModel(const Graph& graph, const FixedFormats& formats, const mpo_step::math_tables* tables)
-    : graph_(graph), formats_(formats), tables_(tables), live_(graph.live_nodes()), input_slot_(graph.nodes().size(), -1) {
-  for (const int id : live_) {
-    const Node& n = graph.node(id);
-    if (n.op == Op::input) {
-      input_slot_[static_cast<size_t>(id)] = static_cast<int>(input_ids_.size());
-      input_ids_.push_back(id);
-    }
+    : graph_(graph), formats_(formats), tables_(tables), rounding_(runtime_rounding(formats.options.rounding)) {
+  const std::vector<int> live = graph.live_nodes();
+  for (const int id : live) {
+    const Op op = graph.node(id).op;
+    if (op == Op::input) input_ids_.push_back(id);
+    else if (op != Op::state) program_.push_back(compile(id));
   }
   // Every state that is read or written is part of the state vector.
   for (size_t id = 0; id < graph.nodes().size(); ++id)
-    if (graph.nodes()[id].op == Op::state) {
-      input_slot_[id] = static_cast<int>(state_ids_.size());
-      state_ids_.push_back(static_cast<int>(id));
-    }
+    if (graph.nodes()[id].op == Op::state) state_ids_.push_back(static_cast<int>(id));
+  for (const auto& update : graph.state_updates())
+    for (size_t k = 0; k < state_ids_.size(); ++k)
+      if (graph.node(state_ids_[k]).name == update.first)
+        updates_.push_back({static_cast<int>(k), update.second, formats.nodes[static_cast<size_t>(update.second)].n,
+                            formats.nodes[static_cast<size_t>(state_ids_[k])].n});
+}
+
+BitTrueModel::Instruction BitTrueModel::compile(int id) {
+  const Node& n = graph_.node(id);
+  const NodeFormat& f = formats_.nodes[static_cast<size_t>(id)];
+  Instruction in;
+  in.op = n.op;
+  in.node = id;
+  in.n = f.n;
+  in.constant = f.constant_word;
+  in.clamp_lo = f.clamp_lo;
+  in.clamp_hi = f.clamp_hi;
+  in.accumulator_n = f.accumulator_n;
+  in.bounded = n.bounds.bounded();
+  in.counter = f.saturates ? f.saturation_index : formats_.saturation_counters;
+  const auto n_of = [&](int arg) { return formats_.nodes[static_cast<size_t>(arg)].n; };
+  if (n.op == Op::dot || n.op == Op::norm) {
+    in.terms_begin = static_cast<int>(terms_.size());
+    for (size_t k = 0; k + 1 < n.args.size(); k += 2)
+      terms_.push_back(
+          {n.args[k], n_of(n.args[k]), n.args[k + 1], n_of(n.args[k + 1]), n.name[k / 2] == '-'});
+    in.terms_end = static_cast<int>(terms_.size());
+    return in;
+  }
+  if (n.args.size() > 3) throw std::logic_error("bit-true model: " + std::string(to_string(n.op)) + " with more than 3 arguments");
+  for (size_t k = 0; k < n.args.size(); ++k) {
+    in.arg[k] = n.args[k];
+    in.arg_n[k] = n_of(n.args[k]);
+  }
+  return in;
 }
 
 const mpo_step::math_tables& BitTrueModel::tables() const {
@@ -36,48 +67,61 @@ const mpo_step::math_tables& BitTrueModel::tables() const {
   return *tables_;
 }
 
-int32_t BitTrueModel::evaluate(int id, const std::vector<int32_t>& w, std::vector<uint16_t>& sat) const {
-  const Node& n = graph_.node(id);
-  const NodeFormat& f = formats_.nodes[static_cast<size_t>(id)];
-  const mpo_fixed::Rounding rounding = runtime_rounding(formats_.options.rounding);
-  uint16_t* counter = f.saturates ? &sat[static_cast<size_t>(f.saturation_index)] : &sat.back();
-  const auto a = [&](size_t i) { return w[static_cast<size_t>(n.args[i])]; };
-  const auto na = [&](size_t i) { return formats_.nodes[static_cast<size_t>(n.args[i])].n; };
-  switch (n.op) {
-    case Op::constant: return f.constant_word;
-    case Op::add: return mpo_step::add_q(a(0), na(0), a(1), na(1), f.n, rounding, counter);
-    case Op::sub: return mpo_step::sub_q(a(0), na(0), a(1), na(1), f.n, rounding, counter);
-    case Op::mul: return mpo_step::mul_q(a(0), na(0), a(1), na(1), f.n, rounding, counter);
+// The rounding is a template argument so that the inlined runtime functions fold their
+// rounding branches, as they do in the emitted code, where it is a constant.
+template <mpo_fixed::Rounding rounding>
+int32_t BitTrueModel::evaluate(const Instruction& in, const std::vector<int32_t>& w, std::vector<uint16_t>& sat) const {
+  uint16_t* counter = &sat[static_cast<size_t>(in.counter)];
+  const auto a = [&](int i) { return w[static_cast<size_t>(in.arg[i])]; };
+  const int* na = in.arg_n;
+  switch (in.op) {
+    case Op::constant: return in.constant;
+    case Op::add: return mpo_step::add_q(a(0), na[0], a(1), na[1], in.n, rounding, counter);
+    case Op::sub: return mpo_step::sub_q(a(0), na[0], a(1), na[1], in.n, rounding, counter);
+    case Op::mul: return mpo_step::mul_q(a(0), na[0], a(1), na[1], in.n, rounding, counter);
     case Op::neg: return mpo_step::neg_q(a(0), counter);
-    case Op::div: return mpo_step::div_q(a(0), na(0), a(1), na(1), f.n, rounding, counter);
-    case Op::sqrt: return mpo_step::sqrt_q(a(0), na(0), f.n, rounding, counter);
+    case Op::div: return mpo_step::div_q(a(0), na[0], a(1), na[1], in.n, rounding, counter);
+    case Op::sqrt: return mpo_step::sqrt_q(a(0), na[0], in.n, rounding, counter);
     case Op::dot:
     case Op::norm: {
       int64_t sum = 0;
-      for (size_t k = 0; k + 1 < n.args.size(); k += 2) {
-        const int64_t term = mpo_step::dot_term(a(k), na(k), a(k + 1), na(k + 1), f.accumulator_n, rounding);
-        sum = n.name[k / 2] == '-' ? sum - term : sum + term;
+      for (int k = in.terms_begin; k < in.terms_end; ++k) {
+        const Term& t = terms_[static_cast<size_t>(k)];
+        const int64_t term = mpo_step::dot_term(w[static_cast<size_t>(t.a)], t.a_n, w[static_cast<size_t>(t.b)], t.b_n,
+                                                in.accumulator_n, rounding);
+        sum = t.minus ? sum - term : sum + term;
       }
-      if (n.op == Op::norm) return mpo_step::sqrt_finish(sum, f.accumulator_n, f.n, rounding, counter);
-      if (n.bounds.bounded())
-        return mpo_step::dot_finish_clamped(sum, f.accumulator_n, f.n, f.clamp_lo, f.clamp_hi, rounding, counter);
-      return mpo_step::dot_finish(sum, f.accumulator_n, f.n, rounding, counter);
+      if (in.op == Op::norm) return mpo_step::sqrt_finish(sum, in.accumulator_n, in.n, rounding, counter);
+      if (in.bounded) return mpo_step::dot_finish_clamped(sum, in.accumulator_n, in.n, in.clamp_lo, in.clamp_hi, rounding, counter);
+      return mpo_step::dot_finish(sum, in.accumulator_n, in.n, rounding, counter);
     }
-    case Op::clamp: return mpo_step::clamp_q(a(0), na(0), f.n, f.clamp_lo, f.clamp_hi, rounding, counter);
-    case Op::less: return mpo_step::less_q(a(0), na(0), a(1), na(1)) ? 1 : 0;
-    case Op::select:
-      return mpo_step::select_q(a(0) != 0, a(1), na(1), a(2), na(2), f.n, rounding, counter);
+    case Op::clamp: return mpo_step::clamp_q(a(0), na[0], in.n, in.clamp_lo, in.clamp_hi, rounding, counter);
+    case Op::less: return mpo_step::less_q(a(0), na[0], a(1), na[1]) ? 1 : 0;
+    case Op::select: return mpo_step::select_q(a(0) != 0, a(1), na[1], a(2), na[2], in.n, rounding, counter);
     case Op::logical_and: return (a(0) != 0 && a(1) != 0) ? 1 : 0;
     case Op::logical_or: return (a(0) != 0 || a(1) != 0) ? 1 : 0;
     case Op::logical_not: return a(0) != 0 ? 0 : 1;
-    case Op::atan2: return mpo_step::atan2_q(a(0), na(0), a(1), na(1), f.n, tables(), rounding, counter);
-    case Op::asin: return mpo_step::asin_q(a(0), na(0), f.n, tables(), rounding, counter);
-    case Op::sin: return mpo_step::sin_q(a(0), na(0), f.n, tables(), rounding, counter);
-    case Op::cos: return mpo_step::cos_q(a(0), na(0), f.n, tables(), rounding, counter);
+    case Op::atan2: return mpo_step::atan2_q(a(0), na[0], a(1), na[1], in.n, tables(), rounding, counter);
+    case Op::asin: return mpo_step::asin_q(a(0), na[0], in.n, tables(), rounding, counter);
+    case Op::sin: return mpo_step::sin_q(a(0), na[0], in.n, tables(), rounding, counter);
+    case Op::cos: return mpo_step::cos_q(a(0), na[0], in.n, tables(), rounding, counter);
     case Op::input:
     case Op::state: break;
   }
-  throw std::logic_error(std::string("bit-true model: no integer rule yet for ") + to_string(n.op));
+  throw std::logic_error(std::string("bit-true model: no integer rule yet for ") + to_string(in.op));
+}
+
+template <mpo_fixed::Rounding rounding>
+void BitTrueModel::run_program_with(std::vector<int32_t>& words, std::vector<uint16_t>& saturations) const {
+  for (const Instruction& in : program_) words[static_cast<size_t>(in.node)] = evaluate<rounding>(in, words, saturations);
+}
+
+void BitTrueModel::run_program(std::vector<int32_t>& words, std::vector<uint16_t>& saturations) const {
+  switch (rounding_) {
+    case mpo_fixed::floor_rounding: return run_program_with<mpo_fixed::floor_rounding>(words, saturations);
+    case mpo_fixed::half_up_rounding: return run_program_with<mpo_fixed::half_up_rounding>(words, saturations);
+    case mpo_fixed::half_even_rounding: return run_program_with<mpo_fixed::half_even_rounding>(words, saturations);
+  }
 }
 
 BitTrueResult BitTrueModel::step(const std::vector<int32_t>& inputs, const std::vector<int32_t>& states,
@@ -87,28 +131,14 @@ BitTrueResult BitTrueModel::step(const std::vector<int32_t>& inputs, const std::
   if (saturations.size() != counter_count()) saturations.assign(counter_count(), 0);
   BitTrueResult r;
   r.words.assign(graph_.nodes().size(), 0);
-  for (const int id : live_) {
-    const Node& n = graph_.node(id);
-    const size_t slot = static_cast<size_t>(input_slot_[static_cast<size_t>(id)]);
-    if (n.op == Op::input)
-      r.words[static_cast<size_t>(id)] = inputs[slot];
-    else if (n.op == Op::state)
-      r.words[static_cast<size_t>(id)] = states[slot];
-    else
-      r.words[static_cast<size_t>(id)] = evaluate(id, r.words, saturations);
-  }
+  for (size_t k = 0; k < input_ids_.size(); ++k) r.words[static_cast<size_t>(input_ids_[k])] = inputs[k];
+  for (size_t k = 0; k < state_ids_.size(); ++k) r.words[static_cast<size_t>(state_ids_[k])] = states[k];
+  run_program(r.words, saturations);
   for (const auto& out : graph_.outputs()) r.outputs.push_back(r.words[static_cast<size_t>(out.second)]);
   r.next_states = states;
-  for (const auto& update : graph_.state_updates()) {
-    for (size_t k = 0; k < state_ids_.size(); ++k) {
-      if (graph_.node(state_ids_[k]).name != update.first) continue;
-      const int from = formats_.nodes[static_cast<size_t>(update.second)].n;
-      const int to = formats_.nodes[static_cast<size_t>(state_ids_[k])].n;
-      r.next_states[k] = mpo_step::to_format(r.words[static_cast<size_t>(update.second)], from, to,
-                                             runtime_rounding(formats_.options.rounding),
-                                             &saturations.back());
-    }
-  }
+  for (const StateUpdate& u : updates_)
+    r.next_states[static_cast<size_t>(u.slot)] =
+        mpo_step::to_format(r.words[static_cast<size_t>(u.node)], u.from_n, u.to_n, rounding_, &saturations.back());
   return r;
 }
 

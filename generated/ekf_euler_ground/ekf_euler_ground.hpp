@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_ground (ekf, euler, 50 Hz)
  * configuration hash:   9c8273c9a5555034 (FNV-1a 64 of its canonical text)
- * generator hash:       1cc7fe5c5b2cefff (codegen sources and codegen/VERSION)
+ * generator hash:       9b3c4efbafbf69af (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  466 (add 31, and 14, asin 2, atan2 3, clamp 24, cos 7, div 13, dot 84, less 49, mul 106, neg 12, norm 1, not 18, or 2, select 67, sin 7, sqrt 6, sub 20)
  * Q formats:            ekf_euler_ground/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_uav_tuned (ekf, euler, 50 Hz)
  * configuration hash:   bff51ea8bd7ae604 (FNV-1a 64 of its canonical text)
- * generator hash:       1cc7fe5c5b2cefff (codegen sources and codegen/VERSION)
+ * generator hash:       9b3c4efbafbf69af (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  511 (add 37, and 15, asin 2, atan2 3, clamp 29, cos 8, div 13, dot 91, less 49, mul 117, neg 12, norm 1, not 18, or 2, select 70, sin 8, sqrt 6, sub 30)
  * Q formats:            ekf_euler_uav_tuned/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_broad (ekf, quat, 285.714 Hz)
  * configuration hash:   7062573970a20a35 (FNV-1a 64 of its canonical text)
- * generator hash:       1cc7fe5c5b2cefff (codegen sources and codegen/VERSION)
+ * generator hash:       9b3c4efbafbf69af (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  716 (add 51, and 15, asin 2, atan2 4, clamp 28, cos 5, div 17, dot 167, less 47, mul 183, neg 28, norm 3, not 21, or 4, select 84, sin 5, sqrt 10, sub 42)
  * Q formats:            ekf_quat_broad/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_uav (ekf, quat, 50 Hz)
  * configuration hash:   7aefcab099c40849 (FNV-1a 64 of its canonical text)
- * generator hash:       1cc7fe5c5b2cefff (codegen sources and codegen/VERSION)
+ * generator hash:       9b3c4efbafbf69af (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  738 (add 55, and 15, asin 2, atan2 4, clamp 28, cos 5, div 17, dot 167, less 47, mul 198, neg 28, norm 3, not 21, or 4, select 84, sin 5, sqrt 10, sub 45)
  * Q formats:            ekf_quat_uav/qformats.csv

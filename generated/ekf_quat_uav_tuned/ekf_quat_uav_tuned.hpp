@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_uav_tuned (ekf, quat, 50 Hz)
  * configuration hash:   9bfe3840ab06773a (FNV-1a 64 of its canonical text)
- * generator hash:       1cc7fe5c5b2cefff (codegen sources and codegen/VERSION)
+ * generator hash:       9b3c4efbafbf69af (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  772 (add 58, and 16, asin 2, atan2 4, clamp 32, cos 6, div 17, dot 173, less 47, mul 204, neg 28, norm 3, not 21, or 4, select 87, sin 6, sqrt 10, sub 54)
  * Q formats:            ekf_quat_uav_tuned/qformats.csv

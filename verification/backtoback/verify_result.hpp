@@ -106,7 +106,8 @@ struct RunResult {
   double rotation_max_deg = 0, rotation_rms_deg = 0;  // as a rotation angle
   std::uint64_t saturations = 0;     // total of the per-signal counters
   std::uint32_t unexpected_overflows = 0;
-  bool finite = true;                // every word and every reference value finite / in range
+  bool finite = true;                // every reference value finite and no signal out of range
+  int out_of_range_signals = 0;      // signals whose largest word exceeded the range analysis' bound
   std::vector<SignalHeadroom> signals;
 
   // Accuracy against truth (logs with truth): the paper's table for both the reference and

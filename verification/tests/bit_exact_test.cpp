@@ -10,7 +10,7 @@
 #include <functional>
 #include <iostream>
 
-#include "bit_exact_compare.hpp"
+#include "backtoback/bit_exact_compare.hpp"
 #include "codegen/config/generator_config.hpp"
 #include "codegen/mathfn/math_data.hpp"
 #include "codegen/mathfn/quantize.hpp"
@@ -19,6 +19,7 @@
 
 using namespace mpo;
 using namespace mpo::gentest;
+using namespace mpo::verify;
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <map>
 
-#include "bit_exact_compare.hpp"
+#include "backtoback/bit_exact_compare.hpp"
 #include "codegen/config/generator_config.hpp"
 #include "codegen/ir/evaluate_double.hpp"
 #include "codegen/mathfn/math_data.hpp"
@@ -23,6 +23,7 @@
 
 using namespace mpo;
 using namespace mpo::gentest;
+using namespace mpo::verify;
 
 namespace {
 

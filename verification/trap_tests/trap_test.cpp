@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "../tests/generated_steps.hpp"
+#include "backtoback/generated_steps.hpp"
 #include "../tests/test_logs.hpp"
 #include "model/broad/broad_trial.hpp"
 #include "model/config/config.hpp"
@@ -38,6 +38,7 @@ void mpo_fixed_trap() {
 
 using namespace mpo;
 using namespace mpo::gentest;
+using namespace mpo::verify;
 
 namespace {
 

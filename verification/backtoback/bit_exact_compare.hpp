@@ -11,10 +11,10 @@
 #include "codegen/bittrue/bit_true_estimator.hpp"
 #include "codegen/qformat/step_formats.hpp"
 #include "codegen/step/step_graph.hpp"
-#include "generated_steps.hpp"
+#include "backtoback/generated_steps.hpp"
 #include "model/log/quantize.hpp"
 
-namespace mpo::gentest {
+namespace mpo::verify {
 
 struct Mismatch {
   bool found = false;
@@ -30,6 +30,11 @@ struct BitExactRun {
   std::string counters;     // the bit-true model's non-zero counters at the end, "label count, ..."
 };
 
+// The first difference between `generated` and `model` after a step (or init, sample -1):
+// state words, then counters, then (given the step's outputs) the Outputs' words.
+Mismatch first_difference(const GeneratedStep& generated, const ir::StepGraph& s, const ir::StepFormats& f,
+                          const ir::BitTrueEstimator& model, long sample, const std::vector<int32_t>* outputs);
+
 // Runs `generated` and the bit-true model of (s, formats) side by side on `log`.
 BitExactRun compare_with_bit_true(const GeneratedStep& generated, const ir::StepGraph& s, const ir::StepFormats& formats,
                                   const mpo_step::math_tables& tables, const QuantizedLog& log);
@@ -37,4 +42,4 @@ BitExactRun compare_with_bit_true(const GeneratedStep& generated, const ir::Step
 // "state q1: generated word ... (value), bit-true word ... (value)".
 std::string describe_state(const ir::StepGraph& s, const ir::StepFormats& f, size_t i, int32_t got, int32_t want);
 
-}  // namespace mpo::gentest
+}  // namespace mpo::verify

@@ -1,4 +1,4 @@
-#include "bit_exact_compare.hpp"
+#include "backtoback/bit_exact_compare.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "codegen/ranges/range_analysis.hpp"
 
-namespace mpo::gentest {
+namespace mpo::verify {
 
 std::string describe_state(const ir::StepGraph& s, const ir::StepFormats& f, size_t i, int32_t got, int32_t want) {
   const int nq = f.state_n.at(s.state_names[i]);
@@ -36,7 +36,8 @@ std::string output_name(const ir::StepGraph& s, size_t k) {
   return k == s.attitude_states.size() ? "status" : "saturations";
 }
 
-// The first difference in state words, then counters, then (after a step) outputs.
+}  // namespace
+
 Mismatch first_difference(const GeneratedStep& generated, const ir::StepGraph& s, const ir::StepFormats& f,
                           const ir::BitTrueEstimator& model, long sample, const std::vector<int32_t>* outputs) {
   Mismatch m;
@@ -79,8 +80,6 @@ Mismatch first_difference(const GeneratedStep& generated, const ir::StepGraph& s
   return m;
 }
 
-}  // namespace
-
 BitExactRun compare_with_bit_true(const GeneratedStep& generated, const ir::StepGraph& s, const ir::StepFormats& formats,
                                   const mpo_step::math_tables& tables, const QuantizedLog& log) {
   BitExactRun run;
@@ -105,4 +104,4 @@ BitExactRun compare_with_bit_true(const GeneratedStep& generated, const ir::Step
   return run;
 }
 
-}  // namespace mpo::gentest
+}  // namespace mpo::verify

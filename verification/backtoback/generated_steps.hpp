@@ -11,7 +11,7 @@
 
 #include "model/log/sensor_counts.hpp"
 
-namespace mpo::gentest {
+namespace mpo::verify {
 
 struct GeneratedStep {
   std::string name;
@@ -26,4 +26,4 @@ struct GeneratedStep {
 // owns its State, so two calls give independent instances.
 std::vector<GeneratedStep> generated_steps();
 
-}  // namespace mpo::gentest
+}  // namespace mpo::verify

@@ -1,6 +1,6 @@
 // Only with a generated/ to wrap (MPO_HAVE_GENERATED: the build links mpo_generated).
 #ifdef MPO_HAVE_GENERATED
-#include "generated_steps.hpp"
+#include "backtoback/generated_steps.hpp"
 
 #include <iterator>
 #include <memory>
@@ -8,7 +8,7 @@
 #include "experiments/generated_inputs.hpp"
 #include "generated_includes.inc"
 
-namespace mpo::gentest {
+namespace mpo::verify {
 
 namespace {
 
@@ -56,6 +56,6 @@ std::vector<GeneratedStep> generated_steps() {
 }
 #undef MPO_GENERATED_CONFIGURATION
 
-}  // namespace mpo::gentest
+}  // namespace mpo::verify
 
 #endif  // MPO_HAVE_GENERATED

@@ -160,7 +160,13 @@ std::vector<TruthSample> simulate_truth(const ScenarioOptions& o) {
 }
 
 Log simulate(const ScenarioOptions& o) {
-  const std::vector<TruthSample> truth = simulate_truth(o);
+  validate(o);
+  return simulate_along(o, trajectory_for(o));
+}
+
+Log simulate_along(const ScenarioOptions& o, const Trajectory& trajectory) {
+  validate(o);
+  const std::vector<TruthSample> truth = sample_truth(trajectory, sample_count(o), 1.0 / o.sample_rate_hz, o.gravity);
   const bool real = !o.ideal_sensors;
   const TriadErrorParams none;
   TriadSensor gyro(real ? o.sensors.gyro : none, o.sample_rate_hz, derive_seed(o.seed, 11));

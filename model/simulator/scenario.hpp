@@ -51,4 +51,9 @@ std::vector<TruthSample> simulate_truth(const ScenarioOptions& options);
 // Truth plus sensors: gyro, accel, mag on every sample, GPS on the samples a fix arrives.
 Log simulate(const ScenarioOptions& options);
 
+// The same sensors and GPS along a caller's trajectory instead of the named scenario's
+// (model/simulator/edge_scenarios.*): options.name still picks the default iron and
+// labels the log, options.duration_s (0: the name's default) sets the length.
+Log simulate_along(const ScenarioOptions& options, const Trajectory& trajectory);
+
 }  // namespace mpo

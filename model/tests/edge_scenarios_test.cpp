@@ -122,6 +122,9 @@ TEST(EdgeScenarios, FullScaleRateReachesTheRangeOnEveryAxisWithoutClipping) {
     }
     EXPECT_GT(hi, 0.95 * 300.0) << "axis " << axis;
     EXPECT_LT(lo, -0.95 * 300.0) << "axis " << axis;
+    // Below the range by more than an LSB (0.05 deg/s): the sensor model's own clamp at
+    // full scale would read 300 deg/s, a count the quantizer does not flag.
+    EXPECT_LT(std::max(hi, -lo), 300.0 - 0.05) << "axis " << axis;
   }
   const QuantizedLog q = quantize(log, fifty_hz_sensor());
   EXPECT_EQ(q.saturations.total(), 0u);

@@ -152,7 +152,7 @@ uint64_t total(const uint64_t (&axes)[3]) { return axes[0] + axes[1] + axes[2]; 
 void pitch_loop(const Context& c, std::vector<Expectation>& out) {
   const ErrorSeries& e = c.errors;
   if (!c.quat)
-    out.push_back(max_below("Euler form: total error throughout", e, e.total, 0.0, e.end, c.at("euler_max_error_deg")));
+    out.push_back(max_below("total error throughout (Euler form, through its singularity)", e, e.total, 0.0, e.end, c.at("euler_max_error_deg")));
   out.push_back(recovers("total error after the loop", e, e.total, c.window.end, c.per_form("recovery_deg"),
                          c.per_form("recovery_within_s")));
 }

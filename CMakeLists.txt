@@ -15,6 +15,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-ffp-contract=off)
 set(MPO_HOST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
+# The sanitizer build (issue 4): the back-to-back suite on shortened logs under ASan and
+# UBSan, every finding fatal. Built in its own folder by .ci/sanitize.sh.
+option(MPO_SANITIZE "Build with -fsanitize=undefined,address" OFF)
+if(MPO_SANITIZE)
+  add_compile_options(-fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=undefined,address)
+endif()
+
 option(MPO_WERROR "Treat warnings as errors" ON)
 if(MPO_WERROR)
   list(APPEND MPO_HOST_WARNINGS -Werror)

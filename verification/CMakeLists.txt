@@ -16,8 +16,13 @@ add_executable(mpo ${MPO_CLI_SOURCES})
 target_compile_options(mpo PRIVATE ${MPO_HOST_WARNINGS})
 target_link_libraries(mpo PRIVATE mpo_verification mpo_codegen CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET mpo_backtoback)  # `mpo verify` needs the generated code compiled in
-  target_link_libraries(mpo PRIVATE mpo_backtoback)
+  target_link_libraries(mpo PRIVATE mpo_backtoback mpo_report)
   target_compile_definitions(mpo PRIVATE MPO_HAVE_GENERATED=1 MPO_BROAD_DIR="${MPO_BROAD_DIR}")
+  # The whole back-to-back suite (issue 4): every committed configuration on its default
+  # logs, with a report; the test fails when any check of the thresholds file fails.
+  add_test(NAME Verify.EveryConfigurationOnItsDefaultLogs
+           COMMAND mpo verify --report "${PROJECT_BINARY_DIR}/reports/verify")
+  set_tests_properties(Verify.EveryConfigurationOnItsDefaultLogs PROPERTIES TIMEOUT 3000)
 endif()
 target_include_directories(mpo PRIVATE "${PROJECT_BINARY_DIR}/codegen")
 target_compile_definitions(mpo PRIVATE MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

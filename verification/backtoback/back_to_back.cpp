@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "backtoback/bit_exact_compare.hpp"
+#include "backtoback/edge/edge_expectations.hpp"
 #include "backtoback/run_statistics.hpp"
 #include "codegen/bittrue/bit_true_estimator.hpp"
 #include "model/estimators/attitude_estimator.hpp"
@@ -142,6 +143,22 @@ class SideBySide {
   bool reference_finite_ = true;
 };
 
+// An edge scenario's expected behaviour (backtoback/edge/), on the fixed-point trace.
+std::vector<Expectation> expectations_of(const RunInputs& in, const PreparedConfiguration& p, const std::vector<Quat>& reference,
+                                         const std::vector<Quat>& fixed, const RunResult& r) {
+  if (in.log_kind != "edge") return {};
+  EdgeTrace trace;
+  trace.log = in.log;
+  trace.quantized = in.quantized;
+  trace.estimator = to_string(p.config.kind);
+  trace.form = to_string(p.config.form);
+  trace.reference = &reference;
+  trace.fixed = &fixed;
+  trace.all_finite = r.finite;
+  trace.unexpected_overflows = r.unexpected_overflows;
+  return edge_expectations(in.scenario, trace);
+}
+
 }  // namespace
 
 RunResult run_back_to_back(const PreparedConfiguration& configuration, const GeneratedStep& generated, const RunInputs& inputs) {
@@ -162,6 +179,7 @@ RunResult run_back_to_back(const PreparedConfiguration& configuration, const Gen
   }
   RunResult r = run.finish(q);
   r.series = decimated_series(q, run.reference_euler(), run.fixed_euler(), inputs.series_points);
+  if (inputs.expectations) r.expectations = expectations_of(inputs, configuration, run.reference_attitudes(), run.fixed_attitudes(), r);
 
   return r;
 }

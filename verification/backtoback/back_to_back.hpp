@@ -22,6 +22,7 @@ struct RunInputs {
   const Log* log = nullptr;               // truth and times (edge expectations read it)
   const QuantizedLog* quantized = nullptr;  // the log at the configuration's sensor
   std::string log_kind;                   // LogInfo::kind
+  std::string scenario;                   // the edge scenario's name, when log_kind is "edge"
   const mpo_step::math_tables* tables = nullptr;
   bool expectations = true;               // evaluate the edge scenario's expectations
   std::size_t series_points = 2000;       // decimation of the figures' series

@@ -28,6 +28,7 @@ std::vector<std::string> default_logs_for(const std::string& configuration, cons
 std::vector<std::string> broad_trials_in(const std::string& dir);
 
 struct LoadedLog {
+  std::string spec;  // as requested: a path or a scenario name
   LogInfo info;
   Log log;
 };

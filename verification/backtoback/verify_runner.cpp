@@ -49,6 +49,7 @@ class LogSet {
     auto it = index_.find(key);
     if (it == index_.end()) {
       LoadedLog l = load_log(spec, rate_hz, max_seconds_);
+      l.spec = spec;
       if (!is_file && std::abs(rate_hz - kTargetRateHz) > 1e-9) {
         l.info.name += "_" + std::to_string(static_cast<long>(std::lround(rate_hz))) + "hz";
         l.log.name = l.info.name;
@@ -158,6 +159,7 @@ VerifyRun run_verify(const VerifyOptions& o, const std::function<void(const Prog
         in.log = &l.log;
         in.quantized = &q;
         in.log_kind = l.info.kind;
+        in.scenario = l.spec;
         in.tables = &tables;
         in.expectations = o.max_seconds <= 0;
         const std::string current = p.config.name + " on " + l.info.name;

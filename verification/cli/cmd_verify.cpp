@@ -22,6 +22,7 @@ namespace {
 struct VerifyArgs {
   verify::VerifyOptions options;
   std::string report_dir;
+  std::string thresholds_file;
   bool shortened = false;
   double short_seconds = 20.0;
 };
@@ -46,13 +47,17 @@ void execute(VerifyArgs& args) {
   args.options.source_dir = MPO_SOURCE_DIR;
   if (args.options.broad_dir.empty()) args.options.broad_dir = MPO_BROAD_DIR;
   if (args.shortened) args.options.max_seconds = args.short_seconds;
+  // The thresholds first: a bad file is refused before minutes of work.
+  const report::Thresholds thresholds =
+      report::load_thresholds(args.thresholds_file.empty() ? report::default_thresholds_file() : args.thresholds_file);
   std::function<void(const verify::Progress&)> progress;
   if (show_progress()) progress = print_progress;
   const verify::VerifyRun run = verify::run_verify(args.options, progress);
-  const std::vector<std::string> failing = report_and_summarize(run, args.report_dir, std::cout);
+  const std::vector<std::string> failing = report_and_summarize(run, thresholds, args.report_dir, std::cout);
   if (failing.empty()) return;
   std::string names;
-  for (const std::string& f : failing) names += (names.empty() ? "" : "; ") + f;
+  for (std::size_t i = 0; i < failing.size() && i < 3; ++i) names += (names.empty() ? "" : "; ") + failing[i];
+  if (failing.size() > 3) names += "; ...";
   throw std::runtime_error("verify: " + std::to_string(failing.size()) + " check(s) failed: " + names);
 }
 
@@ -68,6 +73,8 @@ void add_verify_command(CLI::App& app) {
                   "log: a .csv file, a BROAD .hdf5 file or a scenario name (repeatable; default: the field tests, the edge "
                   "scenarios and the BROAD trials)");
   cmd->add_option("--report", args->report_dir, "write DIR/index.html, DIR/summary.json and DIR/figures/*.png");
+  cmd->add_option("--thresholds", args->thresholds_file, "pass / warn / fail thresholds (default: verification/report/thresholds.toml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--broad-dir", args->options.broad_dir, "BROAD trials for the default logs (default: ../shared/datasets/broad)");
   cmd->add_flag("--short", args->shortened, "shortened logs (the sanitizer build): the first --short-seconds of each");
   cmd->add_option("--short-seconds", args->short_seconds, "length of the shortened logs in s (default 20)")->check(CLI::PositiveNumber);

@@ -4,35 +4,130 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+
+#include "plot/renderer.hpp"
+#include "report/provenance.hpp"
+#include "report/thresholds.hpp"
+#include "report/verdicts.hpp"
+#include "report/write_report.hpp"
 
 namespace mpo::cli {
 
 namespace {
 
 std::string format(const char* f, double v) {
-  char b[64];
+  char b[96];
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
 
-void print_runs(const verify::VerifyRun& run, std::ostream& out) {
-  for (const verify::RunResult& r : run.runs) {
-    out << r.configuration << " on " << r.log << ": " << (r.bit_exact ? "bit-exact" : "MISMATCH " + r.mismatch_message);
-    for (int a = 0; a < 3; ++a) out << format(" %.2e", r.angle[a].max_abs_deg) << format("/%.2e", r.angle[a].rms_deg);
-    out << " sat " << r.saturations << " ovf " << r.unexpected_overflows << " oor " << r.out_of_range_signals
-        << format(" sps %.0f", r.samples_per_second[0]) << format("/%.0f", r.samples_per_second[1])
-        << format("/%.0f", r.samples_per_second[2]) << "\n";
+const verify::ConfigurationInfo* info_of(const verify::VerifyRun& run, const std::string& name) {
+  for (const auto& c : run.configurations)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const verify::LogInfo* log_of(const verify::VerifyRun& run, const std::string& name) {
+  for (const auto& l : run.logs)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+// Runs where issue 4's floors apply: a tuned or BROAD configuration on a field test or a
+// BROAD trial (the thresholds file's floor log kinds).
+bool floors_apply(const verify::VerifyRun& run, const verify::RunResult& r, const report::Thresholds& t) {
+  const verify::ConfigurationInfo* c = info_of(run, r.configuration);
+  const verify::LogInfo* l = log_of(run, r.log);
+  return c && l && c->floors_apply &&
+         std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), l->kind) != t.floor_log_kinds.end();
+}
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void print_counts(const verify::VerifyRun& run, std::ostream& out) {
+  std::size_t samples = 0, exact = 0;
+  for (const auto& r : run.runs) samples += r.samples, exact += r.bit_exact ? 1 : 0;
+  out << "mpo verify: " << run.configurations.size() << " configurations, " << run.logs.size() << " logs, "
+      << run.runs.size() << " runs, " << format("%.2f M samples", static_cast<double>(samples) / 1e6)
+      << format(" in %.1f s", run.wall_seconds) << (run.shortened ? " (shortened logs)" : "") << "\n";
+  out << "  bit-exact (generated code = bit-true model, every word of every sample): " << exact << "/" << run.runs.size()
+      << " runs\n";
+}
+
+void print_quantization(const verify::VerifyRun& run, const report::Thresholds& t, std::ostream& out) {
+  const char* angles[] = {"roll", "pitch", "heading"};
+  double worst_max[3] = {0, 0, 0}, worst_rms[3] = {0, 0, 0};
+  std::string where_max[3];
+  std::uint64_t floor_saturations = 0, other_saturations = 0;
+  for (const auto& r : run.runs) {
+    const bool floors = floors_apply(run, r, t);
+    (floors ? floor_saturations : other_saturations) += r.saturations;
+    if (!floors) continue;
+    for (int a = 0; a < 3; ++a) {
+      if (r.angle[a].max_abs_deg > worst_max[a]) worst_max[a] = r.angle[a].max_abs_deg, where_max[a] = r.configuration + " on " + r.log;
+      worst_rms[a] = std::max(worst_rms[a], r.angle[a].rms_deg);
+    }
   }
+  out << "  fixed - double, worst over the runs with floors (tuned and BROAD configurations on field tests and BROAD):\n";
+  for (int a = 0; a < 3; ++a)
+    out << "    " << angles[a] << format(": max %.2e deg", worst_max[a]) << format(", RMS %.2e deg", worst_rms[a])
+        << (where_max[a].empty() ? "" : " (max: " + where_max[a] + ")") << "\n";
+  out << "  saturations: " << floor_saturations << " on the runs with floors, " << other_saturations << " elsewhere\n";
+}
+
+void print_expectations_and_speed(const verify::VerifyRun& run, std::ostream& out) {
+  std::size_t held = 0, total = 0;
+  std::vector<double> speed[verify::kImplementations];
+  for (const auto& r : run.runs) {
+    for (const auto& e : r.expectations) total += 1, held += e.holds ? 1 : 0;
+    for (int i = 0; i < verify::kImplementations; ++i) speed[i].push_back(r.samples_per_second[i]);
+  }
+  out << "  edge-scenario expectations: " << held << "/" << total << " hold\n";
+  out << "  samples/s per run (median): reference " << format("%.0f", median(speed[0])) << ", bit-true "
+      << format("%.0f", median(speed[1])) << ", generated " << format("%.0f", median(speed[2])) << "\n";
+}
+
+void print_broad(const verify::VerifyRun& run, std::ostream& out) {
+  std::map<std::string, std::pair<double, int>> by_configuration;
+  for (const auto& r : run.runs)
+    if (r.broad_fixed && std::isfinite(r.broad_fixed->total_rmse_deg)) {
+      auto& [sum, n] = by_configuration[r.configuration];
+      sum += r.broad_fixed->total_rmse_deg, ++n;
+    }
+  if (by_configuration.empty()) return;
+  out << "  BROAD total RMSE of the fixed-point code, mean over trials:";
+  for (const auto& [name, v] : by_configuration) out << " " << name << format(" %.2f deg", v.first / v.second);
+  out << "\n";
 }
 
 }  // namespace
 
-std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, const std::string&, std::ostream& out) {
-  print_runs(run, out);
-  out << format("%.1f s\n", run.wall_seconds);
-  std::vector<std::string> failing;
-  for (const verify::RunResult& r : run.runs)
-    if (!r.bit_exact) failing.push_back("bit_exact (" + r.configuration + " on " + r.log + ")");
+std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, const report::Thresholds& thresholds,
+                                              const std::string& report_dir, std::ostream& out) {
+  const std::vector<verify::Check> checks = report::evaluate_checks(run, thresholds);
+  print_counts(run, out);
+  print_quantization(run, thresholds, out);
+  print_expectations_and_speed(run, out);
+  print_broad(run, out);
+  std::map<verify::Verdict, int> counts;
+  for (const auto& c : checks) ++counts[c.verdict];
+  const std::vector<std::string> failing = report::failing_checks(checks);
+  out << "  checks: " << counts[verify::Verdict::pass] << " pass, " << counts[verify::Verdict::warn] << " warn, "
+      << counts[verify::Verdict::fail] << " fail: " << report::verdict_name(report::overall_verdict(checks)) << "\n";
+  for (std::size_t i = 0; i < failing.size() && i < 10; ++i) out << "    FAIL " << failing[i] << "\n";
+  if (failing.size() > 10) out << "    ... and " << failing.size() - 10 << " more (see the report)\n";
+  if (!report_dir.empty()) {
+    std::unique_ptr<plot::Renderer> renderer = plot::make_renderer();
+    const report::Provenance provenance = report::collect_provenance(run, MPO_SOURCE_DIR, thresholds, renderer.get());
+    report::write_report(run, checks, provenance, report_dir, *renderer);
+    out << "  report: " << report_dir << "/index.html (summary.json beside it)\n";
+  }
   return failing;
 }
 

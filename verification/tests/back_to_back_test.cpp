@@ -1,0 +1,202 @@
+// The back-to-back engine of `mpo verify` (issue 4): that it finds and names a mismatch,
+// that its statistics are what their definitions give on known inputs, and that it refuses
+// configurations and logs it cannot run with messages that say why.
+#ifdef MPO_HAVE_GENERATED
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <unistd.h>
+
+#include "backtoback/back_to_back.hpp"
+#include "backtoback/configuration_catalog.hpp"
+#include "backtoback/log_catalog.hpp"
+#include "backtoback/run_statistics.hpp"
+#include "backtoback/sha256.hpp"
+#include "codegen/mathfn/math_data.hpp"
+#include "codegen/mathfn/quantize.hpp"
+#include "model/log/quantize.hpp"
+#include "model/rotations/rotations.hpp"
+
+namespace mpo::verify {
+namespace {
+
+const CatalogPaths& paths() {
+  static const CatalogPaths p = catalog_paths(MPO_SOURCE_DIR);
+  return p;
+}
+
+struct Fixture {
+  std::unique_ptr<PreparedConfiguration> configuration;
+  mathfn::QuantizedCoefficients coefficients;
+  mpo_step::math_tables tables;
+  LoadedLog log;
+  QuantizedLog quantized;
+  GeneratedStep generated;
+};
+
+std::unique_ptr<Fixture> fixture(const std::string& name, double seconds) {
+  auto f = std::make_unique<Fixture>();
+  f->configuration = prepare_configuration(name, paths());
+  f->coefficients = mathfn::quantize(mathfn::load_math_function_data(paths().mathfn_dir));
+  f->tables = {f->coefficients.sin.table(), f->coefficients.cos.table(), f->coefficients.atan.table()};
+  f->log = load_log("ground", f->configuration->config.sample_rate_hz, seconds);
+  f->quantized = quantize(f->log.log, f->configuration->config.sensor);
+  for (const GeneratedStep& g : generated_steps())
+    if (g.name == name) f->generated = g;
+  return f;
+}
+
+RunResult run(const Fixture& f) {
+  RunInputs in;
+  in.log = &f.log.log;
+  in.quantized = &f.quantized;
+  in.log_kind = f.log.info.kind;
+  in.tables = &f.tables;
+  return run_back_to_back(*f.configuration, f.generated, in);
+}
+
+TEST(BackToBack, TheGeneratedCodeEqualsTheBitTrueModelAndStaysNearTheReference) {
+  const auto f = fixture("mpo_quat_uav_tuned", 20.0);
+  const RunResult r = run(*f);
+  EXPECT_TRUE(r.bit_exact) << r.mismatch_message;
+  EXPECT_EQ(r.samples, f->quantized.inputs.size());
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_GT(r.angle[a].max_abs_deg, 0.0);  // fixed point is not double: the difference exists
+    EXPECT_LT(r.angle[a].max_abs_deg, 0.01);
+    EXPECT_LE(r.angle[a].rms_deg, r.angle[a].max_abs_deg);
+  }
+  EXPECT_EQ(r.saturations, 0u);
+  EXPECT_TRUE(r.finite);
+  ASSERT_TRUE(r.paper_fixed.has_value());  // the simulator's log has truth
+  EXPECT_FALSE(r.signals.empty());
+  EXPECT_GT(r.spectral_radius_max, 0.0);
+  EXPECT_LE(r.spectral_radius_min, r.spectral_radius_median);
+  EXPECT_LE(r.spectral_radius_median, r.spectral_radius_max);
+}
+
+// A generated step whose state reads back one word off from sample 100 on: the engine must
+// report exactly that sample, that state, and both words.
+TEST(BackToBack, TheFirstMismatchNamesConfigurationLogSampleSignalAndBothWords) {
+  auto f = fixture("ekf_quat_uav_tuned", 4.0);
+  const GeneratedStep honest = f->generated;
+  auto steps = std::make_shared<long>(0);
+  f->generated.init = [honest, steps](const SensorCounts& c) { *steps = 0, honest.init(c); };
+  f->generated.step = [honest, steps](const SensorCounts& c) { return ++*steps, honest.step(c); };
+  f->generated.state_words = [honest, steps] {
+    std::vector<int32_t> w = honest.state_words();
+    if (*steps > 100) w[1] += 1;  // after the step of sample index 100
+    return w;
+  };
+  const RunResult r = run(*f);
+  EXPECT_FALSE(r.bit_exact);
+  EXPECT_EQ(r.first_mismatch_sample, 100);
+  const std::string state = f->configuration->step.state_names[1];
+  EXPECT_EQ(r.mismatch_signal, state);
+  for (const std::string& part : {std::string("ekf_quat_uav_tuned"), std::string("ground"), std::string("sample 100"), state,
+                                  std::string("generated word"), std::string("bit-true word")})
+    EXPECT_NE(r.mismatch_message.find(part), std::string::npos) << part << " not in: " << r.mismatch_message;
+}
+
+TEST(RunStatistics, DifferencesAreWrappedPerAngleWithMaxAndRms) {
+  DifferenceAccumulator d(Form::euler);
+  const Euler ref{0.0, 0.0, 179.5 * kDegToRad};
+  FixedAttitude a;
+  a.e = Euler{0.0, 0.0, -179.5 * kDegToRad};  // 1 deg across the wrap, not 359
+  a.q = quat_from_euler(a.e);
+  d.add(a, quat_from_euler(ref), ref);
+  FixedAttitude b;
+  b.e = ref;
+  b.q = quat_from_euler(ref);
+  d.add(b, quat_from_euler(ref), ref);
+  RunResult r;
+  d.fill(r);
+  EXPECT_NEAR(r.angle[2].max_abs_deg, 1.0, 1e-9);
+  EXPECT_NEAR(r.angle[2].rms_deg, std::sqrt(0.5), 1e-9);  // sqrt((1^2 + 0^2) / 2)
+  EXPECT_EQ(r.angle[0].max_abs_deg, 0.0);
+  EXPECT_NEAR(r.rotation_max_deg, 1.0, 1e-6);
+}
+
+TEST(Catalog, EveryCompiledConfigurationHasItsTomlAndMatchingHash) {
+  const std::vector<std::string> names = resolve_configurations({}, paths());
+  EXPECT_EQ(names.size(), 20u);
+  for (const std::string& n : names) EXPECT_TRUE(std::filesystem::exists(paths().configs_dir + "/" + n + ".toml")) << n;
+  EXPECT_TRUE(floors_apply("mpo_quat_uav_tuned"));
+  EXPECT_TRUE(floors_apply("ekf_euler_broad"));
+  EXPECT_FALSE(floors_apply("mpo_quat_uav"));
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Catalog, RefusesUnknownNamesAndTomlsThatAreNotCompiledInOrDiffer) {
+  const std::string unknown = message_of([] { resolve_configurations({"mpo_quat_nowhere"}, paths()); });
+  EXPECT_NE(unknown.find("mpo_quat_nowhere"), std::string::npos);
+  EXPECT_NE(unknown.find("mpo_quat_uav_tuned"), std::string::npos);  // lists what there is
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mpo_catalog_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(paths().configs_dir + "/mpo_quat_uav_tuned.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto write = [&](const std::string& file, const std::string& content) {
+    std::ofstream(dir / file) << content;
+    return (dir / file).string();
+  };
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  };
+  const std::string other = write("mine.toml", replaced("name = \"mpo_quat_uav_tuned\"", "name = \"my_own_estimator\""));
+  const std::string not_compiled = message_of([&] { resolve_configurations({other}, paths()); });
+  EXPECT_NE(not_compiled.find("not compiled into this build"), std::string::npos) << not_compiled;
+  EXPECT_NE(not_compiled.find("mpo generate --all"), std::string::npos) << not_compiled;
+
+  const std::string retuned = write("changed.toml", replaced("headroom_bits = 1 ", "headroom_bits = 2 "));
+  const std::string changed = message_of([&] { resolve_configurations({retuned}, paths()); });
+  EXPECT_NE(changed.find("generated/mpo_quat_uav_tuned was generated from"), std::string::npos) << changed;
+
+  EXPECT_EQ(resolve_configurations({write("same.toml", text)}, paths()), std::vector<std::string>{"mpo_quat_uav_tuned"});
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LogCatalog, ClassifiesAndRefusesWithTheNames) {
+  EXPECT_EQ(classify_log("uav"), LogKind::scenario);
+  EXPECT_EQ(classify_log("edge_pitch_loop"), LogKind::edge);
+  const std::string missing = message_of([] { classify_log("/nonexistent/trial.hdf5"); });
+  EXPECT_NE(missing.find("/nonexistent/trial.hdf5"), std::string::npos);
+  const std::string unknown = message_of([] { classify_log("spiral"); });
+  EXPECT_NE(unknown.find("spiral"), std::string::npos);
+  EXPECT_NE(unknown.find("edge_gps_loss"), std::string::npos);  // lists the scenarios
+}
+
+TEST(LogCatalog, ShortenedLogsKeepTheirFirstSeconds) {
+  const LoadedLog l = load_log("ground", 50.0, 3.0);
+  ASSERT_FALSE(l.log.samples.empty());
+  EXPECT_LE(l.log.samples.back().time - l.log.samples.front().time, 3.0 + 1e-9);
+  EXPECT_EQ(l.info.samples, l.log.samples.size());
+  EXPECT_EQ(l.info.sha256.size(), 64u);
+  EXPECT_NE(load_log("ground", 50.0, 2.0).info.sha256, l.info.sha256);  // other samples, other fingerprint
+}
+
+// FIPS 180-2 appendix B.1 and B.2.
+TEST(Sha256, KnownAnswers) {
+  EXPECT_EQ(sha256_bytes("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_bytes("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_NE(message_of([] { sha256_file("/nonexistent/file"); }).find("/nonexistent/file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mpo::verify
+#endif  // MPO_HAVE_GENERATED

@@ -1,0 +1,143 @@
+#include "report/verdicts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace mpo::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* const kAngles[3] = {"roll", "pitch", "heading"};
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+// What every check of one run shares.
+struct RunContext {
+  const verify::RunResult& run;
+  bool floors;  // the floors fail here (otherwise they only warn)
+  std::vector<Check>& out;
+
+  void add(const std::string& name, Verdict verdict, double value, const Limit& limit, std::string detail) const {
+    out.push_back(Check{name, run.configuration, run.log, verdict, value, limit.warn_above, limit.fail_above,
+                        std::move(detail)});
+  }
+  void boolean(const std::string& name, bool holds, bool required, std::string detail) const {
+    const Verdict v = holds ? Verdict::pass : (required ? Verdict::fail : Verdict::warn);
+    add(name, v, kNaN, Limit{}, std::move(detail));
+  }
+  void numeric(const std::string& name, double value, const Limit& limit, bool warn_only, std::string detail) const {
+    add(name, judge(value, limit, warn_only), value, limit, std::move(detail));
+  }
+};
+
+const verify::ConfigurationInfo* find_configuration(const verify::VerifyRun& v, const std::string& name) {
+  for (const auto& c : v.configurations)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const verify::LogInfo* find_log(const verify::VerifyRun& v, const std::string& name) {
+  for (const auto& l : v.logs)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+bool floors_apply(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
+  const auto* config = find_configuration(v, r.configuration);
+  const auto* log = find_log(v, r.log);
+  if (config == nullptr || log == nullptr || !config->floors_apply) return false;
+  return std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), log->kind) != t.floor_log_kinds.end();
+}
+
+// The worst angle of a quantization measure and a detail naming every angle.
+void quantization(const RunContext& c, const std::string& name, double verify::DifferenceStats::*member,
+                  const Limit& limit) {
+  double worst = -1;
+  std::string detail;
+  for (int a = 0; a < 3; ++a) {
+    const double value = c.run.angle[a].*member;
+    worst = std::isnan(value) || std::isnan(worst) ? kNaN : std::max(worst, value);
+    detail += std::string(a ? ", " : "") + kAngles[a] + " " + number(value) + " deg";
+  }
+  if (!c.floors) detail += " (floors do not apply: warn only)";
+  c.numeric(name, worst, limit, !c.floors, detail);
+}
+
+void accuracy(const RunContext& c, const Thresholds& t) {
+  if (c.run.broad_fixed) {
+    const double total = c.run.broad_fixed->total_rmse_deg;
+    if (!std::isnan(total))
+      c.numeric("broad_total_rmse", total, t.broad_total_rmse_deg, true, "fixed point, " + number(total) + " deg");
+  } else if (c.run.paper_fixed) {
+    const auto& p = *c.run.paper_fixed;
+    const double worst = std::max({p.roll.rms_deg, p.pitch.rms_deg, p.heading.rms_deg});
+    if (!std::isnan(worst))
+      c.numeric("truth_rms", worst, t.truth_rms_deg, true,
+                "fixed point: roll " + number(p.roll.rms_deg) + ", pitch " + number(p.pitch.rms_deg) + ", heading " +
+                    number(p.heading.rms_deg) + " deg RMS");
+  }
+}
+
+void run_checks(const RunContext& c, const Thresholds& t) {
+  const auto& r = c.run;
+  c.boolean("bit_exact", r.bit_exact, t.bit_exact_required,
+            r.bit_exact ? "every word equal at every sample" : r.mismatch_message);
+  c.boolean("finite", r.finite, t.finite_required, r.finite ? "all finite and in range" : "non-finite or out-of-range value");
+  quantization(c, "quantization_max", &verify::DifferenceStats::max_abs_deg, t.quantization_max_deg);
+  quantization(c, "quantization_rms", &verify::DifferenceStats::rms_deg, t.quantization_rms_deg);
+  const std::string floors_note = c.floors ? "" : " (floors do not apply: warn only)";
+  c.numeric("saturations", static_cast<double>(r.saturations), t.saturations, !c.floors,
+            std::to_string(r.saturations) + " saturations" + floors_note);
+  c.numeric("unexpected_overflows", r.unexpected_overflows, t.unexpected_overflows, false,
+            std::to_string(r.unexpected_overflows) + " unexpected overflows");
+  for (const auto& e : r.expectations) c.boolean("expectation: " + e.name, e.holds, t.expectations_required, e.measured);
+  accuracy(c, t);
+}
+
+}  // namespace
+
+Verdict judge(double value, const Limit& limit, bool warn_only) {
+  if (std::isnan(value)) return warn_only ? Verdict::warn : Verdict::fail;
+  if (value > limit.fail_above) return warn_only ? Verdict::warn : Verdict::fail;
+  if (value > limit.warn_above) return Verdict::warn;
+  return Verdict::pass;
+}
+
+std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Thresholds& thresholds) {
+  std::vector<Check> checks;
+  for (const auto& r : run.runs) run_checks(RunContext{r, floors_apply(run, r, thresholds), checks}, thresholds);
+  return checks;
+}
+
+Verdict overall_verdict(const std::vector<Check>& checks) {
+  Verdict worst = Verdict::pass;
+  for (const auto& c : checks) worst = std::max(worst, c.verdict);
+  return worst;
+}
+
+const char* verdict_name(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::pass: return "pass";
+    case Verdict::warn: return "warn";
+    case Verdict::fail: return "fail";
+  }
+  return "fail";
+}
+
+std::vector<std::string> failing_checks(const std::vector<Check>& checks) {
+  std::vector<std::string> lines;
+  for (const auto& c : checks) {
+    if (c.verdict != Verdict::fail) continue;
+    std::string where = c.configuration.empty() ? "" : " [" + c.configuration + " / " + c.log + "]";
+    lines.push_back(c.name + where + ": " + c.detail);
+  }
+  return lines;
+}
+
+}  // namespace mpo::report

@@ -1,0 +1,34 @@
+// The pass / warn / fail checks of a verify run: each RunResult measured against the
+// committed thresholds (thresholds.toml), and the overall verdict.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "backtoback/verify_result.hpp"
+#include "report/thresholds.hpp"
+
+namespace mpo::report {
+
+using verify::Check;
+using verify::Verdict;
+
+// One check per run and measure: bit_exact, finite, quantization_max, quantization_rms,
+// saturations, unexpected_overflows, one "expectation: <name>" per expectation, and the
+// warn-only accuracy checks (broad_total_rmse, truth_rms) where truth exists.
+std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Thresholds& thresholds);
+
+// Fail if any check fails, else warn if any warns, else pass (also for no checks).
+Verdict overall_verdict(const std::vector<Check>& checks);
+
+// "pass", "warn", "fail".
+const char* verdict_name(Verdict verdict);
+
+// One line per failing check: "<name> [<configuration> / <log>]: <detail>".
+std::vector<std::string> failing_checks(const std::vector<Check>& checks);
+
+// A value against a limit: NaN fails (a measure that should exist does not), a value equal
+// to a limit passes it. With warn_only, what would fail only warns.
+Verdict judge(double value, const Limit& limit, bool warn_only);
+
+}  // namespace mpo::report

@@ -1,4 +1,5 @@
 # verification/: the harness and the `mpo` executable (DESIGN.md section 3).
+add_subdirectory(plot)
 file(GLOB_RECURSE MPO_VERIFICATION_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp")
 add_library(mpo_verification STATIC ${MPO_VERIFICATION_SOURCES})
 target_compile_options(mpo_verification PRIVATE ${MPO_HOST_WARNINGS})

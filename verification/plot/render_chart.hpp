@@ -8,6 +8,7 @@
 #include <string>
 
 #include "plot/chart.hpp"
+#include "plot/chart_layout.hpp"
 #include "plot/image.hpp"
 #include "plot/renderer.hpp"
 
@@ -15,6 +16,8 @@ namespace mpo::plot {
 
 Image render(const LineFigure& figure, Renderer& renderer);
 Image render(const BarFigure& figure, Renderer& renderer);
+// Added: layout(figure) (plot/chart_layout.hpp) gives the pixel geometry render() draws by,
+// so that callers and tests can map data to pixels.
 
 // Renders and writes `png` (to png.tmp, then renamed). Throws std::runtime_error naming
 // the file on failure.

@@ -31,4 +31,10 @@ class Renderer {
 // forces one. Throws std::runtime_error saying what was tried when none works.
 std::unique_ptr<Renderer> make_renderer();
 
+// Added for the tests and the report's provenance: one named back end ("osmesa" or "egl"),
+// throwing std::runtime_error when it is not compiled in or does not start.
+std::unique_ptr<Renderer> make_renderer(const std::string& back_end);
+// The back ends this build has, in the order make_renderer() tries them.
+std::vector<std::string> compiled_back_ends();
+
 }  // namespace mpo::plot

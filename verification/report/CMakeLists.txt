@@ -13,14 +13,11 @@ target_include_directories(mpo_report PUBLIC "${PROJECT_SOURCE_DIR}/verification
 target_include_directories(mpo_report PRIVATE ${MPO_REPORT_IPOPT_INCLUDE_DIRS})
 target_compile_definitions(mpo_report PRIVATE MPO_REPORT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MPO_REPORT_CMAKE_VERSION="${CMAKE_VERSION}")
-target_link_libraries(mpo_report PUBLIC mpo_model nlohmann_json::nlohmann_json
+target_link_libraries(mpo_report PUBLIC mpo_plot mpo_model nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::TOMLPP OpenSSL::Crypto Freetype::Freetype PNG::PNG hdf5::hdf5)
-if(TARGET mpo_plot)
-  target_link_libraries(mpo_report PUBLIC mpo_plot)
-endif()
 
 file(GLOB MPO_REPORT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
-if(MPO_REPORT_TESTS AND TARGET mpo_plot)
+if(MPO_REPORT_TESTS)
   add_executable(report_tests ${MPO_REPORT_TESTS})
   target_compile_options(report_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_compile_definitions(report_tests PRIVATE MPO_REPORT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

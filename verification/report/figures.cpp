@@ -8,6 +8,7 @@
 #include <set>
 
 #include "report/headroom.hpp"
+#include "report/lookup.hpp"
 
 namespace mpo::report {
 namespace {
@@ -45,39 +46,39 @@ bool has_truth(const verify::AttitudeSeries& s) { return !s.time_s.empty() && s.
 
 std::string run_title(const verify::RunResult& r) { return r.configuration + " on " + r.log; }
 
-plot::LineFigure line_figure(const std::string& title) {
+// Three stacked panels (roll, pitch, heading) against time; fill(panel, angle) adds the curves.
+template <typename Fill>
+plot::LineFigure angle_figure(const std::string& title, const std::string& y_suffix, bool symmetric, Fill fill) {
   plot::LineFigure f;
   f.title = title;
   f.x_label = "time (s)";
+  for (int a = 0; a < 3; ++a) {
+    plot::Panel p;
+    p.y_label = std::string(kAngles[a]) + y_suffix;
+    p.symmetric_y = symmetric;
+    fill(p, a);
+    f.panels.push_back(p);
+  }
   return f;
 }
 
 FigureFile attitude_figure(const verify::RunResult& r) {
   const auto& s = r.series;
-  plot::LineFigure f = line_figure("Attitude: " + run_title(r));
-  for (int a = 0; a < 3; ++a) {
-    plot::Panel p;
-    p.y_label = std::string(kAngles[a]) + " (deg)";
+  auto f = angle_figure("Attitude: " + run_title(r), " (deg)", false, [&](plot::Panel& p, int a) {
     if (has_truth(s)) p.series.push_back(series("truth", s.time_s, s.truth[a], kTruth));
     p.series.push_back(series("double reference", s.time_s, s.reference[a], kReference));
     p.series.push_back(series("fixed point", s.time_s, s.fixed[a], kFixed, true));
-    f.panels.push_back(p);
-  }
+  });
   return {"", "Roll, pitch and heading of " + run_title(r) + ": truth, double reference, fixed point", r.configuration,
           r.log, f};
 }
 
 FigureFile error_figure(const verify::RunResult& r) {
   const auto& s = r.series;
-  plot::LineFigure f = line_figure("Error against truth: " + run_title(r));
-  for (int a = 0; a < 3; ++a) {
-    plot::Panel p;
-    p.y_label = std::string(kAngles[a]) + " error (deg)";
-    p.symmetric_y = true;
+  auto f = angle_figure("Error against truth: " + run_title(r), " error (deg)", true, [&](plot::Panel& p, int a) {
     p.series.push_back(series("double reference", s.time_s, error_against(s.reference[a], s.truth[a]), kReference));
     p.series.push_back(series("fixed point", s.time_s, error_against(s.fixed[a], s.truth[a]), kFixed, true));
-    f.panels.push_back(p);
-  }
+  });
   return {"", "Estimate minus truth (wrapped) of " + run_title(r), r.configuration, r.log, f};
 }
 
@@ -89,16 +90,11 @@ std::string bound_text(double bound) {
 
 FigureFile difference_figure(const verify::RunResult& r, double bound) {
   const auto& s = r.series;
-  plot::LineFigure f = line_figure("Fixed minus double: " + run_title(r));
-  for (int a = 0; a < 3; ++a) {
-    plot::Panel p;
-    p.y_label = std::string(kAngles[a]) + " fixed - double (deg)";
-    p.symmetric_y = true;
+  auto f = angle_figure("Fixed minus double: " + run_title(r), " fixed - double (deg)", true, [&](plot::Panel& p, int a) {
     p.series.push_back(series("fixed - double", s.time_s, s.fixed_minus_double[a], kFixed));
     p.reference_lines.push_back({"+" + bound_text(bound) + " deg bound", bound, kBound});
     p.reference_lines.push_back({"-" + bound_text(bound) + " deg bound", -bound, kBound});
-    f.panels.push_back(p);
-  }
+  });
   return {"", "Fixed point minus double reference of " + run_title(r) + ", with the quantization bound",
           r.configuration, r.log, f};
 }
@@ -112,8 +108,8 @@ int priority(const verify::VerifyRun& v, const verify::RunResult& r, const std::
     warn = warn || c.verdict == verify::Verdict::warn;
   }
   if (fail) return 0;
-  for (const auto& l : v.logs)
-    if (l.name == r.log && (l.kind == "scenario" || l.kind == "edge") && has_truth(r.series)) return 1;
+  const verify::LogInfo* log = find_log_info(v, r.log);
+  if (log != nullptr && (log->kind == "scenario" || log->kind == "edge") && has_truth(r.series)) return 1;
   return warn ? 2 : 3;
 }
 
@@ -142,12 +138,7 @@ void add_run_figures(std::vector<FigureFile>& out, const verify::RunResult& r, c
 
 // Every configuration's fixed-point error against truth on one log, one panel per angle.
 void add_log_overview(std::vector<FigureFile>& out, const verify::VerifyRun& v, const std::string& log) {
-  plot::LineFigure f = line_figure("Error against truth, every estimator: " + log);
-  f.panels.resize(3);
-  for (int a = 0; a < 3; ++a) {
-    f.panels[a].y_label = std::string(kAngles[a]) + " error (deg)";
-    f.panels[a].symmetric_y = true;
-  }
+  auto f = angle_figure("Error against truth, every estimator: " + log, " error (deg)", true, [](plot::Panel&, int) {});
   std::size_t n = 0;
   for (const auto& r : v.runs) {
     if (r.log != log || !has_truth(r.series)) continue;
@@ -174,12 +165,15 @@ void add_headroom(std::vector<FigureFile>& out, const verify::VerifyRun& v, cons
   const auto selected = headroom_selection(merged_headroom(v, configuration), policy.headroom_tightest);
   if (selected.empty()) return;
   plot::BarFigure f;
-  f.title = "Q-format headroom: " + configuration + " (states and the " + std::to_string(policy.headroom_tightest) +
-            " tightest signals, over every log)";
+  std::size_t states = 0;
+  for (const auto& s : selected) states += s.is_state ? 1 : 0;
+  f.title = "Q-format headroom: " + configuration + " (" + std::to_string(states) + " states and the " +
+            std::to_string(selected.size() - states) + " tightest other signals, over every log)";
   f.x_label = "headroom (bits; 32 = never non-zero)";
   for (const auto& s : selected) {
     const double bits = std::isfinite(s.headroom_bits) ? s.headroom_bits : 32.0;
-    f.labels.push_back((s.is_state ? "[state] " : "") + s.name + " (IQ" + std::to_string(s.fraction_bits) + ")");
+    const bool named_state = s.name.rfind("state", 0) == 0;
+    f.labels.push_back((s.is_state && !named_state ? "[state] " : "") + s.name + " (IQ" + std::to_string(s.fraction_bits) + ")");
     f.values.push_back(bits);
     f.colors.push_back(headroom_color(bits));
   }

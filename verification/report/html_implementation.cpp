@@ -33,18 +33,6 @@ std::string headroom_details(const verify::VerifyRun& run, const verify::Configu
 
 }  // namespace
 
-const verify::LogInfo* find_log_info(const verify::VerifyRun& run, const std::string& name) {
-  for (const auto& l : run.logs)
-    if (l.name == name) return &l;
-  return nullptr;
-}
-
-const verify::ConfigurationInfo* find_configuration_info(const verify::VerifyRun& run, const std::string& name) {
-  for (const auto& c : run.configurations)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
 std::string preset_family(const verify::ConfigurationInfo* configuration) {
   if (configuration == nullptr) return "?";
   return configuration->floors_apply ? "tuned" : "paper";

@@ -8,6 +8,7 @@
 
 #include "backtoback/verify_result.hpp"
 #include "report/figures.hpp"
+#include "report/lookup.hpp"
 #include "report/provenance.hpp"
 
 namespace mpo::report {
@@ -33,9 +34,6 @@ std::string speed_section(const verify::VerifyRun& run);
 std::string figure_section(const std::vector<FigureFile>& figures);
 std::string provenance_section(const Provenance& provenance);
 
-// Shared lookups.
-const verify::LogInfo* find_log_info(const verify::VerifyRun& run, const std::string& name);
-const verify::ConfigurationInfo* find_configuration_info(const verify::VerifyRun& run, const std::string& name);
 // "paper" or "tuned" (tuned and BROAD presets are the ones the floors apply to).
 std::string preset_family(const verify::ConfigurationInfo* configuration);
 

@@ -1,5 +1,7 @@
 #include "report/verdicts.hpp"
 
+#include "report/lookup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,21 +38,9 @@ struct RunContext {
   }
 };
 
-const verify::ConfigurationInfo* find_configuration(const verify::VerifyRun& v, const std::string& name) {
-  for (const auto& c : v.configurations)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-const verify::LogInfo* find_log(const verify::VerifyRun& v, const std::string& name) {
-  for (const auto& l : v.logs)
-    if (l.name == name) return &l;
-  return nullptr;
-}
-
 bool floors_apply(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
-  const auto* config = find_configuration(v, r.configuration);
-  const auto* log = find_log(v, r.log);
+  const auto* config = find_configuration_info(v, r.configuration);
+  const auto* log = find_log_info(v, r.log);
   if (config == nullptr || log == nullptr || !config->floors_apply) return false;
   return std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), log->kind) != t.floor_log_kinds.end();
 }

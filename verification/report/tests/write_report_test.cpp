@@ -39,6 +39,8 @@ TEST_F(WriteReport, WritesIndexSummaryAndEveryReferencedFigure) {
     EXPECT_GT(fs::file_size(dir / (*it)[1].str()), 1000u) << (*it)[1];
   EXPECT_EQ(images, 16);  // 2 log overviews, 4 runs x (attitude, error, fixed - double), 2 headroom charts
   EXPECT_TRUE(test::leftovers(dir).empty());
+  // For looking at the fixture's report by eye: MPO_REPORT_TEST_KEEP=/some/new/folder.
+  if (const char* keep = std::getenv("MPO_REPORT_TEST_KEEP")) fs::copy(dir, keep, fs::copy_options::recursive);
 }
 
 TEST_F(WriteReport, ReplacesAnOldReport) {

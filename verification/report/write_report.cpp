@@ -68,6 +68,8 @@ void swap_in(const fs::path& fresh, const fs::path& dir) {
 void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Provenance& provenance,
                   const fs::path& dir, plot::Renderer& renderer, const FigurePolicy& policy) {
   const fs::path target = dir.has_filename() ? dir : dir.parent_path();  // "reports/x/" names "reports/x"
+  std::error_code ignored;  // reports/ is not committed: make it; if that fails, mkdtemp says why
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ignored);
   const fs::path fresh = make_sibling(target, ".tmp-");
   try {
     // mkdtemp makes the folder private; a report is for reading by others.
@@ -76,7 +78,6 @@ void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>
     write_contents(run, checks, provenance, fresh, renderer, policy);
     swap_in(fresh, target);
   } catch (const std::exception& e) {
-    std::error_code ignored;
     fs::remove_all(fresh, ignored);
     throw std::runtime_error(target.string() + ": report not written: " + e.what());
   }

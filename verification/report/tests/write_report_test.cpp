@@ -68,6 +68,12 @@ TEST_F(WriteReport, AFailedWriteLeavesTheOldReportIntact) {
   EXPECT_TRUE(test::leftovers(dir).empty());
 }
 
+TEST_F(WriteReport, CreatesMissingParentFolders) {
+  const fs::path nested = temp.path() / "reports" / "today";
+  test::write_fixture_report(nested, *renderer);
+  EXPECT_TRUE(fs::is_regular_file(nested / "index.html"));
+}
+
 TEST_F(WriteReport, AnUnwritableLocationThrowsNamingIt) {
   std::ofstream(temp.path() / "a_file") << "x";
   const fs::path inside_file = temp.path() / "a_file" / "report";

@@ -1,5 +1,7 @@
 # verification/: the harness and the `mpo` executable (DESIGN.md section 3).
+add_subdirectory(fingerprint)
 add_subdirectory(backtoback/edge)
+add_subdirectory(plot)
 file(GLOB_RECURSE MPO_VERIFICATION_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp")
 add_library(mpo_verification STATIC ${MPO_VERIFICATION_SOURCES})
 target_compile_options(mpo_verification PRIVATE ${MPO_HOST_WARNINGS})
@@ -82,3 +84,4 @@ if(TARGET mpo_generated)
   gtest_discover_tests(verification_trap_tests DISCOVERY_TIMEOUT 60)
 endif()
 add_subdirectory(cross)
+add_subdirectory(report)

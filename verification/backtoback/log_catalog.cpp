@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "backtoback/sha256.hpp"
+#include "fingerprint/sha256.hpp"
 #include "model/broad/broad_trial.hpp"
 #include "model/log/csv_log.hpp"
 #include "model/simulator/edge_scenarios.hpp"

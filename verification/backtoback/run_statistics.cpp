@@ -119,6 +119,12 @@ AttitudeSeries decimated_series(const QuantizedLog& q, const std::vector<Euler>&
       if (has_truth) s.truth[a].push_back(angle_of(truth, a) * kRadToDeg);
     }
   }
+  // An angle that wraps between two kept points (roll through 180 deg) would be drawn as a
+  // line across the whole axis: the later point becomes a gap instead.
+  for (int a = 0; a < 3; ++a)
+    for (std::vector<double>* series : {&s.truth[a], &s.reference[a], &s.fixed[a]})
+      for (std::size_t k = series->size(); k-- > 1;)
+        if (std::abs((*series)[k] - (*series)[k - 1]) > 180.0) (*series)[k] = nan;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <stdexcept>
 #include <iostream>
@@ -49,7 +50,8 @@ void execute(VerifyArgs& args) {
   if (args.shortened) args.options.max_seconds = args.short_seconds;
   // The thresholds first: a bad file is refused before minutes of work.
   const report::Thresholds thresholds =
-      report::load_thresholds(args.thresholds_file.empty() ? report::default_thresholds_file() : args.thresholds_file);
+      report::load_thresholds(args.thresholds_file.empty() ? report::default_thresholds_file()
+                                                           : std::filesystem::path(args.thresholds_file));
   std::function<void(const verify::Progress&)> progress;
   if (show_progress()) progress = print_progress;
   const verify::VerifyRun run = verify::run_verify(args.options, progress);

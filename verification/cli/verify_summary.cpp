@@ -96,12 +96,13 @@ void print_expectations_and_speed(const verify::VerifyRun& run, std::ostream& ou
 void print_broad(const verify::VerifyRun& run, std::ostream& out) {
   std::map<std::string, std::pair<double, int>> by_configuration;
   for (const auto& r : run.runs)
-    if (r.broad_fixed && std::isfinite(r.broad_fixed->total_rmse_deg)) {
+    if (const verify::LogInfo* l = log_of(run, r.log);
+        l && l->kind == "broad" && r.broad_fixed && std::isfinite(r.broad_fixed->total_rmse_deg)) {
       auto& [sum, n] = by_configuration[r.configuration];
       sum += r.broad_fixed->total_rmse_deg, ++n;
     }
   if (by_configuration.empty()) return;
-  out << "  BROAD total RMSE of the fixed-point code, mean over trials:";
+  out << "  BROAD total RMSE of the fixed-point code, mean over the BROAD trials:";
   for (const auto& [name, v] : by_configuration) out << " " << name << format(" %.2f deg", v.first / v.second);
   out << "\n";
 }

@@ -15,7 +15,6 @@
 #include "backtoback/configuration_catalog.hpp"
 #include "backtoback/log_catalog.hpp"
 #include "backtoback/run_statistics.hpp"
-#include "backtoback/sha256.hpp"
 #include "codegen/mathfn/math_data.hpp"
 #include "codegen/mathfn/quantize.hpp"
 #include "model/log/quantize.hpp"
@@ -187,14 +186,6 @@ TEST(LogCatalog, ShortenedLogsKeepTheirFirstSeconds) {
   EXPECT_EQ(l.info.samples, l.log.samples.size());
   EXPECT_EQ(l.info.sha256.size(), 64u);
   EXPECT_NE(load_log("ground", 50.0, 2.0).info.sha256, l.info.sha256);  // other samples, other fingerprint
-}
-
-// FIPS 180-2 appendix B.1 and B.2.
-TEST(Sha256, KnownAnswers) {
-  EXPECT_EQ(sha256_bytes("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_bytes("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_NE(message_of([] { sha256_file("/nonexistent/file"); }).find("/nonexistent/file"), std::string::npos);
 }
 
 }  // namespace

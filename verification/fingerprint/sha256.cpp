@@ -1,4 +1,4 @@
-#include "backtoback/sha256.hpp"
+#include "fingerprint/sha256.hpp"
 
 #include <openssl/evp.h>
 

@@ -87,6 +87,9 @@ struct Expectation {
   std::string name;            // "quat error below 1 deg within 10 s after the pitch loop"
   bool holds = false;
   std::string measured;        // "0.42 deg at 6.1 s"
+  // A bound on the error against truth (rather than finiteness or overflow): required of
+  // the tuned and BROAD configurations only, since the paper's presets barely correct.
+  bool accuracy = false;
 };
 
 // One configuration on one log.

@@ -75,12 +75,13 @@ json implementations_json(const verify::RunResult& r) {
 json run_json(const verify::RunResult& r) {
   json signals = json::array(), expectations = json::array();
   for (const auto& s : r.signals) signals.push_back(signal_json(s));
-  for (const auto& e : r.expectations) expectations.push_back({{"name", e.name}, {"holds", e.holds}, {"measured", e.measured}});
+  for (const auto& e : r.expectations) expectations.push_back({{"name", e.name}, {"holds", e.holds}, {"measured", e.measured}, {"accuracy", e.accuracy}});
   return {{"configuration", r.configuration}, {"log", r.log}, {"samples", r.samples}, {"bit_exact", r.bit_exact},
           {"first_mismatch_sample", r.first_mismatch_sample < 0 ? json(nullptr) : json(r.first_mismatch_sample)},
           {"mismatch_signal", r.mismatch_signal}, {"mismatch_message", r.mismatch_message},
           {"quantization", quantization_json(r)}, {"saturations", r.saturations},
-          {"unexpected_overflows", r.unexpected_overflows}, {"finite", r.finite}, {"signals", signals},
+          {"unexpected_overflows", r.unexpected_overflows}, {"finite", r.finite},
+          {"out_of_range_signals", r.out_of_range_signals}, {"signals", signals},
           {"paper_reference", paper_json(r.paper_reference)}, {"paper_fixed", paper_json(r.paper_fixed)},
           {"broad_reference", broad_json(r.broad_reference)}, {"broad_fixed", broad_json(r.broad_fixed)},
           {"spectral_radius", {{"min", number(r.spectral_radius_min)}, {"median", number(r.spectral_radius_median)},

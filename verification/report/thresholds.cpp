@@ -1,5 +1,6 @@
 #include "report/thresholds.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -86,10 +87,50 @@ std::vector<std::string> read_log_kinds(const Place& place, const toml::table& r
   return kinds;
 }
 
+std::vector<std::string> string_array(const Place& place, const toml::table& t, const std::string& key, const std::string& path) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr || !node->is_array() || node->as_array()->empty())
+    place.fail(node ? node : &t, path + "." + key, "must be a non-empty array of strings");
+  std::vector<std::string> out;
+  for (const toml::node& item : *node->as_array()) {
+    if (!item.is_string()) place.fail(&item, path + "." + key, "must be a non-empty array of strings");
+    out.push_back(item.as_string()->get());
+  }
+  return out;
+}
+
+std::string non_empty_string(const Place& place, const toml::table& t, const std::string& key, const std::string& path) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr || !node->is_string() || node->as_string()->get().empty())
+    place.fail(node ? node : &t, path + "." + key, "must be a non-empty string");
+  return node->as_string()->get();
+}
+
+// [[known_failures]] entries (optional).
+std::vector<KnownFailure> read_known_failures(const Place& place, const toml::table& root) {
+  std::vector<KnownFailure> out;
+  const toml::node* node = root.get("known_failures");
+  if (node == nullptr) return out;
+  if (!node->is_array_of_tables()) place.fail(node, "known_failures", "must be an array of tables ([[known_failures]])");
+  const std::set<std::string> checks = {"bit_exact", "finite", "quantization_max", "quantization_rms", "saturations",
+                                        "unexpected_overflows"};
+  for (const toml::node& item : *node->as_array()) {
+    const toml::table& t = *item.as_table();
+    const std::string path = "known_failures[" + std::to_string(out.size()) + "]";
+    only_keys(place, t, {"configuration", "logs", "checks", "reason"}, path);
+    KnownFailure k{non_empty_string(place, t, "configuration", path), string_array(place, t, "logs", path),
+                   string_array(place, t, "checks", path), non_empty_string(place, t, "reason", path)};
+    for (const std::string& c : k.checks)
+      if (checks.count(c) == 0) place.fail(t.get("checks"), path + ".checks", "unknown check '" + c + "'");
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
 Thresholds read_document(const Place& place, const toml::table& root) {
   only_keys(place, root,
             {"schema", "floors", "bit_exact", "finite", "expectations", "quantization_max_deg",
-             "quantization_rms_deg", "saturations", "unexpected_overflows", "accuracy"},
+             "quantization_rms_deg", "saturations", "unexpected_overflows", "accuracy", "known_failures"},
             "(top level)");
   const toml::node* schema = root.get("schema");
   if (schema == nullptr || schema->value<std::int64_t>() != std::int64_t{1})
@@ -108,6 +149,7 @@ Thresholds read_document(const Place& place, const toml::table& root) {
   only_keys(place, accuracy, {"broad_total_rmse_deg", "truth_rms_deg"}, "accuracy");
   t.broad_total_rmse_deg = read_warn_only(place, accuracy, "broad_total_rmse_deg");
   t.truth_rms_deg = read_warn_only(place, accuracy, "truth_rms_deg");
+  t.known_failures = read_known_failures(place, root);
   return t;
 }
 
@@ -130,6 +172,16 @@ Thresholds load_thresholds(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_thresholds(text.str(), file.string());
+}
+
+const KnownFailure* Thresholds::known_failure(const std::string& configuration, const std::string& log,
+                                              const std::string& check) const {
+  const auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  for (const KnownFailure& k : known_failures)
+    if (k.configuration == configuration && has(k.logs, log) && has(k.checks, check)) return &k;
+  return nullptr;
 }
 
 std::filesystem::path default_thresholds_file() {

@@ -16,12 +16,25 @@ struct Limit {
   double fail_above = std::numeric_limits<double>::infinity();
 };
 
+// A check that is known to fail on named logs of one configuration, with the reason: it is
+// reported as a warning naming the reason (never hidden), and a listed check that passes
+// warns too, so that a fixed failure gets its entry removed.
+struct KnownFailure {
+  std::string configuration;
+  std::vector<std::string> logs;    // log names
+  std::vector<std::string> checks;  // check names: "saturations", "quantization_max", ...
+  std::string reason;
+};
+
 struct Thresholds {
   std::string source;                 // the file read, for the provenance
   std::vector<std::string> floor_log_kinds;  // where floors_apply configurations must meet the floors
   bool bit_exact_required = true, finite_required = true, expectations_required = true;
   Limit quantization_max_deg, quantization_rms_deg, saturations, unexpected_overflows;
   Limit broad_total_rmse_deg, truth_rms_deg;  // warn only: fail_above stays infinite
+  std::vector<KnownFailure> known_failures;
+  // The known failure covering (configuration, log, check), or null.
+  const KnownFailure* known_failure(const std::string& configuration, const std::string& log, const std::string& check) const;
 };
 
 // "<file>:<line>: key '<key>': <what>", so a reader finds the offending line.

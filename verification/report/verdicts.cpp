@@ -23,6 +23,7 @@ std::string number(double value) {
 struct RunContext {
   const verify::RunResult& run;
   bool floors;  // the floors fail here (otherwise they only warn)
+  bool tuned;   // a configuration with floors (tuned, BROAD): its accuracy expectations are required
   std::vector<Check>& out;
 
   void add(const std::string& name, Verdict verdict, double value, const Limit& limit, std::string detail) const {
@@ -86,7 +87,11 @@ void run_checks(const RunContext& c, const Thresholds& t) {
             std::to_string(r.saturations) + " saturations" + floors_note);
   c.numeric("unexpected_overflows", r.unexpected_overflows, t.unexpected_overflows, false,
             std::to_string(r.unexpected_overflows) + " unexpected overflows");
-  for (const auto& e : r.expectations) c.boolean("expectation: " + e.name, e.holds, t.expectations_required, e.measured);
+  for (const auto& e : r.expectations) {
+    const bool required = t.expectations_required && (!e.accuracy || c.tuned);
+    c.boolean("expectation: " + e.name, e.holds, required,
+              e.measured + (required || e.holds ? "" : " (a paper preset: accuracy warns only)"));
+  }
   accuracy(c, t);
 }
 
@@ -99,9 +104,32 @@ Verdict judge(double value, const Limit& limit, bool warn_only) {
   return Verdict::pass;
 }
 
+namespace {
+
+// A known failure (thresholds.toml) warns with its reason; one that passes warns too.
+void apply_known_failures(std::vector<Check>& checks, const Thresholds& t) {
+  for (Check& c : checks) {
+    const KnownFailure* k = t.known_failure(c.configuration, c.log, c.name);
+    if (!k) continue;
+    if (c.verdict == Verdict::fail) {
+      c.verdict = Verdict::warn;
+      c.detail = "known failure (" + k->reason + "): " + c.detail;
+    } else if (c.verdict == Verdict::pass) {
+      c.verdict = Verdict::warn;
+      c.detail = "listed as a known failure in " + t.source + " but holds: remove it there; " + c.detail;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Thresholds& thresholds) {
   std::vector<Check> checks;
-  for (const auto& r : run.runs) run_checks(RunContext{r, floors_apply(run, r, thresholds), checks}, thresholds);
+  for (const auto& r : run.runs) {
+    const verify::ConfigurationInfo* config = find_configuration_info(run, r.configuration);
+    run_checks(RunContext{r, floors_apply(run, r, thresholds), config && config->floors_apply, checks}, thresholds);
+  }
+  apply_known_failures(checks, thresholds);
   return checks;
 }
 

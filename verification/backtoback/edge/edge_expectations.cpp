@@ -94,7 +94,7 @@ Expectation max_below(const std::string& what, const ErrorSeries& s, const std::
   const auto [value, at] = worst(s, v, from, to);
   const std::string measured = at < 0 ? format("no samples in [%.2f, %.2f) s", from, to)
                                       : format("max %.2f deg at %.2f s", value, at);
-  return {what + " below " + format("%g", bound) + " deg", value <= bound, measured};
+  return {what + " below " + format("%g", bound) + " deg", value <= bound, measured, true};
 }
 
 // Below `bound` from at most `within` s after `from` to the end of the log (and the log
@@ -112,7 +112,8 @@ Expectation recovers(const std::string& what, const ErrorSeries& s, const std::v
   const bool holds = !std::isnan(after_max) && recovered_after <= within && s.end - from >= within;
   return {what + " below " + format("%g", bound) + " deg within " + format("%g", within) + " s and stays below",
           holds, format("below from %.2f s after (max after %.2f deg, %.1f s of log after)", recovered_after, after_max,
-                        s.end - from)};
+                        s.end - from),
+          true};
 }
 
 struct Context {

@@ -72,5 +72,72 @@ TEST(EvaluateChecks, FailedExpectationAndUnexpectedOverflowFail) {
   EXPECT_EQ(failing[1], "expectation: finite through pitch 90 [mpo_quat_test_tuned / uav]: NaN at 3.2 s");
 }
 
+// A known failure warns naming its reason; a listed check that holds warns too, so that
+// the entry is removed once fixed; anything not listed still fails.
+TEST(EvaluateChecks, KnownFailuresWarnWithTheirReasonAndStaleOnesAreFlagged) {
+  auto run = test::make_fixture();
+  Thresholds t = load_thresholds(default_thresholds_file());
+  t.known_failures = {{"mpo_quat_test_tuned", {"02_undisturbed_slow_rotation_B"}, {"quantization_max"}, "a reason"},
+                      {"mpo_quat_test_tuned", {"uav"}, {"saturations"}, "fixed long ago"}};
+  const auto checks = evaluate_checks(run, t);
+  int seen = 0;
+  for (const auto& c : checks) {
+    if (c.configuration != "mpo_quat_test_tuned") continue;
+    if (c.name == "quantization_max" && c.log == "02_undisturbed_slow_rotation_B") {
+      EXPECT_EQ(c.verdict, Verdict::warn);
+      EXPECT_NE(c.detail.find("known failure (a reason)"), std::string::npos) << c.detail;
+      ++seen;
+    }
+    if (c.name == "saturations" && c.log == "uav") {
+      EXPECT_EQ(c.verdict, Verdict::warn);
+      EXPECT_NE(c.detail.find("but holds: remove it"), std::string::npos) << c.detail;
+      ++seen;
+    }
+  }
+  EXPECT_EQ(seen, 2);
+  const auto failing = failing_checks(checks);
+  ASSERT_EQ(failing.size(), 1u);  // the mismatch, which no entry covers
+  EXPECT_EQ(failing[0].rfind("bit_exact [ekf_euler_test / uav]", 0), 0u);
+}
+
+TEST(Thresholds, KnownFailuresAreCheckedKeyByKey) {
+  const std::string base = "schema = 1\n[floors]\nlog_kinds = [\"scenario\"]\n[bit_exact]\nrequired = true\n[finite]\nrequired = true\n"
+                           "[expectations]\nrequired = true\n[quantization_max_deg]\nwarn_above = 0.005\nfail_above = 0.01\n"
+                           "[quantization_rms_deg]\nwarn_above = 0.001\nfail_above = 0.002\n[saturations]\nwarn_above = 0\nfail_above = 0\n"
+                           "[unexpected_overflows]\nwarn_above = 0\nfail_above = 0\n[accuracy.broad_total_rmse_deg]\nwarn_above = 10\n"
+                           "[accuracy.truth_rms_deg]\nwarn_above = 5\n";
+  EXPECT_TRUE(parse_thresholds(base, "t.toml").known_failures.empty());
+  const std::string entry = "[[known_failures]]\nconfiguration = \"c\"\nlogs = [\"l\"]\nchecks = [\"saturations\"]\nreason = \"r\"\n";
+  EXPECT_EQ(parse_thresholds(base + entry, "t.toml").known_failures.size(), 1u);
+  for (const auto& [bad, key] : std::vector<std::pair<std::string, std::string>>{
+           {"[[known_failures]]\nconfiguration = \"c\"\nlogs = [\"l\"]\nchecks = [\"speed\"]\nreason = \"r\"\n", "checks"},
+           {"[[known_failures]]\nconfiguration = \"c\"\nlogs = []\nchecks = [\"saturations\"]\nreason = \"r\"\n", "logs"},
+           {"[[known_failures]]\nconfiguration = \"c\"\nlogs = [\"l\"]\nchecks = [\"saturations\"]\n", "reason"}}) {
+    try {
+      parse_thresholds(base + bad, "t.toml");
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const ThresholdsError& e) {
+      EXPECT_NE(std::string(e.what()).find("known_failures[0]." + key), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("t.toml:", 0), 0u) << e.what();
+    }
+  }
+}
+
+// The paper's presets barely correct: their bounds on the error against truth warn, while
+// finiteness stays required; a tuned configuration fails either.
+TEST(EvaluateChecks, AccuracyExpectationsAreRequiredOfTunedConfigurationsOnly) {
+  auto run = test::make_fixture();
+  const Thresholds t = load_thresholds(default_thresholds_file());
+  const std::vector<verify::Expectation> failed = {{"finite", false, "NaN", false}, {"error below 2 deg", false, "9 deg", true}};
+  for (auto& r : run.runs) r.expectations = failed;
+  const auto checks = evaluate_checks(run, t);
+  for (const auto& c : checks) {
+    if (c.name.rfind("expectation: ", 0) != 0) continue;
+    const bool tuned = c.configuration == "mpo_quat_test_tuned";
+    const Verdict want = c.name == "expectation: finite" || tuned ? Verdict::fail : Verdict::warn;
+    EXPECT_EQ(c.verdict, want) << c.name << " on " << c.configuration;
+  }
+}
+
 }  // namespace
 }  // namespace mpo::report

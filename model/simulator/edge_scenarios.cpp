@@ -26,7 +26,6 @@ const Vec3 kAxes[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
 
 // edge_pitch_loop: a full loop about body y, at rest before and after.
 constexpr double kLoopStart = 20.0, kLoopDuration = 12.0, kLoopLength = 80.0;
-constexpr double kLoopHeadingDeg = 30.0;
 // edge_full_scale_rate: per axis, +720 deg then back, peaking at 97 % of the range (so the
 // 0.3 % scale, 0.1 % FS nonlinearity and 0.1 deg/s bias stay inside it, README.md).
 constexpr double kFullScaleFraction = 0.97, kLegAngleDeg = 720.0;
@@ -102,7 +101,7 @@ Trajectory body_axis_rotations(const Quat& q0, const SmoothProfile (&angle)[3]) 
 Log pitch_loop(double rate, uint64_t seed) {
   SmoothProfile angle[3];
   angle[1].transition(kLoopStart, kLoopDuration, 2.0 * kPi);
-  const Quat q0 = quat_from_euler(Euler{0.0, 0.0, kLoopHeadingDeg * kDegToRad});
+  const Quat q0 = quat_from_euler(Euler{0.0, 0.0, kRestHeadingDeg * kDegToRad});
   ScenarioOptions o = base_options("static", rate, seed, kLoopLength);
   // The accelerometer's bias instability (0.05 m/s^2) off as well: its 3-sigma tilt and the
   // heading it drags along reach 1.4 deg, and issue 4 asks for 1 deg after the loop.

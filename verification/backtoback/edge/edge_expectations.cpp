@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -71,6 +71,7 @@ ErrorSeries error_series(const EdgeTrace& t) {
   return s;
 }
 
+// printf of up to three numbers into a string (the measured text of an expectation).
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, pattern, a, b, c);

@@ -76,7 +76,8 @@ void impose_error(EdgeRun& run, double from, double to, const Vec3& error_rotati
 
 const Vec3 kAboutNavZ = Vec3::UnitZ(), kAboutNavX = Vec3::UnitX();
 
-// A doctoring that must make the expectation whose name contains `part` fail.
+// A doctoring that must make the expectation whose name contains `part` fail; the imposed
+// errors exceed the committed thresholds (edge_expectations.toml), so raising one needs them raised.
 struct Doctoring {
   std::string scenario;  // empty: every scenario
   std::string form;      // empty: both forms
@@ -96,21 +97,21 @@ const std::vector<Doctoring>& doctorings() {
       {"edge_pitch_loop", "", "after the loop", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end, log_end(r), 5.0 * kAboutNavZ); }},
       // Recovers, but late: 3 deg until 41 s after the loop (beyond both forms' windows).
       {"edge_pitch_loop", "", "after the loop", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end, w.end + 41.0, 3.0 * kAboutNavX); }},
-      {"edge_pitch_loop", "euler", "throughout", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.end, 100.0 * kAboutNavZ); }},
+      {"edge_pitch_loop", "euler", "throughout", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.end, 150.0 * kAboutNavZ); }},
       {"edge_full_scale_rate", "", "gyro count saturates", [](EdgeRun& r, const EdgeWindow&) { r.quantized.saturations.gyro[1] = 1; }},
       {"edge_full_scale_rate", "quat", "throughout", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.start + 1.0, 8.0 * kAboutNavX); }},
-      {"edge_full_scale_rate", "euler", "throughout", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.start + 1.0, 95.0 * kAboutNavX); }},
+      {"edge_full_scale_rate", "euler", "throughout", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.start + 1.0, 150.0 * kAboutNavX); }},
       {"edge_full_scale_rate", "", "after the last leg", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end, log_end(r), 3.0 * kAboutNavZ); }},
       {"edge_sensor_saturation", "", "counts saturate", [](EdgeRun& r, const EdgeWindow&) { r.quantized.saturations.gyro[2] = 0; }},
       {"edge_sensor_saturation", "", "counts saturate", [](EdgeRun& r, const EdgeWindow&) { r.quantized.saturations = SaturationCounts{}; }},
       {"edge_sensor_saturation", "", "after the spin", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end, log_end(r), 10.0 * kAboutNavZ); }},
       {"edge_gps_loss", "", "heading error during", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start + 30.0, w.start + 31.0, 12.0 * kAboutNavZ); }},
       {"edge_gps_loss", "", "inclination error during", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 6.0 * kAboutNavX); }},
-      {"edge_standstill", "", "at rest", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 2.0 * kAboutNavX); }},
+      {"edge_standstill", "", "at rest", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 3.0 * kAboutNavX); }},
       {"edge_magnetic_disturbance", "", "heading error during", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.start, w.end, 55.0 * kAboutNavZ); }},
       {"edge_magnetic_disturbance", "", "after the disturbance", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end, log_end(r), 45.0 * kAboutNavZ); }},
-      {"edge_zero_accel", "", "reads zero", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 4.0 * kAboutNavX); }},
-      {"edge_zero_mag", "", "reads zero", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 4.0 * kAboutNavZ); }},
+      {"edge_zero_accel", "", "reads zero", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 5.0 * kAboutNavX); }},
+      {"edge_zero_mag", "", "reads zero", [](EdgeRun& r, const EdgeWindow& w) { impose_error(r, w.end - 1.0, w.end, 5.0 * kAboutNavZ); }},
   };
   return all;
 }

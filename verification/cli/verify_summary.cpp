@@ -65,20 +65,27 @@ void print_quantization(const verify::VerifyRun& run, const report::Thresholds& 
   double worst_max[3] = {0, 0, 0}, worst_rms[3] = {0, 0, 0};
   std::string where_max[3];
   std::uint64_t floor_saturations = 0, other_saturations = 0;
+  std::size_t known = 0;
   for (const auto& r : run.runs) {
     const bool floors = floors_apply(run, r, t);
     (floors ? floor_saturations : other_saturations) += r.saturations;
     if (!floors) continue;
+    if (t.known_failure(r.configuration, r.log, "quantization_max") || t.known_failure(r.configuration, r.log, "saturations")) {
+      ++known;
+      continue;
+    }
     for (int a = 0; a < 3; ++a) {
       if (r.angle[a].max_abs_deg > worst_max[a]) worst_max[a] = r.angle[a].max_abs_deg, where_max[a] = r.configuration + " on " + r.log;
       worst_rms[a] = std::max(worst_rms[a], r.angle[a].rms_deg);
     }
   }
-  out << "  fixed - double, worst over the runs with floors (tuned and BROAD configurations on field tests and BROAD):\n";
+  out << "  fixed - double, worst over the runs with floors (tuned and BROAD configurations on field tests and BROAD";
+  out << (known ? ", " + std::to_string(known) + " runs with known failures left out" : std::string()) << "):\n";
   for (int a = 0; a < 3; ++a)
     out << "    " << angles[a] << format(": max %.2e deg", worst_max[a]) << format(", RMS %.2e deg", worst_rms[a])
         << (where_max[a].empty() ? "" : " (max: " + where_max[a] + ")") << "\n";
-  out << "  saturations: " << floor_saturations << " on the runs with floors, " << other_saturations << " elsewhere\n";
+  out << "  saturations: " << floor_saturations << " on the runs with floors (known failures included), " << other_saturations
+      << " elsewhere (paper presets, edge scenarios)\n";
 }
 
 void print_expectations_and_speed(const verify::VerifyRun& run, std::ostream& out) {
@@ -122,6 +129,9 @@ std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, cons
   out << "  checks: " << counts[verify::Verdict::pass] << " pass, " << counts[verify::Verdict::warn] << " warn, "
       << counts[verify::Verdict::fail] << " fail: " << report::verdict_name(report::overall_verdict(checks)) << "\n";
   for (std::size_t i = 0; i < failing.size() && i < 10; ++i) out << "    FAIL " << failing[i] << "\n";
+  std::size_t known = 0;
+  for (const auto& c : checks) known += c.detail.rfind("known failure (", 0) == 0 ? 1 : 0;
+  if (known > 0) out << "    " << known << " warnings are known failures listed in " << thresholds.source << "\n";
   if (failing.size() > 10) out << "    ... and " << failing.size() - 10 << " more (see the report)\n";
   if (!report_dir.empty()) {
     std::unique_ptr<plot::Renderer> renderer = plot::make_renderer();

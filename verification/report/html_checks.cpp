@@ -69,6 +69,13 @@ std::string verdict_section(const verify::VerifyRun& run, const std::vector<veri
     for (const auto& line : failing) body += "<li>" + escape_html(line) + "</li>";
     body += "</ul>\n";
   }
+  std::string known;
+  for (const auto& c : checks)
+    if (c.detail.rfind("known failure (", 0) == 0 || c.detail.rfind("listed as a known failure", 0) == 0)
+      known += "<li>" + escape_html(c.name + " [" + c.configuration + " / " + c.log + "]: " + c.detail) + "</li>";
+  if (!known.empty())
+    body += "<p>Known failures (thresholds.toml <code>[[known_failures]]</code>; reported as warnings, not fixed):</p>"
+            "<ul class=\"failing\">" + known + "</ul>\n";
   body += counts_table(checks) + run_matrix(run, checks);
   body += check_list(checks, verify::Verdict::fail);
   const std::string warnings = check_list(checks, verify::Verdict::warn);

@@ -19,7 +19,9 @@ set(MPO_HOST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 # UBSan, every finding fatal. Built in its own folder by .ci/sanitize.sh.
 option(MPO_SANITIZE "Build with -fsanitize=undefined,address" OFF)
 if(MPO_SANITIZE)
-  add_compile_options(-fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1 after the build type's flags: it wins, and compiles the large generated steps under
+  # ASan far faster than -O2 -g while still running the logs at a usable speed.
+  add_compile_options(-fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
   add_link_options(-fsanitize=undefined,address)
 endif()
 

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build="${1:-build-sanitize}"
 mkdir -p "$build"
-cmake -S . -B "$build" -DMPO_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
+cmake -S . -B "$build" -DMPO_SANITIZE=ON -DCMAKE_BUILD_TYPE=Release > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target mpo
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=0:detect_leaks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

@@ -1,5 +1,6 @@
 # verification/: the harness and the `mpo` executable (DESIGN.md section 3).
 add_subdirectory(fingerprint)
+add_subdirectory(testing)
 add_subdirectory(backtoback/edge)
 add_subdirectory(plot)
 file(GLOB_RECURSE MPO_VERIFICATION_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp")
@@ -36,7 +37,7 @@ if(MPO_CLI_TESTS)
   target_compile_options(verification_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_compile_definitions(verification_tests PRIVATE MPO_EXE="$<TARGET_FILE:mpo>" MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MPO_BROAD_DIR="${MPO_BROAD_DIR}")
-  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen GTest::gtest_main)
+  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen mpo_test_support GTest::gtest_main)
   target_compile_definitions(verification_tests PRIVATE MPO_MATHFN_DATA_DIR="${PROJECT_SOURCE_DIR}/codegen/mathfn/data")
   if(TARGET mpo_generated)
     target_link_libraries(verification_tests PRIVATE mpo_backtoback)

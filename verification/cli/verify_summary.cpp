@@ -7,6 +7,7 @@
 #include <map>
 
 #include "plot/renderer.hpp"
+#include "report/lookup.hpp"
 #include "report/provenance.hpp"
 #include "report/thresholds.hpp"
 #include "report/verdicts.hpp"
@@ -20,27 +21,6 @@ std::string format(const char* f, double v) {
   char b[96];
   std::snprintf(b, sizeof b, f, v);
   return b;
-}
-
-const verify::ConfigurationInfo* info_of(const verify::VerifyRun& run, const std::string& name) {
-  for (const auto& c : run.configurations)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-const verify::LogInfo* log_of(const verify::VerifyRun& run, const std::string& name) {
-  for (const auto& l : run.logs)
-    if (l.name == name) return &l;
-  return nullptr;
-}
-
-// Runs where issue 4's floors apply: a tuned or BROAD configuration on a field test or a
-// BROAD trial (the thresholds file's floor log kinds).
-bool floors_apply(const verify::VerifyRun& run, const verify::RunResult& r, const report::Thresholds& t) {
-  const verify::ConfigurationInfo* c = info_of(run, r.configuration);
-  const verify::LogInfo* l = log_of(run, r.log);
-  return c && l && c->floors_apply &&
-         std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), l->kind) != t.floor_log_kinds.end();
 }
 
 double median(std::vector<double> v) {
@@ -67,7 +47,7 @@ void print_quantization(const verify::VerifyRun& run, const report::Thresholds& 
   std::uint64_t floor_saturations = 0, other_saturations = 0;
   std::size_t known = 0;
   for (const auto& r : run.runs) {
-    const bool floors = floors_apply(run, r, t);
+    const bool floors = report::floors_apply(run, r, t);
     (floors ? floor_saturations : other_saturations) += r.saturations;
     if (!floors) continue;
     if (t.known_failure(r.configuration, r.log, "quantization_max") || t.known_failure(r.configuration, r.log, "saturations")) {
@@ -103,7 +83,7 @@ void print_expectations_and_speed(const verify::VerifyRun& run, std::ostream& ou
 void print_broad(const verify::VerifyRun& run, std::ostream& out) {
   std::map<std::string, std::pair<double, int>> by_configuration;
   for (const auto& r : run.runs)
-    if (const verify::LogInfo* l = log_of(run, r.log);
+    if (const verify::LogInfo* l = report::find_log_info(run, r.log);
         l && l->kind == "broad" && r.broad_fixed && std::isfinite(r.broad_fixed->total_rmse_deg)) {
       auto& [sum, n] = by_configuration[r.configuration];
       sum += r.broad_fixed->total_rmse_deg, ++n;

@@ -42,5 +42,5 @@ endif()
 
 add_executable(plot_tests tests/plot_test.cpp tests/plot_test_support.cpp)
 target_compile_options(plot_tests PRIVATE ${MPO_HOST_WARNINGS})
-target_link_libraries(plot_tests PRIVATE mpo_plot PNG::PNG GTest::gtest_main)
+target_link_libraries(plot_tests PRIVATE mpo_plot mpo_test_support PNG::PNG GTest::gtest_main)
 gtest_discover_tests(plot_tests DISCOVERY_TIMEOUT 60)

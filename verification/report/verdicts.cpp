@@ -39,13 +39,6 @@ struct RunContext {
   }
 };
 
-bool floors_apply(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
-  const auto* config = find_configuration_info(v, r.configuration);
-  const auto* log = find_log_info(v, r.log);
-  if (config == nullptr || log == nullptr || !config->floors_apply) return false;
-  return std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), log->kind) != t.floor_log_kinds.end();
-}
-
 // The worst angle of a quantization measure and a detail naming every angle.
 void quantization(const RunContext& c, const std::string& name, double verify::DifferenceStats::*member,
                   const Limit& limit) {
@@ -96,6 +89,13 @@ void run_checks(const RunContext& c, const Thresholds& t) {
 }
 
 }  // namespace
+
+bool floors_apply(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
+  const auto* config = find_configuration_info(v, r.configuration);
+  const auto* log = find_log_info(v, r.log);
+  if (config == nullptr || log == nullptr || !config->floors_apply) return false;
+  return std::find(t.floor_log_kinds.begin(), t.floor_log_kinds.end(), log->kind) != t.floor_log_kinds.end();
+}
 
 Verdict judge(double value, const Limit& limit, bool warn_only) {
   if (std::isnan(value)) return warn_only ? Verdict::warn : Verdict::fail;

@@ -18,6 +18,10 @@ using verify::Verdict;
 // warn-only accuracy checks (broad_total_rmse, truth_rms) where truth exists.
 std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Thresholds& thresholds);
 
+// Issue 4's floors fail this run (a tuned or BROAD configuration on a log of one of the
+// thresholds' floor log kinds); elsewhere they only warn.
+bool floors_apply(const verify::VerifyRun& run, const verify::RunResult& r, const Thresholds& t);
+
 // Fail if any check fails, else warn if any warns, else pass (also for no checks).
 Verdict overall_verdict(const std::vector<Check>& checks);
 

@@ -21,14 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path make_unique_dir(const std::string& prefix) {
-  std::string pattern = (fs::temp_directory_path() / (prefix + "XXXXXX")).string();
-  std::vector<char> buffer(pattern.begin(), pattern.end());
-  buffer.push_back('\0');
-  if (mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
-  return fs::path(buffer.data());
-}
-
 // The child: stdin from /dev/null, stdout and stderr into the capture files, then exec.
 // Only async-signal-safe calls between fork and exec.
 [[noreturn]] void exec_child(const char* cwd, const char* out_path, const char* err_path, char* const argv[]) {
@@ -100,20 +92,6 @@ CliRun run_mpo(const std::vector<std::string>& args, const fs::path& cwd, double
   return run;
 }
 
-TempDir::TempDir() : path_(make_unique_dir("mpo_cli_test_")) {}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

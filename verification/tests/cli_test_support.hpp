@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "testing/temp_dir.hpp"
+
 namespace mpo::clitest {
 
 // What one run of `mpo` did. A crash (a signal such as SIGSEGV or SIGABRT) is kept apart
@@ -25,22 +27,9 @@ struct CliRun {
 CliRun run_mpo(const std::vector<std::string>& args, const std::filesystem::path& cwd = {},
                double timeout_s = 300.0);
 
-// A fresh, empty folder under the test temporary directory, removed with everything in it
-// when the object goes out of scope.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+using ::mpo::testing::read_text;
+using ::mpo::testing::TempDir;
 
- private:
-  std::filesystem::path path_;
-};
-
-std::string read_text(const std::filesystem::path& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 // File names (not paths) in `dir`, sorted; empty when `dir` does not exist.
 std::vector<std::string> list_names(const std::filesystem::path& dir);

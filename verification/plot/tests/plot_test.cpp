@@ -317,24 +317,24 @@ TEST_P(PlotBackEnd, BarsReachTheirValues) {
 TEST_P(PlotBackEnd, PngRoundTripAndBadPath) {
   const LineFigure f = one_panel(sine_series(red, "sine"));
   test::TempDir dir;
-  const auto png = dir.path / "figure.png";
+  const auto png = dir.path() / "figure.png";
   write_png(f, renderer(), png);
   const Image back = test::read_png(png);
   const Image direct = render(f, renderer());
   EXPECT_EQ(back.width, direct.width);
   EXPECT_EQ(back.height, direct.height);
   EXPECT_TRUE(back.rgba == direct.rgba);
-  EXPECT_FALSE(std::filesystem::exists(dir.path / "figure.png.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "figure.png.tmp"));
 
-  const auto bad = dir.path / "missing_folder" / "figure.png";
+  const auto bad = dir.path() / "missing_folder" / "figure.png";
   try {
     write_png(f, renderer(), bad);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(std::filesystem::exists(dir.path / "missing_folder"));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path), {}), 1);  // only figure.png
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "missing_folder"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1);  // only figure.png
 }
 
 INSTANTIATE_TEST_SUITE_P(BackEnds, PlotBackEnd, ::testing::Values("osmesa", "egl"),

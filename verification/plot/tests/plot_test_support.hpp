@@ -2,6 +2,8 @@
 // never compare exact pixels.
 #pragma once
 
+#include "testing/temp_dir.hpp"
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -27,11 +29,6 @@ Image read_png(const std::filesystem::path& png);
 // missing back end fails the test instead.
 std::unique_ptr<Renderer> renderer_or_skip(const std::string& back_end, std::string& why);
 
-// A scratch folder removed by the destructor.
-struct TempDir {
-  TempDir();
-  ~TempDir();
-  std::filesystem::path path;
-};
+using ::mpo::testing::TempDir;
 
 }  // namespace mpo::plot::test

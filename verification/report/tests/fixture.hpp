@@ -9,24 +9,13 @@
 #include <string>
 
 #include "backtoback/verify_result.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace mpo::report::test {
 
 verify::VerifyRun make_fixture();
 
-// A fresh folder under the system temp folder, removed with everything in it.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string read_text(const std::filesystem::path& file);
+using ::mpo::testing::read_text;
+using ::mpo::testing::TempDir;
 
 }  // namespace mpo::report::test

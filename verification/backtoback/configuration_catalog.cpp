@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <stdexcept>
 
 #include "codegen/config/config_hash.hpp"
@@ -30,11 +29,14 @@ std::string generated_config_hash(const CatalogPaths& paths, const std::string& 
   const fs::path header = fs::path(paths.generated_dir) / name / (name + ".hpp");
   std::ifstream in(header);
   if (!in) throw std::runtime_error(header.string() + ": cannot read the generated header of configuration '" + name + "'");
-  const std::regex line(R"(^ \* configuration hash:\s+([0-9a-f]{16}))");
+  const std::string key = " * configuration hash:";
   std::string text;
-  std::smatch m;
-  while (std::getline(in, text))
-    if (std::regex_search(text, m, line)) return m[1];
+  while (std::getline(in, text)) {
+    if (text.compare(0, key.size(), key) != 0) continue;
+    const std::size_t start = text.find_first_not_of(' ', key.size());
+    const std::string hash = start == std::string::npos ? "" : text.substr(start, 16);
+    if (hash.size() == 16 && hash.find_first_not_of("0123456789abcdef") == std::string::npos) return hash;
+  }
   throw std::runtime_error(header.string() + ": no 'configuration hash:' line (expected the header `mpo generate` writes)");
 }
 
@@ -85,6 +87,8 @@ ConfigurationInfo describe(const PreparedConfiguration& p, const CatalogPaths& p
   info.f28335_budget_share = info.f28335_cycles * p.config.sample_rate_hz / kCpuHz;
   info.state_words32 = static_cast<int>(p.step.state_names.size());
   info.counter_words16 = p.formats.step.saturation_counters + 1;  // and the unexpected-overflow counter
+  for (const GeneratedStep& g : generated_steps())
+    if (g.name == p.config.name) info.host_state_bytes = g.state_bytes;
   return info;
 }
 

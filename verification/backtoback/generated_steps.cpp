@@ -19,6 +19,7 @@ GeneratedStep make_step(const char* name, void (*init)(State*, const Inputs*), v
   auto state = std::make_shared<State>();
   GeneratedStep g;
   g.name = name;
+  g.state_bytes = sizeof(State);
   g.attitude_q.assign(attitude_q, attitude_q + sizeof(Outputs::attitude) / sizeof(Outputs::attitude[0]));
   g.init = [state, init](const SensorCounts& c) {
     const Inputs in = generated_inputs_of<Inputs>(c);

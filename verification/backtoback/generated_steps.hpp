@@ -4,6 +4,7 @@
 // links (plain, or with MPO_FIXED_TRAP) is the one these wrap.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -20,6 +21,7 @@ struct GeneratedStep {
   std::function<std::vector<int32_t>()> state_words;
   std::function<std::vector<uint16_t>()> counters;  // per saturating signal, then unexpected
   std::vector<int> attitude_q;  // fractional bits of the output attitude words (3: Euler form)
+  std::size_t state_bytes = 0;  // sizeof(State) in this build
 };
 
 // Every configuration in generated/, in the order of generated_configurations.inc. Each

@@ -37,7 +37,7 @@ struct ConfigurationInfo {
   int state_words32 = 0;       // int32 words of State (counters excluded)
   int counter_words16 = 0;     // uint16 saturation counters in State
   int constant_words32 = 0;    // int32 constants in the step (tables included)
-  std::size_t host_text_bytes = 0;  // host object code of step+init (x86-64, informative)
+  std::size_t host_state_bytes = 0;  // sizeof(State) of the generated code built for the host
 };
 
 // One input log.

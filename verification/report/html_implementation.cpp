@@ -62,12 +62,12 @@ std::string cost_section(const verify::VerifyRun& run) {
     cost.push_back({Cell(c.name), Cell(fmt(c.sample_rate_hz)), Cell(std::to_string(c.operations_total)), Cell(ops),
                     Cell(fmt(c.f28335_cycles, 6)), Cell(fmt(100 * c.f28335_budget_share, 3), c.f28335_budget_share > 1 ? "fail" : "")});
     memory.push_back({Cell(c.name), Cell(std::to_string(c.state_words32)), Cell(std::to_string(c.counter_words16)),
-                      Cell(std::to_string(c.constant_words32)), Cell(std::to_string(c.host_text_bytes))});
+                      Cell(std::to_string(c.constant_words32)), Cell(std::to_string(c.host_state_bytes))});
   }
   return html_section("cost", "Operation counts, F28335 cycle estimate, memory footprint",
                       html_table({"configuration", "rate (Hz)", "operations", "by kind", "F28335 cycles/step", "share of period (%)"}, cost) +
                           html_table({"configuration", "State int32 words", "saturation counters (uint16)",
-                                      "constants int32 words", "host code step+init (bytes, x86-64)"},
+                                      "constants int32 words", "sizeof(State) on the host (bytes)"},
                                      memory));
 }
 

@@ -23,7 +23,7 @@ json configuration_json(const verify::ConfigurationInfo& c) {
           {"operations_total", c.operations_total}, {"f28335_cycles", number(c.f28335_cycles)},
           {"f28335_budget_share", number(c.f28335_budget_share)}, {"state_words32", c.state_words32},
           {"counter_words16", c.counter_words16}, {"constant_words32", c.constant_words32},
-          {"host_text_bytes", c.host_text_bytes}};
+          {"host_state_bytes", c.host_state_bytes}};
 }
 
 json log_json(const verify::LogInfo& l) {

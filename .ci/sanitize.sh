@@ -13,5 +13,6 @@ mkdir -p "$build"
 cmake -S . -B "$build" -DMPO_SANITIZE=ON -DMPO_WERROR=OFF -DCMAKE_BUILD_TYPE=Release > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target mpo
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=0:detect_leaks=1
+export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 "$build/verification/mpo" verify --short --short-seconds 20

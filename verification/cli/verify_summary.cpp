@@ -75,7 +75,10 @@ void print_expectations_and_speed(const verify::VerifyRun& run, std::ostream& ou
     for (const auto& e : r.expectations) total += 1, held += e.holds ? 1 : 0;
     for (int i = 0; i < verify::kImplementations; ++i) speed[i].push_back(r.samples_per_second[i]);
   }
-  out << "  edge-scenario expectations: " << held << "/" << total << " hold\n";
+  if (run.shortened)
+    out << "  edge-scenario expectations: not evaluated on shortened logs (their events lie beyond the cut)\n";
+  else
+    out << "  edge-scenario expectations: " << held << "/" << total << " hold\n";
   out << "  samples/s per run (median): reference " << format("%.0f", median(speed[0])) << ", bit-true "
       << format("%.0f", median(speed[1])) << ", generated " << format("%.0f", median(speed[2])) << "\n";
 }

@@ -24,7 +24,7 @@ double seconds_between(Clock::time_point a, Clock::time_point b) { return std::c
 class SideBySide {
  public:
   SideBySide(const PreparedConfiguration& p, const GeneratedStep& g, const RunInputs& in)
-      : p_(p), generated_(g), in_(in), reference_(p.config), model_(p.step, p.formats, in.tables),
+      : p_(p), generated_(g), reference_(p.config), model_(p.step, p.formats, in.tables),
         signals_(p.step.graph, p.formats.step), differences_(p.config.form) {
     reference_.enable_spectral_radius(true);
   }
@@ -51,7 +51,7 @@ class SideBySide {
     }
     seconds_[0] += seconds_between(t0, t1);
     seconds_[1] += seconds_between(t1, t2);
-    record(counts);
+    record();
   }
 
   RunResult finish(const QuantizedLog& q) {
@@ -80,7 +80,7 @@ class SideBySide {
   const std::vector<Euler>& fixed_euler() const { return fixed_e_; }
 
  private:
-  void record(const SensorCounts&) {
+  void record() {
     const Quat ref_q = reference_.attitude();
     const Euler ref_e = reference_.euler();
     const FixedAttitude fixed = fixed_attitude(p_, model_.state_words());
@@ -129,7 +129,6 @@ class SideBySide {
 
   const PreparedConfiguration& p_;
   const GeneratedStep& generated_;
-  const RunInputs& in_;
   AttitudeEstimator reference_;
   ir::BitTrueEstimator model_;
   Mismatch mismatch_;

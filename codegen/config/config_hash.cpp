@@ -104,6 +104,7 @@ void write_mpo(Canonical& out, const MpoParams& p) {
 void write_ekf(Canonical& out, const EkfParams& p) {
   out.vec3("ekf.Q", p.Q);
   out.vec3("ekf.P0_sigma", p.P0_sigma);
+  out.number("ekf.p_max_multiple", p.p_max_multiple);
   out.numbers("ekf.quat.R", p.R_quat);
   out.numbers("ekf.euler.R", p.R_euler);
 }

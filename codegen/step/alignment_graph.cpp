@@ -32,9 +32,10 @@ void build_alignment_graph(Graph& g, const EstimatorConfig& config, const std::v
   for (const char* axis : {"x", "y", "z"}) g.output(std::string("gyro_held_") + axis, zero);
   if (config.kind == EstimatorKind::ekf) {
     const EkfGraphParams p = ekf_graph_params(config);
-    const NodeMatrix P0 = ekf_initial_covariance(g, p, q0);
-    for (int i = 0; i < P0.rows; ++i)
-      for (int j = i; j < P0.cols; ++j) g.output(ekf_P_state_name(p.prefix, i, j), P0(i, j));
+    const NodeMatrix M0 = ekf_initial_covariance(g, p, q0);
+    for (int i = 0; i < M0.rows; ++i)
+      for (int j = i; j < M0.cols; ++j) g.output(ekf_M_state_name(p.prefix, i, j), M0(i, j));
+    g.output(ekf_scale_state_name(p.prefix), g.constant(ekf_initial_scale(p, config.form == Form::quat)));
   }
 }
 

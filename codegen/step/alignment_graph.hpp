@@ -18,7 +18,7 @@ namespace mpo::ir {
 
 // g: an empty graph; attitude_states: q1..q4 or phi, theta, psi. Adds one output per
 // state of the step: the attitude, "gps_engaged" = 0, "gyro_held_*" = 0, and for the EKF
-// P0 ("ekf_P_i_j", DESIGN.md 5.4).
+// P0 as M0 = c0 P0 and its scale c0 ("ekf_M_i_j", "ekf_scale"; DESIGN.md 5.4).
 void build_alignment_graph(Graph& g, const EstimatorConfig& config, const std::vector<std::string>& attitude_states);
 
 }  // namespace mpo::ir

@@ -17,27 +17,39 @@ EkfGraphParams ekf_graph_params(const EstimatorConfig& config, const std::string
   p.Q = config.ekf.Q;
   p.R = config.form == Form::quat ? config.ekf.R_quat : config.ekf.R_euler;
   p.p_min = bounds.p_min;
-  p.p_max = bounds.p_max;
+  p.p_max = bounds.p_max.front();  // one power of two for every state
+  p.scale_steps = bounds.scale_steps;
   p.initial_variance = bounds.initial_variance;
   p.prefix = prefix;
   return p;
 }
 
-std::string ekf_P_state_name(const std::string& prefix, int i, int j) {
+std::string ekf_M_state_name(const std::string& prefix, int i, int j) {
   if (j < i) std::swap(i, j);
-  return prefix + "P_" + std::to_string(i) + "_" + std::to_string(j);
+  return prefix + "M_" + std::to_string(i) + "_" + std::to_string(j);
 }
 
-Interval ekf_P_declared_range(const EkfGraphParams& p, int i, int j) {
-  const auto at = [](int k) { return static_cast<size_t>(k); };
-  if (i == j) return Interval{p.p_min[at(i)], p.p_max[at(i)]};
-  const double b = std::sqrt(p.p_max[at(i)] * p.p_max[at(j)]);
-  return Interval{-b, b};
+std::string ekf_scale_state_name(const std::string& prefix) { return prefix + "scale"; }
+
+Interval ekf_M_declared_range(const EkfGraphParams& p, int i, int j) {
+  if (i == j) return Interval{p.p_min[static_cast<size_t>(i)] / p.p_max, 1.0};
+  return Interval{-1.0, 1.0};
+}
+
+Interval ekf_scale_declared_range(const EkfGraphParams& p) {
+  return Interval{1.0 / p.p_max, std::ldexp(1.0 / p.p_max, p.scale_steps)};
+}
+
+double ekf_initial_scale(const EkfGraphParams& p, bool quaternion) {
+  const double largest = p.initial_variance.maxCoeff() * (quaternion ? 0.25 : 1.0);
+  const Interval c = ekf_scale_declared_range(p);
+  return std::clamp(std::exp2(std::floor(std::log2(1.0 / largest))), c.lo, c.hi);
 }
 
 NodeMatrix ekf_initial_covariance(Graph& g, const EkfGraphParams& p, const NodeMatrix& q0) {
-  const std::vector<double> var{p.initial_variance(0), p.initial_variance(1), p.initial_variance(2)};
-  NodeMatrix P0;
+  const double c0 = ekf_initial_scale(p, q0.rows == 4);
+  const std::vector<double> var{c0 * p.initial_variance(0), c0 * p.initial_variance(1), c0 * p.initial_variance(2)};
+  NodeMatrix M0;
   if (q0.rows == 4) {
     // G = Xi(q0) / 2 (eq. 64), the rows as in model/kinematics/quaternion_kinematics.cpp.
     const int q1 = q0(0, 0), q2 = q0(1, 0), q3 = q0(2, 0), q4 = q0(3, 0);
@@ -46,14 +58,14 @@ NodeMatrix ekf_initial_covariance(Graph& g, const EkfGraphParams& p, const NodeM
     const int xi[4][3] = {{g.neg(q2), g.neg(q3), g.neg(q4)}, {q1, g.neg(q4), q3}, {q4, q1, g.neg(q2)}, {g.neg(q3), q2, q1}};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 3; ++c) G(r, c) = g.mul(half, xi[r][c]);
-    P0 = multiply(g, scale_columns(g, G, var), transpose(G));
+    M0 = multiply(g, scale_columns(g, G, var), transpose(G));
   } else {
-    P0 = constant_matrix(g, 3, 3, 0.0);
-    for (int i = 0; i < 3; ++i) P0(i, i) = g.constant(var[static_cast<size_t>(i)]);
+    M0 = constant_matrix(g, 3, 3, 0.0);
+    for (int i = 0; i < 3; ++i) M0(i, i) = g.constant(var[static_cast<size_t>(i)]);
   }
-  for (int i = 0; i < P0.rows; ++i)
-    for (int j = i; j < P0.cols; ++j) P0(i, j) = P0(j, i) = g.clamp(P0(i, j), ekf_P_declared_range(p, i, j));
-  return P0;
+  for (int i = 0; i < M0.rows; ++i)
+    for (int j = i; j < M0.cols; ++j) M0(i, j) = M0(j, i) = g.clamp(M0(i, j), ekf_M_declared_range(p, i, j));
+  return M0;
 }
 
 namespace {
@@ -66,13 +78,10 @@ double with_slack(double bound) { return bound * (1.0 + kSlack); }
 
 size_t at(int i) { return static_cast<size_t>(i); }
 
-Interval declared_range(const EkfGraphParams& p, int i, int j) { return ekf_P_declared_range(p, i, j); }
-
-// The range of an entry of any symmetric M with 0 <= M <= P (the posterior, the Joseph
-// terms): M_ii in [0, p_max_i], |M_ij| <= sqrt(M_ii M_jj) <= sqrt(p_max_i p_max_j).
-Interval below_prior_range(const EkfGraphParams& p, int i, int j) {
-  const double b = std::sqrt(p.p_max[at(i)] * p.p_max[at(j)]);
-  return i == j ? Interval{-kSlack * b, with_slack(b)} : Interval{-with_slack(b), with_slack(b)};
+// The range of an entry of any symmetric X with 0 <= X <= M (the posterior, the Joseph
+// terms): X_ii in [0, 1], |X_ij| <= sqrt(X_ii X_jj) <= 1.
+Interval below_prior_range(int i, int j) {
+  return i == j ? Interval{-kSlack, with_slack(1.0)} : Interval{-with_slack(1.0), with_slack(1.0)};
 }
 
 void validate(const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d, const std::vector<int>& active) {
@@ -80,33 +89,51 @@ void validate(const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& 
   const auto fail = [](const std::string& what) { throw std::invalid_argument("ekf_gain_graph: " + what); };
   if (F_d.cols != n || G_d.rows != n || G_d.cols != 3) fail("F_d must be n x n and G_d n x 3");
   if (static_cast<int>(active.size()) != n) fail("one active flag per channel (H = I, p = n)");
-  if (static_cast<int>(p.R.size()) != n || static_cast<int>(p.p_min.size()) != n || static_cast<int>(p.p_max.size()) != n)
-    fail("R, p_min and p_max need one value per channel");
+  if (static_cast<int>(p.R.size()) != n || static_cast<int>(p.p_min.size()) != n)
+    fail("R and p_min need one value per channel");
+  int exponent = 0;
+  if (!(std::isfinite(p.p_max) && p.p_max > 0.0 && std::frexp(p.p_max, &exponent) == 0.5))
+    fail("p_max must be a positive power of two");
+  if (p.scale_steps < 0 || p.scale_steps > 40) fail("scale_steps must be in [0, 40]");
   for (int j = 0; j < n; ++j) {
     if (!(p.R[at(j)] > 0.0)) fail("measurement noise R must be positive");
-    if (!(p.p_min[at(j)] > 0.0 && p.p_min[at(j)] < p.p_max[at(j)] && std::isfinite(p.p_max[at(j)])))
-      fail("P bounds need 0 < p_min < p_max");
+    if (!(p.p_min[at(j)] > 0.0 && p.p_min[at(j)] < p.p_max)) fail("P bounds need 0 < p_min < p_max");
   }
 }
 
-// P from its upper-triangle states, mirrored.
-NodeMatrix read_P(Graph& g, const EkfGraphParams& p, int n) {
-  NodeMatrix P = constant_matrix(g, n, n, 0.0);
+// One step's view of P = M / c: M from its upper-triangle states (mirrored), c, and the
+// measurement noise in M's units, R_j c (its least value R_j / p_max at the smallest scale).
+struct ScaledCovariance {
+  NodeMatrix M;
+  int scale = -1;
+  std::vector<int> R;
+  std::vector<double> R_low;
+};
+
+ScaledCovariance read_covariance(Graph& g, const EkfGraphParams& p, int n) {
+  ScaledCovariance cov{constant_matrix(g, n, n, 0.0), g.state(ekf_scale_state_name(p.prefix), ekf_scale_declared_range(p)),
+                       {}, {}};
   for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j) P(i, j) = P(j, i) = g.state(ekf_P_state_name(p.prefix, i, j), declared_range(p, i, j));
-  return P;
+    for (int j = i; j < n; ++j)
+      cov.M(i, j) = cov.M(j, i) = g.state(ekf_M_state_name(p.prefix, i, j), ekf_M_declared_range(p, i, j));
+  for (int j = 0; j < n; ++j) {
+    cov.R.push_back(g.mul(g.constant(p.R[at(j)]), cov.scale));
+    cov.R_low.push_back(p.R[at(j)] / p.p_max);
+  }
+  return cov;
 }
 
 int both(Graph& g, int a, int b) { return a == b ? a : g.logical_and(a, b); }
 
-// S' = H_a P H_a^T + D, D = diag(r_j active, 1 skipped): a skipped channel's row and column
-// are the identity's, so S' >= min(1, min r) I and (S'^-1)'s block for it is 1.
-NodeMatrix innovation_covariance(Graph& g, const EkfGraphParams& p, const NodeMatrix& P, const std::vector<int>& active) {
-  const int n = P.rows;
+// S' = H_a M H_a^T + D, D = diag(R_j c active, 1 skipped): a skipped channel's row and
+// column are the identity's, so S' >= min(1, min R_low) I and (S'^-1)'s block for it is 1.
+NodeMatrix innovation_covariance(Graph& g, const ScaledCovariance& cov, const std::vector<int>& active) {
+  const int n = cov.M.rows;
   NodeMatrix S = constant_matrix(g, n, n, 0.0);
   for (int i = 0; i < n; ++i) {
-    S(i, i) = g.select(active[at(i)], g.add(P(i, i), g.constant(p.R[at(i)])), g.constant(1.0));
-    for (int j = i + 1; j < n; ++j) S(i, j) = S(j, i) = g.select(both(g, active[at(i)], active[at(j)]), P(i, j), g.constant(0.0));
+    S(i, i) = g.select(active[at(i)], g.add(cov.M(i, i), cov.R[at(i)]), g.constant(1.0));
+    for (int j = i + 1; j < n; ++j)
+      S(i, j) = S(j, i) = g.select(both(g, active[at(i)], active[at(j)]), cov.M(i, j), g.constant(0.0));
   }
   return S;
 }
@@ -146,44 +173,44 @@ Factor cholesky(Graph& g, const NodeMatrix& S, double s_min) {
   return f;
 }
 
-// K = P H_a^T S'^-1, solved as K^T = L^-T (L^-1 B) with B = H_a P (row j zero when skipped).
-// Bounds, for Y = L^-1 B: ||Y e_c||^2 = e_c^T P H^T S'^-1 H P e_c <= P_cc (the posterior is
-// PSD), so |Y_jc| <= sqrt(p_max_c). For K: by Cauchy-Schwarz in P's inner product,
-// K_cj^2 <= P_cc e_j^T S'^-1 (S' - D) S'^-1 e_j <= P_cc / (4 D_jj), since X - X^2 <= I/4 for
-// X = D^(1/2) S'^-1 D^(1/2) in (0, I]; so |K_cj| <= sqrt(p_max_c / min(r_j, 1)) / 2. When
+// K = M H_a^T S'^-1 (= P H_a^T (H_a P H_a^T + R)^-1: the scale cancels), solved as
+// K^T = L^-T (L^-1 B) with B = H_a M (row j zero when skipped). Bounds, for Y = L^-1 B:
+// ||Y e_c||^2 = e_c^T M H^T S'^-1 H M e_c <= M_cc <= 1 (the posterior is PSD), so
+// |Y_jc| <= 1. For K: by Cauchy-Schwarz in M's inner product,
+// K_cj^2 <= M_cc e_j^T S'^-1 (S' - D) S'^-1 e_j <= M_cc / (4 D_jj), since X - X^2 <= I/4 for
+// X = D^(1/2) S'^-1 D^(1/2) in (0, I]; so |K_cj| <= sqrt(1 / min(R_low_j, 1)) / 2. When
 // row c and column j share their flag node (the diagonal; every entry of the quaternion,
 // whose channels share one flag) both are active or K_cj = 0, and on the active set
-// K_aa = R^(1/2) M R^(-1/2) with M = A (A + I)^-1, A = R^(-1/2) P_aa R^(-1/2), 0 <= M < I,
-// so |K_cj| <= sqrt(M_cc M_jj r_c / r_j) < sqrt(r_c / r_j) as well.
-double gain_bound(const EkfGraphParams& p, const std::vector<int>& active, int c, int j) {
-  const double bound = 0.5 * std::sqrt(p.p_max[at(c)] / std::min(p.R[at(j)], 1.0));
+// K_aa = R^(1/2) X R^(-1/2) with X = A (A + I)^-1, A = R^(-1/2) P_aa R^(-1/2), 0 <= X < I,
+// so |K_cj| <= sqrt(X_cc X_jj r_c / r_j) < sqrt(r_c / r_j) as well.
+double gain_bound(const EkfGraphParams& p, const ScaledCovariance& cov, const std::vector<int>& active, int c, int j) {
+  const double bound = 0.5 * std::sqrt(1.0 / std::min(cov.R_low[at(j)], 1.0));
   return active[at(c)] == active[at(j)] ? std::min(bound, std::sqrt(p.R[at(c)] / p.R[at(j)])) : bound;
 }
 
-NodeMatrix kalman_gain(Graph& g, const EkfGraphParams& p, const Factor& f, const NodeMatrix& P,
+NodeMatrix kalman_gain(Graph& g, const EkfGraphParams& p, const Factor& f, const ScaledCovariance& cov,
                        const std::vector<int>& active) {
-  const int n = P.rows;
+  const int n = cov.M.rows;
   const NodeMatrix& L = f.L;
   NodeMatrix B = constant_matrix(g, n, n, 0.0);
   for (int j = 0; j < n; ++j)
-    for (int c = 0; c < n; ++c) B(j, c) = g.select(active[at(j)], P(j, c), g.constant(0.0));
+    for (int c = 0; c < n; ++c) B(j, c) = g.select(active[at(j)], cov.M(j, c), g.constant(0.0));
   NodeMatrix Y = B;
-  for (int c = 0; c < n; ++c) {
-    const double bound = with_slack(std::sqrt(p.p_max[at(c)]));
+  const double y_bound = with_slack(1.0);
+  for (int c = 0; c < n; ++c)
     for (int j = 0; j < n; ++j) {
       Products products;
       for (int k = 0; k < j; ++k) products.emplace_back(L(j, k), Y(k, c));
       const int s = minus_products(g, B(j, c), products);
-      Y(j, c) = g.clamp(g.mul(s, f.inverse_pivot[at(j)]), Interval{-bound, bound});
+      Y(j, c) = g.clamp(g.mul(s, f.inverse_pivot[at(j)]), Interval{-y_bound, y_bound});
     }
-  }
   NodeMatrix K = constant_matrix(g, n, n, 0.0);  // K(c, j) = X(j, c)
   for (int c = 0; c < n; ++c)
     for (int j = n - 1; j >= 0; --j) {
       Products products;
       for (int k = j + 1; k < n; ++k) products.emplace_back(L(k, j), K(c, k));
       const int s = minus_products(g, Y(j, c), products);
-      const double bound = with_slack(gain_bound(p, active, c, j));
+      const double bound = with_slack(gain_bound(p, cov, active, c, j));
       K(c, j) = g.clamp(g.mul(s, f.inverse_pivot[at(j)]), Interval{-bound, bound});
     }
   return K;
@@ -196,47 +223,55 @@ int row_dot(Graph& g, const NodeMatrix& A, int i, const NodeMatrix& B, int j) {
   return sum_of_products(g, products);
 }
 
-// Joseph form P+ = (I - K H_a) P (I - K H_a)^T + K R K^T, with K H_a = K (K's skipped
-// columns are zero). For the optimal K, (I - K)P = P - P H^T S'^-1 H P is the posterior,
-// symmetric with 0 <= P+ <= P; (I - K) P (I - K)^T = P+ - K R K^T and K R K^T are both in
-// [0, P+]: every factor is clamped to the range of a matrix between 0 and P. A is kept
+// Joseph form M+ = (I - K H_a) M (I - K H_a)^T + K (R c) K^T, with K H_a = K (K's skipped
+// columns are zero). For the optimal K, (I - K)M = M - M H^T S'^-1 H M is the posterior,
+// symmetric with 0 <= M+ <= M; (I - K) M (I - K)^T = M+ - K R c K^T and K R c K^T are both
+// in [0, M+]: every factor is clamped to the range of a matrix between 0 and M. A is kept
 // whole so the Joseph form stays symmetric PSD for a rounded K.
-NodeMatrix joseph_update(Graph& g, const EkfGraphParams& p, const NodeMatrix& P, const NodeMatrix& K) {
-  const int n = P.rows;
+NodeMatrix joseph_update(Graph& g, const ScaledCovariance& cov, const NodeMatrix& K) {
+  const int n = cov.M.rows;
   const NodeMatrix I_K = subtract(g, identity_matrix(g, n), K);
-  NodeMatrix A = multiply(g, I_K, P);
+  NodeMatrix A = multiply(g, I_K, cov.M);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) A(i, j) = g.clamp(A(i, j), below_prior_range(p, i, j));
-  const NodeMatrix KR = scale_columns(g, K, p.R);
-  NodeMatrix P_plus = constant_matrix(g, n, n, 0.0);
+    for (int j = 0; j < n; ++j) A(i, j) = g.clamp(A(i, j), below_prior_range(i, j));
+  // K R c = M+ H_a^T for the optimal K (S'^-1 R c = I - S'^-1 H M H^T on the active block),
+  // so |(K R c)_ij| <= sqrt(M+_ii M+_jj) <= 1, while the intervals of K and R c (R c spans
+  // the scale's 2^scale_steps) would give each product a word 15 bits coarser than its
+  // value: one product rounded once into the theorem's range.
+  NodeMatrix KR = K;
+  const Interval unit{-with_slack(1.0), with_slack(1.0)};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) KR(i, j) = g.dot({DotTerm{K(i, j), cov.R[at(j)], false}}, unit);
+  NodeMatrix M_plus = constant_matrix(g, n, n, 0.0);
   for (int i = 0; i < n; ++i)
     for (int j = i; j < n; ++j) {
-      const Interval range = below_prior_range(p, i, j);
+      const Interval range = below_prior_range(i, j);
       const int joseph = g.clamp(row_dot(g, A, i, I_K, j), range);
       const int noise = g.clamp(row_dot(g, KR, i, K, j), range);
-      P_plus(i, j) = P_plus(j, i) = g.clamp(g.add(joseph, noise), range);
+      M_plus(i, j) = M_plus(j, i) = g.clamp(g.add(joseph, noise), range);
     }
-  return P_plus;
+  return M_plus;
 }
 
-// The terms of P-_ij = (F_d P+ F_d^T + W W^T)_ij with F_d = I + E, as products of a row-i
-// factor and a row-j factor: P+_ij * 1, E_ik P+_jk, P+_ik E_jk, (E P+)_ik E_jk, W_ik W_jk.
-// E P+ + P+ E^T are exact products in the accumulator; only the second-order term goes
-// through a rounded E P+, so the width of F_d's interval (the Euler F_d near the pitch limit
-// spans a thousand times P's range) costs no bits of P.
+// The terms of M-_ij = (F_d M+ F_d^T + c W W^T)_ij with F_d = I + E, as products of a row-i
+// factor and a row-j factor: M+_ij * 1, E_ik M+_jk, M+_ik E_jk, (E M+)_ik E_jk,
+// (c W)_ik W_jk. E M+ + M+ E^T are exact products in the accumulator; only the second-order
+// term goes through a rounded E M+, so the width of F_d's interval (the Euler F_d near the
+// pitch limit spans a thousand times P's range) costs no bits of M.
 struct PredictionFactors {
-  NodeMatrix P, E, EP, W;  // each row i optionally scaled by s_i
-  std::vector<int> s;      // the scale of each row (the constant 1 when unscaled)
+  NodeMatrix M, E, EM, cW;       // row-i (left) factors, row i scaled by u_i
+  NodeMatrix M_right, E_right, W;  // row-j (right) factors, row j scaled by s_j
+  std::vector<int> s;            // the right scale of each row (the constant 1 when unscaled)
 };
 
 std::vector<DotTerm> prediction_terms(const PredictionFactors& f, int i, int j) {
-  std::vector<DotTerm> terms{DotTerm{f.P(i, j), f.s[at(j)], false}};
-  for (int k = 0; k < f.P.cols; ++k) {
-    terms.push_back(DotTerm{f.E(i, k), f.P(j, k), false});
-    terms.push_back(DotTerm{f.P(i, k), f.E(j, k), false});
-    terms.push_back(DotTerm{f.EP(i, k), f.E(j, k), false});
+  std::vector<DotTerm> terms{DotTerm{f.M(i, j), f.s[at(j)], false}};
+  for (int k = 0; k < f.M.cols; ++k) {
+    terms.push_back(DotTerm{f.E(i, k), f.M_right(j, k), false});
+    terms.push_back(DotTerm{f.M(i, k), f.E_right(j, k), false});
+    terms.push_back(DotTerm{f.EM(i, k), f.E_right(j, k), false});
   }
-  for (int k = 0; k < f.W.cols; ++k) terms.push_back(DotTerm{f.W(i, k), f.W(j, k), false});
+  for (int k = 0; k < f.W.cols; ++k) terms.push_back(DotTerm{f.cW(i, k), f.W(j, k), false});
   return terms;
 }
 
@@ -247,47 +282,86 @@ NodeMatrix scaled_rows(Graph& g, const NodeMatrix& m, const std::vector<int>& s)
   return r;
 }
 
-// P- = F_d P+ F_d^T + W W^T held within P's declared range the way that keeps it positive
-// semi-definite (the same rule as the reference, model/estimators/ekf_gain.cpp): where the
-// predicted P-_ii exceeds p_max_i, row and column i are scaled by s_i = sqrt(p_max_i / P-_ii)
-// (a congruence S P- S, so the diagonal lands on p_max and the matrix stays PSD; an
-// entry-wise clamp would not, and the gain's theorem bounds would then fail). In normal
-// operation s_i is exactly 1 and every scaled factor equals its unscaled word. Each entry is
-// then one saturating dot into the declared range: the diagonal's rounding at p_max acts
-// there and counts (DESIGN.md 5.4); its floor p_min is an uncounted limit (see below).
+int any_of(Graph& g, const std::vector<int>& flags) {
+  int any = flags.front();
+  for (size_t k = 1; k < flags.size(); ++k) any = g.logical_or(any, flags[k]);
+  return any;
+}
+
+// The power of two f that moves M- = F_d M+ F_d^T + c W W^T (its diagonal `predicted`, in
+// words wide enough for their whole intervals) back into (1/4, 1] with the new scale f c:
+// f = 2 when every diagonal entry is below 1/4 and c has room above; f = 2^-j for the
+// largest j with some entry above 2^(j-1) and c >= 2^j / p_max. When c reaches 1 / p_max
+// first, the entries still above 1 are P's above p_max, held there by the caller.
+int renormalization(Graph& g, const EkfGraphParams& p, const std::vector<int>& predicted, int scale) {
+  const Interval c = ekf_scale_declared_range(p);
+  double hi = 0.0;
+  std::vector<int> small;
+  for (const int d : predicted) {
+    hi = std::max(hi, current_intervals(g)[at(d)].range.hi);
+    small.push_back(g.less(d, g.constant(0.25)));
+  }
+  int all_small = small.front();
+  for (size_t k = 1; k < small.size(); ++k) all_small = g.logical_and(all_small, small[k]);
+  int f = g.select(g.logical_and(all_small, g.less(scale, g.constant(c.hi))), g.constant(2.0), g.constant(1.0));
+  const int steps = hi > 1.0 ? std::min(p.scale_steps, static_cast<int>(std::ceil(std::log2(hi)))) : 0;
+  for (int j = 1; j <= steps; ++j) {
+    std::vector<int> over;
+    for (const int d : predicted) over.push_back(g.less(g.constant(std::ldexp(1.0, j - 1)), d));
+    const int room = g.logical_not(g.less(scale, g.constant(std::ldexp(c.lo, j))));
+    f = g.select(g.logical_and(any_of(g, over), room), g.constant(std::ldexp(1.0, -j)), f);
+  }
+  return f;
+}
+
+// M- renormalized by f, and held within M's declared range the way that keeps it positive
+// semi-definite (the same rule as the reference, model/estimators/ekf_gain.cpp): where
+// q_i = f M-_ii still exceeds 1 (only at the smallest scale, i.e. P-_ii > p_max), row and
+// column i are scaled by s_i = sqrt(1 / q_i) (a congruence S M- S, so the diagonal lands on 1
+// and the matrix stays PSD; an entry-wise clamp would not, and the gain's theorem bounds
+// would then fail). The left factors carry u_i = f s_i, the right ones s_j; in normal
+// operation s_i is exactly 1 and f a power of two, so every scaled factor is exact. Each
+// entry is then one saturating dot into the declared range: the diagonal's rounding at 1
+// acts there and counts (DESIGN.md 5.4); its floor p_min c is an uncounted limit (below).
 void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d,
-                       const NodeMatrix& P_plus) {
+                       const NodeMatrix& M_plus, int scale) {
   const int n = F_d.rows;
   NodeMatrix E = F_d;
   for (int i = 0; i < n; ++i) E(i, i) = g.sub(F_d(i, i), g.constant(1.0));
   const NodeMatrix W = scale_columns(g, G_d, {std::sqrt(p.Q(0)), std::sqrt(p.Q(1)), std::sqrt(p.Q(2))});
-  const PredictionFactors plain{P_plus, E, multiply(g, E, P_plus), W, std::vector<int>(at(n), g.constant(1.0))};
-  std::vector<int> s(at(n));
+  const NodeMatrix cW = scaled_rows(g, W, std::vector<int>(at(n), scale));
+  const std::vector<int> ones(at(n), g.constant(1.0));
+  const PredictionFactors plain{M_plus, E, multiply(g, E, M_plus), cW, M_plus, E, W, ones};
+  std::vector<int> predicted;
+  for (int i = 0; i < n; ++i) predicted.push_back(g.dot(prediction_terms(plain, i, i)));
+  const int f = renormalization(g, p, predicted, scale);
+  const int next_scale = g.clamp(g.mul(scale, f), ekf_scale_declared_range(p));
+  g.state_update(ekf_scale_state_name(p.prefix), next_scale);
+  std::vector<int> s(at(n)), u(at(n));
   for (int i = 0; i < n; ++i) {
-    // The unsaturated predicted variance, in a word wide enough for its whole interval: it
-    // only decides whether and how much to scale.
-    const int predicted = g.dot(prediction_terms(plain, i, i));
-    const double hi = std::max(p.p_max[at(i)], current_intervals(g)[at(predicted)].range.hi);
-    const int over = g.less(g.constant(p.p_max[at(i)]), predicted);
-    const int ratio = g.div(g.constant(p.p_max[at(i)]), limit_node(g, predicted, p.p_max[at(i)], hi));
-    s[at(i)] = g.select(over, g.sqrt(ratio), g.constant(1.0));
+    const int q = g.mul(f, predicted[at(i)]);
+    const double hi = std::max(1.0, current_intervals(g)[at(q)].range.hi);
+    const int over = g.less(g.constant(1.0), q);
+    s[at(i)] = g.select(over, g.sqrt(g.div(g.constant(1.0), limit_node(g, q, 1.0, hi))), g.constant(1.0));
+    u[at(i)] = g.mul(f, s[at(i)]);
   }
-  const PredictionFactors scaled{scaled_rows(g, P_plus, s), scaled_rows(g, E, s), scaled_rows(g, plain.EP, s),
-                                 scaled_rows(g, W, s), s};
+  const PredictionFactors scaled{scaled_rows(g, M_plus, u), scaled_rows(g, E, u), scaled_rows(g, plain.EM, u),
+                                 scaled_rows(g, cW, u),     scaled_rows(g, M_plus, s), scaled_rows(g, E, s),
+                                 scaled_rows(g, W, s),      s};
   for (int i = 0; i < n; ++i)
     for (int j = i; j < n; ++j) {
       if (i != j) {
-        g.state_update(ekf_P_state_name(p.prefix, i, j), g.dot(prediction_terms(scaled, i, j), declared_range(p, i, j)));
+        g.state_update(ekf_M_state_name(p.prefix, i, j), g.dot(prediction_terms(scaled, i, j), ekf_M_declared_range(p, i, j)));
         continue;
       }
-      // The diagonal saturates (and counts) at p_max; the floor p_min is the algorithm's, as
-      // in the reference, and uncounted: the quaternion P is G Sigma G^T of rank 3, so the
-      // variance of the component along q (q1 near 1: P_11 near 0) reaches it in normal
-      // operation. Below the floor, the saturating dot's own lower end (-p_max, the same
+      // The diagonal saturates (and counts) at 1; the floor p_min c is the algorithm's, as in
+      // the reference (P_ii >= p_min), and uncounted: the quaternion P is G Sigma G^T of rank
+      // 3, so the variance of the component along q (q1 near 1: P_11 near 0) reaches it in
+      // normal operation. Below the floor, the saturating dot's own lower end (-1, the same
       // word format) never acts.
-      const double p_max = p.p_max[at(i)];
-      const int upper = g.dot(prediction_terms(scaled, i, i), Interval{-p_max, p_max});
-      g.state_update(ekf_P_state_name(p.prefix, i, i), limit_node(g, upper, p.p_min[at(i)], p_max));
+      const int upper = g.dot(prediction_terms(scaled, i, i), Interval{-1.0, 1.0});
+      const int floor = g.mul(g.constant(p.p_min[at(i)]), next_scale);
+      g.state_update(ekf_M_state_name(p.prefix, i, i), g.select(g.less(upper, floor), floor, upper));
     }
 }
 
@@ -297,11 +371,11 @@ EkfGainNodes ekf_gain_graph(Graph& g, const EkfGraphParams& p, const NodeMatrix&
                             const std::vector<int>& active) {
   validate(p, F_d, G_d, active);
   const int n = F_d.rows;
-  const NodeMatrix P = read_P(g, p, n);
-  const double s_min = std::min(1.0, *std::min_element(p.R.begin(), p.R.end()));
-  const Factor factor = cholesky(g, innovation_covariance(g, p, P, active), s_min);
-  const NodeMatrix K = kalman_gain(g, p, factor, P, active);
-  predict_and_store(g, p, F_d, G_d, joseph_update(g, p, P, K));
+  const ScaledCovariance cov = read_covariance(g, p, n);
+  const double s_min = std::min(1.0, *std::min_element(cov.R_low.begin(), cov.R_low.end()));
+  const Factor factor = cholesky(g, innovation_covariance(g, cov, active), s_min);
+  const NodeMatrix K = kalman_gain(g, p, factor, cov, active);
+  predict_and_store(g, p, F_d, G_d, joseph_update(g, cov, K), cov.scale);
   return EkfGainNodes{multiply(g, F_d, K)};
 }
 

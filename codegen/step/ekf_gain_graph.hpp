@@ -1,8 +1,15 @@
 // The EKF gain in the dataflow graph (DESIGN.md 5.4, issue 3 stage 3): the reference's
-// predictor form (model/estimators/ekf_gain.cpp) with H = I. P is a graph state kept
-// symmetric (upper triangle only), its entries clamped to declared ranges that range
-// analysis takes as their bounds; every intermediate is bounded by a theorem so intervals
-// stay tight (the clamps that never act in exact arithmetic).
+// predictor form (model/estimators/ekf_gain.cpp) with H = I.
+//
+// P is held as P = M / c: M symmetric (upper triangle states), c one power-of-two scale
+// state in [1 / p_max, 2^scale_steps / p_max] (model/estimators/ekf_bounds.hpp). After each
+// prediction c moves by powers of two so that M's largest diagonal entry stays in (1/4, 1]:
+// P keeps 30 significant bits whether it sits at its steady state or has grown 2e4 times
+// above it (the Euler form near its pitch limit), where one fixed format for P would have to
+// trade those bits for range. Every operation is homogeneous in P and R (K = M (M + R c)^-1
+// is P (P + R)^-1), so the scale is invisible in exact arithmetic and the reference needs
+// none; P's clamp at p_max is M's at 1 when c = 1 / p_max. Every intermediate is bounded by a
+// theorem so intervals stay tight (the clamps that never act in exact arithmetic).
 #pragma once
 
 #include <string>
@@ -18,34 +25,41 @@ namespace mpo::ir {
 struct EkfGraphParams {
   Vec3 Q = Vec3::Constant(1e-4);  // gyro noise per axis, (rad/s)^2: W = G_d Q^(1/2)
   std::vector<double> R;          // measurement noise per channel (p = n values), each > 0
-  // Declared range of P's diagonal per state: P_ii in [p_min, p_max]. Off the diagonal
-  // |P_ij| <= sqrt(p_max_i p_max_j) (Cauchy-Schwarz for a PSD matrix).
-  std::vector<double> p_min, p_max;
+  std::vector<double> p_min;      // P_ii's floor per state
+  double p_max = 1.0;             // P_ii's clamp, every state: a power of two
+  int scale_steps = 0;            // c in [1 / p_max, 2^scale_steps / p_max]
   Vec3 initial_variance = Vec3::Zero();  // P0's roll, pitch, yaw variances (capped)
-  std::string prefix = "ekf_";    // P's states are "<prefix>P_i_j", i <= j
+  std::string prefix = "ekf_";    // M's states are "<prefix>M_i_j", i <= j; c is "<prefix>scale"
 };
 
 // P's bounds from model/estimators/ekf_bounds.hpp (the reference clamps the same way).
 EkfGraphParams ekf_graph_params(const EstimatorConfig& config, const std::string& prefix = "ekf_");
 
-// "<prefix>P_i_j" with i <= j (the arguments in either order).
-std::string ekf_P_state_name(const std::string& prefix, int i, int j);
+// "<prefix>M_i_j" with i <= j (the arguments in either order), and "<prefix>scale".
+std::string ekf_M_state_name(const std::string& prefix, int i, int j);
+std::string ekf_scale_state_name(const std::string& prefix);
 
-// The declared range of P_ij: [p_min_i, p_max_i] on the diagonal, Cauchy-Schwarz
-// |P_ij| <= sqrt(p_max_i p_max_j) off it.
-Interval ekf_P_declared_range(const EkfGraphParams& p, int i, int j);
+// The declared range of M_ij: [p_min_i / p_max, 1] on the diagonal (P_ii >= p_min at the
+// smallest scale), Cauchy-Schwarz |M_ij| <= 1 off it; of c: [1 / p_max, 2^scale_steps / p_max].
+Interval ekf_M_declared_range(const EkfGraphParams& p, int i, int j);
+Interval ekf_scale_declared_range(const EkfGraphParams& p);
 
-// P0 at the aligned attitude (DESIGN.md 5.4, as AttitudeEstimator::make_ekf): Euler
-// diag(s); quaternion G(q0) diag(s) G(q0)^T with G of eq. 64; s = p.initial_variance. Each entry is
-// clamped into its declared range (a quaternion diagonal entry can be 0 < p_min).
-// q0: 4 x 1 nodes (quaternion) or empty (Euler). Returns n x n, symmetric.
+// The scale c0 of P0: the largest power of two in c's range with c0 max_i P0_ii <= 1
+// (quaternion: P0_ii <= max s / 4, see ekf_initial_covariance).
+double ekf_initial_scale(const EkfGraphParams& p, bool quaternion);
+
+// M0 = c0 P0 at the aligned attitude (DESIGN.md 5.4, as AttitudeEstimator::make_ekf): Euler
+// P0 = diag(s); quaternion G(q0) diag(s) G(q0)^T with G of eq. 64; s = p.initial_variance.
+// Each entry is clamped into its declared range (a quaternion diagonal entry can be below
+// the floor). q0: 4 x 1 nodes (quaternion) or empty (Euler). Returns n x n, symmetric.
 NodeMatrix ekf_initial_covariance(Graph& g, const EkfGraphParams& p, const NodeMatrix& q0);
 
 struct EkfGainNodes {
   NodeMatrix L_o;  // n x p, F_d K, zero columns for skipped channels
 };
 
-// One EKF gain step: reads P's states, writes their updates (state_update), returns L_o.
+// One EKF gain step: reads M's and c's states, writes their updates (state_update),
+// returns L_o.
 // F_d: n x n, G_d: n x 3, active: p = n boolean nodes (H = I). A skipped channel's row and
 // column of S are replaced by the identity, so the Cholesky stays defined and that column
 // of K is exactly zero (as the reference, which drops the channel).

@@ -148,7 +148,9 @@ TEST(CodegenConfigs, TheBasesNumbersComeThrough) {
 }
 
 // Each file is its preset with only the estimator choice, the name and [fixed_point]
-// changed: the canonical texts agree once those are set on the preset by hand.
+// changed (ekf_euler_broad also widens P's clamp, ekf.p_max_multiple = 1e5: its P grows to
+// 2e4 times its steady state near the pitch limit on BROAD): the canonical texts agree once
+// those are set on the preset by hand.
 TEST(CodegenConfigs, EachIsItsPresetPlusTheEstimatorChoiceAndFixedPoint) {
   for (const Expected& e : expected_configs()) {
     SCOPED_TRACE(e.name);
@@ -157,6 +159,7 @@ TEST(CodegenConfigs, EachIsItsPresetPlusTheEstimatorChoiceAndFixedPoint) {
     want.kind = e.kind == "mpo" ? EstimatorKind::mpo : EstimatorKind::ekf;
     want.form = e.form == "quat" ? Form::quat : Form::euler;
     want.fixed_point.present = true;  // every other key is at its schema default
+    if (e.name == "ekf_euler_broad") want.ekf.p_max_multiple = 1e5;
     const EstimatorConfig got = load_config((kConfigsDir / (e.name + ".toml")).string());
     EXPECT_EQ(canonical_config_text(got), canonical_config_text(want));
   }
@@ -643,6 +646,7 @@ TEST_F(CodegenConfigFiles, EveryFieldIsInTheHash) {
       {"ekf.R_quat", [&](EstimatorConfig& c) { ulp(c.ekf.R_quat[3]); }},
       {"ekf.R_euler", [&](EstimatorConfig& c) { ulp(c.ekf.R_euler[0]); }},
       {"ekf.P0_sigma", [&](EstimatorConfig& c) { ulp(c.ekf.P0_sigma.z()); }},
+      {"ekf.p_max_multiple", [&](EstimatorConfig& c) { ulp(c.ekf.p_max_multiple); }},
       {"sensor.name", [](EstimatorConfig& c) { c.sensor.name = "other"; }},
       {"sensor.gyro.lsb", [&](EstimatorConfig& c) { ulp(c.sensor.gyro.lsb); }},
       {"sensor.gyro.min_count", [](EstimatorConfig& c) { c.sensor.gyro.min_count -= 1; }},

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <set>
 
 #include "codegen/ir/evaluate_double.hpp"
 #include "codegen/ranges/range_analysis.hpp"
@@ -58,18 +59,20 @@ void build(EkfGraph& e, const EkfGraphParams& p, int n, bool shared_flag) {
     for (int c = 0; c < out.L_o.cols; ++c) e.g.output(entry("L", r, c), out.L_o(r, c));
 }
 
-std::map<std::string, double> P_states(const std::string& prefix, const MatX& P) {
+// The graph's states for P = M / c at the scale c.
+std::map<std::string, double> P_states(const std::string& prefix, const MatX& P, double c) {
   std::map<std::string, double> s;
   for (int i = 0; i < P.rows(); ++i)
-    for (int j = i; j < P.cols(); ++j) s[ekf_P_state_name(prefix, i, j)] = P(i, j);
+    for (int j = i; j < P.cols(); ++j) s[ekf_M_state_name(prefix, i, j)] = c * P(i, j);
+  s[ekf_scale_state_name(prefix)] = c;
   return s;
 }
 
-MatX P_from_states(const std::string& prefix, const std::map<std::string, double>& s, int n) {
-  MatX P(n, n);
+MatX M_from_states(const std::string& prefix, const std::map<std::string, double>& s, int n) {
+  MatX M(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j) P(i, j) = P(j, i) = s.at(ekf_P_state_name(prefix, i, j));
-  return P;
+    for (int j = i; j < n; ++j) M(i, j) = M(j, i) = s.at(ekf_M_state_name(prefix, i, j));
+  return M;
 }
 
 // The sum of a saturating dot before its saturation, in double.
@@ -81,18 +84,25 @@ double unsaturated_sum(const Node& dot, const std::vector<double>& values) {
 }
 
 struct StepResult {
-  MatX L, P_next;
+  MatX L, P_next, M_next;
+  double scale_next = 0.0;
+  std::map<std::string, double> states;  // M's and c's next states
   int clamps_acting = 0;  // live clamp nodes whose argument was outside their range
 };
 
 StepResult evaluate(const EkfGraph& e, const std::string& prefix, const MatX& F_d, const MatX& G_d,
-                    const std::vector<bool>& active, const MatX& P) {
+                    const std::vector<bool>& active, const std::map<std::string, double>& states) {
   std::map<std::string, double> inputs;
   bind(inputs, "F", F_d);
   bind(inputs, "G", G_d);
   for (int j = 0; j < e.n; ++j) inputs[e.shared_flag ? "active" : "active" + std::to_string(j)] = active[static_cast<size_t>(j)] ? 1.0 : 0.0;
-  const DoubleResult r = evaluate_double(e.g, inputs, P_states(prefix, P));
-  StepResult out{MatX(e.n, e.n), P_from_states(prefix, r.next_states, e.n), 0};
+  const DoubleResult r = evaluate_double(e.g, inputs, states);
+  StepResult out;
+  out.L = MatX(e.n, e.n);
+  out.M_next = M_from_states(prefix, r.next_states, e.n);
+  out.scale_next = r.next_states.at(ekf_scale_state_name(prefix));
+  out.P_next = out.M_next / out.scale_next;
+  out.states = r.next_states;
   for (int row = 0; row < e.n; ++row)
     for (int c = 0; c < e.n; ++c) out.L(row, c) = r.outputs.at(entry("L", row, c));
   for (const int id : e.g.live_nodes()) {
@@ -149,11 +159,12 @@ void run_against_reference(Form form, bool shared_flag) {
     const Eigen::Matrix<double, 4, 3> G = quat_input_jacobian(q);
     P0 = G * variance.asDiagonal() * G.transpose();
   }
-  EkfGain reference(P0, quat ? c.ekf.R_quat : c.ekf.R_euler, p.p_min, p.p_max);
-  MatX P_graph = P0;
+  EkfGain reference(P0, quat ? c.ekf.R_quat : c.ekf.R_euler, p.p_min, std::vector<double>(static_cast<size_t>(n), p.p_max));
+  std::map<std::string, double> states = P_states(p.prefix, P0, ekf_initial_scale(p, quat));
   Vec3 w(rate(rng), rate(rng), rate(rng));
   double worst_L = 0.0, worst_P = 0.0;
   int skipped_steps = 0, acting = 0;
+  std::set<double> scales;
   for (int k = 0; k < 200; ++k) {
     w += 0.2 * Vec3(rate(rng), rate(rng), rate(rng));
     w = w.cwiseMax(-3.0).cwiseMin(3.0);
@@ -172,22 +183,24 @@ void run_against_reference(Form form, bool shared_flag) {
     const std::vector<bool> active = active_at(k, n, rng, shared_flag);
     skipped_steps += std::count(active.begin(), active.end(), false) > 0 ? 1 : 0;
     const MatX L_ref = reference.update(GainProblem{F_d, G_d, c.ekf.Q, MatX::Identity(n, n), active});
-    const StepResult r = evaluate(e, p.prefix, F_d, G_d, active, P_graph);
-    P_graph = r.P_next;
+    const StepResult r = evaluate(e, p.prefix, F_d, G_d, active, states);
+    states = r.states;
+    scales.insert(r.scale_next);
     acting += r.clamps_acting;
     for (int j = 0; j < n; ++j)
       if (!active[static_cast<size_t>(j)]) {
         EXPECT_EQ(r.L.col(j).norm(), 0.0) << "step " << k << " channel " << j;
       }
     worst_L = std::max(worst_L, L_ref.norm() == 0.0 ? r.L.norm() : relative(r.L, L_ref));
-    worst_P = std::max(worst_P, relative(P_graph, reference.P()));
+    worst_P = std::max(worst_P, relative(r.P_next, reference.P()));
   }
   EXPECT_GT(skipped_steps, 30);
+  EXPECT_GT(scales.size(), 1u) << "the scale never moved: the renormalization is untested here";
   EXPECT_EQ(acting, 0) << "a theorem clamp acted: its bound is wrong";
   EXPECT_LT(worst_L, 1e-10);
   EXPECT_LT(worst_P, 1e-10);
   std::cout << "[ekf " << (quat ? "quat" : "euler") << (shared_flag ? " shared flag" : "") << "] worst relative L_o "
-            << worst_L << ", P " << worst_P << "\n";
+            << worst_L << ", P " << worst_P << ", " << scales.size() << " scales\n";
 }
 
 }  // namespace
@@ -198,78 +211,148 @@ TEST(EkfGainGraph, EulerEqualsReferenceOver200Steps) { run_against_reference(For
 
 // The bound rule (model/estimators/ekf_bounds.hpp) against hand-computed numbers
 // (T = 0.02 s, Q_max = 5e-4). Euler: qbar = 4e-4 * 5e-4 = 2e-7, p_ss(r) = (qbar +
-// sqrt(qbar^2 + 4 qbar r)) / 2: r = 1.6e-3 gives p_max = 100 p_ss = 1.798882e-3, r = 1e-2
-// gives 4.482147e-3; the initial variances (10 deg)^2 = 0.0304617 and (30 deg)^2 are
-// capped at p_max / 2. Quaternion: qbar = 5e-8, the largest r = 3e-3 gives 1.2272474e-3
-// for every state; the cap is 4 p_max / 2 = 2.4544948e-3. Floor 1e-6 * min R.
+// sqrt(qbar^2 + 4 qbar r)) / 2; the largest r = 1e-2 gives 100 p_ss = 4.482147e-3, so
+// p_max = 2^ceil(log2 4.482147e-3) = 2^-7 for every state; the initial variances (10 deg)^2
+// = 0.0304617 and (30 deg)^2 are capped at p_max / 2. Quaternion: qbar = 5e-8, the largest
+// r = 3e-3 gives 100 p_ss = 1.2272474e-3, p_max = 2^-9; the cap is 4 p_max / 2 = 2^-8.
+// The scale spans ceil(log2(4 * 100)) = 9 powers of two. Floor 1e-6 * min R.
 TEST(EkfGainGraph, BoundRuleFromTheConfiguration) {
   const EkfGraphParams e = ekf_graph_params(ekf_config(Form::euler), "x_");
-  ASSERT_EQ(e.p_max.size(), 3u);
-  EXPECT_NEAR(e.p_max[0], 1.798882e-3, 1e-9);
-  EXPECT_NEAR(e.p_max[2], 4.482147e-3, 1e-9);
-  EXPECT_NEAR(e.initial_variance(0), 1.798882e-3 / 2, 1e-9);
-  EXPECT_NEAR(e.initial_variance(2), 4.482147e-3 / 2, 1e-9);
+  EXPECT_EQ(e.p_max, std::ldexp(1.0, -7));
+  EXPECT_EQ(e.scale_steps, 9);
+  EXPECT_EQ(e.initial_variance(0), std::ldexp(1.0, -8));
+  EXPECT_EQ(e.initial_variance(2), std::ldexp(1.0, -8));
   EXPECT_DOUBLE_EQ(e.p_min[0], 1.6e-9);
   EXPECT_EQ(e.prefix, "x_");
+  EXPECT_EQ(ekf_scale_declared_range(e).lo, 128.0);
+  EXPECT_EQ(ekf_scale_declared_range(e).hi, 128.0 * 512.0);
+  EXPECT_EQ(ekf_initial_scale(e, false), 256.0);  // the largest c with c * 2^-8 <= 1
   const EkfGraphParams q = ekf_graph_params(ekf_config(Form::quat));
-  ASSERT_EQ(q.p_max.size(), 4u);
-  for (double v : q.p_max) EXPECT_NEAR(v, 1.2272474e-3, 1e-9);
+  EXPECT_EQ(q.p_max, std::ldexp(1.0, -9));
   for (double v : q.p_min) EXPECT_DOUBLE_EQ(v, 1e-9);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(q.initial_variance(k), 2.4544948e-3, 1e-9);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(q.initial_variance(k), std::ldexp(1.0, -8));
+  EXPECT_EQ(ekf_initial_scale(q, true), 1024.0);  // the diagonal of G S G^T is at most 2^-8 / 4
 
   // A P0 below the cap is kept: 0.01 deg.
   EstimatorConfig tiny = ekf_config(Form::euler);
   tiny.ekf.P0_sigma = Vec3::Constant(0.01 * kDegToRad);
   const EkfGraphParams t = ekf_graph_params(tiny);
   EXPECT_DOUBLE_EQ(t.initial_variance(0), std::pow(0.01 * kDegToRad, 2));
+  EXPECT_EQ(ekf_initial_scale(t, false), 128.0 * 512.0);  // as fine as the scale goes
+
+  // ekf.p_max_multiple = 1e5 (ekf_euler_broad's): 1e5 p_ss = 4.482147, p_max = 8; the
+  // initial variances (10 deg)^2 = 0.0304617 and (30 deg)^2 = 0.2741557 are no longer
+  // capped; ceil(log2(4e5)) = 19 scale steps.
+  EstimatorConfig wide = ekf_config(Form::euler);
+  wide.ekf.p_max_multiple = 1e5;
+  const EkfGraphParams w = ekf_graph_params(wide);
+  EXPECT_EQ(w.p_max, 8.0);
+  EXPECT_EQ(w.scale_steps, 19);
+  EXPECT_NEAR(w.initial_variance(0), 0.0304617, 1e-7);
+  EXPECT_NEAR(w.initial_variance(2), 0.2741557, 1e-7);
+  EXPECT_EQ(ekf_initial_scale(w, false), 2.0);  // 2 * 0.274 <= 1 < 4 * 0.274
 }
 
-// The steady state of the rule is the reference's: at rest and level (F_d = I, G_d = T I)
-// the reference's P converges to p_ss per channel, i.e. p_max / 100 when P0 is tiny.
+// The steady state of the reference at rest and level (F_d = I, G_d = T I) is the rule's
+// closed form p_ss per channel, and p_max is the next power of two above 100 max p_ss.
 TEST(EkfGainGraph, SteadyStateOfTheRuleIsTheReferences) {
   EstimatorConfig c = ekf_config(Form::euler);
   c.ekf.Q = Vec3::Constant(5e-4);  // Q_x = qbar I exactly at level
-  c.ekf.P0_sigma = Vec3::Constant(0.01 * kDegToRad);
   const EkfGraphParams p = ekf_graph_params(c);
   EkfGain reference(MatX::Identity(3, 3) * 1e-3, c.ekf.R_euler);
   const GainProblem rest{MatX::Identity(3, 3), kT * MatX::Identity(3, 3), c.ekf.Q, MatX::Identity(3, 3), {true, true, true}};
   for (int k = 0; k < 20000; ++k) reference.update(rest);
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(reference.P()(j, j) * kEkfSteadyMultiple / p.p_max[static_cast<size_t>(j)], 1.0, 1e-9);
+  const double qbar = kT * kT * 5e-4;
+  double largest = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const double r = c.ekf.R_euler[static_cast<size_t>(j)];
+    const double p_ss = 0.5 * (qbar + std::sqrt(qbar * qbar + 4.0 * qbar * r));
+    EXPECT_NEAR(reference.P()(j, j) / p_ss, 1.0, 1e-9) << j;
+    largest = std::max(largest, p_ss);
+  }
+  EXPECT_GE(p.p_max, 100.0 * largest);
+  EXPECT_LT(p.p_max, 200.0 * largest);
 }
 
-// One step by hand, where the gain bound is tight: F_d = I, P = diag(0.03, 0.02, 0.27) with
-// R_0 = P_00 and R_2 = P_22 at their p_max: K_jj = P (P + R)^-1 = 1/2, the bound
-// sqrt(p_max / r) / 2 exactly; P+_jj = P_jj / 2; P-_jj = P+_jj + T^2 Q_j. Channel 1 skipped:
-// its column of L_o is 0 and P_11 gains only T^2 Q_1. Then an outage of channels 0 and 1
-// with P_11 at its p_max and P_01 = 0.01, P_00 = 0.02: P-_11 = 0.04 + 8e-8 exceeds the bound,
-// so row and column 1 are scaled by sqrt(p_max / P-_11): P_11 lands on p_max and P_01
-// becomes 0.01 * sqrt(0.04 / (0.04 + 8e-8)); P_00 (below its bound) gains T^2 Q_0.
-TEST(EkfGainGraph, HandComputedStepAtTheGainBound) {
+// One step by hand, where the gain bound is tight: p_max = 1/2 (so c >= 2), F_d = I,
+// P = diag(0.03, 0.02, 0.5) at c = 2, R_0 = P_00 and R_2 = P_22 = p_max: K_jj = P (P + R)^-1
+// = 1/2, for channel 2 the bound sqrt(1 / (R_2 / p_max)) / 2 exactly; P+_jj = P_jj / 2;
+// P-_jj = P+_jj + T^2 Q_j; M's largest diagonal entry 2 P-_22 = 0.5 needs no new scale.
+// Channel 1 skipped: its column of L_o is 0 and P_11 gains only T^2 Q_1. Then an outage of
+// channels 0 and 1 with P_11 at p_max and P_01 = 0.01, P_00 = 0.02, at the smallest scale:
+// P-_11 = 0.5 + 8e-8 exceeds the bound, so row and column 1 are scaled by
+// sqrt(p_max / P-_11): P_11 lands on p_max and P_01 becomes 0.01 sqrt(0.5 / (0.5 + 8e-8));
+// P_00 (below its bound) gains T^2 Q_0.
+namespace {
+
+// The parameters of the two hand-computed tests: p_max = 1/2, so c in [2, 1024].
+EkfGraphParams hand_params() {
   EkfGraphParams p;
   p.Q = Vec3(1e-4, 2e-4, 3e-4);
-  p.p_max = {0.03, 0.04, 0.27};
+  p.p_max = 0.5;
+  p.scale_steps = 9;
   p.p_min = {1e-9, 1e-9, 1e-9};
-  p.R = {0.03, 0.05, 0.27};
+  p.R = {0.03, 0.05, 0.5};
+  return p;
+}
+
+}  // namespace
+
+TEST(EkfGainGraph, HandComputedStepAtTheGainBound) {
+  const EkfGraphParams p = hand_params();
   EkfGraph e;
   build(e, p, 3, false);
   const MatX I = MatX::Identity(3, 3);
-  const StepResult r = evaluate(e, p.prefix, I, kT * I, {true, false, true}, Eigen::Vector3d(0.03, 0.02, 0.27).asDiagonal());
+  const StepResult r =
+      evaluate(e, p.prefix, I, kT * I, {true, false, true}, P_states(p.prefix, Eigen::Vector3d(0.03, 0.02, 0.5).asDiagonal(), 2.0));
   EXPECT_EQ(r.clamps_acting, 0);
   EXPECT_NEAR(r.L(0, 0), 0.5, 1e-15);
   EXPECT_NEAR(r.L(2, 2), 0.5, 1e-15);
   EXPECT_EQ(r.L.col(1).norm(), 0.0);
   EXPECT_NEAR(r.L(0, 2), 0.0, 1e-15);
+  EXPECT_EQ(r.scale_next, 2.0);
   EXPECT_NEAR(r.P_next(0, 0), 0.015 + 4e-4 * 1e-4, 1e-15);
   EXPECT_NEAR(r.P_next(1, 1), 0.02 + 4e-4 * 2e-4, 1e-15);
-  EXPECT_NEAR(r.P_next(2, 2), 0.135 + 4e-4 * 3e-4, 1e-15);
+  EXPECT_NEAR(r.P_next(2, 2), 0.25 + 4e-4 * 3e-4, 1e-15);
   EXPECT_NEAR(r.P_next(0, 1), 0.0, 1e-15);
 
-  MatX P_outage = Eigen::Vector3d(0.02, 0.04, 0.27).asDiagonal();
+  MatX P_outage = Eigen::Vector3d(0.02, 0.5, 0.27).asDiagonal();
   P_outage(0, 1) = P_outage(1, 0) = 0.01;
-  const StepResult outage = evaluate(e, p.prefix, I, kT * I, {false, false, true}, P_outage);
-  EXPECT_NEAR(outage.P_next(1, 1), 0.04, 1e-15);
-  EXPECT_NEAR(outage.P_next(0, 1), 0.01 * std::sqrt(0.04 / (0.04 + 4e-4 * 2e-4)), 1e-15);
+  const StepResult outage = evaluate(e, p.prefix, I, kT * I, {false, false, true}, P_states(p.prefix, P_outage, 2.0));
+  EXPECT_EQ(outage.scale_next, 2.0);
+  EXPECT_NEAR(outage.P_next(1, 1), 0.5, 1e-15);
+  EXPECT_NEAR(outage.P_next(0, 1), 0.01 * std::sqrt(0.5 / (0.5 + 4e-4 * 2e-4)), 1e-15);
   EXPECT_NEAR(outage.P_next(0, 0), 0.02 + 4e-4 * 1e-4, 1e-15);
+}
+
+// The scale by hand (p_max = 1/2: c in [2, 1024]), every channel skipped, G_d = T I.
+// F_d = 2 I from P = 0.1 I at c = 8 (M = 0.8 I): M- = 3.2 I + 8 T^2 Q, above 2, so c drops by
+// 4 to 2 and P- = 0.4 I + T^2 Q. F_d = I from P = 0.01 I at c = 8: M- = 0.08 I + 8 T^2 Q, below
+// 1/4, so c doubles. F_d = 2 I from diag(0.3, 0.1, 0.1) at the smallest scale: no room, so
+// P-_00 = 1.2 + T^2 Q_0 is held at p_max and P-_11 = 0.4 + T^2 Q_1 is kept.
+TEST(EkfGainGraph, ScaleFollowsP) {
+  const EkfGraphParams p = hand_params();
+  EkfGraph e;
+  build(e, p, 3, false);
+  const MatX I = MatX::Identity(3, 3);
+  const Eigen::Vector3d TTQ = kT * kT * p.Q;
+  const std::vector<bool> none{false, false, false};
+
+  const StepResult down = evaluate(e, p.prefix, 2.0 * I, kT * I, none, P_states(p.prefix, 0.1 * I, 8.0));
+  EXPECT_EQ(down.scale_next, 2.0);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(down.P_next(j, j), 0.4 + TTQ(j), 1e-15) << j;
+  EXPECT_LE(down.M_next.diagonal().maxCoeff(), 1.0);
+
+  const StepResult up = evaluate(e, p.prefix, I, kT * I, none, P_states(p.prefix, 0.01 * I, 8.0));
+  EXPECT_EQ(up.scale_next, 16.0);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(up.P_next(j, j), 0.01 + TTQ(j), 1e-15) << j;
+
+  const StepResult capped =
+      evaluate(e, p.prefix, 2.0 * I, kT * I, none, P_states(p.prefix, Eigen::Vector3d(0.3, 0.1, 0.1).asDiagonal(), 2.0));
+  EXPECT_EQ(capped.scale_next, 2.0);
+  EXPECT_NEAR(capped.P_next(0, 0), 0.5, 1e-15);
+  EXPECT_NEAR(capped.P_next(1, 1), 0.4 + TTQ(1), 1e-15);
+  EXPECT_NEAR(capped.P_next(0, 1), 0.0, 1e-15);
 }
 
 // Range analysis bounds every live node; P's states carry their declared ranges.
@@ -291,8 +374,8 @@ TEST(EkfGainGraph, RangeAnalysisBoundsEveryNode) {
           EXPECT_EQ(ranges[static_cast<size_t>(id)].source, RangeSource::declared);
         }
       }
-      EXPECT_EQ(ops["state"], n * (n + 1) / 2);
-      EXPECT_EQ(e.g.state_updates().size(), static_cast<size_t>(n * (n + 1) / 2));
+      EXPECT_EQ(ops["state"], n * (n + 1) / 2 + 1);  // M's upper triangle and the scale
+      EXPECT_EQ(e.g.state_updates().size(), static_cast<size_t>(n * (n + 1) / 2 + 1));
       std::cout << "[ekf " << (n == 4 ? "quat" : "euler") << (shared ? " shared flag" : "") << "] live nodes "
                 << e.g.live_nodes().size() << ":";
       for (const auto& [op, count] : ops) std::cout << " " << op << " " << count;
@@ -334,7 +417,7 @@ TEST(EkfGainGraph, RangesWithTheSymbolicKinematics) {
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < n; ++c) L_max = std::max(L_max, ranges[static_cast<size_t>(out.L_o(r, c))].range.magnitude());
     for (const auto& [name, id] : g.state_updates()) {
-      if (name.rfind(p.prefix, 0) != 0) continue;
+      if (name.rfind(p.prefix, 0) != 0 || name == ekf_scale_state_name(p.prefix)) continue;
       int at = id;  // the diagonal's floor p_min is a select over the prediction
       while (g.node(at).op == Op::select) at = g.is_constant(g.node(at).args[2]) ? g.node(at).args[1] : g.node(at).args[2];
       const Node& dot = g.node(at);  // the prediction, saturated into P's declared range
@@ -352,7 +435,7 @@ TEST(EkfGainGraph, RangesWithTheSymbolicKinematics) {
 
 TEST(EkfGainGraph, BadParametersAreRejected) {
   EkfGraphParams p;
-  p.p_max = {0.03, 0.02, 0.27};
+  p.p_max = 0.5;
   p.p_min = {1e-9, 1e-9, 1e-9};
   p.R = {1e-3, 0.0, 1e-3};
   Graph g;
@@ -365,4 +448,6 @@ TEST(EkfGainGraph, BadParametersAreRejected) {
   EXPECT_THROW(ekf_gain_graph(g, p, F, G, active), std::invalid_argument);
   p.p_min[2] = 1e-9;
   EXPECT_THROW(ekf_gain_graph(g, p, F, G, {active[0], active[1]}), std::invalid_argument);
+  p.p_max = 0.3;  // not a power of two
+  EXPECT_THROW(ekf_gain_graph(g, p, F, G, active), std::invalid_argument);
 }

@@ -88,6 +88,7 @@ void init(State* s, const Inputs* in) {
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
   const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
+  const int32_t t85 = static_cast<int32_t>(536870912L);  // IQ28
   const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
@@ -121,8 +122,8 @@ void init(State* s, const Inputs* in) {
   const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
   const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t123 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t124 = static_cast<int32_t>(769793611L);  // IQ42
-  const int32_t t125 = static_cast<int32_t>(962140984L);  // IQ41
+  const int32_t t124 = static_cast<int32_t>(1046657485L);  // IQ34
+  const int32_t t125 = static_cast<int32_t>(588744835L);  // IQ30
   s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->theta = mpo_step::to_format(t123, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->psi = mpo_step::to_format(t122, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -130,13 +131,14 @@ void init(State* s, const Inputs* in) {
   s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t124, 42, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t124, 42, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t125, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 79; ++i) s->saturations[i] = 0;
+  s->ekf_M_0_0 = mpo_step::to_format(t124, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t124, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t85, 28, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 89; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -147,12 +149,13 @@ void state_words(const State* s, int32_t* words) {
   words[4] = s->gyro_held_x;
   words[5] = s->gyro_held_y;
   words[6] = s->gyro_held_z;
-  words[7] = s->ekf_P_0_0;
-  words[8] = s->ekf_P_0_1;
-  words[9] = s->ekf_P_0_2;
-  words[10] = s->ekf_P_1_1;
-  words[11] = s->ekf_P_1_2;
-  words[12] = s->ekf_P_2_2;
+  words[7] = s->ekf_scale;
+  words[8] = s->ekf_M_0_0;
+  words[9] = s->ekf_M_0_1;
+  words[10] = s->ekf_M_0_2;
+  words[11] = s->ekf_M_1_1;
+  words[12] = s->ekf_M_1_2;
+  words[13] = s->ekf_M_2_2;
 }
 
 void step(State* s, const Inputs* in, Outputs* out) {
@@ -355,6 +358,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t226 = mpo_step::clamp_q(t225, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
   const int32_t t227 = mpo_step::select_q(t212 != 0, t226, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t289 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t328 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t387 = s->gyro_held_x;  // gyro_held_x  // IQ24
   const int32_t t388 = mpo_step::select_q(t9 != 0, t18, 24, t387, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t389 = mpo_step::clamp_q(t388, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ24
@@ -407,284 +411,449 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t436 = mpo_step::neg_q(t435, &s->unexpected_overflows);  // IQ38
   const int32_t t437 = mpo_step::div_q(t435, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
   const int32_t t438 = mpo_step::div_q(t434, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t439 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ41
-  const int32_t t440 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ41
-  const int32_t t441 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ40
-  const int32_t t442 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ41
-  const int32_t t443 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ40
-  const int32_t t444 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ40
-  const int32_t t445 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t446 = mpo_step::add_q(t439, 41, t445, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t447 = mpo_step::select_q(t214 != 0, t446, 36, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t448 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t449 = mpo_step::select_q(t448 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t450 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t451 = mpo_step::select_q(t450 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t452 = mpo_step::add_q(t442, 41, t445, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t453 = mpo_step::select_q(t148 != 0, t452, 36, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t454 = ((t148 != 0 && t212 != 0) ? 1 : 0);  // IQ0
-  const int32_t t455 = mpo_step::select_q(t454 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t456 = static_cast<int32_t>(536870912L);  // IQ33
-  const int32_t t457 = mpo_step::add_q(t444, 40, t456, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t458 = mpo_step::select_q(t212 != 0, t457, 33, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t459 = mpo_step::clamp_q(t447, 29, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t460 = mpo_step::sqrt_q(t459, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t461 = mpo_step::div_q(t289, 29, t460, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t463 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 41, t461, 26, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ38
-  const int32_t t465 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 40, t461, 26, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ37
-  const int32_t t467 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t453, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t463, 38, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t468 = mpo_step::sqrt_q(t467, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t469 = mpo_step::div_q(t289, 29, t468, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t470 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t455, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t465, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t472 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t470, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ37
-  const int32_t t474 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t465, 37, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t472, 37, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(2684355L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t475 = mpo_step::sqrt_q(t474, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t476 = mpo_step::div_q(t289, 29, t475, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t477 = mpo_step::select_q(t214 != 0, t439, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t478 = mpo_step::select_q(t214 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t479 = mpo_step::select_q(t214 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t480 = mpo_step::select_q(t148 != 0, t440, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t481 = mpo_step::select_q(t148 != 0, t442, 41, t16, 60, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t482 = mpo_step::select_q(t148 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t483 = mpo_step::select_q(t212 != 0, t441, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t484 = mpo_step::select_q(t212 != 0, t443, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t485 = mpo_step::select_q(t212 != 0, t444, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t487 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t477, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ38
-  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t480, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t487, 38, 70, mpo_fixed::half_even_rounding), 70, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t488, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ38
-  const int32_t t491 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t483, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t487, 38, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t490, 38, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t491, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ38
-  const int32_t t495 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t478, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ38
-  const int32_t t496 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t481, 41, 70, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t495, 38, 70, mpo_fixed::half_even_rounding), 70, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t496, 41, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ38
-  const int32_t t499 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t484, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t495, 38, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t498, 38, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t499, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ38
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t479, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ37
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t482, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t503, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t504, 40, 66, mpo_fixed::half_even_rounding), 66, 37, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ37
-  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t485, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t503, 37, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t506, 37, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t507, 40, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ38
-  const int32_t t511 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t493, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ36
-  const int32_t t512 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t490, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t511, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t514 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t512, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ34
-  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t487, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t514, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t511, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t515, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ34
-  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t501, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ36
-  const int32_t t520 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t498, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t519, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t520, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ34
-  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t495, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t522, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t519, 36, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t523, 38, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1607172643L), static_cast<int32_t>(1607172643L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ34
-  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 27, t509, 38, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ36
-  const int32_t t528 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t506, 37, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t472, 37, t527, 36, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 26, t528, 37, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ34
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t503, 37, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t463, 38, t530, 34, 66, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t465, 37, t527, 36, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 26, t531, 37, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ34
-  const int32_t t534 = mpo_step::sub_q(t289, 29, t517, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t535 = mpo_step::neg_q(t514, &s->unexpected_overflows);  // IQ34
-  const int32_t t536 = mpo_step::neg_q(t511, &s->unexpected_overflows);  // IQ36
-  const int32_t t537 = mpo_step::neg_q(t525, &s->unexpected_overflows);  // IQ34
-  const int32_t t538 = mpo_step::sub_q(t289, 29, t522, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t539 = mpo_step::neg_q(t519, &s->unexpected_overflows);  // IQ36
-  const int32_t t540 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ34
-  const int32_t t541 = mpo_step::neg_q(t530, &s->unexpected_overflows);  // IQ34
-  const int32_t t542 = mpo_step::sub_q(t289, 29, t527, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t534, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t535, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t536, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ41
-  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t534, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t535, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t536, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ41
-  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t534, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t535, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t536, 36, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ40
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t537, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t538, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t539, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ41
-  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t537, 34, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t538, 29, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t539, 36, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ41
-  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t537, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t538, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t539, 36, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ40
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 41, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 41, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ40
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 41, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 41, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ40
-  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 40, t540, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 40, t541, 34, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ40
-  const int32_t t561 = mpo_step::mul_q(t445, 36, t517, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t562 = mpo_step::mul_q(t445, 36, t514, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t563 = mpo_step::mul_q(t456, 33, t511, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t564 = mpo_step::mul_q(t445, 36, t525, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t565 = mpo_step::mul_q(t445, 36, t522, 34, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t566 = mpo_step::mul_q(t456, 33, t519, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t567 = mpo_step::mul_q(t445, 36, t533, 34, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t568 = mpo_step::mul_q(t445, 36, t530, 34, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t569 = mpo_step::mul_q(t456, 33, t527, 36, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 29, t552, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t535, 34, t553, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 36, t554, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ41
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t514, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t511, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ44
-  const int32_t t574 = mpo_step::add_q(t571, 41, t573, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t575 = mpo_step::clamp_q(t574, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ41
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t552, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 29, t553, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 36, t554, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ41
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t519, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ44
-  const int32_t t580 = mpo_step::add_q(t577, 41, t579, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t581 = mpo_step::clamp_q(t580, 41, 41, static_cast<int32_t>(-769794381L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ41
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t552, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t553, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t554, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t561, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t562, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t563, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ44
-  const int32_t t586 = mpo_step::add_q(t583, 40, t585, 44, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t587 = mpo_step::clamp_q(t586, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ40
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 34, t555, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 29, t556, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 36, t557, 40, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ41
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 34, t564, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 34, t565, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t519, 36, t566, 40, 74, mpo_fixed::half_even_rounding), 74, 44, static_cast<int32_t>(-6158L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ44
-  const int32_t t592 = mpo_step::add_q(t589, 41, t591, 44, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t593 = mpo_step::clamp_q(t592, 41, 41, static_cast<int32_t>(-769L), static_cast<int32_t>(769794381L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ41
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t555, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t556, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t557, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ40
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t564, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t565, 41, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t566, 40, 74, mpo_fixed::half_even_rounding), 74, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ44
-  const int32_t t598 = mpo_step::add_q(t595, 40, t597, 44, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t599 = mpo_step::clamp_q(t598, 40, 40, static_cast<int32_t>(-608543944L), static_cast<int32_t>(608543944L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ40
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 34, t558, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 34, t559, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 29, t560, 40, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ40
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 34, t567, 40, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 34, t568, 40, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t527, 36, t569, 40, 73, mpo_fixed::half_even_rounding), 73, 43, static_cast<int32_t>(-7697L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ43
-  const int32_t t604 = mpo_step::add_q(t601, 40, t603, 43, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t605 = mpo_step::clamp_q(t604, 40, 40, static_cast<int32_t>(-962L), static_cast<int32_t>(962141946L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ40
-  const int32_t t606 = mpo_step::sub_q(t419, 27, t289, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t607 = static_cast<int32_t>(615727127L);  // IQ44
-  const int32_t t608 = mpo_step::mul_q(t431, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t609 = mpo_step::mul_q(t433, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t610 = mpo_step::mul_q(t434, 38, t445, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t611 = mpo_step::mul_q(t436, 38, t445, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t612 = mpo_step::mul_q(t437, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t613 = mpo_step::mul_q(t438, 34, t445, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t614 = mpo_step::dot_finish(mpo_step::dot_term(t575, 41, t606, 27, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t615 = mpo_step::dot_finish(mpo_step::dot_term(t581, 41, t606, 27, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t617 = mpo_step::mul_q(t424, 31, t575, 41, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t618 = mpo_step::mul_q(t424, 31, t581, 41, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t575, 41, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t581, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t621 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t581, 41, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t593, 41, 65, mpo_fixed::half_even_rounding), 65, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t575, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 41, t606, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 41, t606, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 27, t614, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t581, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t615, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 44, t607, 44, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 41, t608, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 41, t609, 41, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t624 = static_cast<int32_t>(769793611L);  // IQ41
-  const int32_t t625 = (mpo_step::less_q(t624, 41, t623, 29) ? 1 : 0);  // IQ0
-  const int32_t t626 = static_cast<int32_t>(768069245L);  // IQ29
-  const int32_t t627 = (mpo_step::less_q(t626, 29, t623, 29) ? 1 : 0);  // IQ0
-  const int32_t t628 = mpo_step::select_q(t627 != 0, t626, 29, t623, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t629 = (mpo_step::less_q(t628, 29, t624, 41) ? 1 : 0);  // IQ0
-  const int32_t t630 = mpo_step::select_q(t629 != 0, t624, 41, t628, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t631 = mpo_step::div_q(t624, 41, t630, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t632 = mpo_step::sqrt_q(t631, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t633 = mpo_step::select_q(t625 != 0, t632, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t593, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t581, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t581, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t617, 42, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 44, t610, 44, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 44, t611, 44, 70, mpo_fixed::half_even_rounding), 70, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t635 = (mpo_step::less_q(t624, 41, t634, 40) ? 1 : 0);  // IQ0
-  const int32_t t636 = static_cast<int32_t>(797929771L);  // IQ40
-  const int32_t t637 = (mpo_step::less_q(t636, 40, t634, 40) ? 1 : 0);  // IQ0
-  const int32_t t638 = mpo_step::select_q(t637 != 0, t636, 40, t634, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t639 = (mpo_step::less_q(t638, 40, t624, 41) ? 1 : 0);  // IQ0
-  const int32_t t640 = mpo_step::select_q(t639 != 0, t624, 41, t638, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t641 = mpo_step::div_q(t624, 41, t640, 40, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t642 = mpo_step::sqrt_q(t641, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t643 = mpo_step::select_q(t635 != 0, t642, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t605, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t587, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t587, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t620, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t599, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t599, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t621, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 41, t612, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 41, t613, 41, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t645 = static_cast<int32_t>(962140984L);  // IQ40
-  const int32_t t646 = (mpo_step::less_q(t645, 40, t644, 29) ? 1 : 0);  // IQ0
-  const int32_t t647 = static_cast<int32_t>(777225702L);  // IQ29
-  const int32_t t648 = (mpo_step::less_q(t647, 29, t644, 29) ? 1 : 0);  // IQ0
-  const int32_t t649 = mpo_step::select_q(t648 != 0, t647, 29, t644, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t650 = (mpo_step::less_q(t649, 29, t645, 40) ? 1 : 0);  // IQ0
-  const int32_t t651 = mpo_step::select_q(t650 != 0, t645, 40, t649, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t652 = mpo_step::div_q(t645, 40, t651, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t653 = mpo_step::sqrt_q(t652, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t654 = mpo_step::select_q(t646 != 0, t653, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t655 = mpo_step::mul_q(t575, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t656 = mpo_step::mul_q(t581, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t657 = mpo_step::mul_q(t587, 40, t633, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t658 = mpo_step::mul_q(t581, 41, t643, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t659 = mpo_step::mul_q(t593, 41, t643, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t660 = mpo_step::mul_q(t599, 40, t643, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t661 = mpo_step::mul_q(t587, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t662 = mpo_step::mul_q(t599, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t663 = mpo_step::mul_q(t605, 40, t654, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t664 = mpo_step::mul_q(t606, 27, t633, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t665 = mpo_step::mul_q(t423, 24, t633, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t666 = mpo_step::mul_q(t424, 31, t643, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t667 = mpo_step::mul_q(t425, 27, t654, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t668 = mpo_step::mul_q(t429, 24, t654, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t669 = mpo_step::mul_q(t614, 35, t633, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t670 = mpo_step::mul_q(t615, 35, t633, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t672 = mpo_step::mul_q(t617, 42, t643, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t673 = mpo_step::mul_q(t618, 42, t643, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t675 = mpo_step::mul_q(t620, 35, t654, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t676 = mpo_step::mul_q(t621, 35, t654, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t678 = mpo_step::mul_q(t607, 44, t633, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t679 = mpo_step::mul_q(t608, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t680 = mpo_step::mul_q(t609, 41, t633, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t681 = mpo_step::mul_q(t610, 44, t643, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t682 = mpo_step::mul_q(t611, 44, t643, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t683 = mpo_step::mul_q(t612, 41, t654, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t684 = mpo_step::mul_q(t613, 41, t654, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t633, 29, t655, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t664, 27, t669, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t665, 24, t670, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 44, t678, 44, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t679, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t680, 41, 59, mpo_fixed::half_even_rounding), 59, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ41
-  const int32_t t687 = (mpo_step::less_q(t624, 41, t686, 41) ? 1 : 0);  // IQ0
-  const int32_t t688 = mpo_step::select_q(t687 != 0, t624, 41, t686, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t689 = static_cast<int32_t>(720575940L);  // IQ56
-  const int32_t t690 = (mpo_step::less_q(t688, 41, t689, 56) ? 1 : 0);  // IQ0
-  const int32_t t691 = mpo_step::select_q(t690 != 0, t689, 56, t688, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 29, t656, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t664, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t666, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 31, t669, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 41, t665, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t681, 44, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t682, 44, 64, mpo_fixed::half_even_rounding), 64, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ41
-  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t657, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t664, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 41, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t669, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t665, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 41, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t670, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 41, t683, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 41, t684, 41, 59, mpo_fixed::half_even_rounding), 59, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ40
-  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t643, 29, t659, 41, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t666, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t666, 31, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 31, t672, 42, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 44, t681, 44, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 44, t682, 44, 70, mpo_fixed::half_even_rounding), 70, 41, static_cast<int32_t>(-769793611L), static_cast<int32_t>(769793611L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ41
-  const int32_t t698 = (mpo_step::less_q(t624, 41, t697, 41) ? 1 : 0);  // IQ0
-  const int32_t t699 = mpo_step::select_q(t698 != 0, t624, 41, t697, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t700 = (mpo_step::less_q(t699, 41, t689, 56) ? 1 : 0);  // IQ0
-  const int32_t t701 = mpo_step::select_q(t700 != 0, t689, 56, t699, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t660, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t666, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 41, t667, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t672, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 41, t668, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t673, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 44, t683, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 44, t684, 41, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-608543335L), static_cast<int32_t>(608543335L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ40
-  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t654, 29, t663, 40, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 40, t667, 27, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t667, 27, t675, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 40, t668, 24, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t668, 24, t676, 35, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 41, t683, 41, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 41, t684, 41, 59, mpo_fixed::half_even_rounding), 59, 40, static_cast<int32_t>(-962140983L), static_cast<int32_t>(962140983L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ40
-  const int32_t t706 = (mpo_step::less_q(t645, 40, t705, 40) ? 1 : 0);  // IQ0
-  const int32_t t707 = mpo_step::select_q(t706 != 0, t645, 40, t705, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t708 = (mpo_step::less_q(t707, 40, t689, 56) ? 1 : 0);  // IQ0
-  const int32_t t709 = mpo_step::select_q(t708 != 0, t689, 56, t707, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t710 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t517, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t525, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t711 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t514, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t522, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t712 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t511, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t519, 36, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t713 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t517, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t525, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t714 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t514, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t522, 34, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t715 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t511, 36, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t519, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t716 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t517, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t525, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t533, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t717 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t514, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t522, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t530, 34, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t718 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t511, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t519, 36, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t527, 36, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t719 = mpo_step::sub_q(t215, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t720 = mpo_step::sub_q(t719, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t721 = (mpo_step::less_q(t217, 28, t719, 27) ? 1 : 0);  // IQ0
-  const int32_t t722 = mpo_step::select_q(t721 != 0, t720, 26, t719, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t723 = mpo_step::add_q(t173, 27, t722, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t724 = (mpo_step::less_q(t222, 28, t722, 26) ? 1 : 0);  // IQ0
-  const int32_t t725 = (t724 != 0 ? 0 : 1);  // IQ0
-  const int32_t t726 = mpo_step::select_q(t725 != 0, t723, 26, t722, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t727 = mpo_step::clamp_q(t726, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ28
-  const int32_t t728 = mpo_step::select_q(t214 != 0, t727, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t729 = mpo_step::sub_q(t216, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t730 = mpo_step::select_q(t148 != 0, t729, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t731 = mpo_step::sub_q(t227, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t732 = mpo_step::sub_q(t731, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t733 = (mpo_step::less_q(t217, 28, t731, 27) ? 1 : 0);  // IQ0
-  const int32_t t734 = mpo_step::select_q(t733 != 0, t732, 26, t731, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t735 = mpo_step::add_q(t173, 27, t734, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t736 = (mpo_step::less_q(t222, 28, t734, 26) ? 1 : 0);  // IQ0
-  const int32_t t737 = (t736 != 0 ? 0 : 1);  // IQ0
-  const int32_t t738 = mpo_step::select_q(t737 != 0, t735, 26, t734, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t739 = mpo_step::clamp_q(t738, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t740 = mpo_step::select_q(t212 != 0, t739, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t741 = (mpo_step::less_q(t151, 29, t413, 29) ? 1 : 0);  // IQ0
-  const int32_t t742 = mpo_step::select_q(t741 != 0, t151, 29, t413, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t743 = (mpo_step::less_q(t742, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t744 = mpo_step::select_q(t743 != 0, t149, 29, t742, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t746 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t408, 26, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 28, t728, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 28, t730, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 30, t740, 28, 55, mpo_fixed::half_even_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ26
-  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t744, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t713, 34, t728, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 34, t730, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 36, t740, 28, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
-  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t416, 26, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 28, t728, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 28, t730, 28, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t718, 30, t740, 28, 55, mpo_fixed::half_even_rounding), 55, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ26
-  const int32_t t751 = mpo_step::sub_q(t746, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t752 = (mpo_step::less_q(t217, 28, t746, 26) ? 1 : 0);  // IQ0
-  const int32_t t753 = mpo_step::select_q(t752 != 0, t751, 26, t746, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t754 = mpo_step::add_q(t173, 27, t753, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t755 = (mpo_step::less_q(t222, 28, t753, 26) ? 1 : 0);  // IQ0
-  const int32_t t756 = (t755 != 0 ? 0 : 1);  // IQ0
-  const int32_t t757 = mpo_step::select_q(t756 != 0, t754, 26, t753, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t758 = mpo_step::clamp_q(t757, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
-  const int32_t t759 = (mpo_step::less_q(t151, 29, t748, 29) ? 1 : 0);  // IQ0
-  const int32_t t760 = mpo_step::select_q(t759 != 0, t151, 29, t748, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t761 = (mpo_step::less_q(t760, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t762 = mpo_step::select_q(t761 != 0, t149, 29, t760, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t763 = mpo_step::sub_q(t750, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t764 = (mpo_step::less_q(t217, 28, t750, 26) ? 1 : 0);  // IQ0
-  const int32_t t765 = mpo_step::select_q(t764 != 0, t763, 26, t750, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t766 = mpo_step::add_q(t173, 27, t765, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t767 = (mpo_step::less_q(t222, 28, t765, 26) ? 1 : 0);  // IQ0
-  const int32_t t768 = (t767 != 0 ? 0 : 1);  // IQ0
-  const int32_t t769 = mpo_step::select_q(t768 != 0, t766, 26, t765, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t770 = mpo_step::clamp_q(t769, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
-  const int32_t t771 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t758;
-  out->attitude[1] = t762;
-  out->attitude[2] = t770;
-  flags[0] = t771;
+  const int32_t t439 = s->ekf_scale;  // ekf_scale  // IQ10
+  const int32_t t440 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t441 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t442 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t443 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t444 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t445 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t446 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t447 = mpo_step::mul_q(t439, 10, t446, 36, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t448 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t449 = mpo_step::mul_q(t439, 10, t448, 33, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ14
+  const int32_t t450 = mpo_step::add_q(t440, 29, t447, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t451 = mpo_step::select_q(t214 != 0, t450, 17, t289, 29, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t452 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t453 = mpo_step::select_q(t452 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t454 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t455 = mpo_step::select_q(t454 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t456 = mpo_step::add_q(t443, 29, t447, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t457 = mpo_step::select_q(t148 != 0, t456, 17, t289, 29, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t458 = ((t148 != 0 && t212 != 0) ? 1 : 0);  // IQ0
+  const int32_t t459 = mpo_step::select_q(t458 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t460 = mpo_step::add_q(t445, 29, t449, 14, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ14
+  const int32_t t461 = mpo_step::select_q(t212 != 0, t460, 14, t289, 29, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ14
+  const int32_t t462 = mpo_step::clamp_q(t451, 17, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ17
+  const int32_t t463 = mpo_step::sqrt_q(t462, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t464 = mpo_step::div_q(t289, 29, t463, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t466 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 29, t464, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ26
+  const int32_t t468 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 29, t464, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ26
+  const int32_t t470 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t457, 17, 46, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t466, 26, 46, mpo_fixed::half_even_rounding), 46, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ17
+  const int32_t t471 = mpo_step::sqrt_q(t470, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t472 = mpo_step::div_q(t289, 29, t471, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t473 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t459, 29, 52, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t468, 26, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t473, 23, 49, mpo_fixed::half_even_rounding), 49, 22, static_cast<int32_t>(-759262469L), static_cast<int32_t>(759262469L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ22
+  const int32_t t477 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t461, 14, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t468, 26, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t475, 22, 43, mpo_fixed::half_even_rounding), 43, 14, static_cast<int32_t>(82L), static_cast<int32_t>(536887832L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ14
+  const int32_t t478 = mpo_step::sqrt_q(t477, 14, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t479 = mpo_step::div_q(t289, 29, t478, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t480 = mpo_step::select_q(t214 != 0, t440, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t481 = mpo_step::select_q(t214 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t482 = mpo_step::select_q(t214 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t483 = mpo_step::select_q(t148 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t484 = mpo_step::select_q(t148 != 0, t443, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t485 = mpo_step::select_q(t148 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t486 = mpo_step::select_q(t212 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t487 = mpo_step::select_q(t212 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t488 = mpo_step::select_q(t212 != 0, t445, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t480, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t491 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t483, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t490, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t491, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
+  const int32_t t494 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t486, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t490, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t493, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t494, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
+  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t481, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
+  const int32_t t499 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t484, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t498, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t499, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t487, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t498, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t501, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t504 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t502, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t482, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t485, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t506, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t507, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t488, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t506, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t509, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t510, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t514 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t496, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
+  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t493, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t514, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t515, 21, 47, mpo_fixed::half_even_rounding), 47, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ27
+  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t490, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t517, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t514, 28, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t518, 23, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t504, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ28
+  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t501, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t522, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t523, 21, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t498, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t525, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t522, 28, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t526, 25, 51, mpo_fixed::half_even_rounding), 51, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ27
+  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t512, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t509, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t530, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t531, 22, 48, mpo_fixed::half_even_rounding), 48, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ27
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t506, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t533, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t530, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t534, 24, 50, mpo_fixed::half_even_rounding), 50, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ27
+  const int32_t t537 = mpo_step::sub_q(t289, 29, t520, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t538 = mpo_step::neg_q(t517, &s->unexpected_overflows);  // IQ27
+  const int32_t t539 = mpo_step::neg_q(t514, &s->unexpected_overflows);  // IQ28
+  const int32_t t540 = mpo_step::neg_q(t528, &s->unexpected_overflows);  // IQ27
+  const int32_t t541 = mpo_step::sub_q(t289, 29, t525, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t542 = mpo_step::neg_q(t522, &s->unexpected_overflows);  // IQ28
+  const int32_t t543 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ27
+  const int32_t t544 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ27
+  const int32_t t545 = mpo_step::sub_q(t289, 29, t530, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
+  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t520, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t517, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t514, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t528, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t525, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t522, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t536, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t533, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t530, 29, 43, mpo_fixed::half_even_rounding), 43, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 28, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 27, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t517, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t514, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t586 = mpo_step::add_q(t583, 29, t585, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t587 = mpo_step::clamp_q(t586, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 27, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 28, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t525, 29, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t592 = mpo_step::add_q(t589, 29, t591, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t593 = mpo_step::clamp_q(t592, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t598 = mpo_step::add_q(t595, 29, t597, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t599 = mpo_step::clamp_q(t598, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 27, t558, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 28, t559, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 28, t560, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 27, t571, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t525, 29, t573, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 28, t575, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t604 = mpo_step::add_q(t601, 29, t603, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t605 = mpo_step::clamp_q(t604, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t558, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t559, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t560, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t571, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t573, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t575, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t610 = mpo_step::add_q(t607, 29, t609, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t611 = mpo_step::clamp_q(t610, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t561, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t562, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t563, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t577, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t579, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t581, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t616 = mpo_step::add_q(t613, 29, t615, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t617 = mpo_step::clamp_q(t616, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t618 = mpo_step::sub_q(t419, 27, t289, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t619 = static_cast<int32_t>(615727127L);  // IQ44
+  const int32_t t620 = mpo_step::mul_q(t431, 34, t446, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t621 = mpo_step::mul_q(t433, 34, t446, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t622 = mpo_step::mul_q(t434, 38, t446, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t623 = mpo_step::mul_q(t436, 38, t446, 36, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t624 = mpo_step::mul_q(t437, 34, t446, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t625 = mpo_step::mul_q(t438, 34, t446, 36, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t626 = mpo_step::mul_q(t439, 10, t619, 44, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t627 = mpo_step::mul_q(t439, 10, t620, 41, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t628 = mpo_step::mul_q(t439, 10, t621, 41, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t629 = mpo_step::mul_q(t439, 10, t622, 44, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t630 = mpo_step::mul_q(t439, 10, t623, 44, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t631 = mpo_step::mul_q(t439, 10, t624, 41, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t632 = mpo_step::mul_q(t439, 10, t625, 41, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t633 = mpo_step::dot_finish(mpo_step::dot_term(t587, 29, t618, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t593, 29, t618, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t605, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t636 = mpo_step::mul_q(t424, 31, t587, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t637 = mpo_step::mul_q(t424, 31, t593, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t639 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t587, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t593, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t640 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t593, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t605, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t587, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t618, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t618, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 27, t633, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t634, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 44, t626, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 41, t627, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 41, t628, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t643 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t605, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t636, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 44, t629, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 44, t630, 25, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t617, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t599, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t599, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t639, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t611, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t611, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t640, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t624, 41, t631, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 41, t632, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t645 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t646 = (mpo_step::less_q(t642, 18, t645, 31) ? 1 : 0);  // IQ0
+  const int32_t t647 = (mpo_step::less_q(t643, 28, t645, 31) ? 1 : 0);  // IQ0
+  const int32_t t648 = (mpo_step::less_q(t644, 18, t645, 31) ? 1 : 0);  // IQ0
+  const int32_t t649 = ((t646 != 0 && t647 != 0) ? 1 : 0);  // IQ0
+  const int32_t t650 = ((t648 != 0 && t649 != 0) ? 1 : 0);  // IQ0
+  const int32_t t651 = static_cast<int32_t>(536870912L);  // IQ10
+  const int32_t t652 = (mpo_step::less_q(t439, 10, t651, 10) ? 1 : 0);  // IQ0
+  const int32_t t653 = ((t650 != 0 && t652 != 0) ? 1 : 0);  // IQ0
+  const int32_t t654 = mpo_step::select_q(t653 != 0, t62, 28, t289, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t655 = (mpo_step::less_q(t289, 29, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t656 = (mpo_step::less_q(t289, 29, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t657 = (mpo_step::less_q(t289, 29, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t658 = (mpo_step::less_q(t439, 10, t62, 28) ? 1 : 0);  // IQ0
+  const int32_t t659 = (t658 != 0 ? 0 : 1);  // IQ0
+  const int32_t t660 = ((t655 != 0 || t656 != 0) ? 1 : 0);  // IQ0
+  const int32_t t661 = ((t657 != 0 || t660 != 0) ? 1 : 0);  // IQ0
+  const int32_t t662 = ((t659 != 0 && t661 != 0) ? 1 : 0);  // IQ0
+  const int32_t t663 = mpo_step::select_q(t662 != 0, t32, 30, t654, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t664 = (mpo_step::less_q(t62, 28, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t665 = (mpo_step::less_q(t62, 28, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t666 = (mpo_step::less_q(t62, 28, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t667 = (mpo_step::less_q(t439, 10, t328, 27) ? 1 : 0);  // IQ0
+  const int32_t t668 = (t667 != 0 ? 0 : 1);  // IQ0
+  const int32_t t669 = ((t664 != 0 || t665 != 0) ? 1 : 0);  // IQ0
+  const int32_t t670 = ((t666 != 0 || t669 != 0) ? 1 : 0);  // IQ0
+  const int32_t t671 = ((t668 != 0 && t670 != 0) ? 1 : 0);  // IQ0
+  const int32_t t672 = mpo_step::select_q(t671 != 0, t645, 31, t663, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t673 = (mpo_step::less_q(t328, 27, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t674 = (mpo_step::less_q(t328, 27, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t675 = (mpo_step::less_q(t328, 27, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t676 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t677 = (mpo_step::less_q(t439, 10, t676, 26) ? 1 : 0);  // IQ0
+  const int32_t t678 = (t677 != 0 ? 0 : 1);  // IQ0
+  const int32_t t679 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t680 = ((t673 != 0 || t674 != 0) ? 1 : 0);  // IQ0
+  const int32_t t681 = ((t675 != 0 || t680 != 0) ? 1 : 0);  // IQ0
+  const int32_t t682 = ((t678 != 0 && t681 != 0) ? 1 : 0);  // IQ0
+  const int32_t t683 = mpo_step::select_q(t682 != 0, t679, 32, t672, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t684 = (mpo_step::less_q(t676, 26, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t685 = (mpo_step::less_q(t676, 26, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t686 = (mpo_step::less_q(t676, 26, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t687 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t688 = (mpo_step::less_q(t439, 10, t687, 25) ? 1 : 0);  // IQ0
+  const int32_t t689 = (t688 != 0 ? 0 : 1);  // IQ0
+  const int32_t t690 = ((t684 != 0 || t685 != 0) ? 1 : 0);  // IQ0
+  const int32_t t691 = ((t686 != 0 || t690 != 0) ? 1 : 0);  // IQ0
+  const int32_t t692 = ((t689 != 0 && t691 != 0) ? 1 : 0);  // IQ0
+  const int32_t t693 = mpo_step::select_q(t692 != 0, t448, 33, t683, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t694 = (mpo_step::less_q(t687, 25, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t695 = (mpo_step::less_q(t687, 25, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t696 = (mpo_step::less_q(t687, 25, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t697 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t698 = (mpo_step::less_q(t439, 10, t697, 24) ? 1 : 0);  // IQ0
+  const int32_t t699 = (t698 != 0 ? 0 : 1);  // IQ0
+  const int32_t t700 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t701 = ((t694 != 0 || t695 != 0) ? 1 : 0);  // IQ0
+  const int32_t t702 = ((t696 != 0 || t701 != 0) ? 1 : 0);  // IQ0
+  const int32_t t703 = ((t699 != 0 && t702 != 0) ? 1 : 0);  // IQ0
+  const int32_t t704 = mpo_step::select_q(t703 != 0, t700, 34, t693, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t705 = (mpo_step::less_q(t697, 24, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t706 = (mpo_step::less_q(t697, 24, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t707 = (mpo_step::less_q(t697, 24, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t708 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t709 = (mpo_step::less_q(t439, 10, t708, 23) ? 1 : 0);  // IQ0
+  const int32_t t710 = (t709 != 0 ? 0 : 1);  // IQ0
+  const int32_t t711 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t712 = ((t705 != 0 || t706 != 0) ? 1 : 0);  // IQ0
+  const int32_t t713 = ((t707 != 0 || t712 != 0) ? 1 : 0);  // IQ0
+  const int32_t t714 = ((t710 != 0 && t713 != 0) ? 1 : 0);  // IQ0
+  const int32_t t715 = mpo_step::select_q(t714 != 0, t711, 35, t704, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t716 = (mpo_step::less_q(t708, 23, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t717 = (mpo_step::less_q(t708, 23, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t718 = (mpo_step::less_q(t708, 23, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t719 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t720 = (mpo_step::less_q(t439, 10, t719, 22) ? 1 : 0);  // IQ0
+  const int32_t t721 = (t720 != 0 ? 0 : 1);  // IQ0
+  const int32_t t722 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t723 = ((t716 != 0 || t717 != 0) ? 1 : 0);  // IQ0
+  const int32_t t724 = ((t718 != 0 || t723 != 0) ? 1 : 0);  // IQ0
+  const int32_t t725 = ((t721 != 0 && t724 != 0) ? 1 : 0);  // IQ0
+  const int32_t t726 = mpo_step::select_q(t725 != 0, t722, 36, t715, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t727 = (mpo_step::less_q(t719, 22, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t728 = (mpo_step::less_q(t719, 22, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t729 = (mpo_step::less_q(t719, 22, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t730 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t731 = (mpo_step::less_q(t439, 10, t730, 21) ? 1 : 0);  // IQ0
+  const int32_t t732 = (t731 != 0 ? 0 : 1);  // IQ0
+  const int32_t t733 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t734 = ((t727 != 0 || t728 != 0) ? 1 : 0);  // IQ0
+  const int32_t t735 = ((t729 != 0 || t734 != 0) ? 1 : 0);  // IQ0
+  const int32_t t736 = ((t732 != 0 && t735 != 0) ? 1 : 0);  // IQ0
+  const int32_t t737 = mpo_step::select_q(t736 != 0, t733, 37, t726, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t738 = (mpo_step::less_q(t730, 21, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t739 = (mpo_step::less_q(t730, 21, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t740 = (mpo_step::less_q(t730, 21, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t741 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t742 = (mpo_step::less_q(t439, 10, t741, 20) ? 1 : 0);  // IQ0
+  const int32_t t743 = (t742 != 0 ? 0 : 1);  // IQ0
+  const int32_t t744 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t745 = ((t738 != 0 || t739 != 0) ? 1 : 0);  // IQ0
+  const int32_t t746 = ((t740 != 0 || t745 != 0) ? 1 : 0);  // IQ0
+  const int32_t t747 = ((t743 != 0 && t746 != 0) ? 1 : 0);  // IQ0
+  const int32_t t748 = mpo_step::select_q(t747 != 0, t744, 38, t737, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t749 = (mpo_step::less_q(t741, 20, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t750 = (mpo_step::less_q(t741, 20, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t751 = (mpo_step::less_q(t741, 20, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t752 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t753 = (mpo_step::less_q(t439, 10, t752, 19) ? 1 : 0);  // IQ0
+  const int32_t t754 = (t753 != 0 ? 0 : 1);  // IQ0
+  const int32_t t755 = static_cast<int32_t>(536870912L);  // IQ39
+  const int32_t t756 = ((t749 != 0 || t750 != 0) ? 1 : 0);  // IQ0
+  const int32_t t757 = ((t751 != 0 || t756 != 0) ? 1 : 0);  // IQ0
+  const int32_t t758 = ((t754 != 0 && t757 != 0) ? 1 : 0);  // IQ0
+  const int32_t t759 = mpo_step::select_q(t758 != 0, t755, 39, t748, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t760 = (mpo_step::less_q(t752, 19, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t761 = (mpo_step::less_q(t752, 19, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t762 = (mpo_step::less_q(t752, 19, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t763 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t764 = (mpo_step::less_q(t439, 10, t763, 18) ? 1 : 0);  // IQ0
+  const int32_t t765 = (t764 != 0 ? 0 : 1);  // IQ0
+  const int32_t t766 = static_cast<int32_t>(536870912L);  // IQ40
+  const int32_t t767 = ((t760 != 0 || t761 != 0) ? 1 : 0);  // IQ0
+  const int32_t t768 = ((t762 != 0 || t767 != 0) ? 1 : 0);  // IQ0
+  const int32_t t769 = ((t765 != 0 && t768 != 0) ? 1 : 0);  // IQ0
+  const int32_t t770 = mpo_step::select_q(t769 != 0, t766, 40, t759, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t771 = (mpo_step::less_q(t763, 18, t642, 18) ? 1 : 0);  // IQ0
+  const int32_t t772 = (mpo_step::less_q(t763, 18, t643, 28) ? 1 : 0);  // IQ0
+  const int32_t t773 = (mpo_step::less_q(t763, 18, t644, 18) ? 1 : 0);  // IQ0
+  const int32_t t774 = static_cast<int32_t>(536870912L);  // IQ17
+  const int32_t t775 = (mpo_step::less_q(t439, 10, t774, 17) ? 1 : 0);  // IQ0
+  const int32_t t776 = (t775 != 0 ? 0 : 1);  // IQ0
+  const int32_t t777 = static_cast<int32_t>(536870912L);  // IQ41
+  const int32_t t778 = ((t771 != 0 || t772 != 0) ? 1 : 0);  // IQ0
+  const int32_t t779 = ((t773 != 0 || t778 != 0) ? 1 : 0);  // IQ0
+  const int32_t t780 = ((t776 != 0 && t779 != 0) ? 1 : 0);  // IQ0
+  const int32_t t781 = mpo_step::select_q(t780 != 0, t777, 41, t770, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t783 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 10, t781, 28, 38, mpo_fixed::half_even_rounding), 38, 10, static_cast<int32_t>(1024L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ10
+  const int32_t t784 = mpo_step::mul_q(t642, 18, t781, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t785 = (mpo_step::less_q(t289, 29, t784, 17) ? 1 : 0);  // IQ0
+  const int32_t t786 = static_cast<int32_t>(1071380522L);  // IQ17
+  const int32_t t787 = (mpo_step::less_q(t786, 17, t784, 17) ? 1 : 0);  // IQ0
+  const int32_t t788 = mpo_step::select_q(t787 != 0, t786, 17, t784, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t789 = (mpo_step::less_q(t788, 17, t289, 29) ? 1 : 0);  // IQ0
+  const int32_t t790 = mpo_step::select_q(t789 != 0, t289, 29, t788, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t791 = mpo_step::div_q(t289, 29, t790, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t792 = mpo_step::sqrt_q(t791, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t793 = mpo_step::select_q(t785 != 0, t792, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t794 = mpo_step::mul_q(t781, 28, t793, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t795 = mpo_step::mul_q(t643, 28, t781, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t796 = (mpo_step::less_q(t289, 29, t795, 27) ? 1 : 0);  // IQ0
+  const int32_t t797 = static_cast<int32_t>(556836614L);  // IQ27
+  const int32_t t798 = (mpo_step::less_q(t797, 27, t795, 27) ? 1 : 0);  // IQ0
+  const int32_t t799 = mpo_step::select_q(t798 != 0, t797, 27, t795, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t800 = (mpo_step::less_q(t799, 27, t289, 29) ? 1 : 0);  // IQ0
+  const int32_t t801 = mpo_step::select_q(t800 != 0, t289, 29, t799, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t802 = mpo_step::div_q(t289, 29, t801, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t803 = mpo_step::sqrt_q(t802, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t804 = mpo_step::select_q(t796 != 0, t803, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t805 = mpo_step::mul_q(t781, 28, t804, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t806 = mpo_step::mul_q(t644, 18, t781, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t807 = (mpo_step::less_q(t289, 29, t806, 17) ? 1 : 0);  // IQ0
+  const int32_t t808 = static_cast<int32_t>(1064650125L);  // IQ17
+  const int32_t t809 = (mpo_step::less_q(t808, 17, t806, 17) ? 1 : 0);  // IQ0
+  const int32_t t810 = mpo_step::select_q(t809 != 0, t808, 17, t806, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t811 = (mpo_step::less_q(t810, 17, t289, 29) ? 1 : 0);  // IQ0
+  const int32_t t812 = mpo_step::select_q(t811 != 0, t289, 29, t810, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t813 = mpo_step::div_q(t289, 29, t812, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t814 = mpo_step::sqrt_q(t813, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t815 = mpo_step::select_q(t807 != 0, t814, 29, t289, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t816 = mpo_step::mul_q(t781, 28, t815, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t817 = mpo_step::mul_q(t587, 29, t794, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t818 = mpo_step::mul_q(t593, 29, t794, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t819 = mpo_step::mul_q(t599, 29, t794, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t820 = mpo_step::mul_q(t593, 29, t805, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t821 = mpo_step::mul_q(t605, 29, t805, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t822 = mpo_step::mul_q(t611, 29, t805, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t823 = mpo_step::mul_q(t599, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t824 = mpo_step::mul_q(t611, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t825 = mpo_step::mul_q(t617, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t826 = mpo_step::mul_q(t618, 27, t794, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t827 = mpo_step::mul_q(t423, 24, t794, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t828 = mpo_step::mul_q(t424, 31, t805, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t829 = mpo_step::mul_q(t425, 27, t816, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t830 = mpo_step::mul_q(t429, 24, t816, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t831 = mpo_step::mul_q(t633, 24, t794, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t832 = mpo_step::mul_q(t634, 24, t794, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t834 = mpo_step::mul_q(t636, 31, t805, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t835 = mpo_step::mul_q(t637, 31, t805, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t837 = mpo_step::mul_q(t639, 24, t816, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t838 = mpo_step::mul_q(t640, 24, t816, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t840 = mpo_step::mul_q(t626, 25, t794, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t841 = mpo_step::mul_q(t627, 22, t794, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t842 = mpo_step::mul_q(t628, 22, t794, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t843 = mpo_step::mul_q(t629, 25, t805, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t844 = mpo_step::mul_q(t630, 25, t805, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t845 = mpo_step::mul_q(t631, 22, t816, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t846 = mpo_step::mul_q(t632, 22, t816, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t847 = mpo_step::mul_q(t587, 29, t793, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t848 = mpo_step::mul_q(t593, 29, t793, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t850 = mpo_step::mul_q(t593, 29, t804, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t851 = mpo_step::mul_q(t605, 29, t804, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t853 = mpo_step::mul_q(t599, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t854 = mpo_step::mul_q(t611, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t856 = mpo_step::mul_q(t618, 27, t793, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t857 = mpo_step::mul_q(t423, 24, t793, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t858 = mpo_step::mul_q(t424, 31, t804, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t859 = mpo_step::mul_q(t425, 27, t815, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t860 = mpo_step::mul_q(t429, 24, t815, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t861 = mpo_step::mul_q(t619, 44, t793, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t862 = mpo_step::mul_q(t620, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t863 = mpo_step::mul_q(t621, 41, t793, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t864 = mpo_step::mul_q(t622, 44, t804, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t865 = mpo_step::mul_q(t623, 44, t804, 29, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t866 = mpo_step::mul_q(t624, 41, t815, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t867 = mpo_step::mul_q(t625, 41, t815, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
+  const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t817, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t847, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t856, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t856, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t848, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t857, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t857, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 24, t861, 44, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t862, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t863, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t870 = static_cast<int32_t>(720575940L);  // IQ56
+  const int32_t t871 = mpo_step::mul_q(t783, 10, t870, 56, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
+  const int32_t t872 = (mpo_step::less_q(t869, 29, t871, 37) ? 1 : 0);  // IQ0
+  const int32_t t873 = mpo_step::select_q(t872 != 0, t871, 37, t869, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t804, 29, t818, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t850, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t858, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t858, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t851, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t864, 44, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t865, 44, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t819, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t853, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t866, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t867, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t879 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t804, 29, t821, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 30, t850, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 28, t858, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 30, t858, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 24, t864, 44, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 24, t865, 44, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t880 = (mpo_step::less_q(t879, 29, t871, 37) ? 1 : 0);  // IQ0
+  const int32_t t881 = mpo_step::select_q(t880 != 0, t871, 37, t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t883 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t822, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 30, t853, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 28, t859, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 30, t859, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 28, t860, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t860, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 24, t866, 41, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 24, t867, 41, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t885 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t825, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 26, t853, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 28, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 23, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 23, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 28, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 21, t866, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 21, t867, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t886 = (mpo_step::less_q(t885, 29, t871, 37) ? 1 : 0);  // IQ0
+  const int32_t t887 = mpo_step::select_q(t886 != 0, t871, 37, t885, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t520, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t528, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t889 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t517, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t525, 29, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t890 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t514, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t522, 28, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t520, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t528, 27, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t517, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t525, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t893 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t514, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t522, 28, 57, mpo_fixed::half_even_rounding), 57, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t894 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t520, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t528, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t536, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t895 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t517, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t525, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t533, 27, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t896 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t514, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t522, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t530, 29, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t897 = mpo_step::sub_q(t215, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t898 = mpo_step::sub_q(t897, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t899 = (mpo_step::less_q(t217, 28, t897, 27) ? 1 : 0);  // IQ0
+  const int32_t t900 = mpo_step::select_q(t899 != 0, t898, 26, t897, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t901 = mpo_step::add_q(t173, 27, t900, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t902 = (mpo_step::less_q(t222, 28, t900, 26) ? 1 : 0);  // IQ0
+  const int32_t t903 = (t902 != 0 ? 0 : 1);  // IQ0
+  const int32_t t904 = mpo_step::select_q(t903 != 0, t901, 26, t900, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t905 = mpo_step::clamp_q(t904, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
+  const int32_t t906 = mpo_step::select_q(t214 != 0, t905, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t907 = mpo_step::sub_q(t216, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t908 = mpo_step::select_q(t148 != 0, t907, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t909 = mpo_step::sub_q(t227, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t910 = mpo_step::sub_q(t909, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t911 = (mpo_step::less_q(t217, 28, t909, 27) ? 1 : 0);  // IQ0
+  const int32_t t912 = mpo_step::select_q(t911 != 0, t910, 26, t909, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t913 = mpo_step::add_q(t173, 27, t912, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t914 = (mpo_step::less_q(t222, 28, t912, 26) ? 1 : 0);  // IQ0
+  const int32_t t915 = (t914 != 0 ? 0 : 1);  // IQ0
+  const int32_t t916 = mpo_step::select_q(t915 != 0, t913, 26, t912, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t917 = mpo_step::clamp_q(t916, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
+  const int32_t t918 = mpo_step::select_q(t212 != 0, t917, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t919 = (mpo_step::less_q(t151, 29, t413, 29) ? 1 : 0);  // IQ0
+  const int32_t t920 = mpo_step::select_q(t919 != 0, t151, 29, t413, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t921 = (mpo_step::less_q(t920, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t922 = mpo_step::select_q(t921 != 0, t149, 29, t920, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t924 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t408, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 21, t906, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 23, t908, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 23, t918, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
+  const int32_t t926 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t922, 29, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 27, t906, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 28, t908, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 28, t918, 28, 54, mpo_fixed::half_even_rounding), 54, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
+  const int32_t t928 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t416, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 21, t906, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 23, t908, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 23, t918, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
+  const int32_t t929 = mpo_step::sub_q(t924, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t930 = (mpo_step::less_q(t217, 28, t924, 26) ? 1 : 0);  // IQ0
+  const int32_t t931 = mpo_step::select_q(t930 != 0, t929, 26, t924, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t932 = mpo_step::add_q(t173, 27, t931, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t933 = (mpo_step::less_q(t222, 28, t931, 26) ? 1 : 0);  // IQ0
+  const int32_t t934 = (t933 != 0 ? 0 : 1);  // IQ0
+  const int32_t t935 = mpo_step::select_q(t934 != 0, t932, 26, t931, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t936 = mpo_step::clamp_q(t935, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
+  const int32_t t937 = (mpo_step::less_q(t151, 29, t926, 27) ? 1 : 0);  // IQ0
+  const int32_t t938 = mpo_step::select_q(t937 != 0, t151, 29, t926, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t939 = (mpo_step::less_q(t938, 27, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t940 = mpo_step::select_q(t939 != 0, t149, 29, t938, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t941 = mpo_step::sub_q(t928, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t942 = (mpo_step::less_q(t217, 28, t928, 26) ? 1 : 0);  // IQ0
+  const int32_t t943 = mpo_step::select_q(t942 != 0, t941, 26, t928, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t944 = mpo_step::add_q(t173, 27, t943, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t945 = (mpo_step::less_q(t222, 28, t943, 26) ? 1 : 0);  // IQ0
+  const int32_t t946 = (t945 != 0 ? 0 : 1);  // IQ0
+  const int32_t t947 = mpo_step::select_q(t946 != 0, t944, 26, t943, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t948 = mpo_step::clamp_q(t947, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
+  const int32_t t949 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t936;
+  out->attitude[1] = t940;
+  out->attitude[2] = t948;
+  flags[0] = t949;
   flags[1] = t148;
   flags[2] = t212;
   flags[3] = t118;
@@ -692,17 +861,18 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->gyro_held_x = mpo_step::to_format(t389, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t392, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t395, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t691, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t693, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t695, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t701, 41, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t703, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t709, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t758, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t762, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t770, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t783, 10, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t873, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t875, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t881, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t883, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t887, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t936, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t940, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t948, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 79; ++i) total += s->saturations[i];
+  for (int i = 0; i < 89; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

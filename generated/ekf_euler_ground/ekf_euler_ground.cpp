@@ -123,8 +123,9 @@ void init(State* s, const Inputs* in) {
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
   const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t126 = static_cast<int32_t>(1046657485L);  // IQ37
-  const int32_t t127 = static_cast<int32_t>(1046657485L);  // IQ35
+  const int32_t t126 = static_cast<int32_t>(1046657485L);  // IQ32
+  const int32_t t127 = static_cast<int32_t>(1046657485L);  // IQ30
+  const int32_t t128 = static_cast<int32_t>(536870912L);  // IQ24
   s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -132,13 +133,14 @@ void init(State* s, const Inputs* in) {
   s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t126, 37, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t126, 37, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t127, 35, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 79; ++i) s->saturations[i] = 0;
+  s->ekf_M_0_0 = mpo_step::to_format(t126, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t126, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t127, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t128, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 89; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -149,12 +151,13 @@ void state_words(const State* s, int32_t* words) {
   words[4] = s->gyro_held_x;
   words[5] = s->gyro_held_y;
   words[6] = s->gyro_held_z;
-  words[7] = s->ekf_P_0_0;
-  words[8] = s->ekf_P_0_1;
-  words[9] = s->ekf_P_0_2;
-  words[10] = s->ekf_P_1_1;
-  words[11] = s->ekf_P_1_2;
-  words[12] = s->ekf_P_2_2;
+  words[7] = s->ekf_scale;
+  words[8] = s->ekf_M_0_0;
+  words[9] = s->ekf_M_0_1;
+  words[10] = s->ekf_M_0_2;
+  words[11] = s->ekf_M_1_1;
+  words[12] = s->ekf_M_1_2;
+  words[13] = s->ekf_M_2_2;
 }
 
 void step(State* s, const Inputs* in, Outputs* out) {
@@ -359,6 +362,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
   const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t350 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
   const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
@@ -411,286 +415,419 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ35
   const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t461 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ34
-  const int32_t t462 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ33
-  const int32_t t463 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ33
-  const int32_t t464 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ32
-  const int32_t t465 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ32
-  const int32_t t466 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ32
-  const int32_t t467 = static_cast<int32_t>(773094113L);  // IQ33
-  const int32_t t468 = mpo_step::add_q(t461, 34, t467, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t469 = mpo_step::select_q(t216 != 0, t468, 32, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t470 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t471 = mpo_step::select_q(t470 != 0, t462, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t472 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t473 = mpo_step::select_q(t472 != 0, t463, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t474 = static_cast<int32_t>(1063004406L);  // IQ30
-  const int32_t t475 = mpo_step::add_q(t464, 32, t474, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t476 = mpo_step::select_q(t148 != 0, t475, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t477 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t478 = mpo_step::select_q(t477 != 0, t465, 32, t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t479 = mpo_step::add_q(t466, 32, t474, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t480 = mpo_step::select_q(t214 != 0, t479, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t481 = mpo_step::clamp_q(t469, 29, 29, static_cast<int32_t>(24159192L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t482 = mpo_step::sqrt_q(t481, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t483 = mpo_step::div_q(t311, 29, t482, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 33, t483, 28, 61, mpo_fixed::half_even_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ31
-  const int32_t t487 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 33, t483, 28, 61, mpo_fixed::half_even_rounding), 61, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ31
-  const int32_t t489 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t476, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t485, 31, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(24159192L), static_cast<int32_t>(638446232L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t490 = mpo_step::sqrt_q(t489, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t491 = mpo_step::div_q(t311, 29, t490, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t492 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t478, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t487, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t492, 31, 60, mpo_fixed::half_even_rounding), 60, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ31
-  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t480, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t487, 31, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t494, 31, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(24159192L), static_cast<int32_t>(638446232L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t497 = mpo_step::sqrt_q(t496, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t498 = mpo_step::div_q(t311, 29, t497, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t499 = mpo_step::select_q(t216 != 0, t461, 34, t16, 60, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t500 = mpo_step::select_q(t216 != 0, t462, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t501 = mpo_step::select_q(t216 != 0, t463, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t502 = mpo_step::select_q(t148 != 0, t462, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t503 = mpo_step::select_q(t148 != 0, t464, 32, t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t504 = mpo_step::select_q(t148 != 0, t465, 32, t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t505 = mpo_step::select_q(t214 != 0, t463, 33, t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t506 = mpo_step::select_q(t214 != 0, t465, 32, t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t507 = mpo_step::select_q(t214 != 0, t466, 32, t16, 60, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t499, 34, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-1053803759L), static_cast<int32_t>(1053803759L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ32
-  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t502, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t509, 32, 62, mpo_fixed::half_even_rounding), 62, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t510, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-1053803759L), static_cast<int32_t>(1053803759L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ32
-  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 33, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t509, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t512, 32, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t513, 31, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-1053803759L), static_cast<int32_t>(1053803759L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ32
-  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t500, 33, 61, mpo_fixed::half_even_rounding), 61, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ31
-  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t503, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t517, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t518, 31, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ31
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t517, 31, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t520, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t521, 31, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ31
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t501, 33, 61, mpo_fixed::half_even_rounding), 61, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ31
-  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t504, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t525, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t526, 31, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ31
-  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t525, 31, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t528, 31, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t529, 31, 60, mpo_fixed::half_even_rounding), 60, 31, static_cast<int32_t>(-958456346L), static_cast<int32_t>(958456346L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ31
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t515, 32, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-1059112627L), static_cast<int32_t>(1059112627L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ33
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t533, 33, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t534, 32, 61, mpo_fixed::half_even_rounding), 61, 33, static_cast<int32_t>(-1059112627L), static_cast<int32_t>(1059112627L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ33
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t536, 33, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t533, 33, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t537, 31, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-878169799L), static_cast<int32_t>(878169799L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ31
-  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t523, 31, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-963284872L), static_cast<int32_t>(963284872L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ32
-  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t541, 32, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t542, 31, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-963284872L), static_cast<int32_t>(963284872L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ32
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t517, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t544, 32, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t541, 32, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t545, 30, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-798713622L), static_cast<int32_t>(798713622L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ30
-  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 29, t531, 31, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-963284872L), static_cast<int32_t>(963284872L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ32
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 31, t549, 32, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t550, 31, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-963284872L), static_cast<int32_t>(963284872L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ32
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t525, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 31, t552, 32, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 31, t549, 32, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 28, t553, 30, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-798713622L), static_cast<int32_t>(798713622L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
-  const int32_t t556 = mpo_step::sub_q(t311, 29, t539, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t557 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ33
-  const int32_t t558 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ33
-  const int32_t t559 = mpo_step::neg_q(t547, &s->unexpected_overflows);  // IQ30
-  const int32_t t560 = mpo_step::sub_q(t311, 29, t544, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t561 = mpo_step::neg_q(t541, &s->unexpected_overflows);  // IQ32
-  const int32_t t562 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
-  const int32_t t563 = mpo_step::neg_q(t552, &s->unexpected_overflows);  // IQ32
-  const int32_t t564 = mpo_step::sub_q(t311, 29, t549, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 34, t556, 29, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 33, t557, 33, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 33, t558, 33, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1034L), static_cast<int32_t>(1034234885L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ34
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 33, t556, 29, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 32, t557, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t558, 33, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ33
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 33, t556, 29, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t557, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 32, t558, 33, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ33
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 34, t559, 30, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 33, t560, 29, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 33, t561, 32, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ33
-  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 33, t559, 30, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 32, t560, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t561, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ32
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 33, t559, 30, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t560, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 32, t561, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855547981L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ32
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 34, t562, 30, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 33, t563, 32, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 33, t564, 29, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ33
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 33, t562, 30, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 32, t563, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t564, 29, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855547981L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ32
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 33, t562, 30, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 32, t563, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 32, t564, 29, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ32
-  const int32_t t583 = mpo_step::mul_q(t467, 33, t539, 31, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t584 = mpo_step::mul_q(t474, 30, t536, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t585 = mpo_step::mul_q(t474, 30, t533, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t586 = mpo_step::mul_q(t467, 33, t547, 30, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t587 = mpo_step::mul_q(t474, 30, t544, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t588 = mpo_step::mul_q(t474, 30, t541, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t589 = mpo_step::mul_q(t467, 33, t555, 30, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t590 = mpo_step::mul_q(t474, 30, t552, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t591 = mpo_step::mul_q(t474, 30, t549, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t574, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t557, 33, t575, 33, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 33, t576, 33, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-1034L), static_cast<int32_t>(1034234885L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ34
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t539, 31, t583, 34, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 33, t584, 33, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 33, t585, 33, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-1034L), static_cast<int32_t>(1034234885L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ34
-  const int32_t t596 = mpo_step::add_q(t593, 34, t595, 34, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t597 = mpo_step::clamp_q(t596, 33, 34, static_cast<int32_t>(-1034L), static_cast<int32_t>(1034234885L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ34
-  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 30, t574, 34, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t575, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t576, 33, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ33
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 30, t583, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 32, t584, 33, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t585, 33, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ33
-  const int32_t t602 = mpo_step::add_q(t599, 33, t601, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t603 = mpo_step::clamp_q(t602, 32, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ33
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t574, 34, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 32, t575, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t576, 33, 62, mpo_fixed::half_even_rounding), 62, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ33
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t583, 34, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 32, t584, 33, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t585, 33, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ33
-  const int32_t t608 = mpo_step::add_q(t605, 33, t607, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t609 = mpo_step::clamp_q(t608, 32, 33, static_cast<int32_t>(-940658050L), static_cast<int32_t>(940658050L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ33
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 30, t577, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t578, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t579, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ32
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 30, t586, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 32, t587, 32, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t588, 32, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ32
-  const int32_t t614 = mpo_step::add_q(t611, 32, t613, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t615 = mpo_step::clamp_q(t614, 31, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ32
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 32, t578, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t579, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855547981L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ32
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t586, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 32, t587, 32, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t588, 32, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-855547981L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ32
-  const int32_t t620 = mpo_step::add_q(t617, 32, t619, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t621 = mpo_step::clamp_q(t620, 31, 32, static_cast<int32_t>(-855547981L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ32
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 32, t581, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t582, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ32
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t589, 33, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 32, t590, 32, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t591, 32, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ32
-  const int32_t t626 = mpo_step::add_q(t623, 32, t625, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t627 = mpo_step::clamp_q(t626, 31, 32, static_cast<int32_t>(-855L), static_cast<int32_t>(855547981L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ32
-  const int32_t t628 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t629 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t630 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t631 = mpo_step::mul_q(t453, 32, t629, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t632 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t633 = mpo_step::mul_q(t455, 32, t632, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t634 = mpo_step::mul_q(t456, 35, t629, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t635 = mpo_step::mul_q(t458, 35, t632, 33, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t636 = mpo_step::mul_q(t459, 32, t629, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t637 = mpo_step::mul_q(t460, 32, t632, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t638 = mpo_step::dot_finish(mpo_step::dot_term(t597, 34, t628, 27, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 33, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t639 = mpo_step::dot_finish(mpo_step::dot_term(t603, 33, t628, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t641 = mpo_step::mul_q(t446, 31, t597, 34, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t642 = mpo_step::mul_q(t446, 31, t603, 33, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t597, 34, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t603, 33, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t645 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t603, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t647 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t597, 34, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 34, t628, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 34, t628, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 27, t638, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 33, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 33, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t639, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 42, t630, 42, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 38, t631, 38, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 35, t633, 35, 50, mpo_fixed::half_even_rounding), 50, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t648 = static_cast<int32_t>(1034233851L);  // IQ34
-  const int32_t t649 = (mpo_step::less_q(t648, 34, t647, 20) ? 1 : 0);  // IQ0
-  const int32_t t650 = static_cast<int32_t>(576762653L);  // IQ20
-  const int32_t t651 = (mpo_step::less_q(t650, 20, t647, 20) ? 1 : 0);  // IQ0
-  const int32_t t652 = mpo_step::select_q(t651 != 0, t650, 20, t647, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t653 = (mpo_step::less_q(t652, 20, t648, 34) ? 1 : 0);  // IQ0
-  const int32_t t654 = mpo_step::select_q(t653 != 0, t648, 34, t652, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t655 = mpo_step::div_q(t648, 34, t654, 20, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t656 = mpo_step::sqrt_q(t655, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t657 = mpo_step::select_q(t649 != 0, t656, 30, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t615, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t641, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t634, 42, t634, 42, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t635, 38, t635, 38, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t659 = static_cast<int32_t>(855547126L);  // IQ32
-  const int32_t t660 = (mpo_step::less_q(t659, 32, t658, 31) ? 1 : 0);  // IQ0
-  const int32_t t661 = static_cast<int32_t>(623466012L);  // IQ31
-  const int32_t t662 = (mpo_step::less_q(t661, 31, t658, 31) ? 1 : 0);  // IQ0
-  const int32_t t663 = mpo_step::select_q(t662 != 0, t661, 31, t658, 31, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t664 = (mpo_step::less_q(t663, 31, t659, 32) ? 1 : 0);  // IQ0
-  const int32_t t665 = mpo_step::select_q(t664 != 0, t659, 32, t663, 31, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t666 = mpo_step::div_q(t659, 32, t665, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t667 = mpo_step::sqrt_q(t666, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t668 = mpo_step::select_q(t660 != 0, t667, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t669 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 32, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 33, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 33, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t644, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 32, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 32, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t645, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t636, 38, t636, 38, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t637, 35, t637, 35, 50, mpo_fixed::half_even_rounding), 50, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t670 = (mpo_step::less_q(t659, 32, t669, 20) ? 1 : 0);  // IQ0
-  const int32_t t671 = static_cast<int32_t>(582714885L);  // IQ20
-  const int32_t t672 = (mpo_step::less_q(t671, 20, t669, 20) ? 1 : 0);  // IQ0
-  const int32_t t673 = mpo_step::select_q(t672 != 0, t671, 20, t669, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t674 = (mpo_step::less_q(t673, 20, t659, 32) ? 1 : 0);  // IQ0
-  const int32_t t675 = mpo_step::select_q(t674 != 0, t659, 32, t673, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t676 = mpo_step::div_q(t659, 32, t675, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t677 = mpo_step::sqrt_q(t676, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t678 = mpo_step::select_q(t670 != 0, t677, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t679 = mpo_step::mul_q(t597, 34, t657, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t680 = mpo_step::mul_q(t603, 33, t657, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t681 = mpo_step::mul_q(t609, 33, t657, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t682 = mpo_step::mul_q(t603, 33, t668, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t683 = mpo_step::mul_q(t615, 32, t668, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t684 = mpo_step::mul_q(t621, 32, t668, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t685 = mpo_step::mul_q(t609, 33, t678, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t686 = mpo_step::mul_q(t621, 32, t678, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t687 = mpo_step::mul_q(t627, 32, t678, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t688 = mpo_step::mul_q(t628, 27, t657, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t689 = mpo_step::mul_q(t445, 24, t657, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t690 = mpo_step::mul_q(t446, 31, t668, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t691 = mpo_step::mul_q(t447, 27, t678, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t692 = mpo_step::mul_q(t451, 24, t678, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t693 = mpo_step::mul_q(t638, 27, t657, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t694 = mpo_step::mul_q(t639, 26, t657, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t696 = mpo_step::mul_q(t641, 35, t668, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t697 = mpo_step::mul_q(t642, 34, t668, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t699 = mpo_step::mul_q(t644, 27, t678, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t700 = mpo_step::mul_q(t645, 26, t678, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t702 = mpo_step::mul_q(t630, 42, t657, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t703 = mpo_step::mul_q(t631, 38, t657, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t704 = mpo_step::mul_q(t633, 35, t657, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t705 = mpo_step::mul_q(t634, 42, t668, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t706 = mpo_step::mul_q(t635, 38, t668, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t707 = mpo_step::mul_q(t636, 38, t678, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t708 = mpo_step::mul_q(t637, 35, t678, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t710 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t657, 29, t679, 34, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 34, t688, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 34, t688, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 27, t693, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 33, t689, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 33, t689, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 24, t694, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 42, t702, 42, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 38, t703, 38, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 35, t704, 35, 50, mpo_fixed::half_even_rounding), 50, 34, static_cast<int32_t>(-1034233851L), static_cast<int32_t>(1034233851L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ34
-  const int32_t t711 = (mpo_step::less_q(t648, 34, t710, 34) ? 1 : 0);  // IQ0
-  const int32_t t712 = mpo_step::select_q(t711 != 0, t648, 34, t710, 34, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t713 = static_cast<int32_t>(810647933L);  // IQ53
-  const int32_t t714 = (mpo_step::less_q(t712, 34, t713, 53) ? 1 : 0);  // IQ0
-  const int32_t t715 = mpo_step::select_q(t714 != 0, t713, 53, t712, 34, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t668, 29, t680, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 33, t688, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 34, t690, 31, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 31, t693, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 32, t689, 24, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 38, t705, 42, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 35, t706, 38, 56, mpo_fixed::half_even_rounding), 56, 33, static_cast<int32_t>(-940657110L), static_cast<int32_t>(940657110L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ33
-  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t678, 29, t681, 33, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 33, t688, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 34, t691, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t691, 27, t693, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 32, t689, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 33, t692, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 24, t694, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 38, t707, 38, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 35, t708, 35, 50, mpo_fixed::half_even_rounding), 50, 33, static_cast<int32_t>(-940657110L), static_cast<int32_t>(940657110L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ33
-  const int32_t t721 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t668, 29, t683, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 33, t690, 31, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 33, t690, 31, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 31, t696, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 42, t705, 42, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 38, t706, 38, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-855547125L), static_cast<int32_t>(855547125L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ32
-  const int32_t t722 = (mpo_step::less_q(t659, 32, t721, 32) ? 1 : 0);  // IQ0
-  const int32_t t723 = mpo_step::select_q(t722 != 0, t659, 32, t721, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t724 = (mpo_step::less_q(t723, 32, t713, 53) ? 1 : 0);  // IQ0
-  const int32_t t725 = mpo_step::select_q(t724 != 0, t713, 53, t723, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t727 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t678, 29, t684, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 33, t690, 31, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 33, t691, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t691, 27, t696, 35, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 32, t692, 24, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 24, t697, 34, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 42, t707, 38, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 38, t708, 35, 56, mpo_fixed::half_even_rounding), 56, 32, static_cast<int32_t>(-855547125L), static_cast<int32_t>(855547125L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ32
-  const int32_t t729 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t678, 29, t687, 32, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 33, t691, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 33, t691, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t691, 27, t699, 27, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 32, t692, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 32, t692, 24, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 24, t700, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t707, 38, t707, 38, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 35, t708, 35, 50, mpo_fixed::half_even_rounding), 50, 32, static_cast<int32_t>(-855547125L), static_cast<int32_t>(855547125L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ32
-  const int32_t t730 = (mpo_step::less_q(t659, 32, t729, 32) ? 1 : 0);  // IQ0
-  const int32_t t731 = mpo_step::select_q(t730 != 0, t659, 32, t729, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t732 = (mpo_step::less_q(t731, 32, t713, 53) ? 1 : 0);  // IQ0
-  const int32_t t733 = mpo_step::select_q(t732 != 0, t713, 53, t731, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t734 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 31, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t735 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t736 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t533, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t541, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t737 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t738 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 32, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t739 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t533, 33, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t541, 32, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 31, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t533, 33, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t541, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t549, 32, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t743 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t744 = mpo_step::sub_q(t743, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t745 = (mpo_step::less_q(t219, 28, t743, 27) ? 1 : 0);  // IQ0
-  const int32_t t746 = mpo_step::select_q(t745 != 0, t744, 26, t743, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t747 = mpo_step::add_q(t173, 27, t746, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t748 = (mpo_step::less_q(t224, 28, t746, 26) ? 1 : 0);  // IQ0
-  const int32_t t749 = (t748 != 0 ? 0 : 1);  // IQ0
-  const int32_t t750 = mpo_step::select_q(t749 != 0, t747, 26, t746, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t751 = mpo_step::clamp_q(t750, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ28
-  const int32_t t752 = mpo_step::select_q(t216 != 0, t751, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t753 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t754 = mpo_step::select_q(t148 != 0, t753, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t755 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t756 = mpo_step::sub_q(t755, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t757 = (mpo_step::less_q(t219, 28, t755, 27) ? 1 : 0);  // IQ0
-  const int32_t t758 = mpo_step::select_q(t757 != 0, t756, 26, t755, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t759 = mpo_step::add_q(t173, 27, t758, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t760 = (mpo_step::less_q(t224, 28, t758, 26) ? 1 : 0);  // IQ0
-  const int32_t t761 = (t760 != 0 ? 0 : 1);  // IQ0
-  const int32_t t762 = mpo_step::select_q(t761 != 0, t759, 26, t758, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t763 = mpo_step::clamp_q(t762, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t764 = mpo_step::select_q(t214 != 0, t763, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t765 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t766 = mpo_step::select_q(t765 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t767 = (mpo_step::less_q(t766, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t768 = mpo_step::select_q(t767 != 0, t149, 29, t766, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t770 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 24, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 26, t754, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 26, t764, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ26
-  const int32_t t772 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t768, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 30, t752, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 31, t754, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t739, 31, t764, 28, 57, mpo_fixed::half_even_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ27
-  const int32_t t774 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 24, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t741, 26, t754, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t742, 26, t764, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ26
-  const int32_t t775 = mpo_step::sub_q(t770, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t776 = (mpo_step::less_q(t219, 28, t770, 26) ? 1 : 0);  // IQ0
-  const int32_t t777 = mpo_step::select_q(t776 != 0, t775, 26, t770, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t778 = mpo_step::add_q(t173, 27, t777, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t779 = (mpo_step::less_q(t224, 28, t777, 26) ? 1 : 0);  // IQ0
-  const int32_t t780 = (t779 != 0 ? 0 : 1);  // IQ0
-  const int32_t t781 = mpo_step::select_q(t780 != 0, t778, 26, t777, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t782 = mpo_step::clamp_q(t781, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
-  const int32_t t783 = (mpo_step::less_q(t151, 29, t772, 27) ? 1 : 0);  // IQ0
-  const int32_t t784 = mpo_step::select_q(t783 != 0, t151, 29, t772, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t785 = (mpo_step::less_q(t784, 27, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t786 = mpo_step::select_q(t785 != 0, t149, 29, t784, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t787 = mpo_step::sub_q(t774, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t788 = (mpo_step::less_q(t219, 28, t774, 26) ? 1 : 0);  // IQ0
-  const int32_t t789 = mpo_step::select_q(t788 != 0, t787, 26, t774, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t790 = mpo_step::add_q(t173, 27, t789, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t791 = (mpo_step::less_q(t224, 28, t789, 26) ? 1 : 0);  // IQ0
-  const int32_t t792 = (t791 != 0 ? 0 : 1);  // IQ0
-  const int32_t t793 = mpo_step::select_q(t792 != 0, t790, 26, t789, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t794 = mpo_step::clamp_q(t793, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
-  const int32_t t795 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t782;
-  out->attitude[1] = t786;
-  out->attitude[2] = t794;
-  flags[0] = t795;
+  const int32_t t461 = s->ekf_scale;  // ekf_scale  // IQ18
+  const int32_t t462 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t463 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t464 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t465 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t466 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t467 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t468 = static_cast<int32_t>(773094113L);  // IQ33
+  const int32_t t469 = mpo_step::mul_q(t461, 18, t468, 33, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t470 = static_cast<int32_t>(1063004406L);  // IQ30
+  const int32_t t471 = mpo_step::mul_q(t461, 18, t470, 30, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t472 = mpo_step::add_q(t462, 29, t469, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t473 = mpo_step::select_q(t216 != 0, t472, 22, t311, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t474 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t475 = mpo_step::select_q(t474 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t476 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t477 = mpo_step::select_q(t476 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::add_q(t465, 29, t471, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t479 = mpo_step::select_q(t148 != 0, t478, 19, t311, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t480 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t481 = mpo_step::select_q(t480 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t482 = mpo_step::add_q(t467, 29, t471, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t483 = mpo_step::select_q(t214 != 0, t482, 19, t311, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t484 = mpo_step::clamp_q(t473, 22, 22, static_cast<int32_t>(754975L), static_cast<int32_t>(777289194L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ22
+  const int32_t t485 = mpo_step::sqrt_q(t484, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t486 = mpo_step::div_q(t311, 29, t485, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t488 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
+  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t479, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t488, 29, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ19
+  const int32_t t493 = mpo_step::sqrt_q(t492, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t494 = mpo_step::div_q(t311, 29, t493, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t495 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t490, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t495, 28, 56, mpo_fixed::half_even_rounding), 56, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ26
+  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t483, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t490, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t497, 26, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ19
+  const int32_t t500 = mpo_step::sqrt_q(t499, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t501 = mpo_step::div_q(t311, 29, t500, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t502 = mpo_step::select_q(t216 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t503 = mpo_step::select_q(t216 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t504 = mpo_step::select_q(t216 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t505 = mpo_step::select_q(t148 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t506 = mpo_step::select_q(t148 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t507 = mpo_step::select_q(t148 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t508 = mpo_step::select_q(t214 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t509 = mpo_step::select_q(t214 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t510 = mpo_step::select_q(t214 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t502, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t513, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
+  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t516, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t503, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t521, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t523, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t524, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t529, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t528, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t531, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t532, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ30
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t536, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t537, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ30
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t539, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t536, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t540, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ30
+  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t526, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ30
+  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t523, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t544, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t545, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ30
+  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t544, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ30
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t534, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ30
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t553, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
+  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
+  const int32_t t559 = mpo_step::sub_q(t311, 29, t542, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t560 = mpo_step::neg_q(t539, &s->unexpected_overflows);  // IQ30
+  const int32_t t561 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ30
+  const int32_t t562 = mpo_step::neg_q(t550, &s->unexpected_overflows);  // IQ30
+  const int32_t t563 = mpo_step::sub_q(t311, 29, t547, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t564 = mpo_step::neg_q(t544, &s->unexpected_overflows);  // IQ30
+  const int32_t t565 = mpo_step::neg_q(t558, &s->unexpected_overflows);  // IQ30
+  const int32_t t566 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
+  const int32_t t567 = mpo_step::sub_q(t311, 29, t552, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
+  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t542, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t539, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t536, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t550, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t547, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t544, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t558, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t555, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t552, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 29, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t608 = mpo_step::add_q(t605, 29, t607, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t609 = mpo_step::clamp_q(t608, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t614 = mpo_step::add_q(t611, 29, t613, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t615 = mpo_step::clamp_q(t614, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t620 = mpo_step::add_q(t617, 29, t619, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t621 = mpo_step::clamp_q(t620, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t626 = mpo_step::add_q(t623, 29, t625, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t627 = mpo_step::clamp_q(t626, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t632 = mpo_step::add_q(t629, 29, t631, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t633 = mpo_step::clamp_q(t632, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t583, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t585, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t599, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t601, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t603, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t638 = mpo_step::add_q(t635, 29, t637, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t639 = mpo_step::clamp_q(t638, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t640 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t641 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t642 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t643 = mpo_step::mul_q(t453, 32, t641, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t644 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t645 = mpo_step::mul_q(t455, 32, t644, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t646 = mpo_step::mul_q(t456, 35, t641, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t647 = mpo_step::mul_q(t458, 35, t644, 33, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t648 = mpo_step::mul_q(t459, 32, t641, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t649 = mpo_step::mul_q(t460, 32, t644, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t650 = mpo_step::mul_q(t461, 18, t642, 42, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t651 = mpo_step::mul_q(t461, 18, t643, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t652 = mpo_step::mul_q(t461, 18, t645, 35, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t653 = mpo_step::mul_q(t461, 18, t646, 42, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t654 = mpo_step::mul_q(t461, 18, t647, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t655 = mpo_step::mul_q(t461, 18, t648, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t656 = mpo_step::mul_q(t461, 18, t649, 35, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t657 = mpo_step::dot_finish(mpo_step::dot_term(t609, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t615, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t660 = mpo_step::mul_q(t446, 31, t609, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t661 = mpo_step::mul_q(t446, 31, t615, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t663 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t609, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t664 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t615, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t609, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 27, t657, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t658, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 42, t650, 31, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 38, t651, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 35, t652, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t660, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 42, t653, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 38, t654, 27, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t639, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t663, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t664, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 38, t655, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 35, t656, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t669 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t670 = (mpo_step::less_q(t666, 18, t669, 31) ? 1 : 0);  // IQ0
+  const int32_t t671 = (mpo_step::less_q(t667, 29, t669, 31) ? 1 : 0);  // IQ0
+  const int32_t t672 = (mpo_step::less_q(t668, 18, t669, 31) ? 1 : 0);  // IQ0
+  const int32_t t673 = ((t670 != 0 && t671 != 0) ? 1 : 0);  // IQ0
+  const int32_t t674 = ((t672 != 0 && t673 != 0) ? 1 : 0);  // IQ0
+  const int32_t t675 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t676 = (mpo_step::less_q(t461, 18, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t677 = ((t674 != 0 && t676 != 0) ? 1 : 0);  // IQ0
+  const int32_t t678 = mpo_step::select_q(t677 != 0, t62, 28, t311, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t679 = (mpo_step::less_q(t311, 29, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t680 = (mpo_step::less_q(t311, 29, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t681 = (mpo_step::less_q(t311, 29, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t682 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t683 = (mpo_step::less_q(t461, 18, t682, 26) ? 1 : 0);  // IQ0
+  const int32_t t684 = (t683 != 0 ? 0 : 1);  // IQ0
+  const int32_t t685 = ((t679 != 0 || t680 != 0) ? 1 : 0);  // IQ0
+  const int32_t t686 = ((t681 != 0 || t685 != 0) ? 1 : 0);  // IQ0
+  const int32_t t687 = ((t684 != 0 && t686 != 0) ? 1 : 0);  // IQ0
+  const int32_t t688 = mpo_step::select_q(t687 != 0, t32, 30, t678, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t689 = (mpo_step::less_q(t62, 28, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t690 = (mpo_step::less_q(t62, 28, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t691 = (mpo_step::less_q(t62, 28, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t692 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t693 = (mpo_step::less_q(t461, 18, t692, 25) ? 1 : 0);  // IQ0
+  const int32_t t694 = (t693 != 0 ? 0 : 1);  // IQ0
+  const int32_t t695 = ((t689 != 0 || t690 != 0) ? 1 : 0);  // IQ0
+  const int32_t t696 = ((t691 != 0 || t695 != 0) ? 1 : 0);  // IQ0
+  const int32_t t697 = ((t694 != 0 && t696 != 0) ? 1 : 0);  // IQ0
+  const int32_t t698 = mpo_step::select_q(t697 != 0, t669, 31, t688, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t699 = (mpo_step::less_q(t350, 27, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t700 = (mpo_step::less_q(t350, 27, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t701 = (mpo_step::less_q(t350, 27, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t702 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t703 = (mpo_step::less_q(t461, 18, t702, 24) ? 1 : 0);  // IQ0
+  const int32_t t704 = (t703 != 0 ? 0 : 1);  // IQ0
+  const int32_t t705 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t706 = ((t699 != 0 || t700 != 0) ? 1 : 0);  // IQ0
+  const int32_t t707 = ((t701 != 0 || t706 != 0) ? 1 : 0);  // IQ0
+  const int32_t t708 = ((t704 != 0 && t707 != 0) ? 1 : 0);  // IQ0
+  const int32_t t709 = mpo_step::select_q(t708 != 0, t705, 32, t698, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t710 = (mpo_step::less_q(t682, 26, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t711 = (mpo_step::less_q(t682, 26, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t712 = (mpo_step::less_q(t682, 26, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t713 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t714 = (mpo_step::less_q(t461, 18, t713, 23) ? 1 : 0);  // IQ0
+  const int32_t t715 = (t714 != 0 ? 0 : 1);  // IQ0
+  const int32_t t716 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t717 = ((t710 != 0 || t711 != 0) ? 1 : 0);  // IQ0
+  const int32_t t718 = ((t712 != 0 || t717 != 0) ? 1 : 0);  // IQ0
+  const int32_t t719 = ((t715 != 0 && t718 != 0) ? 1 : 0);  // IQ0
+  const int32_t t720 = mpo_step::select_q(t719 != 0, t716, 33, t709, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t721 = (mpo_step::less_q(t692, 25, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t722 = (mpo_step::less_q(t692, 25, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t723 = (mpo_step::less_q(t692, 25, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t724 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t725 = (mpo_step::less_q(t461, 18, t724, 22) ? 1 : 0);  // IQ0
+  const int32_t t726 = (t725 != 0 ? 0 : 1);  // IQ0
+  const int32_t t727 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t728 = ((t721 != 0 || t722 != 0) ? 1 : 0);  // IQ0
+  const int32_t t729 = ((t723 != 0 || t728 != 0) ? 1 : 0);  // IQ0
+  const int32_t t730 = ((t726 != 0 && t729 != 0) ? 1 : 0);  // IQ0
+  const int32_t t731 = mpo_step::select_q(t730 != 0, t727, 34, t720, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t732 = (mpo_step::less_q(t702, 24, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t733 = (mpo_step::less_q(t702, 24, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t734 = (mpo_step::less_q(t702, 24, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t735 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t736 = (mpo_step::less_q(t461, 18, t735, 21) ? 1 : 0);  // IQ0
+  const int32_t t737 = (t736 != 0 ? 0 : 1);  // IQ0
+  const int32_t t738 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t739 = ((t732 != 0 || t733 != 0) ? 1 : 0);  // IQ0
+  const int32_t t740 = ((t734 != 0 || t739 != 0) ? 1 : 0);  // IQ0
+  const int32_t t741 = ((t737 != 0 && t740 != 0) ? 1 : 0);  // IQ0
+  const int32_t t742 = mpo_step::select_q(t741 != 0, t738, 35, t731, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t743 = (mpo_step::less_q(t713, 23, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t744 = (mpo_step::less_q(t713, 23, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t745 = (mpo_step::less_q(t713, 23, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t746 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t747 = (mpo_step::less_q(t461, 18, t746, 20) ? 1 : 0);  // IQ0
+  const int32_t t748 = (t747 != 0 ? 0 : 1);  // IQ0
+  const int32_t t749 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t750 = ((t743 != 0 || t744 != 0) ? 1 : 0);  // IQ0
+  const int32_t t751 = ((t745 != 0 || t750 != 0) ? 1 : 0);  // IQ0
+  const int32_t t752 = ((t748 != 0 && t751 != 0) ? 1 : 0);  // IQ0
+  const int32_t t753 = mpo_step::select_q(t752 != 0, t749, 36, t742, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t754 = (mpo_step::less_q(t724, 22, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t755 = (mpo_step::less_q(t724, 22, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t756 = (mpo_step::less_q(t724, 22, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t757 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t758 = (mpo_step::less_q(t461, 18, t757, 19) ? 1 : 0);  // IQ0
+  const int32_t t759 = (t758 != 0 ? 0 : 1);  // IQ0
+  const int32_t t760 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t761 = ((t754 != 0 || t755 != 0) ? 1 : 0);  // IQ0
+  const int32_t t762 = ((t756 != 0 || t761 != 0) ? 1 : 0);  // IQ0
+  const int32_t t763 = ((t759 != 0 && t762 != 0) ? 1 : 0);  // IQ0
+  const int32_t t764 = mpo_step::select_q(t763 != 0, t760, 37, t753, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t765 = (mpo_step::less_q(t735, 21, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t766 = (mpo_step::less_q(t735, 21, t667, 29) ? 1 : 0);  // IQ0
+  const int32_t t767 = (mpo_step::less_q(t735, 21, t668, 18) ? 1 : 0);  // IQ0
+  const int32_t t768 = (t676 != 0 ? 0 : 1);  // IQ0
+  const int32_t t769 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t770 = ((t765 != 0 || t766 != 0) ? 1 : 0);  // IQ0
+  const int32_t t771 = ((t767 != 0 || t770 != 0) ? 1 : 0);  // IQ0
+  const int32_t t772 = ((t768 != 0 && t771 != 0) ? 1 : 0);  // IQ0
+  const int32_t t773 = mpo_step::select_q(t772 != 0, t769, 38, t764, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t775 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 18, t773, 28, 46, mpo_fixed::half_even_rounding), 46, 18, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ18
+  const int32_t t776 = mpo_step::mul_q(t666, 18, t773, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t777 = (mpo_step::less_q(t311, 29, t776, 17) ? 1 : 0);  // IQ0
+  const int32_t t778 = static_cast<int32_t>(791495552L);  // IQ17
+  const int32_t t779 = (mpo_step::less_q(t778, 17, t776, 17) ? 1 : 0);  // IQ0
+  const int32_t t780 = mpo_step::select_q(t779 != 0, t778, 17, t776, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t781 = (mpo_step::less_q(t780, 17, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t782 = mpo_step::select_q(t781 != 0, t311, 29, t780, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t783 = mpo_step::div_q(t311, 29, t782, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t784 = mpo_step::sqrt_q(t783, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t785 = mpo_step::select_q(t777 != 0, t784, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t786 = mpo_step::mul_q(t773, 28, t785, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t787 = mpo_step::mul_q(t667, 29, t773, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t788 = (mpo_step::less_q(t311, 29, t787, 28) ? 1 : 0);  // IQ0
+  const int32_t t789 = static_cast<int32_t>(1022406419L);  // IQ28
+  const int32_t t790 = (mpo_step::less_q(t789, 28, t787, 28) ? 1 : 0);  // IQ0
+  const int32_t t791 = mpo_step::select_q(t790 != 0, t789, 28, t787, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t792 = (mpo_step::less_q(t791, 28, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t793 = mpo_step::select_q(t792 != 0, t311, 29, t791, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t794 = mpo_step::div_q(t311, 29, t793, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t795 = mpo_step::sqrt_q(t794, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t796 = mpo_step::select_q(t788 != 0, t795, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t797 = mpo_step::mul_q(t773, 28, t796, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t798 = mpo_step::mul_q(t668, 18, t773, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t799 = (mpo_step::less_q(t311, 29, t798, 17) ? 1 : 0);  // IQ0
+  const int32_t t800 = static_cast<int32_t>(786539893L);  // IQ17
+  const int32_t t801 = (mpo_step::less_q(t800, 17, t798, 17) ? 1 : 0);  // IQ0
+  const int32_t t802 = mpo_step::select_q(t801 != 0, t800, 17, t798, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t803 = (mpo_step::less_q(t802, 17, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t804 = mpo_step::select_q(t803 != 0, t311, 29, t802, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t805 = mpo_step::div_q(t311, 29, t804, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t806 = mpo_step::sqrt_q(t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t807 = mpo_step::select_q(t799 != 0, t806, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t808 = mpo_step::mul_q(t773, 28, t807, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t809 = mpo_step::mul_q(t609, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t810 = mpo_step::mul_q(t615, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t811 = mpo_step::mul_q(t621, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t812 = mpo_step::mul_q(t615, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t813 = mpo_step::mul_q(t627, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t814 = mpo_step::mul_q(t633, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t815 = mpo_step::mul_q(t621, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t816 = mpo_step::mul_q(t633, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t817 = mpo_step::mul_q(t639, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t818 = mpo_step::mul_q(t640, 27, t786, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t819 = mpo_step::mul_q(t445, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t820 = mpo_step::mul_q(t446, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t821 = mpo_step::mul_q(t447, 27, t808, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t822 = mpo_step::mul_q(t451, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t823 = mpo_step::mul_q(t657, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t824 = mpo_step::mul_q(t658, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t826 = mpo_step::mul_q(t660, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t827 = mpo_step::mul_q(t661, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t829 = mpo_step::mul_q(t663, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t830 = mpo_step::mul_q(t664, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t832 = mpo_step::mul_q(t650, 31, t786, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t833 = mpo_step::mul_q(t651, 27, t786, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t834 = mpo_step::mul_q(t652, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t835 = mpo_step::mul_q(t653, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t836 = mpo_step::mul_q(t654, 27, t797, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t837 = mpo_step::mul_q(t655, 27, t808, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t838 = mpo_step::mul_q(t656, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t839 = mpo_step::mul_q(t609, 29, t785, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t840 = mpo_step::mul_q(t615, 29, t785, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t842 = mpo_step::mul_q(t615, 29, t796, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t843 = mpo_step::mul_q(t627, 29, t796, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t845 = mpo_step::mul_q(t621, 29, t807, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t846 = mpo_step::mul_q(t633, 29, t807, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t848 = mpo_step::mul_q(t640, 27, t785, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t849 = mpo_step::mul_q(t445, 24, t785, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t850 = mpo_step::mul_q(t446, 31, t796, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t851 = mpo_step::mul_q(t447, 27, t807, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t852 = mpo_step::mul_q(t451, 24, t807, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t853 = mpo_step::mul_q(t642, 42, t785, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t854 = mpo_step::mul_q(t643, 38, t785, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t855 = mpo_step::mul_q(t645, 35, t785, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t856 = mpo_step::mul_q(t646, 42, t796, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t857 = mpo_step::mul_q(t647, 38, t796, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t858 = mpo_step::mul_q(t648, 38, t807, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t859 = mpo_step::mul_q(t649, 35, t807, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t861 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t785, 29, t809, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t839, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t840, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 30, t853, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t854, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t855, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t862 = static_cast<int32_t>(810647933L);  // IQ53
+  const int32_t t863 = mpo_step::mul_q(t775, 18, t862, 53, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t864 = (mpo_step::less_q(t861, 29, t863, 42) ? 1 : 0);  // IQ0
+  const int32_t t865 = mpo_step::select_q(t864 != 0, t863, 42, t861, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t867 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t810, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t842, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t843, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t856, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t857, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t811, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t871 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t813, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t842, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t856, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t857, 38, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t872 = (mpo_step::less_q(t871, 29, t863, 42) ? 1 : 0);  // IQ0
+  const int32_t t873 = mpo_step::select_q(t872 != 0, t863, 42, t871, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t814, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t845, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 30, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t858, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t859, 35, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t817, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t815, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t878 = (mpo_step::less_q(t877, 29, t863, 42) ? 1 : 0);  // IQ0
+  const int32_t t879 = mpo_step::select_q(t878 != 0, t863, 42, t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t880 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t550, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t881 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t882 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t883 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t542, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t550, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t884 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t885 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t550, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t558, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t889 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t890 = mpo_step::sub_q(t889, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t891 = (mpo_step::less_q(t219, 28, t889, 27) ? 1 : 0);  // IQ0
+  const int32_t t892 = mpo_step::select_q(t891 != 0, t890, 26, t889, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t893 = mpo_step::add_q(t173, 27, t892, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t894 = (mpo_step::less_q(t224, 28, t892, 26) ? 1 : 0);  // IQ0
+  const int32_t t895 = (t894 != 0 ? 0 : 1);  // IQ0
+  const int32_t t896 = mpo_step::select_q(t895 != 0, t893, 26, t892, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t897 = mpo_step::clamp_q(t896, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
+  const int32_t t898 = mpo_step::select_q(t216 != 0, t897, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t899 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t900 = mpo_step::select_q(t148 != 0, t899, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t901 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t902 = mpo_step::sub_q(t901, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t903 = (mpo_step::less_q(t219, 28, t901, 27) ? 1 : 0);  // IQ0
+  const int32_t t904 = mpo_step::select_q(t903 != 0, t902, 26, t901, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t905 = mpo_step::add_q(t173, 27, t904, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t906 = (mpo_step::less_q(t224, 28, t904, 26) ? 1 : 0);  // IQ0
+  const int32_t t907 = (t906 != 0 ? 0 : 1);  // IQ0
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t905, 26, t904, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t909 = mpo_step::clamp_q(t908, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
+  const int32_t t910 = mpo_step::select_q(t214 != 0, t909, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t911 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
+  const int32_t t912 = mpo_step::select_q(t911 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t913 = (mpo_step::less_q(t912, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t914 = mpo_step::select_q(t913 != 0, t149, 29, t912, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t916 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
+  const int32_t t918 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t914, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 29, t898, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 30, t900, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 30, t910, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
+  const int32_t t920 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
+  const int32_t t921 = mpo_step::sub_q(t916, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t922 = (mpo_step::less_q(t219, 28, t916, 26) ? 1 : 0);  // IQ0
+  const int32_t t923 = mpo_step::select_q(t922 != 0, t921, 26, t916, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t924 = mpo_step::add_q(t173, 27, t923, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t925 = (mpo_step::less_q(t224, 28, t923, 26) ? 1 : 0);  // IQ0
+  const int32_t t926 = (t925 != 0 ? 0 : 1);  // IQ0
+  const int32_t t927 = mpo_step::select_q(t926 != 0, t924, 26, t923, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t928 = mpo_step::clamp_q(t927, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
+  const int32_t t929 = (mpo_step::less_q(t151, 29, t918, 27) ? 1 : 0);  // IQ0
+  const int32_t t930 = mpo_step::select_q(t929 != 0, t151, 29, t918, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t931 = (mpo_step::less_q(t930, 27, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t932 = mpo_step::select_q(t931 != 0, t149, 29, t930, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t933 = mpo_step::sub_q(t920, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t934 = (mpo_step::less_q(t219, 28, t920, 26) ? 1 : 0);  // IQ0
+  const int32_t t935 = mpo_step::select_q(t934 != 0, t933, 26, t920, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t936 = mpo_step::add_q(t173, 27, t935, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t937 = (mpo_step::less_q(t224, 28, t935, 26) ? 1 : 0);  // IQ0
+  const int32_t t938 = (t937 != 0 ? 0 : 1);  // IQ0
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t936, 26, t935, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t940 = mpo_step::clamp_q(t939, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
+  const int32_t t941 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t928;
+  out->attitude[1] = t932;
+  out->attitude[2] = t940;
+  flags[0] = t941;
   flags[1] = t148;
   flags[2] = t214;
   flags[3] = t118;
@@ -698,17 +835,18 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->gyro_held_x = mpo_step::to_format(t411, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t715, 34, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t717, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t719, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t725, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t727, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t733, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t782, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t786, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t794, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t775, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t865, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t867, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t869, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t873, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t875, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t928, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t932, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t940, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 79; ++i) total += s->saturations[i];
+  for (int i = 0; i < 89; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

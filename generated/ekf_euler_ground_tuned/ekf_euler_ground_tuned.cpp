@@ -123,8 +123,8 @@ void init(State* s, const Inputs* in) {
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
   const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t126 = static_cast<int32_t>(881811074L);  // IQ41
-  const int32_t t127 = static_cast<int32_t>(550305845L);  // IQ39
+  const int32_t t126 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t127 = static_cast<int32_t>(536870912L);  // IQ20
   s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -132,13 +132,14 @@ void init(State* s, const Inputs* in) {
   s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t127, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 79; ++i) s->saturations[i] = 0;
+  s->ekf_M_0_0 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t127, 20, 12, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 89; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -149,12 +150,13 @@ void state_words(const State* s, int32_t* words) {
   words[4] = s->gyro_held_x;
   words[5] = s->gyro_held_y;
   words[6] = s->gyro_held_z;
-  words[7] = s->ekf_P_0_0;
-  words[8] = s->ekf_P_0_1;
-  words[9] = s->ekf_P_0_2;
-  words[10] = s->ekf_P_1_1;
-  words[11] = s->ekf_P_1_2;
-  words[12] = s->ekf_P_2_2;
+  words[7] = s->ekf_scale;
+  words[8] = s->ekf_M_0_0;
+  words[9] = s->ekf_M_0_1;
+  words[10] = s->ekf_M_0_2;
+  words[11] = s->ekf_M_1_1;
+  words[12] = s->ekf_M_1_2;
+  words[13] = s->ekf_M_2_2;
 }
 
 void step(State* s, const Inputs* in, Outputs* out) {
@@ -359,6 +361,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
   const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t350 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
   const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
@@ -411,284 +414,423 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ35
   const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t461 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
-  const int32_t t462 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
-  const int32_t t463 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
-  const int32_t t464 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
-  const int32_t t465 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
-  const int32_t t466 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
-  const int32_t t467 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t468 = mpo_step::add_q(t461, 40, t467, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t469 = mpo_step::select_q(t216 != 0, t468, 38, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t470 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t471 = mpo_step::select_q(t470 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t472 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t473 = mpo_step::select_q(t472 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t474 = mpo_step::add_q(t464, 40, t467, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t475 = mpo_step::select_q(t148 != 0, t474, 38, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t476 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t477 = mpo_step::select_q(t476 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t478 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t479 = mpo_step::add_q(t466, 38, t478, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t480 = mpo_step::select_q(t214 != 0, t479, 36, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t481 = mpo_step::clamp_q(t469, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t482 = mpo_step::sqrt_q(t481, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t483 = mpo_step::div_q(t311, 29, t482, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 40, t483, 25, 65, mpo_fixed::half_even_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ35
-  const int32_t t487 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 39, t483, 25, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ34
-  const int32_t t489 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t475, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t485, 35, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t490 = mpo_step::sqrt_q(t489, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t491 = mpo_step::div_q(t311, 29, t490, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t492 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t477, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t487, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t492, 39, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ34
-  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t480, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t487, 34, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t494, 34, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t497 = mpo_step::sqrt_q(t496, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t498 = mpo_step::div_q(t311, 29, t497, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t499 = mpo_step::select_q(t216 != 0, t461, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t500 = mpo_step::select_q(t216 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t501 = mpo_step::select_q(t216 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t502 = mpo_step::select_q(t148 != 0, t462, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t503 = mpo_step::select_q(t148 != 0, t464, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t504 = mpo_step::select_q(t148 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t505 = mpo_step::select_q(t214 != 0, t463, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t506 = mpo_step::select_q(t214 != 0, t465, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t507 = mpo_step::select_q(t214 != 0, t466, 38, t16, 60, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t499, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ35
-  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t502, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t509, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t510, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ35
-  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t509, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t512, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t513, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ35
-  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t500, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ35
-  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t503, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t517, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t518, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ35
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t517, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t520, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t521, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ35
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t501, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ34
-  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t504, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t525, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t526, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ34
-  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t525, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t528, 34, 67, mpo_fixed::half_even_rounding), 67, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t529, 37, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ34
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t515, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ32
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t533, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t534, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ31
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t536, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t533, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t537, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ31
-  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t523, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ32
-  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t541, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t542, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ31
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t517, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t544, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t541, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t545, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ31
-  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t498, 26, t531, 34, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ32
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 34, t549, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 25, t550, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t525, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t485, 35, t552, 30, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t487, 34, t549, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t483, 25, t553, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
-  const int32_t t556 = mpo_step::sub_q(t311, 29, t539, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t557 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ31
-  const int32_t t558 = mpo_step::neg_q(t533, &s->unexpected_overflows);  // IQ32
-  const int32_t t559 = mpo_step::neg_q(t547, &s->unexpected_overflows);  // IQ31
-  const int32_t t560 = mpo_step::sub_q(t311, 29, t544, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t561 = mpo_step::neg_q(t541, &s->unexpected_overflows);  // IQ32
-  const int32_t t562 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
-  const int32_t t563 = mpo_step::neg_q(t552, &s->unexpected_overflows);  // IQ30
-  const int32_t t564 = mpo_step::sub_q(t311, 29, t549, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t556, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t557, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t558, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ40
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t556, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t557, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t558, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ40
-  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t556, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t557, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t558, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ39
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t559, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t560, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t561, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ40
-  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t559, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t560, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t561, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ40
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t559, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t560, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t561, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ39
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 40, t562, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 40, t563, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 39, t564, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ39
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 40, t562, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 40, t563, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t564, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ39
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t562, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 39, t563, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 38, t564, 29, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ38
-  const int32_t t583 = mpo_step::mul_q(t467, 39, t539, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t584 = mpo_step::mul_q(t467, 39, t536, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t585 = mpo_step::mul_q(t478, 36, t533, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t586 = mpo_step::mul_q(t467, 39, t547, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t587 = mpo_step::mul_q(t467, 39, t544, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t588 = mpo_step::mul_q(t478, 36, t541, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t589 = mpo_step::mul_q(t467, 39, t555, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t590 = mpo_step::mul_q(t467, 39, t552, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t591 = mpo_step::mul_q(t478, 36, t549, 32, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t574, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t557, 31, t575, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 32, t576, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ40
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t539, 31, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 31, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ40
-  const int32_t t596 = mpo_step::add_q(t593, 40, t595, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t597 = mpo_step::clamp_q(t596, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ40
-  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t574, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t575, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t576, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ40
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 31, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 31, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ40
-  const int32_t t602 = mpo_step::add_q(t599, 40, t601, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t603 = mpo_step::clamp_q(t602, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ40
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t574, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t575, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t576, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ39
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t583, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t584, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t585, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ40
-  const int32_t t608 = mpo_step::add_q(t605, 39, t607, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t609 = mpo_step::clamp_q(t608, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ39
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 31, t577, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 29, t578, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 32, t579, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ40
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 31, t586, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 31, t587, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 32, t588, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ40
-  const int32_t t614 = mpo_step::add_q(t611, 40, t613, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t615 = mpo_step::clamp_q(t614, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ40
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t578, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t579, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ39
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t586, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t587, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t588, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ40
-  const int32_t t620 = mpo_step::add_q(t617, 39, t619, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t621 = mpo_step::clamp_q(t620, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ39
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t581, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 29, t582, 38, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ38
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 30, t589, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t590, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t549, 32, t591, 38, 69, mpo_fixed::half_even_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ39
-  const int32_t t626 = mpo_step::add_q(t623, 38, t625, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t627 = mpo_step::clamp_q(t626, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ38
-  const int32_t t628 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t629 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t630 = mpo_step::mul_q(t453, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t631 = mpo_step::mul_q(t455, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t632 = mpo_step::mul_q(t456, 35, t478, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t633 = mpo_step::mul_q(t458, 35, t478, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t634 = mpo_step::mul_q(t459, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t635 = mpo_step::mul_q(t460, 32, t478, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t636 = mpo_step::dot_finish(mpo_step::dot_term(t597, 40, t628, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t637 = mpo_step::dot_finish(mpo_step::dot_term(t603, 40, t628, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t639 = mpo_step::mul_q(t446, 31, t597, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t640 = mpo_step::mul_q(t446, 31, t603, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t597, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t603, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t643 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t603, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t645 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t597, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 40, t628, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 40, t628, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 27, t636, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t603, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t637, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 42, t629, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 38, t630, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 38, t631, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t646 = static_cast<int32_t>(881811074L);  // IQ40
-  const int32_t t647 = (mpo_step::less_q(t646, 40, t645, 28) ? 1 : 0);  // IQ0
-  const int32_t t648 = static_cast<int32_t>(649786250L);  // IQ28
-  const int32_t t649 = (mpo_step::less_q(t648, 28, t645, 28) ? 1 : 0);  // IQ0
-  const int32_t t650 = mpo_step::select_q(t649 != 0, t648, 28, t645, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t651 = (mpo_step::less_q(t650, 28, t646, 40) ? 1 : 0);  // IQ0
-  const int32_t t652 = mpo_step::select_q(t651 != 0, t646, 40, t650, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t653 = mpo_step::div_q(t646, 40, t652, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t654 = mpo_step::sqrt_q(t653, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t655 = mpo_step::select_q(t647 != 0, t654, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t656 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t615, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t603, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t639, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t632, 42, t632, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 42, t633, 42, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t657 = (mpo_step::less_q(t646, 40, t656, 39) ? 1 : 0);  // IQ0
-  const int32_t t658 = static_cast<int32_t>(836047807L);  // IQ39
-  const int32_t t659 = (mpo_step::less_q(t658, 39, t656, 39) ? 1 : 0);  // IQ0
-  const int32_t t660 = mpo_step::select_q(t659 != 0, t658, 39, t656, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t661 = (mpo_step::less_q(t660, 39, t646, 40) ? 1 : 0);  // IQ0
-  const int32_t t662 = mpo_step::select_q(t661 != 0, t646, 40, t660, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t663 = mpo_step::div_q(t646, 40, t662, 39, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t664 = mpo_step::sqrt_q(t663, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t665 = mpo_step::select_q(t657 != 0, t664, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t609, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t642, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t621, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t643, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t634, 38, t634, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t635, 38, t635, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t667 = static_cast<int32_t>(550305845L);  // IQ38
-  const int32_t t668 = (mpo_step::less_q(t667, 38, t666, 28) ? 1 : 0);  // IQ0
-  const int32_t t669 = static_cast<int32_t>(659462799L);  // IQ28
-  const int32_t t670 = (mpo_step::less_q(t669, 28, t666, 28) ? 1 : 0);  // IQ0
-  const int32_t t671 = mpo_step::select_q(t670 != 0, t669, 28, t666, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t672 = (mpo_step::less_q(t671, 28, t667, 38) ? 1 : 0);  // IQ0
-  const int32_t t673 = mpo_step::select_q(t672 != 0, t667, 38, t671, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t674 = mpo_step::div_q(t667, 38, t673, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t675 = mpo_step::sqrt_q(t674, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t676 = mpo_step::select_q(t668 != 0, t675, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t677 = mpo_step::mul_q(t597, 40, t655, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t678 = mpo_step::mul_q(t603, 40, t655, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t679 = mpo_step::mul_q(t609, 39, t655, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t680 = mpo_step::mul_q(t603, 40, t665, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t681 = mpo_step::mul_q(t615, 40, t665, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t682 = mpo_step::mul_q(t621, 39, t665, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t683 = mpo_step::mul_q(t609, 39, t676, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t684 = mpo_step::mul_q(t621, 39, t676, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t685 = mpo_step::mul_q(t627, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t686 = mpo_step::mul_q(t628, 27, t655, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t687 = mpo_step::mul_q(t445, 24, t655, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t688 = mpo_step::mul_q(t446, 31, t665, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t689 = mpo_step::mul_q(t447, 27, t676, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t690 = mpo_step::mul_q(t451, 24, t676, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t691 = mpo_step::mul_q(t636, 34, t655, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t692 = mpo_step::mul_q(t637, 34, t655, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t694 = mpo_step::mul_q(t639, 41, t665, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t695 = mpo_step::mul_q(t640, 41, t665, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t697 = mpo_step::mul_q(t642, 34, t676, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t698 = mpo_step::mul_q(t643, 34, t676, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t700 = mpo_step::mul_q(t629, 42, t655, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t701 = mpo_step::mul_q(t630, 38, t655, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t702 = mpo_step::mul_q(t631, 38, t655, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t703 = mpo_step::mul_q(t632, 42, t665, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t704 = mpo_step::mul_q(t633, 42, t665, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t705 = mpo_step::mul_q(t634, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t706 = mpo_step::mul_q(t635, 38, t676, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t655, 29, t677, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 27, t691, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 24, t692, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t700, 42, t700, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t701, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t702, 38, 58, mpo_fixed::half_even_rounding), 58, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ40
-  const int32_t t709 = (mpo_step::less_q(t646, 40, t708, 40) ? 1 : 0);  // IQ0
-  const int32_t t710 = mpo_step::select_q(t709 != 0, t646, 40, t708, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t711 = static_cast<int32_t>(922337204L);  // IQ59
-  const int32_t t712 = (mpo_step::less_q(t710, 40, t711, 59) ? 1 : 0);  // IQ0
-  const int32_t t713 = mpo_step::select_q(t712 != 0, t711, 59, t710, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t665, 29, t678, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t686, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t688, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 31, t691, 34, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 40, t687, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t703, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t704, 42, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ40
-  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t679, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t686, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 40, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t691, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t687, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 40, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t692, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 38, t705, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 38, t706, 38, 58, mpo_fixed::half_even_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ39
-  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t665, 29, t681, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t688, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t688, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 31, t694, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 42, t703, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 42, t704, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ40
-  const int32_t t720 = (mpo_step::less_q(t646, 40, t719, 40) ? 1 : 0);  // IQ0
-  const int32_t t721 = mpo_step::select_q(t720 != 0, t646, 40, t719, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t722 = (mpo_step::less_q(t721, 40, t711, 59) ? 1 : 0);  // IQ0
-  const int32_t t723 = mpo_step::select_q(t722 != 0, t711, 59, t721, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t725 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t682, 39, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t688, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 40, t689, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t694, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 40, t690, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t695, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t703, 42, t705, 38, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 42, t706, 38, 64, mpo_fixed::half_even_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ39
-  const int32_t t727 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t676, 29, t685, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t689, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 27, t697, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 39, t690, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 24, t698, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 38, t705, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t706, 38, t706, 38, 58, mpo_fixed::half_even_rounding), 58, 38, static_cast<int32_t>(-550305844L), static_cast<int32_t>(550305844L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ38
-  const int32_t t728 = (mpo_step::less_q(t667, 38, t727, 38) ? 1 : 0);  // IQ0
-  const int32_t t729 = mpo_step::select_q(t728 != 0, t667, 38, t727, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t730 = (mpo_step::less_q(t729, 38, t711, 59) ? 1 : 0);  // IQ0
-  const int32_t t731 = mpo_step::select_q(t730 != 0, t711, 59, t729, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t732 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t733 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t734 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t533, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t541, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t735 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t736 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t737 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t533, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t541, 32, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t738 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t739 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t533, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t541, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t549, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t741 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t742 = mpo_step::sub_q(t741, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t743 = (mpo_step::less_q(t219, 28, t741, 27) ? 1 : 0);  // IQ0
-  const int32_t t744 = mpo_step::select_q(t743 != 0, t742, 26, t741, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t745 = mpo_step::add_q(t173, 27, t744, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t746 = (mpo_step::less_q(t224, 28, t744, 26) ? 1 : 0);  // IQ0
-  const int32_t t747 = (t746 != 0 ? 0 : 1);  // IQ0
-  const int32_t t748 = mpo_step::select_q(t747 != 0, t745, 26, t744, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t749 = mpo_step::clamp_q(t748, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ28
-  const int32_t t750 = mpo_step::select_q(t216 != 0, t749, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t751 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t752 = mpo_step::select_q(t148 != 0, t751, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t753 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t754 = mpo_step::sub_q(t753, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t755 = (mpo_step::less_q(t219, 28, t753, 27) ? 1 : 0);  // IQ0
-  const int32_t t756 = mpo_step::select_q(t755 != 0, t754, 26, t753, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t757 = mpo_step::add_q(t173, 27, t756, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t758 = (mpo_step::less_q(t224, 28, t756, 26) ? 1 : 0);  // IQ0
-  const int32_t t759 = (t758 != 0 ? 0 : 1);  // IQ0
-  const int32_t t760 = mpo_step::select_q(t759 != 0, t757, 26, t756, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t761 = mpo_step::clamp_q(t760, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t762 = mpo_step::select_q(t214 != 0, t761, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t763 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t764 = mpo_step::select_q(t763 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t765 = (mpo_step::less_q(t764, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t766 = mpo_step::select_q(t765 != 0, t149, 29, t764, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t768 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 25, t750, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 25, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 27, t762, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ26
-  const int32_t t770 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t766, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 31, t750, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 31, t752, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 32, t762, 28, 57, mpo_fixed::half_even_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ27
-  const int32_t t772 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 25, t750, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t739, 25, t752, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 27, t762, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ26
-  const int32_t t773 = mpo_step::sub_q(t768, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t774 = (mpo_step::less_q(t219, 28, t768, 26) ? 1 : 0);  // IQ0
-  const int32_t t775 = mpo_step::select_q(t774 != 0, t773, 26, t768, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t776 = mpo_step::add_q(t173, 27, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t777 = (mpo_step::less_q(t224, 28, t775, 26) ? 1 : 0);  // IQ0
-  const int32_t t778 = (t777 != 0 ? 0 : 1);  // IQ0
-  const int32_t t779 = mpo_step::select_q(t778 != 0, t776, 26, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t780 = mpo_step::clamp_q(t779, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
-  const int32_t t781 = (mpo_step::less_q(t151, 29, t770, 27) ? 1 : 0);  // IQ0
-  const int32_t t782 = mpo_step::select_q(t781 != 0, t151, 29, t770, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t783 = (mpo_step::less_q(t782, 27, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t784 = mpo_step::select_q(t783 != 0, t149, 29, t782, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t785 = mpo_step::sub_q(t772, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t786 = (mpo_step::less_q(t219, 28, t772, 26) ? 1 : 0);  // IQ0
-  const int32_t t787 = mpo_step::select_q(t786 != 0, t785, 26, t772, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t788 = mpo_step::add_q(t173, 27, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t789 = (mpo_step::less_q(t224, 28, t787, 26) ? 1 : 0);  // IQ0
-  const int32_t t790 = (t789 != 0 ? 0 : 1);  // IQ0
-  const int32_t t791 = mpo_step::select_q(t790 != 0, t788, 26, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t792 = mpo_step::clamp_q(t791, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
-  const int32_t t793 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t780;
-  out->attitude[1] = t784;
-  out->attitude[2] = t792;
-  flags[0] = t793;
+  const int32_t t461 = s->ekf_scale;  // ekf_scale  // IQ12
+  const int32_t t462 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t463 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t464 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t465 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t466 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t467 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t468 = static_cast<int32_t>(879609302L);  // IQ39
+  const int32_t t469 = mpo_step::mul_q(t461, 12, t468, 39, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t470 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t471 = mpo_step::mul_q(t461, 12, t470, 36, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t472 = mpo_step::add_q(t462, 29, t469, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t473 = mpo_step::select_q(t216 != 0, t472, 22, t311, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t474 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t475 = mpo_step::select_q(t474 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t476 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t477 = mpo_step::select_q(t476 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::add_q(t465, 29, t469, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t479 = mpo_step::select_q(t148 != 0, t478, 22, t311, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t480 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t481 = mpo_step::select_q(t480 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t482 = mpo_step::add_q(t467, 29, t471, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t483 = mpo_step::select_q(t214 != 0, t482, 19, t311, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t484 = mpo_step::clamp_q(t473, 22, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ22
+  const int32_t t485 = mpo_step::sqrt_q(t484, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t486 = mpo_step::div_q(t311, 29, t485, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t488 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
+  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t479, 22, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t488, 29, 51, mpo_fixed::half_even_rounding), 51, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ22
+  const int32_t t493 = mpo_step::sqrt_q(t492, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t494 = mpo_step::div_q(t311, 29, t493, 26, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t495 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t490, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t495, 28, 56, mpo_fixed::half_even_rounding), 56, 27, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ27
+  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t483, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t490, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t497, 27, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(107375L), static_cast<int32_t>(687719743L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ19
+  const int32_t t500 = mpo_step::sqrt_q(t499, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t501 = mpo_step::div_q(t311, 29, t500, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t502 = mpo_step::select_q(t216 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t503 = mpo_step::select_q(t216 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t504 = mpo_step::select_q(t216 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t505 = mpo_step::select_q(t148 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t506 = mpo_step::select_q(t148 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t507 = mpo_step::select_q(t148 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t508 = mpo_step::select_q(t214 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t509 = mpo_step::select_q(t214 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t510 = mpo_step::select_q(t214 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t502, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t513, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
+  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t508, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t512, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t515, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t516, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
+  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t503, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t521, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t520, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t523, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t524, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t529, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t510, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t528, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t531, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t532, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ30
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t515, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t536, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t537, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ30
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t539, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t536, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t540, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ30
+  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t526, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ30
+  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t523, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t544, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t545, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ30
+  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t544, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ30
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t534, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ30
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 27, t552, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t553, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
+  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
+  const int32_t t559 = mpo_step::sub_q(t311, 29, t542, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t560 = mpo_step::neg_q(t539, &s->unexpected_overflows);  // IQ30
+  const int32_t t561 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ30
+  const int32_t t562 = mpo_step::neg_q(t550, &s->unexpected_overflows);  // IQ30
+  const int32_t t563 = mpo_step::sub_q(t311, 29, t547, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t564 = mpo_step::neg_q(t544, &s->unexpected_overflows);  // IQ30
+  const int32_t t565 = mpo_step::neg_q(t558, &s->unexpected_overflows);  // IQ30
+  const int32_t t566 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
+  const int32_t t567 = mpo_step::sub_q(t311, 29, t552, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
+  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t542, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t539, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t536, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t550, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t547, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t544, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t558, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t555, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t552, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 29, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 30, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 30, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 30, t591, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t608 = mpo_step::add_q(t605, 29, t607, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t609 = mpo_step::clamp_q(t608, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t591, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t614 = mpo_step::add_q(t611, 29, t613, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t615 = mpo_step::clamp_q(t614, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t591, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t620 = mpo_step::add_q(t617, 29, t619, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t621 = mpo_step::clamp_q(t620, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t597, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t626 = mpo_step::add_q(t623, 29, t625, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t627 = mpo_step::clamp_q(t626, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t597, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t632 = mpo_step::add_q(t629, 29, t631, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t633 = mpo_step::clamp_q(t632, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t583, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t585, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t599, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t601, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t603, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t638 = mpo_step::add_q(t635, 29, t637, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t639 = mpo_step::clamp_q(t638, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t640 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t641 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t642 = mpo_step::mul_q(t453, 32, t470, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t643 = mpo_step::mul_q(t455, 32, t470, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t644 = mpo_step::mul_q(t456, 35, t470, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t645 = mpo_step::mul_q(t458, 35, t470, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t646 = mpo_step::mul_q(t459, 32, t470, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t647 = mpo_step::mul_q(t460, 32, t470, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t648 = mpo_step::mul_q(t461, 12, t641, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t649 = mpo_step::mul_q(t461, 12, t642, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t650 = mpo_step::mul_q(t461, 12, t643, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t651 = mpo_step::mul_q(t461, 12, t644, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t652 = mpo_step::mul_q(t461, 12, t645, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t653 = mpo_step::mul_q(t461, 12, t646, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t654 = mpo_step::mul_q(t461, 12, t647, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t655 = mpo_step::dot_finish(mpo_step::dot_term(t609, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t656 = mpo_step::dot_finish(mpo_step::dot_term(t615, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t658 = mpo_step::mul_q(t446, 31, t609, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t659 = mpo_step::mul_q(t446, 31, t615, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t661 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t609, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t662 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t615, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t664 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t609, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 27, t655, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t656, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t641, 42, t648, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 38, t649, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 38, t650, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t665 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t658, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 42, t651, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 42, t652, 25, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t639, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t661, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t662, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 38, t653, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 38, t654, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t667 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t668 = (mpo_step::less_q(t664, 18, t667, 31) ? 1 : 0);  // IQ0
+  const int32_t t669 = (mpo_step::less_q(t665, 29, t667, 31) ? 1 : 0);  // IQ0
+  const int32_t t670 = (mpo_step::less_q(t666, 18, t667, 31) ? 1 : 0);  // IQ0
+  const int32_t t671 = ((t668 != 0 && t669 != 0) ? 1 : 0);  // IQ0
+  const int32_t t672 = ((t670 != 0 && t671 != 0) ? 1 : 0);  // IQ0
+  const int32_t t673 = static_cast<int32_t>(536870912L);  // IQ12
+  const int32_t t674 = (mpo_step::less_q(t461, 12, t673, 12) ? 1 : 0);  // IQ0
+  const int32_t t675 = ((t672 != 0 && t674 != 0) ? 1 : 0);  // IQ0
+  const int32_t t676 = mpo_step::select_q(t675 != 0, t62, 28, t311, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t677 = (mpo_step::less_q(t311, 29, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t678 = (mpo_step::less_q(t311, 29, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t679 = (mpo_step::less_q(t311, 29, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t680 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t681 = (mpo_step::less_q(t461, 12, t680, 20) ? 1 : 0);  // IQ0
+  const int32_t t682 = (t681 != 0 ? 0 : 1);  // IQ0
+  const int32_t t683 = ((t677 != 0 || t678 != 0) ? 1 : 0);  // IQ0
+  const int32_t t684 = ((t679 != 0 || t683 != 0) ? 1 : 0);  // IQ0
+  const int32_t t685 = ((t682 != 0 && t684 != 0) ? 1 : 0);  // IQ0
+  const int32_t t686 = mpo_step::select_q(t685 != 0, t32, 30, t676, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t687 = (mpo_step::less_q(t62, 28, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t688 = (mpo_step::less_q(t62, 28, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t689 = (mpo_step::less_q(t62, 28, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t690 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t691 = (mpo_step::less_q(t461, 12, t690, 19) ? 1 : 0);  // IQ0
+  const int32_t t692 = (t691 != 0 ? 0 : 1);  // IQ0
+  const int32_t t693 = ((t687 != 0 || t688 != 0) ? 1 : 0);  // IQ0
+  const int32_t t694 = ((t689 != 0 || t693 != 0) ? 1 : 0);  // IQ0
+  const int32_t t695 = ((t692 != 0 && t694 != 0) ? 1 : 0);  // IQ0
+  const int32_t t696 = mpo_step::select_q(t695 != 0, t667, 31, t686, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t697 = (mpo_step::less_q(t350, 27, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t698 = (mpo_step::less_q(t350, 27, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t699 = (mpo_step::less_q(t350, 27, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t700 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t701 = (mpo_step::less_q(t461, 12, t700, 18) ? 1 : 0);  // IQ0
+  const int32_t t702 = (t701 != 0 ? 0 : 1);  // IQ0
+  const int32_t t703 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t704 = ((t697 != 0 || t698 != 0) ? 1 : 0);  // IQ0
+  const int32_t t705 = ((t699 != 0 || t704 != 0) ? 1 : 0);  // IQ0
+  const int32_t t706 = ((t702 != 0 && t705 != 0) ? 1 : 0);  // IQ0
+  const int32_t t707 = mpo_step::select_q(t706 != 0, t703, 32, t696, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t708 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t709 = (mpo_step::less_q(t708, 26, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t710 = (mpo_step::less_q(t708, 26, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t711 = (mpo_step::less_q(t708, 26, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t712 = static_cast<int32_t>(536870912L);  // IQ17
+  const int32_t t713 = (mpo_step::less_q(t461, 12, t712, 17) ? 1 : 0);  // IQ0
+  const int32_t t714 = (t713 != 0 ? 0 : 1);  // IQ0
+  const int32_t t715 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t716 = ((t709 != 0 || t710 != 0) ? 1 : 0);  // IQ0
+  const int32_t t717 = ((t711 != 0 || t716 != 0) ? 1 : 0);  // IQ0
+  const int32_t t718 = ((t714 != 0 && t717 != 0) ? 1 : 0);  // IQ0
+  const int32_t t719 = mpo_step::select_q(t718 != 0, t715, 33, t707, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t720 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t721 = (mpo_step::less_q(t720, 25, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t722 = (mpo_step::less_q(t720, 25, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t723 = (mpo_step::less_q(t720, 25, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t724 = static_cast<int32_t>(536870912L);  // IQ16
+  const int32_t t725 = (mpo_step::less_q(t461, 12, t724, 16) ? 1 : 0);  // IQ0
+  const int32_t t726 = (t725 != 0 ? 0 : 1);  // IQ0
+  const int32_t t727 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t728 = ((t721 != 0 || t722 != 0) ? 1 : 0);  // IQ0
+  const int32_t t729 = ((t723 != 0 || t728 != 0) ? 1 : 0);  // IQ0
+  const int32_t t730 = ((t726 != 0 && t729 != 0) ? 1 : 0);  // IQ0
+  const int32_t t731 = mpo_step::select_q(t730 != 0, t727, 34, t719, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t732 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t733 = (mpo_step::less_q(t732, 24, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t734 = (mpo_step::less_q(t732, 24, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t735 = (mpo_step::less_q(t732, 24, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t736 = static_cast<int32_t>(536870912L);  // IQ15
+  const int32_t t737 = (mpo_step::less_q(t461, 12, t736, 15) ? 1 : 0);  // IQ0
+  const int32_t t738 = (t737 != 0 ? 0 : 1);  // IQ0
+  const int32_t t739 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t740 = ((t733 != 0 || t734 != 0) ? 1 : 0);  // IQ0
+  const int32_t t741 = ((t735 != 0 || t740 != 0) ? 1 : 0);  // IQ0
+  const int32_t t742 = ((t738 != 0 && t741 != 0) ? 1 : 0);  // IQ0
+  const int32_t t743 = mpo_step::select_q(t742 != 0, t739, 35, t731, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t744 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t745 = (mpo_step::less_q(t744, 23, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t746 = (mpo_step::less_q(t744, 23, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t747 = (mpo_step::less_q(t744, 23, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t748 = static_cast<int32_t>(536870912L);  // IQ14
+  const int32_t t749 = (mpo_step::less_q(t461, 12, t748, 14) ? 1 : 0);  // IQ0
+  const int32_t t750 = (t749 != 0 ? 0 : 1);  // IQ0
+  const int32_t t751 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t752 = ((t745 != 0 || t746 != 0) ? 1 : 0);  // IQ0
+  const int32_t t753 = ((t747 != 0 || t752 != 0) ? 1 : 0);  // IQ0
+  const int32_t t754 = ((t750 != 0 && t753 != 0) ? 1 : 0);  // IQ0
+  const int32_t t755 = mpo_step::select_q(t754 != 0, t751, 36, t743, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t756 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t757 = (mpo_step::less_q(t756, 22, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t758 = (mpo_step::less_q(t756, 22, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t759 = (mpo_step::less_q(t756, 22, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t760 = static_cast<int32_t>(536870912L);  // IQ13
+  const int32_t t761 = (mpo_step::less_q(t461, 12, t760, 13) ? 1 : 0);  // IQ0
+  const int32_t t762 = (t761 != 0 ? 0 : 1);  // IQ0
+  const int32_t t763 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t764 = ((t757 != 0 || t758 != 0) ? 1 : 0);  // IQ0
+  const int32_t t765 = ((t759 != 0 || t764 != 0) ? 1 : 0);  // IQ0
+  const int32_t t766 = ((t762 != 0 && t765 != 0) ? 1 : 0);  // IQ0
+  const int32_t t767 = mpo_step::select_q(t766 != 0, t763, 37, t755, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t768 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t769 = (mpo_step::less_q(t768, 21, t664, 18) ? 1 : 0);  // IQ0
+  const int32_t t770 = (mpo_step::less_q(t768, 21, t665, 29) ? 1 : 0);  // IQ0
+  const int32_t t771 = (mpo_step::less_q(t768, 21, t666, 18) ? 1 : 0);  // IQ0
+  const int32_t t772 = (t674 != 0 ? 0 : 1);  // IQ0
+  const int32_t t773 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t774 = ((t769 != 0 || t770 != 0) ? 1 : 0);  // IQ0
+  const int32_t t775 = ((t771 != 0 || t774 != 0) ? 1 : 0);  // IQ0
+  const int32_t t776 = ((t772 != 0 && t775 != 0) ? 1 : 0);  // IQ0
+  const int32_t t777 = mpo_step::select_q(t776 != 0, t773, 38, t767, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t779 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 12, t777, 28, 40, mpo_fixed::half_even_rounding), 40, 12, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ12
+  const int32_t t780 = mpo_step::mul_q(t664, 18, t777, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t781 = (mpo_step::less_q(t311, 29, t780, 17) ? 1 : 0);  // IQ0
+  const int32_t t782 = static_cast<int32_t>(791572657L);  // IQ17
+  const int32_t t783 = (mpo_step::less_q(t782, 17, t780, 17) ? 1 : 0);  // IQ0
+  const int32_t t784 = mpo_step::select_q(t783 != 0, t782, 17, t780, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t785 = (mpo_step::less_q(t784, 17, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t786 = mpo_step::select_q(t785 != 0, t311, 29, t784, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t787 = mpo_step::div_q(t311, 29, t786, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t788 = mpo_step::sqrt_q(t787, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t789 = mpo_step::select_q(t781 != 0, t788, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t790 = mpo_step::mul_q(t777, 28, t789, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t791 = mpo_step::mul_q(t665, 29, t777, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t792 = (mpo_step::less_q(t311, 29, t791, 28) ? 1 : 0);  // IQ0
+  const int32_t t793 = static_cast<int32_t>(1023593891L);  // IQ28
+  const int32_t t794 = (mpo_step::less_q(t793, 28, t791, 28) ? 1 : 0);  // IQ0
+  const int32_t t795 = mpo_step::select_q(t794 != 0, t793, 28, t791, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t796 = (mpo_step::less_q(t795, 28, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t797 = mpo_step::select_q(t796 != 0, t311, 29, t795, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t798 = mpo_step::div_q(t311, 29, t797, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t799 = mpo_step::sqrt_q(t798, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t800 = mpo_step::select_q(t792 != 0, t799, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t801 = mpo_step::mul_q(t777, 28, t800, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t802 = mpo_step::mul_q(t666, 18, t777, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t803 = (mpo_step::less_q(t311, 29, t802, 17) ? 1 : 0);  // IQ0
+  const int32_t t804 = static_cast<int32_t>(786616224L);  // IQ17
+  const int32_t t805 = (mpo_step::less_q(t804, 17, t802, 17) ? 1 : 0);  // IQ0
+  const int32_t t806 = mpo_step::select_q(t805 != 0, t804, 17, t802, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t807 = (mpo_step::less_q(t806, 17, t311, 29) ? 1 : 0);  // IQ0
+  const int32_t t808 = mpo_step::select_q(t807 != 0, t311, 29, t806, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t809 = mpo_step::div_q(t311, 29, t808, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t810 = mpo_step::sqrt_q(t809, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t811 = mpo_step::select_q(t803 != 0, t810, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t812 = mpo_step::mul_q(t777, 28, t811, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t813 = mpo_step::mul_q(t609, 29, t790, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t814 = mpo_step::mul_q(t615, 29, t790, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t815 = mpo_step::mul_q(t621, 29, t790, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t816 = mpo_step::mul_q(t615, 29, t801, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t817 = mpo_step::mul_q(t627, 29, t801, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t818 = mpo_step::mul_q(t633, 29, t801, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t819 = mpo_step::mul_q(t621, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t820 = mpo_step::mul_q(t633, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t821 = mpo_step::mul_q(t639, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t822 = mpo_step::mul_q(t640, 27, t790, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t823 = mpo_step::mul_q(t445, 24, t790, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t824 = mpo_step::mul_q(t446, 31, t801, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t825 = mpo_step::mul_q(t447, 27, t812, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t826 = mpo_step::mul_q(t451, 24, t812, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t827 = mpo_step::mul_q(t655, 24, t790, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t828 = mpo_step::mul_q(t656, 24, t790, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t830 = mpo_step::mul_q(t658, 31, t801, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t831 = mpo_step::mul_q(t659, 31, t801, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t833 = mpo_step::mul_q(t661, 24, t812, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t834 = mpo_step::mul_q(t662, 24, t812, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t836 = mpo_step::mul_q(t648, 25, t790, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t837 = mpo_step::mul_q(t649, 21, t790, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t838 = mpo_step::mul_q(t650, 21, t790, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t839 = mpo_step::mul_q(t651, 25, t801, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t840 = mpo_step::mul_q(t652, 25, t801, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t841 = mpo_step::mul_q(t653, 21, t812, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t842 = mpo_step::mul_q(t654, 21, t812, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t843 = mpo_step::mul_q(t609, 29, t789, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t844 = mpo_step::mul_q(t615, 29, t789, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t846 = mpo_step::mul_q(t615, 29, t800, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t847 = mpo_step::mul_q(t627, 29, t800, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t849 = mpo_step::mul_q(t621, 29, t811, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t850 = mpo_step::mul_q(t633, 29, t811, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t852 = mpo_step::mul_q(t640, 27, t789, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t853 = mpo_step::mul_q(t445, 24, t789, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t854 = mpo_step::mul_q(t446, 31, t800, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t855 = mpo_step::mul_q(t447, 27, t811, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t856 = mpo_step::mul_q(t451, 24, t811, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t857 = mpo_step::mul_q(t641, 42, t789, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t858 = mpo_step::mul_q(t642, 38, t789, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t859 = mpo_step::mul_q(t643, 38, t789, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t860 = mpo_step::mul_q(t644, 42, t800, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t861 = mpo_step::mul_q(t645, 42, t800, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t862 = mpo_step::mul_q(t646, 38, t811, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t863 = mpo_step::mul_q(t647, 38, t811, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t865 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t789, 29, t813, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 26, t843, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t852, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t852, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t844, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t814, 28, t853, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 23, t853, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 24, t857, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 20, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 20, t859, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t866 = static_cast<int32_t>(922337204L);  // IQ59
+  const int32_t t867 = mpo_step::mul_q(t779, 12, t866, 59, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t868 = (mpo_step::less_q(t865, 29, t867, 42) ? 1 : 0);  // IQ0
+  const int32_t t869 = mpo_step::select_q(t868 != 0, t867, 42, t865, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t871 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t800, 29, t814, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 26, t846, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t854, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t854, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t847, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 20, t860, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 20, t861, 42, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t873 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t811, 29, t815, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 26, t849, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t855, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t855, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t850, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t814, 28, t856, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 23, t856, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 20, t862, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 20, t863, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t800, 29, t817, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 30, t846, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 28, t854, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 30, t854, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 24, t860, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 24, t861, 42, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t876 = (mpo_step::less_q(t875, 29, t867, 42) ? 1 : 0);  // IQ0
+  const int32_t t877 = mpo_step::select_q(t876 != 0, t867, 42, t875, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t879 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t811, 29, t818, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 30, t849, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 28, t855, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 30, t855, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t856, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 30, t856, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 24, t862, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 24, t863, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t881 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t811, 29, t821, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 26, t849, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 28, t855, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 23, t855, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 23, t850, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 28, t856, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t856, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 20, t862, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 20, t863, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t882 = (mpo_step::less_q(t881, 29, t867, 42) ? 1 : 0);  // IQ0
+  const int32_t t883 = mpo_step::select_q(t882 != 0, t867, 42, t881, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t884 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t550, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t885 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t542, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t550, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t889 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t890 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t550, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t558, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t893 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t894 = mpo_step::sub_q(t893, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t895 = (mpo_step::less_q(t219, 28, t893, 27) ? 1 : 0);  // IQ0
+  const int32_t t896 = mpo_step::select_q(t895 != 0, t894, 26, t893, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t897 = mpo_step::add_q(t173, 27, t896, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t898 = (mpo_step::less_q(t224, 28, t896, 26) ? 1 : 0);  // IQ0
+  const int32_t t899 = (t898 != 0 ? 0 : 1);  // IQ0
+  const int32_t t900 = mpo_step::select_q(t899 != 0, t897, 26, t896, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t901 = mpo_step::clamp_q(t900, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
+  const int32_t t902 = mpo_step::select_q(t216 != 0, t901, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t903 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t904 = mpo_step::select_q(t148 != 0, t903, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t905 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t906 = mpo_step::sub_q(t905, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t907 = (mpo_step::less_q(t219, 28, t905, 27) ? 1 : 0);  // IQ0
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t906, 26, t905, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t909 = mpo_step::add_q(t173, 27, t908, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t910 = (mpo_step::less_q(t224, 28, t908, 26) ? 1 : 0);  // IQ0
+  const int32_t t911 = (t910 != 0 ? 0 : 1);  // IQ0
+  const int32_t t912 = mpo_step::select_q(t911 != 0, t909, 26, t908, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t913 = mpo_step::clamp_q(t912, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
+  const int32_t t914 = mpo_step::select_q(t214 != 0, t913, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t915 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
+  const int32_t t916 = mpo_step::select_q(t915 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t917 = (mpo_step::less_q(t916, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t918 = mpo_step::select_q(t917 != 0, t149, 29, t916, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t920 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 24, t902, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 24, t904, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 25, t914, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
+  const int32_t t922 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t918, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 29, t902, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 29, t904, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 30, t914, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
+  const int32_t t924 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 24, t902, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 24, t904, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 25, t914, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
+  const int32_t t925 = mpo_step::sub_q(t920, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t926 = (mpo_step::less_q(t219, 28, t920, 26) ? 1 : 0);  // IQ0
+  const int32_t t927 = mpo_step::select_q(t926 != 0, t925, 26, t920, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t928 = mpo_step::add_q(t173, 27, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t929 = (mpo_step::less_q(t224, 28, t927, 26) ? 1 : 0);  // IQ0
+  const int32_t t930 = (t929 != 0 ? 0 : 1);  // IQ0
+  const int32_t t931 = mpo_step::select_q(t930 != 0, t928, 26, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t932 = mpo_step::clamp_q(t931, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
+  const int32_t t933 = (mpo_step::less_q(t151, 29, t922, 27) ? 1 : 0);  // IQ0
+  const int32_t t934 = mpo_step::select_q(t933 != 0, t151, 29, t922, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t935 = (mpo_step::less_q(t934, 27, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t936 = mpo_step::select_q(t935 != 0, t149, 29, t934, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t937 = mpo_step::sub_q(t924, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t938 = (mpo_step::less_q(t219, 28, t924, 26) ? 1 : 0);  // IQ0
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t937, 26, t924, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t940 = mpo_step::add_q(t173, 27, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t941 = (mpo_step::less_q(t224, 28, t939, 26) ? 1 : 0);  // IQ0
+  const int32_t t942 = (t941 != 0 ? 0 : 1);  // IQ0
+  const int32_t t943 = mpo_step::select_q(t942 != 0, t940, 26, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t944 = mpo_step::clamp_q(t943, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
+  const int32_t t945 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t932;
+  out->attitude[1] = t936;
+  out->attitude[2] = t944;
+  flags[0] = t945;
   flags[1] = t148;
   flags[2] = t214;
   flags[3] = t118;
@@ -696,17 +838,18 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->gyro_held_x = mpo_step::to_format(t411, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t713, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t715, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t717, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t723, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t725, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t731, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t780, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t784, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t792, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t779, 12, 12, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t869, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t871, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t873, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t883, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t932, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t936, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t944, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 79; ++i) total += s->saturations[i];
+  for (int i = 0; i < 89; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

@@ -123,8 +123,8 @@ void init(State* s, const Inputs* in) {
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
   const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t126 = static_cast<int32_t>(881811074L);  // IQ41
-  const int32_t t127 = static_cast<int32_t>(550305845L);  // IQ39
+  const int32_t t126 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t127 = static_cast<int32_t>(536870912L);  // IQ20
   s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -132,13 +132,14 @@ void init(State* s, const Inputs* in) {
   s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t126, 41, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t127, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 91; ++i) s->saturations[i] = 0;
+  s->ekf_M_0_0 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t126, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t127, 20, 12, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 101; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -149,12 +150,13 @@ void state_words(const State* s, int32_t* words) {
   words[4] = s->gyro_held_x;
   words[5] = s->gyro_held_y;
   words[6] = s->gyro_held_z;
-  words[7] = s->ekf_P_0_0;
-  words[8] = s->ekf_P_0_1;
-  words[9] = s->ekf_P_0_2;
-  words[10] = s->ekf_P_1_1;
-  words[11] = s->ekf_P_1_2;
-  words[12] = s->ekf_P_2_2;
+  words[7] = s->ekf_scale;
+  words[8] = s->ekf_M_0_0;
+  words[9] = s->ekf_M_0_1;
+  words[10] = s->ekf_M_0_2;
+  words[11] = s->ekf_M_1_1;
+  words[12] = s->ekf_M_1_2;
+  words[13] = s->ekf_M_2_2;
 }
 
 void step(State* s, const Inputs* in, Outputs* out) {
@@ -405,6 +407,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t259 = mpo_step::clamp_q(t258, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ28
   const int32_t t260 = mpo_step::select_q(t245 != 0, t259, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t342 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t381 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t440 = s->gyro_held_x;  // gyro_held_x  // IQ26
   const int32_t t441 = mpo_step::select_q(t9 != 0, t18, 27, t440, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t442 = mpo_step::clamp_q(t441, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
@@ -457,284 +460,423 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t489 = mpo_step::neg_q(t488, &s->unexpected_overflows);  // IQ35
   const int32_t t490 = mpo_step::div_q(t488, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t491 = mpo_step::div_q(t487, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t492 = s->ekf_P_0_0;  // ekf_P_0_0  // IQ40
-  const int32_t t493 = s->ekf_P_0_1;  // ekf_P_0_1  // IQ40
-  const int32_t t494 = s->ekf_P_0_2;  // ekf_P_0_2  // IQ39
-  const int32_t t495 = s->ekf_P_1_1;  // ekf_P_1_1  // IQ40
-  const int32_t t496 = s->ekf_P_1_2;  // ekf_P_1_2  // IQ39
-  const int32_t t497 = s->ekf_P_2_2;  // ekf_P_2_2  // IQ38
-  const int32_t t498 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t499 = mpo_step::add_q(t492, 40, t498, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t500 = mpo_step::select_q(t247 != 0, t499, 38, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t501 = ((t181 != 0 && t247 != 0) ? 1 : 0);  // IQ0
-  const int32_t t502 = mpo_step::select_q(t501 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t503 = ((t245 != 0 && t247 != 0) ? 1 : 0);  // IQ0
-  const int32_t t504 = mpo_step::select_q(t503 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t505 = mpo_step::add_q(t495, 40, t498, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t506 = mpo_step::select_q(t181 != 0, t505, 38, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t507 = ((t181 != 0 && t245 != 0) ? 1 : 0);  // IQ0
-  const int32_t t508 = mpo_step::select_q(t507 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t509 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t510 = mpo_step::add_q(t497, 38, t509, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t511 = mpo_step::select_q(t245 != 0, t510, 36, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t512 = mpo_step::clamp_q(t500, 29, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t513 = mpo_step::sqrt_q(t512, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t514 = mpo_step::div_q(t342, 29, t513, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t516 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 40, t514, 25, 65, mpo_fixed::half_even_rounding), 65, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ35
-  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t504, 39, t514, 25, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ34
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t516, 35, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t521 = mpo_step::sqrt_q(t520, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t522 = mpo_step::div_q(t342, 29, t521, 29, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t508, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t518, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t523, 39, 64, mpo_fixed::half_even_rounding), 64, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ34
-  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t518, 34, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t525, 34, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(429497L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t528 = mpo_step::sqrt_q(t527, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t529 = mpo_step::div_q(t342, 29, t528, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t530 = mpo_step::select_q(t247 != 0, t492, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t531 = mpo_step::select_q(t247 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t532 = mpo_step::select_q(t247 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t533 = mpo_step::select_q(t181 != 0, t493, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t534 = mpo_step::select_q(t181 != 0, t495, 40, t16, 60, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t535 = mpo_step::select_q(t181 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t536 = mpo_step::select_q(t245 != 0, t494, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t537 = mpo_step::select_q(t245 != 0, t496, 39, t16, 60, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t538 = mpo_step::select_q(t245 != 0, t497, 38, t16, 60, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t530, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ35
-  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t533, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t540, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t541, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ35
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t536, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t540, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t543, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t544, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ35
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t531, 40, 65, mpo_fixed::half_even_rounding), 65, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ35
-  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t534, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t548, 35, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t549, 39, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ35
-  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t537, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t548, 35, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t551, 35, 68, mpo_fixed::half_even_rounding), 68, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t552, 38, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-973056691L), static_cast<int32_t>(973056691L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ35
-  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t532, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ34
-  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t535, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t556, 34, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t557, 39, 64, mpo_fixed::half_even_rounding), 64, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ34
-  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t538, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t556, 34, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t559, 34, 67, mpo_fixed::half_even_rounding), 67, 37, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ37
-  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t560, 37, 63, mpo_fixed::half_even_rounding), 63, 34, static_cast<int32_t>(-768692125L), static_cast<int32_t>(768692125L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ34
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t546, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ32
-  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t543, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t564, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t565, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ31
-  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t540, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t567, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t564, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t568, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ31
-  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t554, 35, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-608160432L), static_cast<int32_t>(608160432L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ32
-  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t551, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t572, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t573, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ31
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t548, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t575, 31, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t572, 32, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t576, 34, 59, mpo_fixed::half_even_rounding), 59, 31, static_cast<int32_t>(-760200540L), static_cast<int32_t>(760200540L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ31
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 26, t562, 34, 60, mpo_fixed::half_even_rounding), 60, 32, static_cast<int32_t>(-960865156L), static_cast<int32_t>(960865156L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ32
-  const int32_t t581 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t559, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t525, 34, t580, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t522, 25, t581, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ30
-  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t556, 34, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t516, 35, t583, 30, 63, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t518, 34, t580, 32, 63, mpo_fixed::half_even_rounding), 63, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t514, 25, t584, 34, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-600540722L), static_cast<int32_t>(600540722L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ30
-  const int32_t t587 = mpo_step::sub_q(t342, 29, t570, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t588 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ31
-  const int32_t t589 = mpo_step::neg_q(t564, &s->unexpected_overflows);  // IQ32
-  const int32_t t590 = mpo_step::neg_q(t578, &s->unexpected_overflows);  // IQ31
-  const int32_t t591 = mpo_step::sub_q(t342, 29, t575, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t592 = mpo_step::neg_q(t572, &s->unexpected_overflows);  // IQ32
-  const int32_t t593 = mpo_step::neg_q(t586, &s->unexpected_overflows);  // IQ30
-  const int32_t t594 = mpo_step::neg_q(t583, &s->unexpected_overflows);  // IQ30
-  const int32_t t595 = mpo_step::sub_q(t342, 29, t580, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t587, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t588, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t589, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ40
-  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t587, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t588, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t589, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ40
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t587, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t588, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t589, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ39
-  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t590, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t591, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t592, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t590, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t591, 29, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t592, 32, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ40
-  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t590, 31, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t591, 29, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t592, 32, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ39
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 40, t593, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 40, t594, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 39, t595, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ39
-  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 40, t593, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 40, t594, 30, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t595, 29, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ39
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 39, t593, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 39, t594, 30, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 38, t595, 29, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ38
-  const int32_t t614 = mpo_step::mul_q(t498, 39, t570, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t615 = mpo_step::mul_q(t498, 39, t567, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t616 = mpo_step::mul_q(t509, 36, t564, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t617 = mpo_step::mul_q(t498, 39, t578, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t618 = mpo_step::mul_q(t498, 39, t575, 31, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t619 = mpo_step::mul_q(t509, 36, t572, 32, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t620 = mpo_step::mul_q(t498, 39, t586, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t621 = mpo_step::mul_q(t498, 39, t583, 30, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t622 = mpo_step::mul_q(t509, 36, t580, 32, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t587, 29, t605, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 31, t606, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 32, t607, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ40
-  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 31, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 31, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ40
-  const int32_t t627 = mpo_step::add_q(t624, 40, t626, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t628 = mpo_step::clamp_q(t627, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ40
-  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t605, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 29, t606, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 32, t607, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ40
-  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t578, 31, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 31, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ40
-  const int32_t t633 = mpo_step::add_q(t630, 40, t632, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t634 = mpo_step::clamp_q(t633, 39, 40, static_cast<int32_t>(-881811956L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ40
-  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t605, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t606, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t607, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ39
-  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t614, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t615, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t616, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ40
-  const int32_t t639 = mpo_step::add_q(t636, 39, t638, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t640 = mpo_step::clamp_q(t639, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ39
-  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 31, t608, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 29, t609, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 32, t610, 39, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ40
-  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t578, 31, t617, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 31, t618, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 32, t619, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ40
-  const int32_t t645 = mpo_step::add_q(t642, 40, t644, 40, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t646 = mpo_step::clamp_q(t645, 39, 40, static_cast<int32_t>(-881L), static_cast<int32_t>(881811956L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ40
-  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t608, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t609, 40, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t610, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ39
-  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t617, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t618, 40, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t619, 39, 70, mpo_fixed::half_even_rounding), 70, 40, static_cast<int32_t>(-1393221817L), static_cast<int32_t>(1393221817L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ40
-  const int32_t t651 = mpo_step::add_q(t648, 39, t650, 40, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t652 = mpo_step::clamp_q(t651, 38, 39, static_cast<int32_t>(-696610908L), static_cast<int32_t>(696610908L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ39
-  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t611, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t612, 39, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 29, t613, 38, 67, mpo_fixed::half_even_rounding), 67, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ38
-  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 30, t620, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t621, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 32, t622, 38, 69, mpo_fixed::half_even_rounding), 69, 39, static_cast<int32_t>(-1100L), static_cast<int32_t>(1100612789L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ39
-  const int32_t t657 = mpo_step::add_q(t654, 38, t656, 39, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t658 = mpo_step::clamp_q(t657, 38, 38, static_cast<int32_t>(-550L), static_cast<int32_t>(550306394L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ38
-  const int32_t t659 = mpo_step::sub_q(t472, 27, t342, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t660 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t661 = mpo_step::mul_q(t484, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t662 = mpo_step::mul_q(t486, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t663 = mpo_step::mul_q(t487, 35, t509, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t664 = mpo_step::mul_q(t489, 35, t509, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t665 = mpo_step::mul_q(t490, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t666 = mpo_step::mul_q(t491, 32, t509, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t628, 40, t659, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t634, 40, t659, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t670 = mpo_step::mul_q(t477, 31, t628, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t671 = mpo_step::mul_q(t477, 31, t634, 40, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t673 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t628, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t634, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t674 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t634, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t646, 40, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t676 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t628, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 40, t659, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 40, t659, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t659, 27, t667, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t634, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t668, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t660, 42, t660, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t661, 38, t661, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t662, 38, t662, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t677 = static_cast<int32_t>(881811074L);  // IQ40
-  const int32_t t678 = (mpo_step::less_q(t677, 40, t676, 28) ? 1 : 0);  // IQ0
-  const int32_t t679 = static_cast<int32_t>(649786250L);  // IQ28
-  const int32_t t680 = (mpo_step::less_q(t679, 28, t676, 28) ? 1 : 0);  // IQ0
-  const int32_t t681 = mpo_step::select_q(t680 != 0, t679, 28, t676, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t682 = (mpo_step::less_q(t681, 28, t677, 40) ? 1 : 0);  // IQ0
-  const int32_t t683 = mpo_step::select_q(t682 != 0, t677, 40, t681, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t684 = mpo_step::div_q(t677, 40, t683, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t685 = mpo_step::sqrt_q(t684, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t686 = mpo_step::select_q(t678 != 0, t685, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t687 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t646, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t634, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t634, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t670, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t663, 42, t663, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t664, 42, t664, 42, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t688 = (mpo_step::less_q(t677, 40, t687, 39) ? 1 : 0);  // IQ0
-  const int32_t t689 = static_cast<int32_t>(836047807L);  // IQ39
-  const int32_t t690 = (mpo_step::less_q(t689, 39, t687, 39) ? 1 : 0);  // IQ0
-  const int32_t t691 = mpo_step::select_q(t690 != 0, t689, 39, t687, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t692 = (mpo_step::less_q(t691, 39, t677, 40) ? 1 : 0);  // IQ0
-  const int32_t t693 = mpo_step::select_q(t692 != 0, t677, 40, t691, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t694 = mpo_step::div_q(t677, 40, t693, 39, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t695 = mpo_step::sqrt_q(t694, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t696 = mpo_step::select_q(t688 != 0, t695, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t697 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t658, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t640, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t640, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t673, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t652, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t652, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t674, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t665, 38, t665, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t666, 38, t666, 38, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t698 = static_cast<int32_t>(550305845L);  // IQ38
-  const int32_t t699 = (mpo_step::less_q(t698, 38, t697, 28) ? 1 : 0);  // IQ0
-  const int32_t t700 = static_cast<int32_t>(659462799L);  // IQ28
-  const int32_t t701 = (mpo_step::less_q(t700, 28, t697, 28) ? 1 : 0);  // IQ0
-  const int32_t t702 = mpo_step::select_q(t701 != 0, t700, 28, t697, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t703 = (mpo_step::less_q(t702, 28, t698, 38) ? 1 : 0);  // IQ0
-  const int32_t t704 = mpo_step::select_q(t703 != 0, t698, 38, t702, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t705 = mpo_step::div_q(t698, 38, t704, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t706 = mpo_step::sqrt_q(t705, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t707 = mpo_step::select_q(t699 != 0, t706, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t708 = mpo_step::mul_q(t628, 40, t686, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t709 = mpo_step::mul_q(t634, 40, t686, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t710 = mpo_step::mul_q(t640, 39, t686, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t711 = mpo_step::mul_q(t634, 40, t696, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t712 = mpo_step::mul_q(t646, 40, t696, 29, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t713 = mpo_step::mul_q(t652, 39, t696, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t714 = mpo_step::mul_q(t640, 39, t707, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t715 = mpo_step::mul_q(t652, 39, t707, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t716 = mpo_step::mul_q(t658, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t717 = mpo_step::mul_q(t659, 27, t686, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t718 = mpo_step::mul_q(t476, 24, t686, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t719 = mpo_step::mul_q(t477, 31, t696, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t720 = mpo_step::mul_q(t478, 27, t707, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t721 = mpo_step::mul_q(t482, 24, t707, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t722 = mpo_step::mul_q(t667, 34, t686, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t723 = mpo_step::mul_q(t668, 34, t686, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t725 = mpo_step::mul_q(t670, 41, t696, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t726 = mpo_step::mul_q(t671, 41, t696, 29, 41, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ41
-  const int32_t t728 = mpo_step::mul_q(t673, 34, t707, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t729 = mpo_step::mul_q(t674, 34, t707, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t731 = mpo_step::mul_q(t660, 42, t686, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t732 = mpo_step::mul_q(t661, 38, t686, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t733 = mpo_step::mul_q(t662, 38, t686, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t734 = mpo_step::mul_q(t663, 42, t696, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t735 = mpo_step::mul_q(t664, 42, t696, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t736 = mpo_step::mul_q(t665, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t737 = mpo_step::mul_q(t666, 38, t707, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t739 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t686, 29, t708, 40, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 27, t722, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t718, 24, t723, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 42, t731, 42, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t732, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t733, 38, 58, mpo_fixed::half_even_rounding), 58, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ40
-  const int32_t t740 = (mpo_step::less_q(t677, 40, t739, 40) ? 1 : 0);  // IQ0
-  const int32_t t741 = mpo_step::select_q(t740 != 0, t677, 40, t739, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t742 = static_cast<int32_t>(922337204L);  // IQ59
-  const int32_t t743 = (mpo_step::less_q(t741, 40, t742, 59) ? 1 : 0);  // IQ0
-  const int32_t t744 = mpo_step::select_q(t743 != 0, t742, 59, t741, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t746 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t696, 29, t709, 40, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t717, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t719, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t719, 31, t722, 34, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 40, t718, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t734, 42, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t735, 42, 64, mpo_fixed::half_even_rounding), 64, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ40
-  const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t710, 39, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t717, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 40, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t722, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t718, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t709, 40, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t723, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 38, t736, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 38, t737, 38, 58, mpo_fixed::half_even_rounding), 58, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ39
-  const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t696, 29, t712, 40, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t719, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t719, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t719, 31, t725, 41, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 42, t734, 42, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 42, t735, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-881811074L), static_cast<int32_t>(881811074L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ40
-  const int32_t t751 = (mpo_step::less_q(t677, 40, t750, 40) ? 1 : 0);  // IQ0
-  const int32_t t752 = mpo_step::select_q(t751 != 0, t677, 40, t750, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t753 = (mpo_step::less_q(t752, 40, t742, 59) ? 1 : 0);  // IQ0
-  const int32_t t754 = mpo_step::select_q(t753 != 0, t742, 59, t752, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
-  const int32_t t756 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t713, 39, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t719, 31, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 40, t720, 27, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t725, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t712, 40, t721, 24, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t726, 41, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 42, t736, 38, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 42, t737, 38, 64, mpo_fixed::half_even_rounding), 64, 39, static_cast<int32_t>(-696610212L), static_cast<int32_t>(696610212L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ39
-  const int32_t t758 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t716, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 39, t720, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 27, t728, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t715, 39, t721, 24, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t721, 24, t729, 34, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 38, t736, 38, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 38, t737, 38, 58, mpo_fixed::half_even_rounding), 58, 38, static_cast<int32_t>(-550305844L), static_cast<int32_t>(550305844L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ38
-  const int32_t t759 = (mpo_step::less_q(t698, 38, t758, 38) ? 1 : 0);  // IQ0
-  const int32_t t760 = mpo_step::select_q(t759 != 0, t698, 38, t758, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t761 = (mpo_step::less_q(t760, 38, t742, 59) ? 1 : 0);  // IQ0
-  const int32_t t762 = mpo_step::select_q(t761 != 0, t742, 59, t760, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t570, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t578, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t764 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t567, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t575, 31, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t765 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t564, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t572, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t766 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t570, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t578, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t575, 31, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t564, 32, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t572, 32, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t570, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t578, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t567, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t575, 31, 55, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t583, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t564, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t572, 32, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t580, 32, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t772 = mpo_step::sub_q(t248, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t773 = mpo_step::sub_q(t772, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t774 = (mpo_step::less_q(t250, 28, t772, 27) ? 1 : 0);  // IQ0
-  const int32_t t775 = mpo_step::select_q(t774 != 0, t773, 26, t772, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t776 = mpo_step::add_q(t206, 27, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t777 = (mpo_step::less_q(t255, 28, t775, 26) ? 1 : 0);  // IQ0
-  const int32_t t778 = (t777 != 0 ? 0 : 1);  // IQ0
-  const int32_t t779 = mpo_step::select_q(t778 != 0, t776, 26, t775, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t780 = mpo_step::clamp_q(t779, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ28
-  const int32_t t781 = mpo_step::select_q(t247 != 0, t780, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t782 = mpo_step::sub_q(t249, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t783 = mpo_step::select_q(t181 != 0, t782, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t784 = mpo_step::sub_q(t260, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t785 = mpo_step::sub_q(t784, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t786 = (mpo_step::less_q(t250, 28, t784, 27) ? 1 : 0);  // IQ0
-  const int32_t t787 = mpo_step::select_q(t786 != 0, t785, 26, t784, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t788 = mpo_step::add_q(t206, 27, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t789 = (mpo_step::less_q(t255, 28, t787, 26) ? 1 : 0);  // IQ0
-  const int32_t t790 = (t789 != 0 ? 0 : 1);  // IQ0
-  const int32_t t791 = mpo_step::select_q(t790 != 0, t788, 26, t787, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t792 = mpo_step::clamp_q(t791, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ28
-  const int32_t t793 = mpo_step::select_q(t245 != 0, t792, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t794 = (mpo_step::less_q(t184, 29, t466, 29) ? 1 : 0);  // IQ0
-  const int32_t t795 = mpo_step::select_q(t794 != 0, t184, 29, t466, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t796 = (mpo_step::less_q(t795, 29, t182, 29) ? 1 : 0);  // IQ0
-  const int32_t t797 = mpo_step::select_q(t796 != 0, t182, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t799 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t461, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 25, t781, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 25, t783, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t765, 27, t793, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
-  const int32_t t801 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t797, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t766, 31, t781, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t767, 31, t783, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t768, 32, t793, 28, 57, mpo_fixed::half_even_rounding), 57, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ27
-  const int32_t t803 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t469, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t769, 25, t781, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 25, t783, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t771, 27, t793, 28, 52, mpo_fixed::half_even_rounding), 52, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ26
-  const int32_t t804 = mpo_step::sub_q(t799, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t805 = (mpo_step::less_q(t250, 28, t799, 26) ? 1 : 0);  // IQ0
-  const int32_t t806 = mpo_step::select_q(t805 != 0, t804, 26, t799, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t807 = mpo_step::add_q(t206, 27, t806, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t808 = (mpo_step::less_q(t255, 28, t806, 26) ? 1 : 0);  // IQ0
-  const int32_t t809 = (t808 != 0 ? 0 : 1);  // IQ0
-  const int32_t t810 = mpo_step::select_q(t809 != 0, t807, 26, t806, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t811 = mpo_step::clamp_q(t810, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ28
-  const int32_t t812 = (mpo_step::less_q(t184, 29, t801, 27) ? 1 : 0);  // IQ0
-  const int32_t t813 = mpo_step::select_q(t812 != 0, t184, 29, t801, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t814 = (mpo_step::less_q(t813, 27, t182, 29) ? 1 : 0);  // IQ0
-  const int32_t t815 = mpo_step::select_q(t814 != 0, t182, 29, t813, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t816 = mpo_step::sub_q(t803, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t817 = (mpo_step::less_q(t250, 28, t803, 26) ? 1 : 0);  // IQ0
-  const int32_t t818 = mpo_step::select_q(t817 != 0, t816, 26, t803, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t819 = mpo_step::add_q(t206, 27, t818, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t820 = (mpo_step::less_q(t255, 28, t818, 26) ? 1 : 0);  // IQ0
-  const int32_t t821 = (t820 != 0 ? 0 : 1);  // IQ0
-  const int32_t t822 = mpo_step::select_q(t821 != 0, t819, 26, t818, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t823 = mpo_step::clamp_q(t822, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ28
-  const int32_t t824 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t811;
-  out->attitude[1] = t815;
-  out->attitude[2] = t823;
-  flags[0] = t824;
+  const int32_t t492 = s->ekf_scale;  // ekf_scale  // IQ12
+  const int32_t t493 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t494 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t495 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t496 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t497 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t498 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t499 = static_cast<int32_t>(879609302L);  // IQ39
+  const int32_t t500 = mpo_step::mul_q(t492, 12, t499, 39, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t501 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t502 = mpo_step::mul_q(t492, 12, t501, 36, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t503 = mpo_step::add_q(t493, 29, t500, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t504 = mpo_step::select_q(t247 != 0, t503, 22, t342, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t505 = ((t181 != 0 && t247 != 0) ? 1 : 0);  // IQ0
+  const int32_t t506 = mpo_step::select_q(t505 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t507 = ((t245 != 0 && t247 != 0) ? 1 : 0);  // IQ0
+  const int32_t t508 = mpo_step::select_q(t507 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t509 = mpo_step::add_q(t496, 29, t500, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t510 = mpo_step::select_q(t181 != 0, t509, 22, t342, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t511 = ((t181 != 0 && t245 != 0) ? 1 : 0);  // IQ0
+  const int32_t t512 = mpo_step::select_q(t511 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t513 = mpo_step::add_q(t498, 29, t502, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t514 = mpo_step::select_q(t245 != 0, t513, 19, t342, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t515 = mpo_step::clamp_q(t504, 22, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ22
+  const int32_t t516 = mpo_step::sqrt_q(t515, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t517 = mpo_step::div_q(t342, 29, t516, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 29, t517, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t508, 29, t517, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t510, 22, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t519, 29, 51, mpo_fixed::half_even_rounding), 51, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ22
+  const int32_t t524 = mpo_step::sqrt_q(t523, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t525 = mpo_step::div_q(t342, 29, t524, 26, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t521, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t526, 28, 56, mpo_fixed::half_even_rounding), 56, 27, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ27
+  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t514, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t521, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t528, 27, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(107375L), static_cast<int32_t>(687719743L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ19
+  const int32_t t531 = mpo_step::sqrt_q(t530, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t532 = mpo_step::div_q(t342, 29, t531, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t533 = mpo_step::select_q(t247 != 0, t493, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t534 = mpo_step::select_q(t247 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t535 = mpo_step::select_q(t247 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t536 = mpo_step::select_q(t181 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t537 = mpo_step::select_q(t181 != 0, t496, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t538 = mpo_step::select_q(t181 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t539 = mpo_step::select_q(t245 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t540 = mpo_step::select_q(t245 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t541 = mpo_step::select_q(t245 != 0, t498, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t533, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t536, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t543, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t544, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t539, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t546, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t547, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t534, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t537, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t551, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t552, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t555 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t540, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t551, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t554, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t555, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t535, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t538, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t559, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t560, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t541, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t559, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t562, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t563, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t549, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ30
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t546, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t567, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t568, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ30
+  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t543, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t570, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t567, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t571, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ30
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t557, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ30
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t554, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t575, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t576, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ30
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t551, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t578, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t575, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t579, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ30
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t565, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ30
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t562, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t583, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t584, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ30
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t559, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t586, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t583, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t587, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ30
+  const int32_t t590 = mpo_step::sub_q(t342, 29, t573, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t591 = mpo_step::neg_q(t570, &s->unexpected_overflows);  // IQ30
+  const int32_t t592 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ30
+  const int32_t t593 = mpo_step::neg_q(t581, &s->unexpected_overflows);  // IQ30
+  const int32_t t594 = mpo_step::sub_q(t342, 29, t578, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t595 = mpo_step::neg_q(t575, &s->unexpected_overflows);  // IQ30
+  const int32_t t596 = mpo_step::neg_q(t589, &s->unexpected_overflows);  // IQ30
+  const int32_t t597 = mpo_step::neg_q(t586, &s->unexpected_overflows);  // IQ30
+  const int32_t t598 = mpo_step::sub_q(t342, 29, t583, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 29, t598, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t598, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 29, t598, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t573, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t570, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 19, t567, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t581, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t578, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 19, t575, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t589, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 22, t586, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 19, t583, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 29, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t573, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t570, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t639 = mpo_step::add_q(t636, 29, t638, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t640 = mpo_step::clamp_q(t639, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t645 = mpo_step::add_q(t642, 29, t644, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t646 = mpo_step::clamp_q(t645, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
+  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t651 = mpo_step::add_q(t648, 29, t650, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t652 = mpo_step::clamp_q(t651, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t611, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t612, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t613, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t657 = mpo_step::add_q(t654, 29, t656, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t658 = mpo_step::clamp_q(t657, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t611, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t612, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t613, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
+  const int32_t t663 = mpo_step::add_q(t660, 29, t662, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t664 = mpo_step::clamp_q(t663, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
+  const int32_t t666 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t614, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t616, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
+  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t632, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t634, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
+  const int32_t t669 = mpo_step::add_q(t666, 29, t668, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t670 = mpo_step::clamp_q(t669, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
+  const int32_t t671 = mpo_step::sub_q(t472, 27, t342, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t672 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t673 = mpo_step::mul_q(t484, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t674 = mpo_step::mul_q(t486, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t675 = mpo_step::mul_q(t487, 35, t501, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t676 = mpo_step::mul_q(t489, 35, t501, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t677 = mpo_step::mul_q(t490, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t678 = mpo_step::mul_q(t491, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t679 = mpo_step::mul_q(t492, 12, t672, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t680 = mpo_step::mul_q(t492, 12, t673, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t681 = mpo_step::mul_q(t492, 12, t674, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t682 = mpo_step::mul_q(t492, 12, t675, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t683 = mpo_step::mul_q(t492, 12, t676, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t684 = mpo_step::mul_q(t492, 12, t677, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t685 = mpo_step::mul_q(t492, 12, t678, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t686 = mpo_step::dot_finish(mpo_step::dot_term(t640, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t687 = mpo_step::dot_finish(mpo_step::dot_term(t646, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t689 = mpo_step::mul_q(t477, 31, t640, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t690 = mpo_step::mul_q(t477, 31, t646, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t692 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t640, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t693 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t646, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t695 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t640, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t671, 27, t686, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t687, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t672, 42, t679, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 38, t680, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t674, 38, t681, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t696 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t689, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 42, t682, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t676, 42, t683, 25, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t697 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t670, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t692, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t693, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 38, t684, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 38, t685, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t698 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t699 = (mpo_step::less_q(t695, 18, t698, 31) ? 1 : 0);  // IQ0
+  const int32_t t700 = (mpo_step::less_q(t696, 29, t698, 31) ? 1 : 0);  // IQ0
+  const int32_t t701 = (mpo_step::less_q(t697, 18, t698, 31) ? 1 : 0);  // IQ0
+  const int32_t t702 = ((t699 != 0 && t700 != 0) ? 1 : 0);  // IQ0
+  const int32_t t703 = ((t701 != 0 && t702 != 0) ? 1 : 0);  // IQ0
+  const int32_t t704 = static_cast<int32_t>(536870912L);  // IQ12
+  const int32_t t705 = (mpo_step::less_q(t492, 12, t704, 12) ? 1 : 0);  // IQ0
+  const int32_t t706 = ((t703 != 0 && t705 != 0) ? 1 : 0);  // IQ0
+  const int32_t t707 = mpo_step::select_q(t706 != 0, t62, 28, t342, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t708 = (mpo_step::less_q(t342, 29, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t709 = (mpo_step::less_q(t342, 29, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t710 = (mpo_step::less_q(t342, 29, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t711 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t712 = (mpo_step::less_q(t492, 12, t711, 20) ? 1 : 0);  // IQ0
+  const int32_t t713 = (t712 != 0 ? 0 : 1);  // IQ0
+  const int32_t t714 = ((t708 != 0 || t709 != 0) ? 1 : 0);  // IQ0
+  const int32_t t715 = ((t710 != 0 || t714 != 0) ? 1 : 0);  // IQ0
+  const int32_t t716 = ((t713 != 0 && t715 != 0) ? 1 : 0);  // IQ0
+  const int32_t t717 = mpo_step::select_q(t716 != 0, t32, 30, t707, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t718 = (mpo_step::less_q(t62, 28, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t719 = (mpo_step::less_q(t62, 28, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t720 = (mpo_step::less_q(t62, 28, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t721 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t722 = (mpo_step::less_q(t492, 12, t721, 19) ? 1 : 0);  // IQ0
+  const int32_t t723 = (t722 != 0 ? 0 : 1);  // IQ0
+  const int32_t t724 = ((t718 != 0 || t719 != 0) ? 1 : 0);  // IQ0
+  const int32_t t725 = ((t720 != 0 || t724 != 0) ? 1 : 0);  // IQ0
+  const int32_t t726 = ((t723 != 0 && t725 != 0) ? 1 : 0);  // IQ0
+  const int32_t t727 = mpo_step::select_q(t726 != 0, t698, 31, t717, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t728 = (mpo_step::less_q(t381, 27, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t729 = (mpo_step::less_q(t381, 27, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t730 = (mpo_step::less_q(t381, 27, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t731 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t732 = (mpo_step::less_q(t492, 12, t731, 18) ? 1 : 0);  // IQ0
+  const int32_t t733 = (t732 != 0 ? 0 : 1);  // IQ0
+  const int32_t t734 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t735 = ((t728 != 0 || t729 != 0) ? 1 : 0);  // IQ0
+  const int32_t t736 = ((t730 != 0 || t735 != 0) ? 1 : 0);  // IQ0
+  const int32_t t737 = ((t733 != 0 && t736 != 0) ? 1 : 0);  // IQ0
+  const int32_t t738 = mpo_step::select_q(t737 != 0, t734, 32, t727, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t739 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t740 = (mpo_step::less_q(t739, 26, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t741 = (mpo_step::less_q(t739, 26, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t742 = (mpo_step::less_q(t739, 26, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t743 = static_cast<int32_t>(536870912L);  // IQ17
+  const int32_t t744 = (mpo_step::less_q(t492, 12, t743, 17) ? 1 : 0);  // IQ0
+  const int32_t t745 = (t744 != 0 ? 0 : 1);  // IQ0
+  const int32_t t746 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t747 = ((t740 != 0 || t741 != 0) ? 1 : 0);  // IQ0
+  const int32_t t748 = ((t742 != 0 || t747 != 0) ? 1 : 0);  // IQ0
+  const int32_t t749 = ((t745 != 0 && t748 != 0) ? 1 : 0);  // IQ0
+  const int32_t t750 = mpo_step::select_q(t749 != 0, t746, 33, t738, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t751 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t752 = (mpo_step::less_q(t751, 25, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t753 = (mpo_step::less_q(t751, 25, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t754 = (mpo_step::less_q(t751, 25, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t755 = static_cast<int32_t>(536870912L);  // IQ16
+  const int32_t t756 = (mpo_step::less_q(t492, 12, t755, 16) ? 1 : 0);  // IQ0
+  const int32_t t757 = (t756 != 0 ? 0 : 1);  // IQ0
+  const int32_t t758 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t759 = ((t752 != 0 || t753 != 0) ? 1 : 0);  // IQ0
+  const int32_t t760 = ((t754 != 0 || t759 != 0) ? 1 : 0);  // IQ0
+  const int32_t t761 = ((t757 != 0 && t760 != 0) ? 1 : 0);  // IQ0
+  const int32_t t762 = mpo_step::select_q(t761 != 0, t758, 34, t750, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t763 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t764 = (mpo_step::less_q(t763, 24, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t765 = (mpo_step::less_q(t763, 24, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t766 = (mpo_step::less_q(t763, 24, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t767 = static_cast<int32_t>(536870912L);  // IQ15
+  const int32_t t768 = (mpo_step::less_q(t492, 12, t767, 15) ? 1 : 0);  // IQ0
+  const int32_t t769 = (t768 != 0 ? 0 : 1);  // IQ0
+  const int32_t t770 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t771 = ((t764 != 0 || t765 != 0) ? 1 : 0);  // IQ0
+  const int32_t t772 = ((t766 != 0 || t771 != 0) ? 1 : 0);  // IQ0
+  const int32_t t773 = ((t769 != 0 && t772 != 0) ? 1 : 0);  // IQ0
+  const int32_t t774 = mpo_step::select_q(t773 != 0, t770, 35, t762, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t775 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t776 = (mpo_step::less_q(t775, 23, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t777 = (mpo_step::less_q(t775, 23, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t778 = (mpo_step::less_q(t775, 23, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t779 = static_cast<int32_t>(536870912L);  // IQ14
+  const int32_t t780 = (mpo_step::less_q(t492, 12, t779, 14) ? 1 : 0);  // IQ0
+  const int32_t t781 = (t780 != 0 ? 0 : 1);  // IQ0
+  const int32_t t782 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t783 = ((t776 != 0 || t777 != 0) ? 1 : 0);  // IQ0
+  const int32_t t784 = ((t778 != 0 || t783 != 0) ? 1 : 0);  // IQ0
+  const int32_t t785 = ((t781 != 0 && t784 != 0) ? 1 : 0);  // IQ0
+  const int32_t t786 = mpo_step::select_q(t785 != 0, t782, 36, t774, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t787 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t788 = (mpo_step::less_q(t787, 22, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t789 = (mpo_step::less_q(t787, 22, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t790 = (mpo_step::less_q(t787, 22, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t791 = static_cast<int32_t>(536870912L);  // IQ13
+  const int32_t t792 = (mpo_step::less_q(t492, 12, t791, 13) ? 1 : 0);  // IQ0
+  const int32_t t793 = (t792 != 0 ? 0 : 1);  // IQ0
+  const int32_t t794 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t795 = ((t788 != 0 || t789 != 0) ? 1 : 0);  // IQ0
+  const int32_t t796 = ((t790 != 0 || t795 != 0) ? 1 : 0);  // IQ0
+  const int32_t t797 = ((t793 != 0 && t796 != 0) ? 1 : 0);  // IQ0
+  const int32_t t798 = mpo_step::select_q(t797 != 0, t794, 37, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t799 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t800 = (mpo_step::less_q(t799, 21, t695, 18) ? 1 : 0);  // IQ0
+  const int32_t t801 = (mpo_step::less_q(t799, 21, t696, 29) ? 1 : 0);  // IQ0
+  const int32_t t802 = (mpo_step::less_q(t799, 21, t697, 18) ? 1 : 0);  // IQ0
+  const int32_t t803 = (t705 != 0 ? 0 : 1);  // IQ0
+  const int32_t t804 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t805 = ((t800 != 0 || t801 != 0) ? 1 : 0);  // IQ0
+  const int32_t t806 = ((t802 != 0 || t805 != 0) ? 1 : 0);  // IQ0
+  const int32_t t807 = ((t803 != 0 && t806 != 0) ? 1 : 0);  // IQ0
+  const int32_t t808 = mpo_step::select_q(t807 != 0, t804, 38, t798, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t810 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 12, t808, 28, 40, mpo_fixed::half_even_rounding), 40, 12, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ12
+  const int32_t t811 = mpo_step::mul_q(t695, 18, t808, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t812 = (mpo_step::less_q(t342, 29, t811, 17) ? 1 : 0);  // IQ0
+  const int32_t t813 = static_cast<int32_t>(791572657L);  // IQ17
+  const int32_t t814 = (mpo_step::less_q(t813, 17, t811, 17) ? 1 : 0);  // IQ0
+  const int32_t t815 = mpo_step::select_q(t814 != 0, t813, 17, t811, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t816 = (mpo_step::less_q(t815, 17, t342, 29) ? 1 : 0);  // IQ0
+  const int32_t t817 = mpo_step::select_q(t816 != 0, t342, 29, t815, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t818 = mpo_step::div_q(t342, 29, t817, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t819 = mpo_step::sqrt_q(t818, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t820 = mpo_step::select_q(t812 != 0, t819, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t821 = mpo_step::mul_q(t808, 28, t820, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t822 = mpo_step::mul_q(t696, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t823 = (mpo_step::less_q(t342, 29, t822, 28) ? 1 : 0);  // IQ0
+  const int32_t t824 = static_cast<int32_t>(1023593891L);  // IQ28
+  const int32_t t825 = (mpo_step::less_q(t824, 28, t822, 28) ? 1 : 0);  // IQ0
+  const int32_t t826 = mpo_step::select_q(t825 != 0, t824, 28, t822, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t827 = (mpo_step::less_q(t826, 28, t342, 29) ? 1 : 0);  // IQ0
+  const int32_t t828 = mpo_step::select_q(t827 != 0, t342, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t829 = mpo_step::div_q(t342, 29, t828, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t830 = mpo_step::sqrt_q(t829, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t831 = mpo_step::select_q(t823 != 0, t830, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t832 = mpo_step::mul_q(t808, 28, t831, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t833 = mpo_step::mul_q(t697, 18, t808, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t834 = (mpo_step::less_q(t342, 29, t833, 17) ? 1 : 0);  // IQ0
+  const int32_t t835 = static_cast<int32_t>(786616224L);  // IQ17
+  const int32_t t836 = (mpo_step::less_q(t835, 17, t833, 17) ? 1 : 0);  // IQ0
+  const int32_t t837 = mpo_step::select_q(t836 != 0, t835, 17, t833, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t838 = (mpo_step::less_q(t837, 17, t342, 29) ? 1 : 0);  // IQ0
+  const int32_t t839 = mpo_step::select_q(t838 != 0, t342, 29, t837, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t840 = mpo_step::div_q(t342, 29, t839, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t841 = mpo_step::sqrt_q(t840, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t842 = mpo_step::select_q(t834 != 0, t841, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t843 = mpo_step::mul_q(t808, 28, t842, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t844 = mpo_step::mul_q(t640, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t845 = mpo_step::mul_q(t646, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t846 = mpo_step::mul_q(t652, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t847 = mpo_step::mul_q(t646, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t848 = mpo_step::mul_q(t658, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t849 = mpo_step::mul_q(t664, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t850 = mpo_step::mul_q(t652, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t851 = mpo_step::mul_q(t664, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t852 = mpo_step::mul_q(t670, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t853 = mpo_step::mul_q(t671, 27, t821, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t854 = mpo_step::mul_q(t476, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t855 = mpo_step::mul_q(t477, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t856 = mpo_step::mul_q(t478, 27, t843, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t857 = mpo_step::mul_q(t482, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t858 = mpo_step::mul_q(t686, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t859 = mpo_step::mul_q(t687, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t861 = mpo_step::mul_q(t689, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t862 = mpo_step::mul_q(t690, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t864 = mpo_step::mul_q(t692, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t865 = mpo_step::mul_q(t693, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t867 = mpo_step::mul_q(t679, 25, t821, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t868 = mpo_step::mul_q(t680, 21, t821, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t869 = mpo_step::mul_q(t681, 21, t821, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t870 = mpo_step::mul_q(t682, 25, t832, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t871 = mpo_step::mul_q(t683, 25, t832, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t872 = mpo_step::mul_q(t684, 21, t843, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t873 = mpo_step::mul_q(t685, 21, t843, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t874 = mpo_step::mul_q(t640, 29, t820, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t875 = mpo_step::mul_q(t646, 29, t820, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t877 = mpo_step::mul_q(t646, 29, t831, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t878 = mpo_step::mul_q(t658, 29, t831, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t880 = mpo_step::mul_q(t652, 29, t842, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t881 = mpo_step::mul_q(t664, 29, t842, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t883 = mpo_step::mul_q(t671, 27, t820, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t884 = mpo_step::mul_q(t476, 24, t820, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t885 = mpo_step::mul_q(t477, 31, t831, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t886 = mpo_step::mul_q(t478, 27, t842, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t887 = mpo_step::mul_q(t482, 24, t842, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t888 = mpo_step::mul_q(t672, 42, t820, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t889 = mpo_step::mul_q(t673, 38, t820, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t890 = mpo_step::mul_q(t674, 38, t820, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t891 = mpo_step::mul_q(t675, 42, t831, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t892 = mpo_step::mul_q(t676, 42, t831, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t893 = mpo_step::mul_q(t677, 38, t842, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t894 = mpo_step::mul_q(t678, 38, t842, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t896 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t820, 29, t844, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t874, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t883, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t883, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t875, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t884, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 23, t884, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 24, t888, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t889, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t890, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
+  const int32_t t897 = static_cast<int32_t>(922337204L);  // IQ59
+  const int32_t t898 = mpo_step::mul_q(t810, 12, t897, 59, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t899 = (mpo_step::less_q(t896, 29, t898, 42) ? 1 : 0);  // IQ0
+  const int32_t t900 = mpo_step::select_q(t899 != 0, t898, 42, t896, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t902 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t831, 29, t845, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t877, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t885, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t885, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t878, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t891, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t892, 42, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
+  const int32_t t904 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t846, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t880, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t881, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 23, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t893, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t894, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
+  const int32_t t906 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t831, 29, t848, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 30, t877, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t885, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t885, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 24, t891, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 24, t892, 42, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
+  const int32_t t907 = (mpo_step::less_q(t906, 29, t898, 42) ? 1 : 0);  // IQ0
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t898, 42, t906, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t910 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t849, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 30, t880, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t886, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t886, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 28, t887, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t887, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 24, t893, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 24, t894, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
+  const int32_t t912 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t852, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 26, t880, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 28, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 23, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 23, t881, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 28, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 23, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 20, t893, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 20, t894, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
+  const int32_t t913 = (mpo_step::less_q(t912, 29, t898, 42) ? 1 : 0);  // IQ0
+  const int32_t t914 = mpo_step::select_q(t913 != 0, t898, 42, t912, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t915 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t581, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t916 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t578, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t917 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t575, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t918 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t573, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t581, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t919 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t578, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t920 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t575, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t921 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t581, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t589, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t922 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t578, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t586, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t923 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t575, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t583, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t924 = mpo_step::sub_q(t248, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t925 = mpo_step::sub_q(t924, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t926 = (mpo_step::less_q(t250, 28, t924, 27) ? 1 : 0);  // IQ0
+  const int32_t t927 = mpo_step::select_q(t926 != 0, t925, 26, t924, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t928 = mpo_step::add_q(t206, 27, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t929 = (mpo_step::less_q(t255, 28, t927, 26) ? 1 : 0);  // IQ0
+  const int32_t t930 = (t929 != 0 ? 0 : 1);  // IQ0
+  const int32_t t931 = mpo_step::select_q(t930 != 0, t928, 26, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t932 = mpo_step::clamp_q(t931, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ28
+  const int32_t t933 = mpo_step::select_q(t247 != 0, t932, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t934 = mpo_step::sub_q(t249, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t935 = mpo_step::select_q(t181 != 0, t934, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t936 = mpo_step::sub_q(t260, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t937 = mpo_step::sub_q(t936, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t938 = (mpo_step::less_q(t250, 28, t936, 27) ? 1 : 0);  // IQ0
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t937, 26, t936, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t940 = mpo_step::add_q(t206, 27, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t941 = (mpo_step::less_q(t255, 28, t939, 26) ? 1 : 0);  // IQ0
+  const int32_t t942 = (t941 != 0 ? 0 : 1);  // IQ0
+  const int32_t t943 = mpo_step::select_q(t942 != 0, t940, 26, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t944 = mpo_step::clamp_q(t943, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ28
+  const int32_t t945 = mpo_step::select_q(t245 != 0, t944, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t946 = (mpo_step::less_q(t184, 29, t466, 29) ? 1 : 0);  // IQ0
+  const int32_t t947 = mpo_step::select_q(t946 != 0, t184, 29, t466, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t948 = (mpo_step::less_q(t947, 29, t182, 29) ? 1 : 0);  // IQ0
+  const int32_t t949 = mpo_step::select_q(t948 != 0, t182, 29, t947, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t951 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t461, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 24, t933, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 24, t935, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 25, t945, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ26
+  const int32_t t953 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t949, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 29, t933, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 29, t935, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 30, t945, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ27
+  const int32_t t955 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t469, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 24, t933, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 24, t935, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 25, t945, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ26
+  const int32_t t956 = mpo_step::sub_q(t951, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t957 = (mpo_step::less_q(t250, 28, t951, 26) ? 1 : 0);  // IQ0
+  const int32_t t958 = mpo_step::select_q(t957 != 0, t956, 26, t951, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t959 = mpo_step::add_q(t206, 27, t958, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t960 = (mpo_step::less_q(t255, 28, t958, 26) ? 1 : 0);  // IQ0
+  const int32_t t961 = (t960 != 0 ? 0 : 1);  // IQ0
+  const int32_t t962 = mpo_step::select_q(t961 != 0, t959, 26, t958, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t963 = mpo_step::clamp_q(t962, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ28
+  const int32_t t964 = (mpo_step::less_q(t184, 29, t953, 27) ? 1 : 0);  // IQ0
+  const int32_t t965 = mpo_step::select_q(t964 != 0, t184, 29, t953, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t966 = (mpo_step::less_q(t965, 27, t182, 29) ? 1 : 0);  // IQ0
+  const int32_t t967 = mpo_step::select_q(t966 != 0, t182, 29, t965, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t968 = mpo_step::sub_q(t955, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t969 = (mpo_step::less_q(t250, 28, t955, 26) ? 1 : 0);  // IQ0
+  const int32_t t970 = mpo_step::select_q(t969 != 0, t968, 26, t955, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t971 = mpo_step::add_q(t206, 27, t970, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t972 = (mpo_step::less_q(t255, 28, t970, 26) ? 1 : 0);  // IQ0
+  const int32_t t973 = (t972 != 0 ? 0 : 1);  // IQ0
+  const int32_t t974 = mpo_step::select_q(t973 != 0, t971, 26, t970, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t975 = mpo_step::clamp_q(t974, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ28
+  const int32_t t976 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t963;
+  out->attitude[1] = t967;
+  out->attitude[2] = t975;
+  flags[0] = t976;
   flags[1] = t181;
   flags[2] = t245;
   flags[3] = t118;
@@ -742,17 +884,18 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->gyro_held_x = mpo_step::to_format(t442, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t445, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t448, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_0 = mpo_step::to_format(t744, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_1 = mpo_step::to_format(t746, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_0_2 = mpo_step::to_format(t748, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_1 = mpo_step::to_format(t754, 40, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_1_2 = mpo_step::to_format(t756, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_P_2_2 = mpo_step::to_format(t762, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t811, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t823, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t810, 12, 12, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t900, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t902, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t904, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t908, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t910, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t914, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t963, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t967, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t975, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 91; ++i) total += s->saturations[i];
+  for (int i = 0; i < 101; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

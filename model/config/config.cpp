@@ -380,10 +380,11 @@ std::vector<double> ekf_R(const Section& ekf, std::string_view form, std::size_t
 
 void read_ekf(const Section& root, EkfParams& p) {
   const Section s = *subsection(root, "ekf", true);
-  check_known_keys(s, {"Q", "P0_deg"}, {"quat", "euler"});
+  check_known_keys(s, {"Q", "P0_deg", "p_max_multiple"}, {"quat", "euler"});
   p.Q = vec3(s, "Q", kPositive, std::nullopt);
   const Bound sigma{0.0, 180.0, false, true, "in (0, 180]"};
   p.P0_sigma = vec3(s, "P0_deg", sigma, std::vector<double>{5.0, 5.0, 10.0}) * kDegToRad;
+  p.p_max_multiple = number(s, "p_max_multiple", {2.0, 1e9, true, true, "in [2, 1e9]"}, 100.0);
   p.R_quat = ekf_R(s, "quat", 4);
   p.R_euler = ekf_R(s, "euler", 3);
 }

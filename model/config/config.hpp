@@ -35,6 +35,9 @@ struct EkfParams {
   std::vector<double> R_quat;       // 4 entries
   std::vector<double> R_euler;      // 3 entries, rad^2
   Vec3 P0_sigma = Vec3(5.0, 5.0, 10.0) * kDegToRad;  // initial roll, pitch, yaw 1-sigma, rad
+  // p_max = p_max_multiple * (steady-state variance), ekf_bounds.hpp: how far P may grow
+  // before its clamp holds it; each factor of 2 costs P's words a bit at steady state.
+  double p_max_multiple = 100.0;
 };
 
 // One sensor triad: SI value = count * lsb; counts saturate to [min_count, max_count].

@@ -7,17 +7,25 @@
 //     G_c = I at level): the process noise per step is at most qbar I at rest;
 //   p_ss_j = (qbar + sqrt(qbar^2 + 4 qbar r_j)) / 2, the scalar steady state of the
 //     Riccati recursion with F_d = I (it bounds P_ss's diagonal: Riccati is monotone in Q_x);
-//   p_max_j = kEkfSteadyMultiple p_ss_j (the quaternion: the largest over j, for every state,
-//     since its orthogonal F_d mixes the states): P may grow that far (a sensor outage of
-//     several minutes) before the clamp holds it and counts;
+//   p_max = 2^ceil(log2(m max_j p_ss_j)) for every state, m = ekf.p_max_multiple (default
+//     100): P may grow that far (at 100, a sensor outage of several minutes) before the clamp
+//     holds it and counts. One power of two for all states because the generated step holds
+//     P as M / c with a shared power-of-two scale c in [1 / p_max, 2^scale_steps / p_max]
+//     (codegen/step/ekf_gain_graph.hpp), so P's clamp is M's at the smallest scale; the
+//     quaternion's orthogonal F_d mixes its states anyway. The Euler form near its pitch
+//     limit grows P through F_d (sec^2 theta terms) far faster than an outage: on BROAD's
+//     fast rotations the unclamped P reaches 2e4 p_ss, so ekf_euler_broad sets m = 1e5;
+//   scale_steps = ceil(log2(kEkfScaleHeadroom m)): c can follow P from p_max down to
+//     p_max / (kEkfScaleHeadroom m), a quarter of the steady state, with M's diagonal kept
+//     in (1/4, 1];
 //   p_min_j = kEkfFloorFraction min_j r_j (raising P_ii by that changes the gain by at most
 //     that fraction; the quaternion's norm direction has no process noise and decays there);
 //   the initial variances sigma_k^2 (from P0_deg) are capped so that P0's diagonal is at most
 //     p_max / kEkfInitialMargin (quaternion: the diagonal of G diag(s) G^T is at most
 //     max s / 4), which leaves one bit for the growth of P through F_d and W W^T before the
 //     first measurements shrink it. The cap only slows the first second of convergence from
-//     an alignment that is itself a measurement; it keeps P's words 17 bits finer than a
-//     range that must hold the configured P0 as well.
+//     an alignment that is itself a measurement (at the default m; at ekf_euler_broad's the
+//     configured P0 is below it).
 #pragma once
 
 #include <vector>
@@ -28,11 +36,12 @@
 namespace mpo {
 
 constexpr double kEkfInitialMargin = 2.0;
-constexpr double kEkfSteadyMultiple = 100.0;
 constexpr double kEkfFloorFraction = 1e-6;
+constexpr double kEkfScaleHeadroom = 4.0;
 
 struct EkfBounds {
-  std::vector<double> p_min, p_max;  // per state
+  std::vector<double> p_min, p_max;  // per state (p_max: one power of two for all)
+  int scale_steps = 0;               // log2 of the generated step's scale range
   Vec3 initial_variance;             // roll, pitch, yaw: min(sigma^2, the cap)
 };
 

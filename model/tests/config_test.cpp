@@ -294,6 +294,7 @@ TEST_F(ConfigFile, BaseTextLoadsWithDefaultsForAbsentTables) {
   EXPECT_EQ(as_vector(c.ekf.Q), (std::vector<double>{2e-4, 2e-4, 2e-2}));
   EXPECT_EQ(c.ekf.R_euler, (std::vector<double>{0.08, 0.98, 0.98}));
   EXPECT_NEAR(c.ekf.P0_sigma.z(), 10.0 * kDeg, 1e-15);  // P0_deg default [5, 5, 10]
+  EXPECT_EQ(c.ekf.p_max_multiple, 100.0);                // SCHEMA.md default
   expect_adis16407(c.sensor);
   expect_default_measurement_and_gps(c);
 }
@@ -498,6 +499,7 @@ TEST_F(ConfigFile, OtherRangesAreChecked) {
       {"[gps]\nhysteresis_kmh = -1", "gps.hysteresis_kmh", "expected a number >= 0"},
       {"[mounting]\npitch_deg = 91", "mounting.pitch_deg", "in [-90, 90]"},
       {"[ekf]\nQ = [1, 1, 1]\nP0_deg = [5, 0, 10]", "ekf.P0_deg", "in (0, 180], element 2 is 0"},
+      {"[ekf]\nQ = [1, 1, 1]\np_max_multiple = 1", "ekf.p_max_multiple", "in [2, 1e9]"},
       {"[estimator]\nkind = \"kalman\"", "estimator.kind",
        "expected one of \"mpo\", \"ekf\", got the string \"kalman\""},
       {"[estimator]\nform = \"euler321\"", "estimator.form", "expected one of \"quat\", \"euler\""},

@@ -1,5 +1,5 @@
-// The host-built generated configurations behind one interface, so the bit-exact, mutation
-// and trap tests drive any of them by name: init and step on a sample's integer inputs,
+// The host-built generated configurations behind one interface, so the back-to-back engine
+// and the bit-exact, mutation and trap tests drive any of them by name: init and step on a sample's integer inputs,
 // then read every state word and counter. Whichever build of generated/ the executable
 // links (plain, or with MPO_FIXED_TRAP) is the one these wrap.
 #pragma once

@@ -44,7 +44,8 @@ class LogSet {
   // The index of spec as a configuration at rate_hz runs it, loading it the first time;
   // -1 when it is a file at another rate.
   long index_for(const std::string& spec, double rate_hz) {
-    const bool is_file = classify_log(spec) == LogKind::broad || classify_log(spec) == LogKind::csv;
+    const LogKind kind = classify_log(spec);
+    const bool is_file = kind == LogKind::broad || kind == LogKind::csv;
     const std::string key = is_file ? spec : log_key(spec, rate_hz);
     auto it = index_.find(key);
     if (it == index_.end()) {

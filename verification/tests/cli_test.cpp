@@ -21,6 +21,7 @@
 
 namespace fs = std::filesystem;
 using mpo::clitest::CliRun;
+using mpo::clitest::contains;
 using mpo::clitest::lines_of;
 using mpo::clitest::list_names;
 using mpo::clitest::read_text;
@@ -35,7 +36,6 @@ constexpr double kRadToDeg = 180.0 / kPi;
 
 // ---- Checking a run ------------------------------------------------------------------------
 
-bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
 
 void expect_success(const CliRun& run) {
   ASSERT_FALSE(run.signaled) << run.describe();

@@ -108,6 +108,8 @@ std::vector<std::string> list_names(const fs::path& dir) {
   return names;
 }
 
+bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

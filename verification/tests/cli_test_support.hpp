@@ -33,6 +33,8 @@ using ::mpo::testing::TempDir;
 void write_text(const std::filesystem::path& path, const std::string& text);
 // File names (not paths) in `dir`, sorted; empty when `dir` does not exist.
 std::vector<std::string> list_names(const std::filesystem::path& dir);
+// Whether `needle` occurs in `text`.
+bool contains(const std::string& text, const std::string& needle);
 // Non-empty lines of `text` (split at '\n').
 std::vector<std::string> lines_of(const std::string& text);
 

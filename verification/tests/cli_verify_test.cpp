@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using mpo::clitest::CliRun;
+using mpo::clitest::contains;
 using mpo::clitest::read_text;
 using mpo::clitest::run_mpo;
 using mpo::clitest::TempDir;
@@ -23,7 +24,6 @@ using mpo::clitest::write_text;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
 
 const std::vector<std::string> kShortRun = {"verify", "--config", "mpo_quat_uav_tuned", "--log", "edge_standstill",
                                             "--short", "--short-seconds", "5"};

@@ -1,1 +1,22 @@
-# Filled by later issues (see README.md in this folder).
+# target/: the F28335 firmware (issue 5), in the C++03 subset of DESIGN.md section 6:
+# <stdint.h> types only, no 8-bit types, no heap, no floats, no exceptions, no STL. Every
+# .cpp outside tests/, fuzz/ and f28335/ (the chip-only start-up, linker command file and
+# toolchain file) is built here for the host as strict C++03 with -Wconversion, so the same
+# driver and loop code runs in CI against the simulated peripherals in verification/.
+file(GLOB_RECURSE MPO_FIRMWARE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER MPO_FIRMWARE_SOURCES EXCLUDE REGEX "/target/(tests|fuzz|f28335)/")
+if(MPO_FIRMWARE_SOURCES)
+  add_library(mpo_firmware STATIC ${MPO_FIRMWARE_SOURCES})
+  set_target_properties(mpo_firmware PROPERTIES CXX_STANDARD 98 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(mpo_firmware PRIVATE ${MPO_HOST_WARNINGS} -Wno-long-long -Wconversion)
+  mpo_include_root(mpo_firmware target)
+
+  file(GLOB MPO_FIRMWARE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
+  if(MPO_FIRMWARE_TESTS)
+    add_executable(firmware_tests ${MPO_FIRMWARE_TESTS})
+    target_compile_options(firmware_tests PRIVATE ${MPO_HOST_WARNINGS})
+    target_compile_definitions(firmware_tests PRIVATE MPO_FIRMWARE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+    target_link_libraries(firmware_tests PRIVATE mpo_firmware GTest::gtest_main)
+    gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 60)
+  endif()
+endif()

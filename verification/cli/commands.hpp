@@ -15,6 +15,7 @@ void add_generate_command(CLI::App& app);
 void add_design_math_command(CLI::App& app);
 void add_cost_command(CLI::App& app);
 void add_profile_command(CLI::App& app);
+void add_nmea_command(CLI::App& app);
 #ifdef MPO_HAVE_GENERATED
 void add_verify_command(CLI::App& app);  // needs the generated code compiled in
 #endif

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   mpo::cli::add_design_math_command(app);
   mpo::cli::add_cost_command(app);
   mpo::cli::add_profile_command(app);
+  mpo::cli::add_nmea_command(app);
 #ifdef MPO_HAVE_GENERATED
   mpo::cli::add_verify_command(app);
 #endif

@@ -1,0 +1,34 @@
+# verification/peripherals/: the host side of the firmware's HAL (issue 5): a bus of
+# simulated F28335 peripherals and the parts on them (ADIS16407 on SPI-A, GPS on SCI), so
+# the unchanged driver and loop code of target/ runs in CI.
+#   mpo_host_hal:    the bus and target/hal/hal.hpp's host definitions;
+#   mpo_peripherals: the peripheral and part models. Linking it brings the firmware and the
+#                    host HAL after it, in the order static libraries need (models, then the
+#                    drivers that call the HAL, then the HAL).
+add_library(mpo_host_hal STATIC host_bus.cpp host_hal.cpp)
+target_compile_options(mpo_host_hal PRIVATE ${MPO_HOST_WARNINGS})
+target_include_directories(mpo_host_hal PUBLIC "${PROJECT_SOURCE_DIR}/verification")
+target_link_libraries(mpo_host_hal PUBLIC mpo_firmware)
+
+file(GLOB MPO_PERIPHERAL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER MPO_PERIPHERAL_SOURCES EXCLUDE REGEX "/host_(bus|hal)\\.cpp$")
+if(MPO_PERIPHERAL_SOURCES)
+  add_library(mpo_peripherals STATIC ${MPO_PERIPHERAL_SOURCES})
+else()
+  add_library(mpo_peripherals INTERFACE)
+endif()
+if(MPO_PERIPHERAL_SOURCES)
+  target_compile_options(mpo_peripherals PRIVATE ${MPO_HOST_WARNINGS})
+  target_include_directories(mpo_peripherals PUBLIC "${PROJECT_SOURCE_DIR}/verification")
+  target_link_libraries(mpo_peripherals PUBLIC mpo_firmware mpo_host_hal)
+else()
+  target_link_libraries(mpo_peripherals INTERFACE mpo_firmware mpo_host_hal)
+endif()
+
+file(GLOB MPO_PERIPHERAL_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
+if(MPO_PERIPHERAL_TESTS)
+  add_executable(peripherals_tests ${MPO_PERIPHERAL_TESTS})
+  target_compile_options(peripherals_tests PRIVATE ${MPO_HOST_WARNINGS})
+  target_link_libraries(peripherals_tests PRIVATE mpo_peripherals GTest::gtest_main)
+  gtest_discover_tests(peripherals_tests DISCOVERY_TIMEOUT 60)
+endif()

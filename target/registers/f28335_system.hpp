@@ -1,0 +1,50 @@
+// CPU Timer 0, PIE, system control (clocks, watchdog) and GPIO control of the F28335, the
+// words the firmware touches. Sources, by the tags of specs/hardware-facts.md:
+//   CPU Timer 0 (3) [V]: 0x0C00, TIM +0/+1, PRD +2/+3, TCR +4, TPR +6, TPRH +7.
+//   PIE (3): PIE_CTRL at 0x0CE0, 0x20 words, and the vector table at 0x0D00 [V]
+//     (DSP2833x_Headers_nonBIOS.cmd); PIECTRL +0, PIEACK +1, then PIEIERx / PIEIFRx pairs
+//     from +2 [S: TI's DSP2833x_PieCtrl.h layout as reproduced in public copies].
+//   System control (2, 3): SYSTEM at 0x7010, 0x20 words [V, nonBIOS.cmd]; LOSPCP +11,
+//     PCLKCR0 +12, PCLKCR3 +16, SCSR +18, WDCNTR +19, WDKEY +21, WDCR +25 [S: the
+//     DSP2833x_SysCtrl.h register file as reproduced in public copies].
+//   GPIO control at 0x6F80 [U: from TI's header file layout, not checked here].
+#ifndef MPO_TARGET_REGISTERS_F28335_SYSTEM_HPP
+#define MPO_TARGET_REGISTERS_F28335_SYSTEM_HPP
+
+#include <stdint.h>
+
+namespace mpo_fw {
+
+namespace cpu_timer0 {
+const uint32_t kBase = 0x0C00u;
+const uint32_t kTimLow = 0x0u, kTimHigh = 0x1u, kPrdLow = 0x2u, kPrdHigh = 0x3u, kTcr = 0x4u, kTpr = 0x6u, kTprh = 0x7u;
+// TCR: TSS 4 (1 stops), TRB 5 (reload), SOFT 10, FREE 11, TIE 14, TIF 15 (write 1 clears).
+const uint16_t kTcrStop = 0x0010u, kTcrReload = 0x0020u, kTcrSoft = 0x0400u, kTcrFree = 0x0800u, kTcrInterrupt = 0x4000u,
+               kTcrFlag = 0x8000u;
+}  // namespace cpu_timer0
+
+namespace pie {
+const uint32_t kBase = 0x0CE0u;
+const uint32_t kPiectrl = 0x0u, kPieack = 0x1u, kPieier1 = 0x2u;
+const uint32_t kVectorTable = 0x0D00u;
+const uint16_t kAckGroup1 = 0x0001u;  // TINT0 is PIE group 1, INTx7 [V]
+const uint16_t kGroup1Tint0 = 0x0040u;
+}  // namespace pie
+
+namespace sysctrl {
+const uint32_t kBase = 0x7010u;
+const uint32_t kLospcp = 11u, kPclkcr0 = 12u, kPclkcr3 = 16u, kScsr = 18u, kWdcntr = 19u, kWdkey = 21u, kWdcr = 25u;
+// PCLKCR0 [V: SPIAENCLK, SCIAENCLK named in DSP2833x_SysCtrl.c; bit positions U].
+// The watchdog (hardware-facts 3) [V]: WDKEY 0x55 then 0xAA services it; WDCR = 0x0068
+// (WDDIS with WDCHK = 101) disables it, 0x0028 (WDCHK = 101, prescale 0) enables it.
+const uint16_t kWdKey1 = 0x0055u, kWdKey2 = 0x00AAu;
+const uint16_t kWdcrDisable = 0x0068u, kWdcrEnable = 0x0028u;
+}  // namespace sysctrl
+
+namespace gpio {
+const uint32_t kCtrlBase = 0x6F80u;  // [U]
+}  // namespace gpio
+
+}  // namespace mpo_fw
+
+#endif

@@ -38,7 +38,12 @@ const uint32_t kLospcp = 11u, kPclkcr0 = 12u, kPclkcr3 = 16u, kScsr = 18u, kWdcn
 // The watchdog (hardware-facts 3) [V]: WDKEY 0x55 then 0xAA services it; WDCR = 0x0068
 // (WDDIS with WDCHK = 101) disables it, 0x0028 (WDCHK = 101, prescale 0) enables it.
 const uint16_t kWdKey1 = 0x0055u, kWdKey2 = 0x00AAu;
-const uint16_t kWdcrDisable = 0x0068u, kWdcrEnable = 0x0028u;
+const uint16_t kWdcrDisable = 0x0068u;
+// Enabled with WDCHK = 101 and WDPS = 111 (WDCLK / 64) [C: WDCLK = OSCCLK / 512 = 58.6 kHz
+// at 30 MHz, its 8-bit counter then overflows after 512 * 64 * 256 / 30 MHz = 280 ms, 14
+// periods of the 50 Hz loop; with WDPS = 0 it would be 4.4 ms, shorter than one period].
+const uint16_t kWdcrEnableSlowest = 0x002Fu;
+const uint32_t kWatchdogTimeoutUs = 279620u;
 }  // namespace sysctrl
 
 namespace gpio {

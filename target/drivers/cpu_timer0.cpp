@@ -1,0 +1,50 @@
+#include "cpu_timer0.hpp"
+
+#include "target/hal/hal.hpp"
+#include "target/registers/f28335_system.hpp"
+
+namespace mpo_fw {
+
+namespace {
+using namespace cpu_timer0;
+void set(uint32_t offset, uint16_t v) { hal::write16(kBase + offset, v); }
+uint16_t get(uint32_t offset) { return hal::read16(kBase + offset); }
+}  // namespace
+
+uint32_t cpu_timer0_period_register(uint32_t sysclk_hz, uint32_t rate_hz) { return sysclk_hz / rate_hz - 1u; }
+
+void cpu_timer0_start(uint32_t sysclk_hz, uint32_t rate_hz) {
+  const uint32_t prd = cpu_timer0_period_register(sysclk_hz, rate_hz);
+  set(kTcr, kTcrStop);
+  set(kPrdLow, static_cast<uint16_t>(prd & 0xFFFFu));
+  set(kPrdHigh, static_cast<uint16_t>(prd >> 16));
+  set(kTpr, 0);
+  set(kTprh, 0);
+  set(kTcr, static_cast<uint16_t>(kTcrStop | kTcrReload | kTcrSoft | kTcrFree | kTcrInterrupt | kTcrFlag));
+  set(kTcr, static_cast<uint16_t>(kTcrSoft | kTcrFree | kTcrInterrupt));  // TSS = 0: running
+}
+
+uint32_t cpu_timer0_count() {
+  // High word first, then low, then high again: a borrow between the two reads is seen.
+  uint16_t high = get(kTimHigh);
+  uint16_t low = get(kTimLow);
+  const uint16_t again = get(kTimHigh);
+  if (again != high) {
+    high = again;
+    low = get(kTimLow);
+  }
+  return (static_cast<uint32_t>(high) << 16) | low;
+}
+
+bool cpu_timer0_period_elapsed() {
+  const uint16_t tcr = get(kTcr);
+  if ((tcr & kTcrFlag) == 0u) return false;
+  set(kTcr, static_cast<uint16_t>((tcr & ~kTcrStop & ~kTcrReload) | kTcrFlag));  // write 1 to clear TIF
+  return true;
+}
+
+uint32_t cpu_timer0_cycles_between(uint32_t earlier, uint32_t later, uint32_t period_register) {
+  return earlier >= later ? earlier - later : earlier + (period_register + 1u) - later;
+}
+
+}  // namespace mpo_fw

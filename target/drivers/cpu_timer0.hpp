@@ -1,0 +1,31 @@
+// CPU Timer 0 paces the 50 Hz loop and measures the step's cycles (issue 5, DESIGN.md 7;
+// specs/hardware-facts.md 3: the period is (PRD + 1)(TDDR + 1) / SYSCLKOUT, TI's
+// ConfigCpuTimer writes PRD = f * T - 1).
+#ifndef MPO_TARGET_DRIVERS_CPU_TIMER0_HPP
+#define MPO_TARGET_DRIVERS_CPU_TIMER0_HPP
+
+#include <stdint.h>
+
+namespace mpo_fw {
+
+const uint32_t kSysclkHz = 150000000UL;  // SYSCLKOUT with TI's PLL settings (hardware-facts 2)
+
+// PRD for `rate_hz` at `sysclk_hz` (50 Hz at 150 MHz: 2,999,999).
+uint32_t cpu_timer0_period_register(uint32_t sysclk_hz, uint32_t rate_hz);
+
+// Stopped, PRD loaded, prescaler 1, interrupt enabled, then started (TCR = 0x4000 as TI's
+// example; with FREE and SOFT set the timer keeps running under the debugger).
+void cpu_timer0_start(uint32_t sysclk_hz, uint32_t rate_hz);
+
+// The counter (counts down from PRD to 0, then reloads).
+uint32_t cpu_timer0_count();
+
+// True once per period: TIF set (and then cleared by writing 1), for a polled loop.
+bool cpu_timer0_period_elapsed();
+
+// Cycles between two counter readings within one period (the counter counts down).
+uint32_t cpu_timer0_cycles_between(uint32_t earlier, uint32_t later, uint32_t period_register);
+
+}  // namespace mpo_fw
+
+#endif

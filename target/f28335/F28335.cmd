@@ -1,0 +1,49 @@
+/* Linker command file for the firmware on the TMS320F28335, running from flash (issue 5).
+ * UNTESTED HERE: TI's cl2000 linker is not installable on this project's machines.
+ * Memory map (TI's F28335.cmd as distributed with the DSP2833x headers; the same origins
+ * and lengths in every public copy):
+ *   flash sectors H..B 0x300000-0x337FFF (32 K words each), A 0x338000 (0x7F80 words, its
+ *   tail holds CSM_RSVD, the boot-to-flash entry BEGIN at 0x33FFF6 and the CSM password);
+ *   SARAM L0-L3 0x008000-0x00BFFF (program), L4-L7 0x00C000-0x00FFFF (data), M0 / M1
+ *   0x000000-0x0007FF (the boot ROM uses 0x000-0x04F as its stack); the PIE vector table at
+ *   0x000D00 (specs/hardware-facts.md 3).
+ * No heap (-heap 0): the firmware allocates nothing (DESIGN.md 6). The generated step's
+ * State, the NMEA parser and the rings are static data (.ebss). */
+-heap 0x0
+-stack 0x400
+
+MEMORY
+{
+PAGE 0:    /* program */
+   RAML0L3     : origin = 0x008000, length = 0x004000
+   FLASHHB     : origin = 0x300000, length = 0x038000
+   FLASHA      : origin = 0x338000, length = 0x007F80
+   CSM_RSVD    : origin = 0x33FF80, length = 0x000076
+   BEGIN       : origin = 0x33FFF6, length = 0x000002
+   CSM_PWL     : origin = 0x33FFF8, length = 0x000008
+   RESET       : origin = 0x3FFFC0, length = 0x000002
+
+PAGE 1:    /* data */
+   BOOT_RSVD   : origin = 0x000000, length = 0x000050
+   RAMM0M1     : origin = 0x000050, length = 0x0007B0
+   RAML4L7     : origin = 0x00C000, length = 0x004000
+}
+
+SECTIONS
+{
+   codestart   : > BEGIN,     PAGE = 0   /* a branch to the C start-up */
+   .text       : > FLASHHB,   PAGE = 0
+   .cinit      : > FLASHA,    PAGE = 0
+   .pinit      : > FLASHA,    PAGE = 0
+   .econst     : > FLASHA,    PAGE = 0   /* the generated constants and math tables */
+   .switch     : > FLASHA,    PAGE = 0
+   ramfuncs    : LOAD = FLASHA, RUN = RAML0L3, LOAD_START(_RamfuncsLoadStart),
+                 LOAD_END(_RamfuncsLoadEnd), RUN_START(_RamfuncsRunStart), PAGE = 0
+   csm_rsvd    : > CSM_RSVD,  PAGE = 0
+   csmpasswds  : > CSM_PWL,   PAGE = 0
+   .reset      : > RESET,     PAGE = 0, TYPE = DSECT   /* the boot ROM's, not ours */
+
+   .stack      : > RAMM0M1,   PAGE = 1
+   .ebss       : > RAML4L7,   PAGE = 1
+   .esysmem    : > RAML4L7,   PAGE = 1
+}

@@ -48,6 +48,9 @@ const uint16_t kScirxbufParity = 0x4000u;
 const uint16_t kScirxbufFraming = 0x8000u;
 // SCIFFTX: SCIFFENA 14, SCIRST 15, TXFIFOXRESET 13, TXFFINTCLR 6.
 const uint16_t kSciffTxInit = 0xE040u;  // TI's FIFO init (Example_2833xSci_Echoback.c)
+const uint16_t kSciffTxStatusMask = 0x1F00u;  // TXFFST 12:8: words waiting in the FIFO
+const uint16_t kSciffTxStatusShift = 8u;
+const unsigned kFifoWords = 16u;
 // SCIFFRX: RXFFST 12:8 (words in the FIFO), RXFIFORESET 13, RXFFOVRCLR 14, RXFFOVF 15.
 const uint16_t kSciffRxInit = 0x204Fu;  // TI's FIFO init: out of reset, interrupt level 15
 const uint16_t kSciffRxStatusShift = 8u;

@@ -29,6 +29,6 @@ file(GLOB MPO_PERIPHERAL_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/te
 if(MPO_PERIPHERAL_TESTS)
   add_executable(peripherals_tests ${MPO_PERIPHERAL_TESTS})
   target_compile_options(peripherals_tests PRIVATE ${MPO_HOST_WARNINGS})
-  target_link_libraries(peripherals_tests PRIVATE mpo_peripherals GTest::gtest_main)
+  target_link_libraries(peripherals_tests PRIVATE mpo_peripherals mpo_telemetry_decoder GTest::gtest_main)
   gtest_discover_tests(peripherals_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -55,7 +55,7 @@ uint16_t SciModel::read(uint32_t offset) {
       fifo_.pop_front();
       return w;
     }
-    case sci::kSciffTx: return fftx_;
+    case sci::kSciffTx: return static_cast<uint16_t>((fftx_ & ~sci::kSciffTxStatusMask) | (tx_fifo_.size() << 8));
     case sci::kSciffRx:
       return static_cast<uint16_t>((ffrx_ & 0x3FFFu & ~sci::kSciffRxStatusMask) | (fifo_.size() << sci::kSciffRxStatusShift) |
                                    (overflow_ ? sci::kSciffRxOverflow : 0u));
@@ -73,6 +73,15 @@ void SciModel::write(uint32_t offset, uint16_t value, bool) {
     case sci::kScihbaud: hbaud_ = value; break;
     case sci::kScilbaud: lbaud_ = value; break;
     case sci::kSciffTx: fftx_ = value; break;
+    case sci::kScitxbuf:
+      if (!(ctl1_ & sci::kScictl1SwReset) || !(ctl1_ & sci::kScictl1TxEnable)) break;  // in reset: lost
+      if (tx_fifo_.size() >= kFifoDepth) {
+        ++transmit_overflows_;
+        break;
+      }
+      if (tx_fifo_.empty() && tx_busy_until_us_ < static_cast<double>(now_us_)) tx_busy_until_us_ = static_cast<double>(now_us_);
+      tx_fifo_.push_back(static_cast<uint8_t>(value & 0xFFu));
+      break;
     case sci::kSciffRx:
       if (value & sci::kSciffRxOverflowClear) overflow_ = false;
       if (!(value & 0x2000u)) fifo_.clear();  // RXFIFORESET = 0 empties the FIFO
@@ -82,8 +91,19 @@ void SciModel::write(uint32_t offset, uint16_t value, bool) {
   }
 }
 
+// Each octet leaves the shift register 10 bit times (8N1) after the previous one.
+void SciModel::transmit_until(uint64_t now_us) {
+  const double octet_us = 10.0 * 1e6 / configured_baud();
+  while (!tx_fifo_.empty() && tx_busy_until_us_ + octet_us <= static_cast<double>(now_us)) {
+    tx_busy_until_us_ += octet_us;
+    transmitted_.push_back(tx_fifo_.front());
+    tx_fifo_.pop_front();
+  }
+}
+
 void SciModel::elapse_us(uint64_t us) {
   now_us_ += us;
+  transmit_until(now_us_);
   if (source_) source_->advance(now_us_, *this);
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <vector>
 
 #include "peripherals/host_bus.hpp"
 
@@ -42,6 +43,10 @@ class SciModel : public Peripheral {
 
   double configured_baud() const;
   uint64_t overflows() const { return overflows_; }
+  // What the SCI sent on its transmit line, octet by octet, at its configured baud.
+  const std::vector<uint8_t>& transmitted() const { return transmitted_; }
+  // Writes to SCITXBUF while the 16-word transmit FIFO was full (a driver defect).
+  uint64_t transmit_overflows() const { return transmit_overflows_; }
 
  private:
   bool accepts(uint32_t line_baud) const;
@@ -55,6 +60,11 @@ class SciModel : public Peripheral {
   uint64_t overflows_ = 0;
   uint64_t now_us_ = 0;
   SerialSource* source_ = nullptr;
+  std::deque<uint8_t> tx_fifo_;
+  std::vector<uint8_t> transmitted_;
+  double tx_busy_until_us_ = 0.0;  // the shift register's current octet ends then
+  uint64_t transmit_overflows_ = 0;
+  void transmit_until(uint64_t now_us);
 };
 
 }  // namespace mpo::sim

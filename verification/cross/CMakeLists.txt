@@ -18,6 +18,12 @@ add_executable(compare_vectors tool/compare_vectors.cpp)
 target_compile_options(compare_vectors PRIVATE ${MPO_HOST_WARNINGS})
 target_link_libraries(compare_vectors PRIVATE mpo_cross_vectors)
 
+# The firmware sources (issue 5): avr-g++ (16-bit int) and arm-none-eabi-g++ (soft float)
+# with the strict C++03 flags; the linked object's undefined symbols in an allow-list.
+add_test(NAME cross_firmware COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_cross.sh" "${PROJECT_SOURCE_DIR}"
+  "${MPO_CROSS_WORK}/firmware")
+set_tests_properties(cross_firmware PROPERTIES SKIP_RETURN_CODE 77)
+
 # The configurations, by family (one ctest entry per family and compiler or target, so that
 # ctest -j2 spreads the compile time, which the large Np = 3 sources dominate).
 file(GLOB MPO_CROSS_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/generated/*/*.cpp")

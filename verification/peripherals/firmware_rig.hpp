@@ -1,0 +1,117 @@
+// The whole firmware on the host (issue 5): the unchanged loop of target/loop/ running on a
+// bus of simulated peripherals (SPI-A with the ADIS16407, SCI-A with the GPS at its baud,
+// SCI-B carrying telemetry, CPU Timer 0, the watchdog), fed from a quantized log: each
+// period the ADIS16407 model holds that sample's counts, and each GPS fix of the log is
+// sent as a $GPRMC sentence starting at its sample's time. What comes out is the telemetry
+// octet stream, decoded by verification/telemetry/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/log/quantize.hpp"
+#include "peripherals/adis16407_model.hpp"
+#include "peripherals/cpu_timer_model.hpp"
+#include "peripherals/gps_line.hpp"
+#include "peripherals/host_bus.hpp"
+#include "peripherals/nmea_writer.hpp"
+#include "peripherals/sci_model.hpp"
+#include "peripherals/spi_a_model.hpp"
+#include "peripherals/sysctrl_model.hpp"
+#include "target/loop/firmware_loop.hpp"
+#include "target/registers/f28335_sci.hpp"
+#include "target/registers/f28335_system.hpp"
+#include "telemetry/telemetry_decoder.hpp"
+
+namespace mpo::sim {
+
+struct FirmwareRunOptions {
+  uint32_t gps_baud = 4800;
+  uint32_t telemetry_baud = 115200;
+  uint32_t wait_poll_us = 500;
+  uint16_t imu_hold_samples = 25;
+};
+
+struct FirmwareRun {
+  std::vector<mpo_fw::TelemetryFrame> frames;      // decoded from SCI-B's line
+  verify::TelemetryRejections telemetry_rejections;
+  std::vector<uint64_t> sample_us;                 // simulated time at which each sample was processed
+  std::vector<uint64_t> fix_arrival_us;            // when each sent sentence's last octet arrived
+  std::vector<std::size_t> fix_log_sample;         // the log sample whose fix it carries
+  mpo_fw::NmeaCounters nmea{};
+  mpo_fw::Adis16407Counters imu{};
+  bool imu_booted = false;
+  uint32_t telemetry_dropped = 0;
+  uint64_t watchdog_resets = 0;
+};
+
+namespace detail {
+inline thread_local SpiAModel* g_spi = nullptr;
+inline void chip_select(bool asserted) { g_spi->select(asserted); }
+}  // namespace detail
+
+// Runs the firmware over every sample of `log`.
+template <class Estimator>
+FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = {}) {
+  HostBus bus;
+  SpiAModel spi;
+  Adis16407Model adis;
+  SciModel gps_sci("SCI-A"), telemetry_sci("SCI-B");
+  GpsLine gps(o.gps_baud);
+  CpuTimerModel timer;
+  SysCtrlModel sys;
+  bus.attach(SpiAModel::kBase, SpiAModel::kWords, &spi);
+  bus.attach(mpo_fw::sci::kSciaBase, mpo_fw::sci::kWords, &gps_sci);
+  bus.attach(mpo_fw::sci::kScibBase, mpo_fw::sci::kWords, &telemetry_sci);
+  bus.attach(mpo_fw::cpu_timer0::kBase, 8, &timer);
+  bus.attach(mpo_fw::sysctrl::kBase, 32, &sys);
+  spi.attach(&adis);
+  gps_sci.connect(&gps);
+  detail::g_spi = &spi;
+
+  FirmwareRun run;
+  const auto serve = [&](std::size_t k) {
+    const SensorCounts& c = log.inputs[k];
+    Adis16407Model::Counts counts;
+    for (int a = 0; a < 3; ++a) {
+      counts.gyro[a] = c.gyro[a];
+      counts.accel[a] = c.accel[a];
+      counts.mag[a] = c.mag[a];
+    }
+    adis.set_sample(counts);
+    if (c.gps.is_new) {
+      run.fix_arrival_us.push_back(gps.send(rmc_sentence(c.gps, log.time[k]), bus.now_us()));
+      run.fix_log_sample.push_back(k);
+    }
+  };
+  const mpo_fw::LoopConfig config = {mpo_fw::sci::kSciaBase, o.gps_baud, mpo_fw::sci::kScibBase, o.telemetry_baud,
+                                     &detail::chip_select, o.imu_hold_samples, o.wait_poll_us};
+  mpo_fw::FirmwareLoop<Estimator> loop(config);
+  if (!log.inputs.empty()) {
+    serve(0);  // the boot aligns on the first sample (and then steps on it, as the reference)
+    run.imu_booted = loop.boot();
+  }
+  for (std::size_t k = 0; k < log.inputs.size(); ++k) {
+    if (k > 0) serve(k);
+    loop.period();
+    run.sample_us.push_back(bus.now_us());
+  }
+  for (int t = 0; t < 100; ++t) {  // let the last frames leave the transmit FIFO
+    bus.elapse_us(o.wait_poll_us);
+    loop.period_idle();
+  }
+  verify::TelemetryDecoder decoder;
+  run.frames = decoder.feed(telemetry_sci.transmitted());
+  const std::vector<mpo_fw::TelemetryFrame> tail = decoder.finish();
+  run.frames.insert(run.frames.end(), tail.begin(), tail.end());
+  run.telemetry_rejections = decoder.rejections();
+  run.nmea = loop.parser().counters();
+  run.imu = loop.imu().counters;
+  run.telemetry_dropped = loop.telemetry_dropped();
+  run.watchdog_resets = sys.watchdog_resets();
+  detail::g_spi = nullptr;
+  return run;
+}
+
+}  // namespace mpo::sim

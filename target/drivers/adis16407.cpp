@@ -20,10 +20,11 @@ bool frame(const Adis16407* dev, uint16_t tx, uint16_t* rx) {
 
 uint16_t read_command(uint16_t address) { return static_cast<uint16_t>((address & a::kAddressMask) << 8); }
 
-// Reads are pipelined (DS-C Figure 13): the answer to a read frame arrives in the next.
+// Reads are pipelined (DS-C Figure 13): the answer to a read frame arrives in the next,
+// whose own command reads FLASH_CNT (no side effects, unlike a second DIAG_STAT read).
 bool read_register(const Adis16407* dev, uint16_t address, uint16_t* value) {
   uint16_t ignored = 0;
-  return frame(dev, read_command(address), &ignored) && frame(dev, read_command(address), value);
+  return frame(dev, read_command(address), &ignored) && frame(dev, read_command(a::kFlashCnt), value);
 }
 
 uint16_t write_command(uint16_t address, uint16_t byte) {
@@ -91,6 +92,8 @@ Adis16407SampleStatus classify(const uint16_t* words) {
   if (all_equal(words, 0x0000u)) return kAdisSampleBusAllZeros;
   if (any_flag(words, a::kFlagErrorAlarm, true)) return kAdisSampleErrorAlarm;
   if (any_flag(words, a::kFlagNewData, false)) return kAdisSampleNoNewData;
+  const uint16_t supply = static_cast<uint16_t>(word_of(words, a::kSupplyOut) & a::kData12Mask);
+  if (supply < kAdisSupplyMin || supply > kAdisSupplyMax) return kAdisSampleImplausible;
   return kAdisSampleOk;
 }
 
@@ -102,6 +105,7 @@ void count(Adis16407Counters* c, Adis16407SampleStatus status) {
     case kAdisSampleBusAllZeros: ++c->bus_all_zeros; break;
     case kAdisSampleErrorAlarm: ++c->error_alarms; break;
     case kAdisSampleNoNewData: ++c->no_new_data; break;
+    case kAdisSampleImplausible: ++c->implausible; break;
   }
 }
 
@@ -113,7 +117,7 @@ void clear_sample(Adis16407Sample* out) {
 
 void clear_counters(Adis16407Counters* c) {
   c->reads = c->good = c->spi_timeouts = c->bus_all_ones = c->bus_all_zeros = 0;
-  c->error_alarms = c->no_new_data = c->diag_stat_reads = 0;
+  c->error_alarms = c->no_new_data = c->implausible = c->diag_stat_reads = 0;
 }
 }  // namespace
 

@@ -42,8 +42,17 @@ enum Adis16407SampleStatus {
   kAdisSampleBusAllOnes,   // every word 0xFFFF: sensor absent, DOUT floating high
   kAdisSampleBusAllZeros,  // every word 0x0000: sensor absent or unpowered
   kAdisSampleErrorAlarm,   // EA set in a data word; DIAG_STAT was read
-  kAdisSampleNoNewData     // ND clear in a data word
+  kAdisSampleNoNewData,    // ND clear in a data word
+  kAdisSampleImplausible   // SUPPLY_OUT outside 4.5..5.5 V with EA clear: not the part's words
 };
+
+// SUPPLY_OUT plausibility window, 12-bit counts at 2.418 mV per LSB (hardware-facts 6 [S]):
+// 4.5 V = 1861, 5.5 V = 2275. The part flags a supply outside 4.75..5.25 V itself (DIAG_STAT
+// bits 1:0, hence EA), so a burst whose first word is outside this wider window while EA is
+// clear is misaligned or garbage (a wrong SPI mode or a stall violation can produce words
+// whose ND/EA bits happen to look valid).
+const uint16_t kAdisSupplyMin = 1861u;
+const uint16_t kAdisSupplyMax = 2275u;
 
 struct Adis16407Counters {
   uint32_t reads;
@@ -53,6 +62,7 @@ struct Adis16407Counters {
   uint32_t bus_all_zeros;
   uint32_t error_alarms;
   uint32_t no_new_data;
+  uint32_t implausible;
   uint32_t diag_stat_reads;
 };
 

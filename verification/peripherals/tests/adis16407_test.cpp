@@ -5,7 +5,6 @@
 // never from the driver.
 #include <gtest/gtest.h>
 
-
 #include "peripherals/adis16407_model.hpp"
 #include "peripherals/host_bus.hpp"
 #include "peripherals/spi_a_model.hpp"

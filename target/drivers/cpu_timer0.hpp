@@ -6,9 +6,10 @@
 
 #include <stdint.h>
 
+#include "target/registers/f28335_system.hpp"  // kSysclkHz
+
 namespace mpo_fw {
 
-const uint32_t kSysclkHz = 150000000UL;  // SYSCLKOUT with TI's PLL settings (hardware-facts 2)
 
 // PRD for `rate_hz` at `sysclk_hz` (50 Hz at 150 MHz: 2,999,999).
 uint32_t cpu_timer0_period_register(uint32_t sysclk_hz, uint32_t rate_hz);

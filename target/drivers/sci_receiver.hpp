@@ -10,11 +10,10 @@
 #include <stdint.h>
 
 #include "target/gps/nmea_parser.hpp"
+#include "target/registers/f28335_system.hpp"  // kLspclkHz
 
 namespace mpo_fw {
 
-// LSPCLK with TI's default clocks: SYSCLKOUT 150 MHz / 4 (hardware-facts 2).
-const uint32_t kLspclkHz = 37500000UL;
 
 // BRR = LSPCLK / (8 baud) - 1, rounded to nearest (4800 baud: 976, 4797.9 baud, -0.04 %).
 uint16_t sci_baud_register(uint32_t lspclk_hz, uint32_t baud);

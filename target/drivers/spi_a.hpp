@@ -11,10 +11,10 @@
 
 #include <stdint.h>
 
+#include "target/registers/f28335_system.hpp"  // kLspclkHz
+
 namespace mpo_fw {
 
-// LSPCLK = SYSCLKOUT 150 MHz / 4 (the reset LOSPCP divider): 37.5 MHz.
-const uint32_t kLspclkHz = 37500000u;
 
 // SPIBRR = 37: 37.5 MHz / 38 = 0.987 MHz, within the ADIS16407's burst-read limit of
 // 1 MHz (data sheet Rev C p10, footnote to Table 7) and so also within its 2 MHz limit

@@ -46,6 +46,9 @@ struct LoopConfig {
   uint32_t wait_poll_us;        // the polled wait's step (the FIFOs need one per 1.4 ms)
 };
 
+// Between the IMU's boot and its first burst: more than any stall time (hardware-facts 6).
+const uint32_t kBootToBurstUs = 1000u;
+
 template <class Estimator>
 class FirmwareLoop {
  public:
@@ -59,6 +62,7 @@ class FirmwareLoop {
   // watchdog enabled. Returns false when the IMU failed its boot checks (the loop still
   // runs, predicting without valid samples, and reports fault_imu_boot).
   bool boot() {
+    watchdog_disable();  // as TI's InitSysCtrl: the IMU's 210 ms start-up outlasts the reset timeout
     spi_a_init(kSpiABrrAdis);
     sci_init(config_.gps_sci_base, config_.gps_baud);
     sci_init(config_.telemetry_sci_base, config_.telemetry_baud);
@@ -66,6 +70,7 @@ class FirmwareLoop {
     sci_tx_clear(&telemetry_ring_);
     const bool imu_ok = adis16407_boot(&imu_, config_.chip_select) == kAdisBootOk;
     if (!imu_ok) faults_ = static_cast<uint16_t>(faults_ | fault_imu_boot);
+    hal::delay_us(kBootToBurstUs);  // the stall time after the boot's last register access
     read_imu(&inputs_);
     fill_gps(false);
     Estimator::init(&state_, &inputs_);

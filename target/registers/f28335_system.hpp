@@ -15,6 +15,12 @@
 
 namespace mpo_fw {
 
+// Clocks with TI's defaults (specs/hardware-facts.md 2): a 30 MHz crystal, PLLCR = 10 and
+// DIVSEL = 2 give SYSCLKOUT 150 MHz; LOSPCP = 2 gives LSPCLK = SYSCLKOUT / 4 = 37.5 MHz,
+// the clock of the SPI and SCI baud generators.
+const uint32_t kSysclkHz = 150000000UL;
+const uint32_t kLspclkHz = 37500000UL;
+
 namespace cpu_timer0 {
 const uint32_t kBase = 0x0C00u;
 const uint32_t kTimLow = 0x0u, kTimHigh = 0x1u, kPrdLow = 0x2u, kPrdHigh = 0x3u, kTcr = 0x4u, kTpr = 0x6u, kTprh = 0x7u;

@@ -32,3 +32,14 @@ if(MPO_PERIPHERAL_TESTS)
   target_link_libraries(peripherals_tests PRIVATE mpo_peripherals mpo_telemetry_decoder GTest::gtest_main)
   gtest_discover_tests(peripherals_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Firmware in the loop: every committed 50 Hz configuration through the whole firmware on
+# the simulated peripherals, against the generated step called directly.
+if(TARGET mpo_generated)
+  add_executable(firmware_in_the_loop_tests fil/firmware_in_the_loop_test.cpp)
+  target_compile_options(firmware_in_the_loop_tests PRIVATE ${MPO_HOST_WARNINGS})
+  target_include_directories(firmware_in_the_loop_tests PRIVATE "${PROJECT_BINARY_DIR}/generated")
+  target_compile_definitions(firmware_in_the_loop_tests PRIVATE MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(firmware_in_the_loop_tests PRIVATE mpo_peripherals mpo_telemetry_decoder mpo_generated GTest::gtest_main)
+  gtest_discover_tests(firmware_in_the_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

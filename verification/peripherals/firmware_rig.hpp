@@ -71,7 +71,8 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
   detail::g_spi = &spi;
 
   FirmwareRun run;
-  const auto serve = [&](std::size_t k) {
+  // The ADIS16407 holds sample k's counts as new data; the GPS starts sending its fix.
+  const auto serve_imu = [&](std::size_t k) {
     const SensorCounts& c = log.inputs[k];
     Adis16407Model::Counts counts;
     for (int a = 0; a < 3; ++a) {
@@ -80,20 +81,23 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
       counts.mag[a] = c.mag[a];
     }
     adis.set_sample(counts);
-    if (c.gps.is_new) {
-      run.fix_arrival_us.push_back(gps.send(rmc_sentence(c.gps, log.time[k]), bus.now_us()));
-      run.fix_log_sample.push_back(k);
-    }
+  };
+  const auto serve_gps = [&](std::size_t k) {
+    const GpsFixCounts& fix = log.inputs[k].gps;
+    if (!fix.is_new) return;
+    run.fix_arrival_us.push_back(gps.send(rmc_sentence(fix, log.time[k]), bus.now_us()));
+    run.fix_log_sample.push_back(k);
   };
   const mpo_fw::LoopConfig config = {mpo_fw::sci::kSciaBase, o.gps_baud, mpo_fw::sci::kScibBase, o.telemetry_baud,
                                      &detail::chip_select, o.imu_hold_samples, o.wait_poll_us};
   mpo_fw::FirmwareLoop<Estimator> loop(config);
   if (!log.inputs.empty()) {
-    serve(0);  // the boot aligns on the first sample (and then steps on it, as the reference)
+    serve_imu(0);  // the boot aligns on the first sample (and then steps on it, as the reference)
     run.imu_booted = loop.boot();
   }
   for (std::size_t k = 0; k < log.inputs.size(); ++k) {
-    if (k > 0) serve(k);
+    serve_imu(k);
+    serve_gps(k);
     loop.period();
     run.sample_us.push_back(bus.now_us());
   }

@@ -18,6 +18,7 @@ void add_profile_command(CLI::App& app);
 void add_nmea_command(CLI::App& app);
 #ifdef MPO_HAVE_GENERATED
 void add_verify_command(CLI::App& app);  // needs the generated code compiled in
+void add_firmware_run_command(CLI::App& app);
 #endif
 
 }  // namespace mpo::cli

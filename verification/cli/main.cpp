@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   mpo::cli::add_nmea_command(app);
 #ifdef MPO_HAVE_GENERATED
   mpo::cli::add_verify_command(app);
+  mpo::cli::add_firmware_run_command(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -11,7 +11,7 @@ target_include_directories(mpo_host_hal PUBLIC "${PROJECT_SOURCE_DIR}/verificati
 target_link_libraries(mpo_host_hal PUBLIC mpo_firmware)
 
 file(GLOB MPO_PERIPHERAL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(FILTER MPO_PERIPHERAL_SOURCES EXCLUDE REGEX "/host_(bus|hal)\\.cpp$")
+list(FILTER MPO_PERIPHERAL_SOURCES EXCLUDE REGEX "/(host_bus|host_hal|firmware_dispatch)\\.cpp$")
 if(MPO_PERIPHERAL_SOURCES)
   add_library(mpo_peripherals STATIC ${MPO_PERIPHERAL_SOURCES})
 else()
@@ -42,4 +42,10 @@ if(TARGET mpo_generated)
   target_compile_definitions(firmware_in_the_loop_tests PRIVATE MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(firmware_in_the_loop_tests PRIVATE mpo_peripherals mpo_telemetry_decoder mpo_generated GTest::gtest_main)
   gtest_discover_tests(firmware_in_the_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+  # `mpo firmware-run`: the same rig for any compiled-in configuration, by name.
+  add_library(mpo_firmware_run STATIC firmware_dispatch.cpp)
+  target_compile_options(mpo_firmware_run PRIVATE ${MPO_HOST_WARNINGS})
+  target_include_directories(mpo_firmware_run PRIVATE "${PROJECT_BINARY_DIR}/generated")
+  target_link_libraries(mpo_firmware_run PUBLIC mpo_peripherals mpo_telemetry_decoder mpo_generated)
 endif()

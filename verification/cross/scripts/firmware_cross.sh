@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # firmware_cross.sh SOURCE_ROOT WORK
-# The firmware sources (target/, without tests/, fuzz/ and the chip-only f28335/) built by
+# The firmware sources (target/, without tests/, fuzz/ and the chip-only f28335/; then the
+# chip's start-up with the loop instantiated for one configuration) built by
 # the proxies of DESIGN.md 6 with the strict C++03 flags, warnings as errors:
 #   avr-g++ for the ATmega2560, whose int is 16 bits like the C28x's, so -Wconversion sees
 #     every narrowing a 32-bit host hides;
@@ -23,6 +24,18 @@ for src in "${sources[@]}"; do
   avr-g++ -mmcu=atmega2560 -Os "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" -c "$SOURCE_ROOT/$src" -o "$work/avr/$name.o"
   arm-none-eabi-g++ -mcpu=cortex-m3 -mthumb -mfloat-abi=soft -ffreestanding -fno-exceptions -fno-rtti -O2 \
     "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" -c "$SOURCE_ROOT/$src" -o "$work/arm/$name.o"
+  arm_objects+=("$work/arm/$name.o")
+done
+# The chip's start-up and board code with the loop instantiated for one configuration, and
+# that configuration's generated step: the template code of target/loop/ compiled too.
+config=mpo_quat_uav_tuned
+for src in target/f28335/main_f28335.cpp target/f28335/board.cpp "generated/$config/$config.cpp"; do
+  name="$(echo "$src" | tr '/' '_' | sed 's/\.cpp$//')"
+  defines=(-DMPO_CONFIG="$config" "-DMPO_CONFIG_HEADER=\"$config/$config.hpp\"")
+  avr-g++ -mmcu=atmega2560 -Os "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" -I"$GENERATED" "${defines[@]}" \
+    -c "$SOURCE_ROOT/$src" -o "$work/avr/$name.o"
+  arm-none-eabi-g++ -mcpu=cortex-m3 -mthumb -mfloat-abi=soft -ffreestanding -fno-exceptions -fno-rtti -O2 \
+    "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" -I"$GENERATED" "${defines[@]}" -c "$SOURCE_ROOT/$src" -o "$work/arm/$name.o"
   arm_objects+=("$work/arm/$name.o")
 done
 arm-none-eabi-g++ -mcpu=cortex-m3 -mthumb -nostdlib -r "${arm_objects[@]}" -o "$work/firmware.arm.o"

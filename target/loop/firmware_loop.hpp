@@ -119,12 +119,14 @@ class FirmwareLoop {
   void read_imu(Inputs* in) {
     Adis16407Sample s;
     adis16407_read(&imu_, &s);
-    for (int k = 0; k < 3; ++k) {
-      in->gyro[k] = s.gyro[k];
-      in->accel[k] = s.accel[k];
-      in->mag[k] = s.mag[k];
-    }
     const bool good = s.valid != 0;
+    // A rejected sample's words are not passed on (they may be a dead bus's): zeros, with
+    // the validity bits cleared, so the step's result never depends on them.
+    for (int k = 0; k < 3; ++k) {
+      in->gyro[k] = good ? s.gyro[k] : static_cast<int16_t>(0);
+      in->accel[k] = good ? s.accel[k] : static_cast<int16_t>(0);
+      in->mag[k] = good ? s.mag[k] : static_cast<int16_t>(0);
+    }
     in->gyro_valid = good;
     in->accel_valid = good;
     in->mag_valid = good;

@@ -22,7 +22,11 @@ target_link_libraries(compare_vectors PRIVATE mpo_cross_vectors)
 # with the strict C++03 flags; the linked object's undefined symbols in an allow-list.
 add_test(NAME cross_firmware COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_cross.sh" "${PROJECT_SOURCE_DIR}"
   "${MPO_CROSS_WORK}/firmware")
-set_tests_properties(cross_firmware PROPERTIES SKIP_RETURN_CODE 77)
+# The NMEA parser and the telemetry encoder on a capture, on the host and under simavr
+# (16-bit int): the records must match byte for byte.
+add_test(NAME cross_firmware_simavr COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_simavr.sh" "${PROJECT_SOURCE_DIR}"
+  "${MPO_CROSS_WORK}/firmware_simavr")
+set_tests_properties(cross_firmware cross_firmware_simavr PROPERTIES SKIP_RETURN_CODE 77)
 
 # The configurations, by family (one ctest entry per family and compiler or target, so that
 # ctest -j2 spreads the compile time, which the large Np = 3 sources dominate).

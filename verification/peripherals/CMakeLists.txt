@@ -36,7 +36,7 @@ endif()
 # Firmware in the loop: every committed 50 Hz configuration through the whole firmware on
 # the simulated peripherals, against the generated step called directly.
 if(TARGET mpo_generated)
-  add_executable(firmware_in_the_loop_tests fil/firmware_in_the_loop_test.cpp)
+  add_executable(firmware_in_the_loop_tests fil/firmware_in_the_loop_test.cpp fil/firmware_faults_test.cpp)
   target_compile_options(firmware_in_the_loop_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_include_directories(firmware_in_the_loop_tests PRIVATE "${PROJECT_BINARY_DIR}/generated")
   target_compile_definitions(firmware_in_the_loop_tests PRIVATE MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

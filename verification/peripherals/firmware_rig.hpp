@@ -26,11 +26,21 @@
 
 namespace mpo::sim {
 
+// A fault the ADIS16407 model shows in one sample (its counts are still served).
+struct ImuFault {
+  enum Kind { error_alarm, no_new_data, bus_all_zeros, bus_all_ones };
+  std::size_t sample;
+  Kind kind;
+};
+
 struct FirmwareRunOptions {
   uint32_t gps_baud = 4800;
   uint32_t telemetry_baud = 115200;
   uint32_t wait_poll_us = 500;
   uint16_t imu_hold_samples = 25;
+  std::vector<ImuFault> imu_faults;
+  // The receiver sends nothing for the log's fixes in [from, to) seconds (an outage).
+  double gps_dropout_from_s = -1.0, gps_dropout_to_s = -1.0;
 };
 
 struct FirmwareRun {
@@ -80,11 +90,21 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
       counts.accel[a] = c.accel[a];
       counts.mag[a] = c.mag[a];
     }
+    adis.set_diag_stat(0);
+    adis.set_missing_nd(false);
+    adis.set_bus(Adis16407Model::Bus::kOk);
+    for (const ImuFault& f : o.imu_faults) {
+      if (f.sample != k) continue;
+      if (f.kind == ImuFault::error_alarm) adis.set_diag_stat(0x0008);  // DIAG_STAT bit 3, SPI communication failure
+      if (f.kind == ImuFault::no_new_data) adis.set_missing_nd(true);
+      if (f.kind == ImuFault::bus_all_zeros) adis.set_bus(Adis16407Model::Bus::kStuckZeros);
+      if (f.kind == ImuFault::bus_all_ones) adis.set_bus(Adis16407Model::Bus::kStuckOnes);
+    }
     adis.set_sample(counts);
   };
   const auto serve_gps = [&](std::size_t k) {
     const GpsFixCounts& fix = log.inputs[k].gps;
-    if (!fix.is_new) return;
+    if (!fix.is_new || (log.time[k] >= o.gps_dropout_from_s && log.time[k] < o.gps_dropout_to_s)) return;
     run.fix_arrival_us.push_back(gps.send(rmc_sentence(fix, log.time[k]), bus.now_us()));
     run.fix_log_sample.push_back(k);
   };

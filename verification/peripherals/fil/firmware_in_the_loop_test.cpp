@@ -12,73 +12,25 @@
 #include <string>
 #include <vector>
 
-#include "generated_includes.inc"
+#include "direct_step.hpp"
+#include "estimators.hpp"
 #include "model/simulator/scenario.hpp"
 #include "peripherals/firmware_rig.hpp"
-#include "target/loop/generated_estimator.hpp"
-
-#define MPO_GENERATED_CONFIGURATION(name) MPO_FIRMWARE_ESTIMATOR(name##_estimator, name)
-#include "generated_configurations.inc"
-#undef MPO_GENERATED_CONFIGURATION
 
 namespace {
 
 using mpo::QuantizedLog;
 using mpo::sim::FirmwareRun;
 
-// The step called directly; returns every sample's attitude words.
-template <class E>
-std::vector<std::vector<int32_t>> direct_attitudes(const QuantizedLog& log, const FirmwareRun& run) {
-  std::vector<std::size_t> fresh_fix(log.inputs.size(), SIZE_MAX);  // sample -> index into the fixes
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < run.fix_arrival_us.size(); ++i) {
-    while (k < run.sample_us.size() && run.sample_us[k] < run.fix_arrival_us[i]) ++k;
-    if (k < fresh_fix.size()) fresh_fix[k] = i;
-  }
-  typename E::State state;
-  typename E::Inputs in;
-  std::memset(&in, 0, sizeof in);
-  in.gps.age_samples = 0xFFFF;
-  const auto imu = [&](std::size_t s) {
-    for (int a = 0; a < 3; ++a) {
-      in.gyro[a] = log.inputs[s].gyro[a];
-      in.accel[a] = log.inputs[s].accel[a];
-      in.mag[a] = log.inputs[s].mag[a];
-    }
-    in.gyro_valid = in.accel_valid = in.mag_valid = true;
-  };
-  imu(0);
-  E::init(&state, &in);
-  std::vector<std::vector<int32_t>> out;
-  typename E::Outputs o;
-  for (std::size_t s = 0; s < log.inputs.size(); ++s) {
-    imu(s);
-    if (fresh_fix[s] != SIZE_MAX) {
-      const mpo::GpsFixCounts& f = log.inputs[run.fix_log_sample[fresh_fix[s]]].gps;
-      in.gps.valid = f.valid;
-      in.gps.is_new = true;
-      in.gps.speed_centiknots = f.speed_centiknots;
-      in.gps.course_centideg = f.course_centideg;
-      in.gps.age_samples = 0;
-    } else {
-      in.gps.is_new = false;
-      if (in.gps.age_samples != 0xFFFF && in.gps.age_samples < 0xFFFE) ++in.gps.age_samples;
-    }
-    E::step(&state, &in, &o);
-    out.emplace_back(o.attitude, o.attitude + E::attitude_words());
-  }
-  return out;
-}
-
 struct Entry {
   const char* name;
   FirmwareRun (*firmware)(const QuantizedLog&, const mpo::sim::FirmwareRunOptions&);
-  std::vector<std::vector<int32_t>> (*direct)(const QuantizedLog&, const FirmwareRun&);
+  std::vector<std::vector<int32_t>> (*direct)(const QuantizedLog&, const FirmwareRun&, const std::set<std::size_t>&);
   int (*attitude_q)(unsigned);
 };
 
 #define MPO_GENERATED_CONFIGURATION(name)                                                         \
-  {#name, &mpo::sim::run_firmware<name##_estimator>, &direct_attitudes<name##_estimator>, \
+  {#name, &mpo::sim::run_firmware<name##_estimator>, &mpo::sim::fil::direct_attitudes<name##_estimator>, \
    &name##_estimator::attitude_q},
 const Entry kEntries[] = {
 #include "generated_configurations.inc"
@@ -119,21 +71,10 @@ TEST_P(FirmwareInTheLoop, TelemetryAttitudeEqualsTheGeneratedStep) {
   ASSERT_EQ(run.frames.size(), log.inputs.size());
   EXPECT_EQ(run.nmea.fixes_rmc, run.fix_arrival_us.size());
   EXPECT_GT(run.fix_arrival_us.size(), 100u);
-  const std::vector<std::vector<int32_t>> direct = e->direct(log, run);
-  std::size_t mismatches = 0;
-  for (std::size_t k = 0; k < direct.size() && mismatches < 5; ++k) {
-    const mpo_fw::TelemetryFrame& f = run.frames[k];
-    ASSERT_EQ(f.sequence, static_cast<uint16_t>(k));
-    for (std::size_t j = 0; j < direct[k].size(); ++j) {
-      const int32_t word = f.attitude[j] >> (f.fraction_bits - e->attitude_q(static_cast<unsigned>(j)));
-      if (word != direct[k][j]) {
-        ++mismatches;
-        ADD_FAILURE() << name << " on " << scenario << ": sample " << k << " word " << j << ": telemetry " << word
-                      << ", direct step " << direct[k][j];
-      }
-    }
-  }
-  EXPECT_EQ(mismatches, 0u);
+  const std::vector<std::vector<int32_t>> direct = e->direct(log, run, {});
+  std::string first;
+  EXPECT_EQ(mpo::sim::fil::telemetry_mismatches(run, direct, e->attitude_q, &first), 0u)
+      << name << " on " << scenario << ": " << first;
 }
 
 std::vector<std::tuple<std::string, std::string>> fifty_hertz_runs() {

@@ -3,10 +3,9 @@
  * wrote from a vector file. Records go out on USART0 as "MPO <record>;": simavr's UART
  * model echoes each line to stderr (in colour escapes), and "cli; sleep" makes simavr quit
  * with status 0; avr_simavr.sh extracts the records (as codegen/tests/runtime_cross). */
-#include <avr/interrupt.h>
-#include <avr/io.h>
 #include <avr/pgmspace.h>
-#include <avr/sleep.h>
+
+#include "avr_uart.hpp"
 
 #include "driver_core.hpp"
 #include MPO_VECTOR_HEADER
@@ -30,35 +29,11 @@ class FlashSource {
   int k_;
 };
 
-void uart_put(char c) {
-  while ((UCSR0A & (1 << UDRE0)) == 0) {
-  }
-  UDR0 = static_cast<uint8_t>(c);
-}
-
-struct UartSink {
-  void begin() {
-    uart_put('M');
-    uart_put('P');
-    uart_put('O');
-    uart_put(' ');
-  }
-  void put(char c) { uart_put(c); }
-  void end() {
-    uart_put(';');
-    uart_put('\n');
-  }
-};
-
 }  // namespace
 
 int main() {
-  UCSR0B = static_cast<uint8_t>(1 << TXEN0);
   FlashSource source;
-  UartSink sink;
+  mpo_cross::UartSink sink;
   mpo_driver::run(source, sink);
-  cli();
-  sleep_cpu();
-  for (;;) {
-  }
+  mpo_cross::avr_halt();
 }

@@ -53,14 +53,7 @@ for config in "$@"; do
     unfit="$unfit $config"
     continue
   fi
-  status=0
-  timeout 600 simavr -m atmega2560 -f 16000000 "$base.elf" > "$base.simavr.stdout" 2> "$base.simavr.stderr" || status=$?
-  if [ "$status" -ne 0 ]; then
-    echo "FAIL: $config: simavr exited with status $status (124 = timed out)" >&2
-    tail -n 20 "$base.simavr.stderr" >&2
-    exit 1
-  fi
-  grep -ao 'MPO [^;]*;' "$base.simavr.stderr" | sed 's/^MPO //; s/;$//' > "$base.out" || true
+  run_simavr "$base.elf" "$base"
   verdict=$("$tool_dir/compare_vectors" "$vectors/$config.vec" "$base.out" "$samples")
   echo "$verdict under simavr [$sizes; $(($(now_ms) - start)) ms]"
 done

@@ -23,3 +23,17 @@ require_config() {
 
 # now_ms: wall clock in milliseconds, for the per-configuration timings printed.
 now_ms() { date +%s%3N; }
+
+# run_simavr ELF BASE: runs ELF on an ATmega2560 at 16 MHz under simavr (10 min at most)
+# and writes the "MPO <record>;" lines of its UART (driver/avr_uart.hpp) to BASE.out, one
+# record per line; a non-zero exit or a time-out fails with simavr's last output.
+run_simavr() {
+  local elf="$1" base="$2" status=0
+  timeout 600 simavr -m atmega2560 -f 16000000 "$elf" > "$base.simavr.stdout" 2> "$base.simavr.stderr" || status=$?
+  if [ "$status" -ne 0 ]; then
+    echo "FAIL: $(basename "$elf"): simavr exited with status $status (124 = timed out)" >&2
+    tail -n 20 "$base.simavr.stderr" >&2
+    exit 1
+  fi
+  grep -ao 'MPO [^;]*;' "$base.simavr.stderr" | sed 's/^MPO //; s/;$//' > "$base.out" || true
+}

@@ -24,14 +24,7 @@ g++ "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" "$CROSS_DIR/driver/firmware_host_driver
 } > "$work/capture.h"
 avr-g++ -mmcu=atmega2560 -Os "${CXX03_FLAGS[@]}" -I"$SOURCE_ROOT" "-DMPO_CAPTURE_HEADER=\"$work/capture.h\"" \
   "$CROSS_DIR/driver/firmware_avr_driver.cpp" "${sources[@]}" -o "$work/firmware.elf"
-status=0
-timeout 600 simavr -m atmega2560 -f 16000000 "$work/firmware.elf" > "$work/simavr.stdout" 2> "$work/simavr.stderr" || status=$?
-if [ "$status" -ne 0 ]; then
-  echo "FAIL: simavr exited with status $status (124 = timed out)" >&2
-  tail -n 20 "$work/simavr.stderr" >&2
-  exit 1
-fi
-grep -ao 'MPO [^;]*;' "$work/simavr.stderr" | sed 's/^MPO //; s/;$//' > "$work/avr.out" || true
+run_simavr "$work/firmware.elf" "$work/avr"
 avr-size "$work/firmware.elf" | tail -n 1
 if ! cmp -s "$work/host.out" "$work/avr.out"; then
   echo "FAIL: the ATmega2560 run differs from the host's:" >&2

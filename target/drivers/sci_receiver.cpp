@@ -7,16 +7,8 @@ namespace mpo_fw {
 
 namespace {
 
-const uint16_t kRingMask = 0x00FFu;
-
-void push(SciRing* ring, uint16_t entry) {
-  const uint16_t next = static_cast<uint16_t>((ring->head + 1u) & kRingMask);
-  if (next == ring->tail) {
-    if (ring->dropped != 0xFFFFFFFFUL) ++ring->dropped;
-    return;
-  }
-  ring->entries[ring->head] = entry;
-  ring->head = next;
+void push(OctetRing* ring, uint16_t entry) {
+  if (!octet_ring_push(ring, entry)) octet_ring_count_drop(ring);
 }
 
 uint16_t reg(uint32_t base, uint32_t offset) { return hal::read16(base + offset); }
@@ -28,19 +20,6 @@ uint16_t sci_baud_register(uint32_t lspclk_hz, uint32_t baud) {
   const uint32_t divisor = static_cast<uint32_t>(8u) * baud;
   const uint32_t brr = (lspclk_hz + divisor / 2u) / divisor - 1u;
   return brr > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu) : static_cast<uint16_t>(brr);
-}
-
-void sci_ring_clear(SciRing* ring) {
-  ring->head = 0;
-  ring->tail = 0;
-  ring->dropped = 0;
-}
-
-bool sci_ring_pop(SciRing* ring, uint16_t* entry) {
-  if (ring->tail == ring->head) return false;
-  *entry = ring->entries[ring->tail];
-  ring->tail = static_cast<uint16_t>((ring->tail + 1u) & kRingMask);
-  return true;
 }
 
 void sci_init(uint32_t base, uint32_t baud) {
@@ -56,7 +35,7 @@ void sci_init(uint32_t base, uint32_t baud) {
           static_cast<uint16_t>(sci::kScictl1RxEnable | sci::kScictl1TxEnable | sci::kScictl1SwReset));  // released
 }
 
-unsigned sci_receive(uint32_t base, SciRing* ring) {
+unsigned sci_receive(uint32_t base, OctetRing* ring) {
   const uint16_t fifo = reg(base, sci::kSciffRx);
   const unsigned waiting = static_cast<unsigned>((fifo & sci::kSciffRxStatusMask) >> sci::kSciffRxStatusShift);
   for (unsigned i = 0; i < waiting; ++i) {
@@ -80,10 +59,10 @@ unsigned sci_receive(uint32_t base, SciRing* ring) {
   return waiting;
 }
 
-bool sci_ring_to_parser(SciRing* ring, NmeaParser* parser) {
+bool sci_ring_to_parser(OctetRing* ring, NmeaParser* parser) {
   bool fix = false;
   uint16_t entry = 0;
-  while (sci_ring_pop(ring, &entry)) {
+  while (octet_ring_pop(ring, &entry)) {
     const NmeaEvent e = (entry & kRingLineError) != 0u
                             ? parser->line_error(static_cast<NmeaLineError>(entry & 0x0003u))
                             : parser->feed(entry);

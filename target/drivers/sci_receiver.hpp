@@ -9,6 +9,7 @@
 
 #include <stdint.h>
 
+#include "target/drivers/octet_ring.hpp"
 #include "target/gps/nmea_parser.hpp"
 #include "target/registers/f28335_system.hpp"  // kLspclkHz
 
@@ -19,20 +20,9 @@ namespace mpo_fw {
 uint16_t sci_baud_register(uint32_t lspclk_hz, uint32_t baud);
 
 // Ring entries: an octet in bits 7:0, or a receive error (kRingLineError | NmeaLineError).
+// A full ring drops the newest entry and counts it in `dropped`: a lost octet damages one
+// sentence, which the parser's checksum or framing then rejects.
 const uint16_t kRingLineError = 0x8000u;
-
-// A fixed ring of 256 entries, one producer (sci_receive) and one consumer (the loop).
-// A full ring drops the newest entry and counts it: a lost octet damages one sentence,
-// which the parser's checksum or framing then rejects.
-struct SciRing {
-  uint16_t entries[256];
-  uint16_t head;  // next write
-  uint16_t tail;  // next read
-  uint32_t dropped;
-};
-
-void sci_ring_clear(SciRing* ring);
-bool sci_ring_pop(SciRing* ring, uint16_t* entry);
 
 // 8N1 at `baud`, FIFO enabled, released from reset.
 void sci_init(uint32_t base, uint32_t baud);
@@ -41,11 +31,11 @@ void sci_init(uint32_t base, uint32_t baud);
 // flag (SCIFFFE / SCIFFPE) as a line-error entry in place of the octet; a FIFO overflow
 // (RXFFOVF) becomes an overrun entry and is cleared; a latched receive error (RXERROR, e.g.
 // a break) is cleared by a software reset of the SCI. Returns the characters moved.
-unsigned sci_receive(uint32_t base, SciRing* ring);
+unsigned sci_receive(uint32_t base, OctetRing* ring);
 
 // Feeds the ring to the parser; returns true when at least one fix was accepted (the newest
 // is parser->last_fix()).
-bool sci_ring_to_parser(SciRing* ring, NmeaParser* parser);
+bool sci_ring_to_parser(OctetRing* ring, NmeaParser* parser);
 
 }  // namespace mpo_fw
 

@@ -8,20 +8,15 @@
 
 #include <stdint.h>
 
+#include "target/drivers/octet_ring.hpp"
+
 namespace mpo_fw {
 
-struct SciTxRing {
-  uint16_t entries[256];
-  uint16_t head;
-  uint16_t tail;
-  uint32_t dropped_frames;
-};
-
-void sci_tx_clear(SciTxRing* ring);
-// Queues octets[0 .. count) (one octet per element) whole, or not at all.
-bool sci_tx_queue(SciTxRing* ring, const uint16_t* octets, unsigned count);
+// Queues octets[0 .. count) (one octet per element) whole, or not at all; a frame that
+// does not fit counts one in ring->dropped.
+bool sci_tx_queue(OctetRing* ring, const uint16_t* octets, unsigned count);
 // Fills the transmit FIFO from the ring; returns the octets moved.
-unsigned sci_transmit_pump(uint32_t base, SciTxRing* ring);
+unsigned sci_transmit_pump(uint32_t base, OctetRing* ring);
 
 }  // namespace mpo_fw
 

@@ -46,8 +46,7 @@ struct LoopConfig {
   uint32_t wait_poll_us;        // the polled wait's step (the FIFOs need one per 1.4 ms)
 };
 
-// Between the IMU's boot and its first burst: more than any stall time (hardware-facts 6).
-const uint32_t kBootToBurstUs = 1000u;
+const uint32_t kLoopRateHz = 50u;
 
 template <class Estimator>
 class FirmwareLoop {
@@ -56,7 +55,11 @@ class FirmwareLoop {
   typedef typename Estimator::Inputs Inputs;
   typedef typename Estimator::Outputs Outputs;
 
-  explicit FirmwareLoop(const LoopConfig& config) : config_(config), rejected_in_a_row_(0), sequence_(0), faults_(0) {}
+  // The timer's PRD is computed here, once: a 32-bit division is a library call on the C28x
+  // and has no place in the 50 Hz path.
+  explicit FirmwareLoop(const LoopConfig& config)
+      : config_(config), timer_period_register_(cpu_timer0_period_register(kSysclkHz, kLoopRateHz)),
+        rejected_in_a_row_(0), sequence_(0), faults_(0) {}
 
   // Drivers up, the estimator aligned on the first IMU sample, the timer started, the
   // watchdog enabled. Returns false when the IMU failed its boot checks (the loop still
@@ -66,15 +69,14 @@ class FirmwareLoop {
     spi_a_init(kSpiABrrAdis);
     sci_init(config_.gps_sci_base, config_.gps_baud);
     sci_init(config_.telemetry_sci_base, config_.telemetry_baud);
-    sci_ring_clear(&gps_ring_);
-    sci_tx_clear(&telemetry_ring_);
+    octet_ring_clear(&gps_ring_);
+    octet_ring_clear(&telemetry_ring_);
     const bool imu_ok = adis16407_boot(&imu_, config_.chip_select) == kAdisBootOk;
     if (!imu_ok) faults_ = static_cast<uint16_t>(faults_ | fault_imu_boot);
-    hal::delay_us(kBootToBurstUs);  // the stall time after the boot's last register access
     read_imu(&inputs_);
     fill_gps(false);
     Estimator::init(&state_, &inputs_);
-    cpu_timer0_start(kSysclkHz, 50u);
+    cpu_timer0_start(kSysclkHz, kLoopRateHz);
     watchdog_enable();
     return imu_ok;
   }
@@ -89,7 +91,7 @@ class FirmwareLoop {
     if (line_errors() != line_errors_before) faults_ = static_cast<uint16_t>(faults_ | fault_gps_line_errors);
     const uint32_t before = cpu_timer0_count();
     Estimator::step(&state_, &inputs_, &outputs_);
-    const uint32_t cycles = cpu_timer0_cycles_between(before, cpu_timer0_count(), cpu_timer0_period_register(kSysclkHz, 50u));
+    const uint32_t cycles = cpu_timer0_cycles_between(before, cpu_timer0_count(), timer_period_register_);
     watchdog_service();
     send_telemetry(cycles);
   }
@@ -105,7 +107,7 @@ class FirmwareLoop {
   const NmeaParser& parser() const { return parser_; }
   const Adis16407& imu() const { return imu_; }
   uint16_t faults() const { return faults_; }
-  uint32_t telemetry_dropped() const { return telemetry_ring_.dropped_frames; }
+  uint32_t telemetry_dropped() const { return telemetry_ring_.dropped; }
 
  private:
   void wait_for_period() {
@@ -170,9 +172,10 @@ class FirmwareLoop {
   }
 
   LoopConfig config_;
+  uint32_t timer_period_register_;
   Adis16407 imu_;
-  SciRing gps_ring_;
-  SciTxRing telemetry_ring_;
+  OctetRing gps_ring_;       // received entries (dropped: entries)
+  OctetRing telemetry_ring_;  // telemetry octets (dropped: whole frames)
   NmeaParser parser_;
   FixTracker tracker_;
   State state_;

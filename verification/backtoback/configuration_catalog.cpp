@@ -40,10 +40,6 @@ std::string generated_config_hash(const CatalogPaths& paths, const std::string& 
   throw std::runtime_error(header.string() + ": no 'configuration hash:' line (expected the header `mpo generate` writes)");
 }
 
-std::string config_path(const CatalogPaths& paths, const std::string& name) {
-  return (fs::path(paths.configs_dir) / (name + ".toml")).string();
-}
-
 // The configuration as loaded now, checked to be what generated/ was generated from.
 EstimatorConfig load_checked(const CatalogPaths& paths, const std::string& name, const std::string& path) {
   const EstimatorConfig config = codegen::load_generator_config(path);
@@ -93,6 +89,11 @@ ConfigurationInfo describe(const PreparedConfiguration& p, const CatalogPaths& p
 }
 
 }  // namespace
+
+std::string config_path(const CatalogPaths& paths, const std::string& name) {
+  return (fs::path(paths.configs_dir) / (name + ".toml")).string();
+}
+
 
 CatalogPaths catalog_paths(const std::string& source_dir) {
   const fs::path root(source_dir);

@@ -33,6 +33,9 @@ struct CatalogPaths {
 // The paths of a source tree.
 CatalogPaths catalog_paths(const std::string& source_dir);
 
+// codegen/configs/<name>.toml of that tree.
+std::string config_path(const CatalogPaths& paths, const std::string& name);
+
 // The names compiled into this build, in generated/ order.
 std::vector<std::string> compiled_configuration_names();
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "backtoback/configuration_catalog.hpp"
 #include "backtoback/log_catalog.hpp"
 #include "commands.hpp"
 #include "model/config/config.hpp"
@@ -27,10 +28,6 @@ struct FirmwareRunArgs {
   uint32_t gps_baud = 4800;
   uint32_t telemetry_baud = 115200;
 };
-
-std::string config_path(const std::string& name) {
-  return std::string(MPO_SOURCE_DIR) + "/codegen/configs/" + name + ".toml";
-}
 
 void write_telemetry_csv(const std::string& path, const std::string& config, const sim::FirmwareRun& run) {
   write_file_atomically(path, [&](std::ostream& out) {
@@ -53,7 +50,7 @@ void write_telemetry_csv(const std::string& path, const std::string& config, con
 }
 
 void run(const FirmwareRunArgs& a) {
-  const EstimatorConfig config = load_config(config_path(a.config));
+  const EstimatorConfig config = load_config(verify::config_path(verify::catalog_paths(MPO_SOURCE_DIR), a.config));
   const verify::LoadedLog loaded = verify::load_log(a.log, config.sample_rate_hz, 0.0);
   if (!verify::rate_matches(loaded.log, config.sample_rate_hz))
     throw std::runtime_error("firmware-run: the log " + a.log + " is not at the configuration's " +

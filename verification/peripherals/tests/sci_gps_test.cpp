@@ -23,12 +23,12 @@ struct Rig {
   mpo::sim::HostBus bus;
   mpo::sim::SciModel sci{"SCI-A"};
   mpo::sim::GpsLine gps;
-  mpo_fw::SciRing ring;
+  mpo_fw::OctetRing ring;
   mpo_fw::NmeaParser parser;
   explicit Rig(uint32_t line_baud = 4800, uint32_t sci_baud = 4800) : gps(line_baud) {
     bus.attach(mpo_fw::sci::kSciaBase, mpo_fw::sci::kWords, &sci);
     sci.connect(&gps);
-    mpo_fw::sci_ring_clear(&ring);
+    mpo_fw::octet_ring_clear(&ring);
     mpo_fw::sci_init(mpo_fw::sci::kSciaBase, sci_baud);
   }
   // One loop period: time passes, then the loop drains the SCI and the ring.

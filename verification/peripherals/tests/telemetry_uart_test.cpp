@@ -31,10 +31,10 @@ mpo_fw::TelemetryFrame frame(uint16_t sequence) {
 struct Uart {
   mpo::sim::HostBus bus;
   mpo::sim::SciModel sci{"SCI-B"};
-  mpo_fw::SciTxRing ring;
+  mpo_fw::OctetRing ring;
   explicit Uart(uint32_t baud) {
     bus.attach(mpo_fw::sci::kScibBase, mpo_fw::sci::kWords, &sci);
-    mpo_fw::sci_tx_clear(&ring);
+    mpo_fw::octet_ring_clear(&ring);
     mpo_fw::sci_init(mpo_fw::sci::kScibBase, baud);
   }
   // One 50 Hz period: queue the frame, then pump every 100 us while waiting.
@@ -65,7 +65,7 @@ TEST(TelemetryUart, EveryFrameArrivesWholeAt115200Baud) {
     EXPECT_EQ(got[k].step_cycles, frame(k).step_cycles);
   }
   EXPECT_EQ(decoder.rejections().rejected_frames(), 0u);
-  EXPECT_EQ(uart.ring.dropped_frames, 0u);
+  EXPECT_EQ(uart.ring.dropped, 0u);
   EXPECT_EQ(uart.sci.transmit_overflows(), 0u);
 }
 
@@ -76,7 +76,7 @@ TEST(TelemetryUart, ATooSlowLineDropsWholeFramesAndSaysSo) {
   for (uint16_t k = 0; k < 100; ++k) uart.period(frame(k));
   mpo::verify::TelemetryDecoder decoder;
   const std::vector<mpo_fw::TelemetryFrame> got = decoder.feed(uart.sci.transmitted());
-  EXPECT_GT(uart.ring.dropped_frames, 30u);
+  EXPECT_GT(uart.ring.dropped, 30u);
   EXPECT_GT(got.size(), 40u);
   EXPECT_EQ(decoder.rejections().bad_crc, 0u);
   for (size_t i = 1; i < got.size(); ++i) EXPECT_GT(got[i].sequence, got[i - 1].sequence);

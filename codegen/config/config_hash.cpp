@@ -109,6 +109,26 @@ void write_ekf(Canonical& out, const EkfParams& p) {
   out.numbers("ekf.euler.R", p.R_euler);
 }
 
+// Only a configuration of the vector model has these lines, so the hashes of the paper's
+// configurations are what they were before the model existed.
+void write_vector(Canonical& out, const EstimatorConfig& c) {
+  if (c.model != ObservationModel::vector) return;
+  const VectorParams& v = c.vector;
+  out.text("estimator.model", to_string(c.model));
+  out.integer("vector.Np", v.Np);
+  out.number("vector.Q_gyro", v.Q_gyro);
+  out.number("vector.Q_bias", v.Q_bias);
+  for (const auto& [name, ch] : {std::pair{"tilt", v.tilt}, std::pair{"heading", v.heading}}) {
+    out.number(("vector." + std::string(name) + ".a").c_str(), ch.a);
+    out.integer(("vector." + std::string(name) + ".N").c_str(), ch.N);
+    out.number(("vector." + std::string(name) + ".R").c_str(), ch.R);
+  }
+  out.flag("vector.bias", v.bias);
+  out.numbers("vector.limits", {v.bias_limit, v.accel_tau, v.accel_gate, v.heading_limit});
+  out.numbers("vector.mag", {v.mag_norm_gate, v.mag_dip_gate, v.mag_hold, v.mag_reference_tau});
+  out.numbers("vector.rest", {v.rest_gyro, v.rest_accel, v.rest_time, v.rest_filter_tau, v.rest_bias_tau});
+}
+
 void write_sensor(Canonical& out, const SensorSpec& s) {
   out.text("sensor.name", s.name);
   out.triad("sensor.gyro", s.gyro);
@@ -148,6 +168,7 @@ std::string canonical_config_text(const EstimatorConfig& config) {
   write_estimator(out, config);
   write_mpo(out, config.mpo);
   write_ekf(out, config.ekf);
+  write_vector(out, config);
   write_sensor(out, config.sensor);
   write_measurement(out, config.measurement, config.gps);
   out.mat3("mounting.C_s_b", config.mounting);

@@ -145,6 +145,13 @@ void euler_step(StepGraph& s, const EstimatorConfig& c) {
 }  // namespace
 
 StepGraph build_step_graph(const EstimatorConfig& config) {
+  // The vector observation model (issue 6) runs in the double reference and `mpo tune`;
+  // its step graph is not built yet, and generating the paper's step in its place would be
+  // silently wrong.
+  if (config.model == ObservationModel::vector)
+    throw std::invalid_argument("configuration '" + config.name +
+                                "': the generator does not build the vector observation model's step yet "
+                                "(model = \"vector\"); it runs in the double reference only");
   StepGraph s;
   if (config.form == Form::quat)
     quaternion_step(s, config);

@@ -44,6 +44,8 @@ ConfigError::ConfigError(std::string file, int line, std::string key, const std:
       line_(line),
       key_(std::move(key)) {}
 
+const char* to_string(ObservationModel model) { return model == ObservationModel::paper ? "paper" : "vector"; }
+
 const char* to_string(EstimatorKind kind) { return kind == EstimatorKind::mpo ? "mpo" : "ekf"; }
 const char* to_string(Form form) { return form == Form::quat ? "quat" : "euler"; }
 const char* to_string(FixedRounding rounding) {
@@ -346,10 +348,55 @@ bool flag(const Section& s, std::string_view key, bool fallback) {
 void read_estimator(const Section& root, EstimatorConfig& c) {
   const std::optional<Section> s = subsection(root, "estimator", false);
   if (!s) return;
-  check_known_keys(*s, {"kind", "form", "sample_rate_hz"}, {});
+  check_known_keys(*s, {"kind", "form", "model", "sample_rate_hz"}, {});
   c.kind = choice(*s, "kind", {"mpo", "ekf"}, 0) == 0 ? EstimatorKind::mpo : EstimatorKind::ekf;
   c.form = choice(*s, "form", {"quat", "euler"}, 0) == 0 ? Form::quat : Form::euler;
+  c.model = choice(*s, "model", {"paper", "vector"}, 0) == 0 ? ObservationModel::paper
+                                                             : ObservationModel::vector;
+  if (c.model == ObservationModel::vector && c.form != Form::quat)
+    fail_at(*s, *s->table->get("model"), "model",
+            "expected form = \"quat\" with model = \"vector\" (the vector model's state is a quaternion)");
   c.sample_rate_hz = number(*s, "sample_rate_hz", kPositive, 50.0);
+}
+
+void read_vector_channel(const Section& s, VectorChannel& ch) {
+  check_known_keys(s, {"a", "N", "R"}, {});
+  ch.a = number(s, "a", kPole, 0.5);
+  ch.N = integer(s, "N", kTermCount, 2);
+  ch.R = number(s, "R", kPositive, 1.0);
+}
+
+// [vector] (SCHEMA.md): optional; its defaults are a starting point, not a tuning.
+void read_vector(const Section& root, VectorParams& v) {
+  const std::optional<Section> s = subsection(root, "vector", false);
+  if (!s) return;
+  check_known_keys(*s,
+                   {"Np", "Q_gyro", "Q_bias", "bias", "bias_limit_dps", "accel_tau_s", "accel_gate",
+                    "heading_limit_deg", "mag_norm_gate", "mag_dip_gate", "mag_hold_s",
+                    "mag_reference_tau_s", "rest_gyro_dps", "rest_accel", "rest_time_s",
+                    "rest_filter_tau_s", "rest_bias_tau_s"},
+                   {"tilt", "heading"});
+  const Bound non_negative{0.0, kInf, true, false, ">= 0"};
+  const Bound fraction{0.0, 1.0, false, true, "in (0, 1]"};
+  v.Np = integer(*s, "Np", kHorizon, 4);
+  v.Q_gyro = number(*s, "Q_gyro", kPositive, 1e-4);
+  v.Q_bias = number(*s, "Q_bias", kPositive, 1e-9);
+  v.bias = flag(*s, "bias", true);
+  v.bias_limit = number(*s, "bias_limit_dps", kPositive, 5.0) * kDegToRad;
+  v.accel_tau = number(*s, "accel_tau_s", non_negative, 3.0);
+  v.accel_gate = number(*s, "accel_gate", kPositive, 0.5);
+  v.heading_limit = number(*s, "heading_limit_deg", {0.0, 180.0, false, true, "in (0, 180]"}, 30.0) * kDegToRad;
+  v.mag_norm_gate = number(*s, "mag_norm_gate", kPositive, 0.1);
+  v.mag_dip_gate = number(*s, "mag_dip_gate", fraction, 0.1);
+  v.mag_hold = number(*s, "mag_hold_s", non_negative, 20.0);
+  v.mag_reference_tau = number(*s, "mag_reference_tau_s", kPositive, 30.0);
+  v.rest_gyro = number(*s, "rest_gyro_dps", kPositive, 2.0) * kDegToRad;
+  v.rest_accel = number(*s, "rest_accel", kPositive, 0.5);
+  v.rest_time = number(*s, "rest_time_s", non_negative, 1.5);
+  v.rest_filter_tau = number(*s, "rest_filter_tau_s", kPositive, 0.5);
+  v.rest_bias_tau = number(*s, "rest_bias_tau_s", kPositive, 2.0);
+  if (const auto t = subsection(*s, "tilt", false)) read_vector_channel(*t, v.tilt);
+  if (const auto h = subsection(*s, "heading", false)) read_vector_channel(*h, v.heading);
 }
 
 // One form's dual inputs (Tables 2, 5): poles a, term counts N and weights R (eq. 83).
@@ -623,13 +670,14 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   const Section root{&path, &doc, ""};
   check_known_keys(
       root, {"name", "base"},
-      {"estimator", "mpo", "ekf", "sensor", "measurement", "gps", "mounting", "fixed_point"});
+      {"estimator", "mpo", "ekf", "vector", "sensor", "measurement", "gps", "mounting", "fixed_point"});
   EstimatorConfig c;
   c.name = text(root, "name", std::nullopt);
   c.source = path;
   read_estimator(root, c);
   read_mpo(root, c.mpo);
   read_ekf(root, c.ekf);
+  read_vector(root, c.vector);
   read_sensor(root, c.sensor);
   read_measurement(root, c.measurement);
   read_gps(root, c.gps);

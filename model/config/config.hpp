@@ -63,6 +63,41 @@ struct MeasurementParams {
   bool centripetal = false;                // eq. 18 compensation with GPS velocity
 };
 
+// The vector observation model (issue 6): an error-state quaternion observer with gyro-bias
+// states. Tilt is corrected from the accelerometer low-passed in the navigation frame (it
+// survives acceleration that averages out), heading only from the magnetometer's horizontal
+// component in the estimated frame (or GPS course), so neither leaks into the other. The
+// gain is the MPO's (or the EKF's steady state) for the per-axis model
+// [angle; bias](k+1) = [[1, -T], [0, 1]] [angle; bias](k) + noise, y = angle, computed once.
+struct VectorChannel {
+  double a = 0.5;   // Laguerre pole of the channel's dual input (MPO)
+  int N = 2;        // Laguerre terms
+  double R = 1.0;   // measurement weight (MPO) / noise variance (EKF), rad^2
+};
+
+struct VectorParams {
+  int Np = 4;                    // MPO horizon; the bias gain needs Np >= 2
+  double Q_gyro = 1e-4;          // gyro noise weight, (rad/s)^2
+  double Q_bias = 1e-9;          // bias random-walk weight, (rad/s)^2 per step
+  VectorChannel tilt, heading;   // the two nav-frame channel kinds (x, y share tilt)
+  bool bias = true;              // estimate the gyro bias (3 states)
+  double bias_limit = 5.0 * kDegToRad;     // rad/s, |b_i| clamp
+  double accel_tau = 3.0;        // s, low-pass of the accelerometer in the nav frame
+  double accel_gate = 0.5;       // samples with | |f|/g - 1 | above it skip the low-pass
+  double heading_limit = 30.0 * kDegToRad;  // rad, innovation cap (outliers)
+  double mag_norm_gate = 0.1;    // relative departure of |m| from the reference field
+  double mag_dip_gate = 0.1;     // departure of sin(dip) from the reference
+  double mag_hold = 20.0;        // s a disturbed field may suspend heading before it is taken as the new reference
+  double mag_reference_tau = 30.0;  // s, reference field follows an undisturbed field
+  double rest_gyro = 2.0 * kDegToRad;  // rad/s, |low-passed gyro| at rest
+  double rest_accel = 0.5;       // m/s^2, |f - low-passed f| at rest
+  double rest_time = 1.5;        // s of rest before the bias follows the gyro
+  double rest_filter_tau = 0.5;  // s, the rest detector's low-pass
+  double rest_bias_tau = 2.0;    // s, how fast the bias follows the gyro at rest
+};
+
+enum class ObservationModel { paper, vector };
+
 struct GpsSwitchParams {
   double speed_on_kmh = 3.0;    // GPS course used at or above this ground speed
   double hysteresis_kmh = 0.5;  // ... and kept until speed drops below on - hysteresis
@@ -100,6 +135,8 @@ struct EstimatorConfig {
   SensorSpec sensor;
   MeasurementParams measurement;
   GpsSwitchParams gps;
+  ObservationModel model = ObservationModel::paper;  // [estimator] model
+  VectorParams vector;                                 // [vector], used when model = vector
   Mat3 mounting = Mat3::Identity();  // C_s^b: sensor to body rotation
   FixedPointParams fixed_point;
   double sample_period() const { return 1.0 / sample_rate_hz; }
@@ -129,6 +166,7 @@ std::vector<std::string> preset_names();
 
 const char* to_string(EstimatorKind kind);
 const char* to_string(Form form);
+const char* to_string(ObservationModel model);
 const char* to_string(FixedRounding rounding);
 const char* to_string(OverflowPolicy overflow);
 

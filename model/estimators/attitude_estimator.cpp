@@ -17,14 +17,31 @@ int channel_count(Form form) { return form == Form::quat ? 4 : 3; }
 }  // namespace
 
 AttitudeEstimator::AttitudeEstimator(const EstimatorConfig& config) : config_(config), builder_(config) {
-  if (config_.kind == EstimatorKind::mpo) mpo_.emplace(make_mpo_gain(config_));
+  if (config_.model == ObservationModel::vector)
+    vector_.emplace(config_);
+  else if (config_.kind == EstimatorKind::mpo)
+    mpo_.emplace(make_mpo_gain(config_));
 }
 
 void AttitudeEstimator::init(const SensorCounts& first) {
-  init(align_at_rest(body_inputs(first, config_), config_.measurement).quat);
+  const BodyInputs in = body_inputs(first, config_);
+  const Quat aligned = align_at_rest(in, config_.measurement).quat;
+  if (vector_) {
+    q_ = aligned;
+    vector_->init(in, aligned);
+    return;
+  }
+  init(aligned);
 }
 
 void AttitudeEstimator::init(const Quat& attitude) {
+  if (vector_) {
+    q_ = attitude.normalized();
+    BodyInputs none;  // no sample: the low-pass starts at 1 g down, the field reference unset
+    none.accel_valid = none.mag_valid = none.gyro_valid = false;
+    vector_->init(none, q_);
+    return;
+  }
   q_ = attitude.normalized();
   x_ = euler_from_quat(q_);
   builder_.reset();
@@ -48,9 +65,12 @@ void AttitudeEstimator::make_ekf() {
   ekf_.emplace(P0, quat ? config_.ekf.R_quat : config_.ekf.R_euler, bounds.p_min, bounds.p_max);
 }
 
-Quat AttitudeEstimator::attitude() const { return config_.form == Form::quat ? q_ : quat_from_euler(x_); }
+Quat AttitudeEstimator::attitude() const {
+  if (vector_) return vector_->attitude();
+  return config_.form == Form::quat ? q_ : quat_from_euler(x_);
+}
 
-Euler AttitudeEstimator::euler() const { return config_.form == Form::quat ? euler_from_quat(q_) : x_; }
+Euler AttitudeEstimator::euler() const { return config_.form == Form::quat ? euler_from_quat(attitude()) : x_; }
 
 GainProblem AttitudeEstimator::gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const {
   const int p = channel_count(config_.form);
@@ -67,6 +87,13 @@ MatX AttitudeEstimator::gain(const GainProblem& problem) {
 }
 
 void AttitudeEstimator::step(const SensorCounts& counts) {
+  if (vector_) {
+    vector_->step(counts);
+    const VectorDiagnostics& v = vector_->diagnostics();
+    diagnostics_.measurement.heading_source = v.heading_source;
+    diagnostics_.measurement.accel_used = v.accel_used;
+    return;
+  }
   const BodyInputs in = body_inputs(counts, config_);
   diagnostics_.gyro_held = !in.gyro_valid;
   if (in.gyro_valid) last_good_gyro_ = in.gyro;

@@ -11,6 +11,7 @@
 #include "model/config/config.hpp"
 #include "model/estimators/ekf_gain.hpp"
 #include "model/estimators/mpo_gain.hpp"
+#include "model/estimators/vector_observer.hpp"
 #include "model/log/sensor_counts.hpp"
 #include "model/measurements/measurement.hpp"
 
@@ -42,6 +43,8 @@ class AttitudeEstimator {
   // The projected closed-loop spectral radius costs an eigen-decomposition per step.
   void enable_spectral_radius(bool on) { spectral_radius_enabled_ = on; }
   const EstimatorConfig& config() const { return config_; }
+  // The vector observation model's estimator (config.model == vector), else null.
+  const VectorObserver* vector_observer() const { return vector_ ? &*vector_ : nullptr; }
 
  private:
   GainProblem gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const;
@@ -55,6 +58,7 @@ class AttitudeEstimator {
   MeasurementBuilder builder_;
   std::optional<MpoGain> mpo_;
   std::optional<EkfGain> ekf_;
+  std::optional<VectorObserver> vector_;  // issue 6: replaces the paper's y, gain and update
   Quat q_ = Quat(1, 0, 0, 0);  // quaternion form state
   Euler x_;                    // Euler form state
   Vec3 last_good_gyro_ = Vec3::Zero();

@@ -19,6 +19,16 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 bool is_broad_path(const std::string& path) { return ends_with(path, ".hdf5") || ends_with(path, ".h5"); }
 
+std::vector<std::string> broad_trial_paths(const std::string& dir) {
+  if (!std::filesystem::is_directory(dir)) throw std::runtime_error(dir + ": not a folder of BROAD .hdf5 trials");
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".hdf5") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  if (paths.empty()) throw std::runtime_error(dir + ": no .hdf5 files");
+  return paths;
+}
+
 Log load_log(const LogRequest& request) {
   const std::vector<std::string> scenarios = scenario_names();
   const bool is_scenario = std::find(scenarios.begin(), scenarios.end(), request.spec) != scenarios.end();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model/log/csv_log.hpp"
 #include "model/log/log.hpp"
@@ -18,5 +19,8 @@ struct LogRequest {
 // Throws std::runtime_error (or LogError) with a message naming the file.
 Log load_log(const LogRequest& request);
 bool is_broad_path(const std::string& path);
+// The .hdf5 trials of a folder, sorted by name; std::runtime_error naming the folder when
+// it is not one or holds none.
+std::vector<std::string> broad_trial_paths(const std::string& dir);
 
 }  // namespace mpo::cli

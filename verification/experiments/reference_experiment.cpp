@@ -20,7 +20,8 @@ std::string format_hz(double hz) {
 }  // namespace
 
 std::string estimator_label(const EstimatorConfig& config) {
-  return std::string(to_string(config.kind)) + "_" + to_string(config.form);
+  const std::string label = std::string(to_string(config.kind)) + "_" + to_string(config.form);
+  return config.model == ObservationModel::vector ? label + "_vector" : label;
 }
 
 ReferenceResult run_reference(const EstimatorConfig& config, const Log& log, const RunOptions& options) {

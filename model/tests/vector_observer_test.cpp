@@ -1,0 +1,236 @@
+// The vector observation model (issue 6): its constant gain against closed forms, the
+// bias it estimates against a known injected bias, the separation of tilt and heading,
+// the rest detector and the magnetic disturbance hold, all on inputs built independently
+// from known attitudes and fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "model/config/config.hpp"
+#include "model/estimators/attitude_estimator.hpp"
+#include "model/estimators/vector_gain.hpp"
+#include "model/estimators/vector_observer.hpp"
+#include "model/measurements/field_reference.hpp"
+#include "model/measurements/rest_detector.hpp"
+#include "model/rotations/rotations.hpp"
+
+using namespace mpo;
+
+namespace {
+
+constexpr double kG = 9.80665;
+
+EstimatorConfig vector_config() {
+  EstimatorConfig c = load_preset("broad_tuned");
+  c.model = ObservationModel::vector;
+  c.form = Form::quat;
+  c.kind = EstimatorKind::mpo;
+  c.vector.tilt.R = 1e-6;    // correction time constants about 0.7 s (T / L_angle)
+  c.vector.heading.R = 1e-6;
+  c.vector.Q_bias = 1e-2;    // a bias loop of about 10 s (1e-1 is unstable: the accelerometer
+                             // low-pass is outside the gain's model)
+  return c;
+}
+
+// An Earth field of 50 uT with a 60 deg dip, magnetic north along true north (NED).
+Vec3 field_ned() { return 50.0 * Vec3(std::cos(60.0 * kDegToRad), 0.0, std::sin(60.0 * kDegToRad)); }
+
+int16_t count_of(double value, const TriadSpec& t) { return static_cast<int16_t>(std::lround(value / t.lsb)); }
+
+// The counts a perfect sensor reads at attitude q (body to NED), at rest, turning at w.
+SensorCounts still_counts(const EstimatorConfig& c, const Quat& q, const Vec3& gyro, const Vec3& field = field_ned()) {
+  const Mat3 C_nb = dcm_from_quat(q).transpose();
+  const Vec3 f = C_nb * Vec3(0.0, 0.0, -kG);
+  const Vec3 m = C_nb * field;
+  SensorCounts s;
+  for (int i = 0; i < 3; ++i) {
+    s.gyro[i] = count_of(gyro(i), c.sensor.gyro);
+    s.accel[i] = count_of(f(i), c.sensor.accel);
+    s.mag[i] = count_of(m(i), c.sensor.mag);
+  }
+  s.gyro_valid = s.accel_valid = s.mag_valid = true;
+  return s;
+}
+
+Vec3 quantized_gyro(const EstimatorConfig& c, const Vec3& w) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) out(i) = count_of(w(i), c.sensor.gyro) * c.sensor.gyro.lsb;
+  return out;
+}
+
+}  // namespace
+
+// Without bias states and with Np = 1 the MPO gain has the closed form of DESIGN.md 5.3:
+// L = W^2 D / (1 + W^2 D), W = T sqrt(Q), D = (1 - a^(2N)) / r.
+TEST(VectorGain, MpoScalarMatchesClosedForm) {
+  VectorParams p;
+  p.bias = false;
+  const double T = 0.01;
+  const VectorChannel ch{0.6, 3, 2e-5};
+  const ChannelGain g = mpo_channel_gain(channel_model(p, T), ch, 1);
+  const double W2 = T * T * p.Q_gyro;
+  const double D = (1.0 - std::pow(0.6, 6)) / 2e-5;
+  EXPECT_NEAR(g.angle, W2 * D / (1.0 + W2 * D), 1e-15);
+  EXPECT_EQ(g.bias, 0.0);
+}
+
+// With bias states: Np = 1 gives an exactly zero bias gain (the bias reaches the angle
+// only one step later); Np = 2 gives a negative one (the bias is subtracted from the gyro).
+TEST(VectorGain, BiasGainNeedsAHorizonOfTwo) {
+  VectorParams p;
+  const ChannelModel m = channel_model(p, 0.01);
+  EXPECT_EQ(mpo_channel_gain(m, VectorChannel{0.5, 2, 1e-6}, 1).bias, 0.0);
+  EXPECT_LT(mpo_channel_gain(m, VectorChannel{0.5, 2, 1e-6}, 2).bias, 0.0);
+}
+
+// The scalar Riccati equation p = p - p^2 / (p + R) + q has p = (q + sqrt(q^2 + 4 q R)) / 2
+// and the predictor gain p / (p + R).
+TEST(VectorGain, EkfScalarMatchesRiccatiClosedForm) {
+  VectorParams p;
+  p.bias = false;
+  const double T = 0.01, R = 3e-6;
+  const double q = T * T * p.Q_gyro;
+  const double P = 0.5 * (q + std::sqrt(q * q + 4.0 * q * R));
+  EXPECT_NEAR(ekf_channel_gain(channel_model(p, T), R).angle, P / (P + R), 1e-9);
+}
+
+// DESIGN.md 5.3: with a long horizon the MPO's gain approaches the steady-state Kalman
+// predictor gain of the same model (both solve the same dual LQ problem).
+TEST(VectorGain, LongHorizonMpoApproachesSteadyStateKalman) {
+  VectorParams p;
+  p.Q_gyro = 1.0;
+  p.Q_bias = 0.5;
+  const ChannelModel m = channel_model(p, 0.05);
+  const ChannelGain kalman = ekf_channel_gain(m, 1e-3);
+  const ChannelGain mpo = mpo_channel_gain(m, VectorChannel{0.5, 20, 1e-3}, 100);
+  EXPECT_NEAR(mpo.angle, kalman.angle, 1e-3 * std::abs(kalman.angle));
+  EXPECT_NEAR(mpo.bias, kalman.bias, 1e-3 * std::abs(kalman.bias));
+  // A horizon of 60 with 10 terms is measurably short of it (2 % on the bias gain).
+  const ChannelGain short_horizon = mpo_channel_gain(m, VectorChannel{0.5, 10, 1e-3}, 60);
+  EXPECT_GT(std::abs(short_horizon.bias - kalman.bias), 1e-2 * std::abs(kalman.bias));
+}
+
+namespace {
+
+// Runs the observer still at attitude q with a constant gyro bias; returns the largest
+// bias error per axis, deg/s, at `seconds`.
+struct BiasRun {
+  double error_dps = 0.0;  // max over axes of |b_est - b_true|
+  double attitude_error_deg = 0.0;
+};
+
+BiasRun run_still(const EstimatorConfig& c, const Quat& q, const Vec3& bias, double seconds) {
+  VectorObserver observer(c);
+  const SensorCounts counts = still_counts(c, q, bias);
+  observer.init(body_inputs(counts, c), q);
+  const long steps = std::lround(seconds * c.sample_rate_hz);
+  for (long k = 0; k < steps; ++k) observer.step(counts);
+  BiasRun r;
+  r.error_dps = (observer.bias() - quantized_gyro(c, bias)).cwiseAbs().maxCoeff() * kRadToDeg;
+  r.attitude_error_deg = rotation_angle_between(observer.attitude(), q) * kRadToDeg;
+  return r;
+}
+
+const Quat kTilted = quat_from_euler(Euler{20.0 * kDegToRad, -10.0 * kDegToRad, 30.0 * kDegToRad});
+const Vec3 kBias = Vec3::Constant(1.0 * kDegToRad);  // 1 deg/s on every axis
+
+}  // namespace
+
+// Issue 6: a 1 deg/s bias on every axis converges by the MPO's bias gain alone (rest
+// detection off) to within 0.05 deg/s in 60 s (Np = 4, Q_bias = 1e-2, R = 1e-6); the
+// attitude then stays within 0.5 deg.
+TEST(VectorObserver, BiasConvergesByTheGainAlone) {
+  EstimatorConfig c = vector_config();
+  c.vector.rest_time = 1e6;  // never at rest
+  const BiasRun early = run_still(c, kTilted, kBias, 1.0);
+  EXPECT_GT(early.error_dps, 0.5);  // not converged at once: the test can tell
+  const BiasRun r = run_still(c, kTilted, kBias, 60.0);
+  EXPECT_LT(r.error_dps, 0.05);
+  EXPECT_LT(r.attitude_error_deg, 0.5);
+}
+
+// With Np = 1 the bias gain is zero, so without rest detection the bias never moves.
+TEST(VectorObserver, HorizonOfOneNeverEstimatesBias) {
+  EstimatorConfig c = vector_config();
+  c.vector.rest_time = 1e6;
+  c.vector.Np = 1;
+  EXPECT_NEAR(run_still(c, kTilted, kBias, 60.0).error_dps, 1.0, 0.03);
+}
+
+// At rest the bias follows the low-passed gyro: within 0.01 deg/s after rest_time plus
+// ten rest_bias_tau (1.5 + 10 x 2 s).
+TEST(VectorObserver, RestDetectionConvergesFaster) {
+  EstimatorConfig c = vector_config();
+  c.vector.Q_bias = 1e-9;  // a bias gain too small to matter in 20 s: what converges is the rest path
+  c.vector.rest_gyro = 2.0 * kDegToRad;  // the 1.7 deg/s norm of the bias is "slow"
+  EXPECT_LT(run_still(c, kTilted, kBias, 21.5).error_dps, 0.01);
+  c.vector.rest_gyro = 1.0 * kDegToRad;  // now the bias itself looks like motion
+  c.vector.rest_time = 1.5;
+  const BiasRun moving = run_still(c, kTilted, kBias, 21.5);
+  EXPECT_GT(moving.error_dps, 0.05);
+}
+
+// The magnetometer never corrects inclination: a field turned 20 deg about the vertical
+// moves the heading and leaves roll and pitch where the accelerometer holds them.
+TEST(VectorObserver, MagnetometerCorrectsHeadingOnly) {
+  EstimatorConfig c = vector_config();
+  c.vector.bias = false;
+  c.vector.heading_limit = kPi;
+  const Mat3 turn = dcm_from_euler(Euler{0.0, 0.0, 20.0 * kDegToRad});
+  VectorObserver observer(c);
+  const SensorCounts counts = still_counts(c, kTilted, Vec3::Zero(), turn * field_ned());
+  observer.init(body_inputs(counts, c), kTilted);
+  for (int k = 0; k < 60 * 286; ++k) observer.step(counts);
+  const Euler truth = euler_from_quat(kTilted), e = euler_from_quat(observer.attitude());
+  EXPECT_NEAR(e.roll, truth.roll, 0.02 * kDegToRad);
+  EXPECT_NEAR(e.pitch, truth.pitch, 0.02 * kDegToRad);
+  // The field's north is 20 deg east: the estimate's heading turns 20 deg back to it.
+  // The 0.1 uT counts of a 25 uT horizontal field resolve about 0.2 deg.
+  EXPECT_NEAR(e.yaw - truth.yaw, -20.0 * kDegToRad, 0.15 * kDegToRad);
+}
+
+TEST(RestDetector, NeedsRestTimeOfStillSamples) {
+  VectorParams p;
+  p.rest_time = 1.0;
+  const double T = 0.01;
+  RestDetector rest(p, T);
+  rest.reset(Vec3::Zero(), Vec3(0, 0, -kG));
+  for (int k = 0; k < 99; ++k) EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true)) << k;
+  EXPECT_TRUE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true));
+  // A 2 m/s^2 jolt is motion, and the count starts again.
+  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(2.0, 0, -kG), true));
+  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true));
+  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), false));  // an invalid sample is no rest
+}
+
+TEST(FieldReference, DisturbedFieldIsHeldThenTakenAsTheNewReference) {
+  VectorParams p;
+  p.mag_norm_gate = 0.1;
+  p.mag_dip_gate = 0.1;
+  p.mag_hold = 1.0;
+  FieldReference field(p, 0.1);
+  field.reset(50.0, 0.8);
+  EXPECT_TRUE(field.accept(52.0, 0.82));  // within both gates
+  EXPECT_FALSE(field.accept(60.0, 0.8));  // norm 20 % off
+  EXPECT_TRUE(field.accept(50.0, 0.8));   // back: accepted, the hold ends
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(field.accept(50.0, 0.5)) << k;  // dip off, held for 1 s
+  EXPECT_TRUE(field.accept(50.0, 0.5));  // held long enough: the new field is the reference
+  EXPECT_NEAR(field.sin_dip(), 0.5, 1e-12);
+  EXPECT_TRUE(field.accept(50.0, 0.52));
+}
+
+// The paper's estimators are untouched by the new model: a vector configuration is
+// refused in the Euler form, named by its key.
+TEST(VectorConfig, NeedsTheQuaternionForm) {
+  const std::string path = ::testing::TempDir() + "/vector_euler.toml";
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs("base = \"broad_tuned\"\nname = \"x\"\n[estimator]\nform = \"euler\"\nmodel = \"vector\"\n", f);
+  std::fclose(f);
+  try {
+    load_config(path);
+    FAIL() << "accepted model = vector with form = euler";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "estimator.model");
+  }
+}

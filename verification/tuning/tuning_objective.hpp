@@ -1,0 +1,47 @@
+// What `mpo tune` minimizes (issue 6): a metric of the double reference on logs with
+// truth, averaged over the logs with equal weight (one tuning for all trials). Only the
+// metric reads the truth (opt_quat, movement); the estimator sees the sensor counts alone.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/config/config.hpp"
+#include "model/log/log.hpp"
+#include "model/log/quantize.hpp"
+
+namespace mpo::tuning {
+
+// total: BROAD total RMSE (default); heading, inclination: its parts; sd: the paper's mean
+// of the roll, pitch and heading SD; mean: the mean of their absolute mean errors.
+enum class Metric { total, heading, inclination, sd, mean };
+Metric parse_metric(const std::string& name);  // std::invalid_argument listing the names
+const char* to_string(Metric metric);
+
+struct LogScore {
+  std::string log;
+  double total = 0, heading = 0, inclination = 0;  // BROAD RMSE, deg (NaN without movement flags)
+  double metric = 0;                               // the chosen metric, deg
+};
+
+class TuningObjective {
+ public:
+  // The logs are quantized once with the configuration's sensor; all must carry truth
+  // (and movement flags for the BROAD metrics): std::invalid_argument naming the log otherwise.
+  TuningObjective(const std::vector<Log>& logs, const EstimatorConfig& config, Metric metric, int threads);
+
+  std::vector<LogScore> scores(const EstimatorConfig& config) const;
+  // Mean metric over the logs; a diverged run (NaN) counts as 180 deg so the search moves away.
+  double value(const EstimatorConfig& config) const;
+  Metric metric() const { return metric_; }
+  size_t log_count() const { return logs_.size(); }
+
+ private:
+  LogScore score(const EstimatorConfig& config, const QuantizedLog& log) const;
+
+  std::vector<QuantizedLog> logs_;
+  Metric metric_;
+  int threads_;
+};
+
+}  // namespace mpo::tuning

@@ -148,6 +148,11 @@ NodeMatrix triad_quaternion(Graph& g, const EstimatorConfig& config, const NodeM
 
 }  // namespace
 
+int dot3_node(Graph& g, const NodeMatrix& a, const NodeMatrix& b) { return dot3(g, a, b); }
+NodeMatrix cross_nodes(Graph& g, const NodeMatrix& a, const NodeMatrix& b) { return cross(g, a, b); }
+NodeMatrix dcm_nodes(Graph& g, const NodeMatrix& q) { return dcm_of_quaternion(g, q); }
+int gps_switch_node(Graph& g, const EstimatorConfig& config, const StepInputs& in) { return gps_switch(g, config, in); }
+
 std::array<int, 3> euler_of_quaternion(Graph& g, const NodeMatrix& q) {
   const NodeMatrix c = dcm_of_quaternion(g, q);
   const int pitch = g.asin(g.clamp(g.neg(c(2, 0)), Interval{-1.0, 1.0}));

@@ -38,6 +38,14 @@ MeasurementNodes build_measurement(Graph& g, const EstimatorConfig& config, cons
 
 // Euler angles of a unit quaternion by eq. 13 (the reference's eq. 14 band is 1e-6 rad).
 std::array<int, 3> euler_of_quaternion(Graph& g, const NodeMatrix& q);
+// Building blocks the vector observation model's step shares (vector_step_graph.cpp):
+// a . b as one exact dot, a x b, C_b^n of a unit quaternion (eq. 10, entries clamped to
+// [-1, 1]), and the GPS-course switch with its hysteresis state "gps_engaged".
+int dot3_node(Graph& g, const NodeMatrix& a, const NodeMatrix& b);
+NodeMatrix cross_nodes(Graph& g, const NodeMatrix& a, const NodeMatrix& b);
+NodeMatrix dcm_nodes(Graph& g, const NodeMatrix& q);
+int gps_switch_node(Graph& g, const EstimatorConfig& config, const StepInputs& in);
+
 // Eq. 12 corrected (DESIGN.md 5.1).
 NodeMatrix quaternion_of_euler(Graph& g, int roll, int pitch, int yaw);
 

@@ -8,6 +8,8 @@
 #include "codegen/step/ekf_gain_graph.hpp"
 #include "codegen/step/measurement_graph.hpp"
 #include "codegen/step/mpo_gain_graph.hpp"
+#include "codegen/step/step_parts.hpp"
+#include "codegen/step/vector_step_graph.hpp"
 #include "codegen/symbolic/kinematics_model.hpp"
 #include "codegen/symbolic/to_graph.hpp"
 
@@ -16,6 +18,8 @@ namespace mpo::ir {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
 
 // The gyro rate used by the prediction: the sample when valid, else the last good one
 // (held in the state "gyro_held_*"), DESIGN.md 5.2 and issue 5's fault handling.
@@ -31,10 +35,6 @@ NodeMatrix held_gyro(Graph& g, const EstimatorConfig& c, const StepInputs& in) {
   return w;
 }
 
-struct Kinematics {
-  NodeMatrix f, F_d, G_d;
-};
-
 Kinematics kinematics(Graph& g, const symbolic::SymbolicModel& model, const NodeMatrix& x, const NodeMatrix& w) {
   symbolic::SymbolNodes symbols;
   for (size_t i = 0; i < model.x.size(); ++i) symbols[model.x[i]] = x(static_cast<int>(i), 0);
@@ -44,6 +44,8 @@ Kinematics kinematics(Graph& g, const symbolic::SymbolicModel& model, const Node
   return Kinematics{NodeMatrix{n, 1, converter.convert(model.f)}, NodeMatrix{n, n, converter.convert(model.F_d)},
                     NodeMatrix{n, 3, converter.convert(model.G_d)}};
 }
+
+namespace {
 
 // The step's status flags (Outputs::status, one bit each in this order).
 void status_outputs(Graph& g, const StepInputs& in, const MeasurementNodes& y) {
@@ -145,19 +147,15 @@ void euler_step(StepGraph& s, const EstimatorConfig& c) {
 }  // namespace
 
 StepGraph build_step_graph(const EstimatorConfig& config) {
-  // The vector observation model (issue 6) runs in the double reference and `mpo tune`;
-  // its step graph is not built yet, and generating the paper's step in its place would be
-  // silently wrong.
-  if (config.model == ObservationModel::vector)
-    throw std::invalid_argument("configuration '" + config.name +
-                                "': the generator does not build the vector observation model's step yet "
-                                "(model = \"vector\"); it runs in the double reference only");
   StepGraph s;
-  if (config.form == Form::quat)
+  if (config.model == ObservationModel::vector)
+    vector_step(s, config);
+  else if (config.form == Form::quat)
     quaternion_step(s, config);
   else
     euler_step(s, config);
   build_alignment_graph(s.init, config, s.attitude_states);
+  if (config.model == ObservationModel::vector) build_vector_alignment(s.init, config);
   for (const Node& n : s.graph.nodes())
     if (n.op == Op::state) s.state_names.push_back(n.name);
   for (const std::string& name : s.state_names) {

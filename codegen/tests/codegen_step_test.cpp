@@ -451,3 +451,42 @@ TEST(StepGraphDiagnostic, PrecisionReport) {
   if (std::getenv("MPO_DEBUG_ATTRIBUTION")) attribution_report(c, q);
   else precision_report(c, q);
 }
+
+// Issue 6: the vector observation model's step (MPO and EKF gains, bias states, rest
+// detection, disturbance hold) in double equals the reference, and its bit-true fixed
+// point tracks the double graph within the issue's bounds, on a simulated log and on a
+// 60 s slice of every BROAD trial.
+TEST(StepGraph, VectorStepsTrackTheReference) {
+  std::vector<EstimatorConfig> configs;
+  for (EstimatorKind kind : {EstimatorKind::mpo, EstimatorKind::ekf}) {
+    EstimatorConfig c = estimator_config("broad_tuned", kind, Form::quat);
+    c.model = ObservationModel::vector;
+    c.name += "_vector";
+    configs.push_back(c);
+  }
+  ScenarioOptions o;
+  o.name = "uav";
+  o.duration_s = 60.0;
+  o.sample_rate_hz = configs.front().sample_rate_hz;
+  const Log simulated = simulate(o);
+  for (const EstimatorConfig& c : configs) expect_fixed_point_tracks(c, quantize(simulated, c.sensor), Assert::issue_bounds);
+  const char* env_dir = std::getenv("MPO_BROAD_DIR");
+  const std::string dir = (env_dir && *env_dir) ? env_dir : MPO_BROAD_DIR;
+  if (!std::filesystem::is_directory(dir)) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL() << "CI=true but the BROAD trials are missing from " << dir;
+    GTEST_SKIP() << "no BROAD trials in " << dir;
+  }
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".hdf5") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  for (const std::string& path : paths) {
+    const Log trial = read_broad_trial(path);
+    for (const EstimatorConfig& c : configs) {
+      QuantizedLog log = quantize(trial, c.sensor);
+      log.inputs.resize(std::min(log.inputs.size(), static_cast<size_t>(std::lround(60.0 / log.sample_period))));
+      expect_fixed_point_tracks(c, log, Assert::issue_bounds);
+    }
+  }
+}

@@ -92,6 +92,7 @@ void AttitudeEstimator::step(const SensorCounts& counts) {
     const VectorDiagnostics& v = vector_->diagnostics();
     diagnostics_.measurement.heading_source = v.heading_source;
     diagnostics_.measurement.accel_used = v.accel_used;
+    if (spectral_radius_enabled_) diagnostics_.spectral_radius = vector_spectral_radius(config_, vector_->gain());
     return;
   }
   const BodyInputs in = body_inputs(counts, config_);

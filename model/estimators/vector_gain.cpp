@@ -1,7 +1,10 @@
 #include "model/estimators/vector_gain.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Eigenvalues>
 
 #include "model/estimators/mpo_gain.hpp"
 
@@ -72,6 +75,22 @@ VectorGain vector_gain(const EstimatorConfig& config) {
   if (config.kind == EstimatorKind::ekf)
     return VectorGain{ekf_channel_gain(model, p.tilt.R), ekf_channel_gain(model, p.heading.R)};
   return VectorGain{mpo_channel_gain(model, p.tilt, p.Np), mpo_channel_gain(model, p.heading, p.Np)};
+}
+
+}  // namespace mpo
+
+namespace mpo {
+
+double vector_spectral_radius(const EstimatorConfig& config, const VectorGain& gain) {
+  const ChannelModel model = channel_model(config.vector, config.sample_period());
+  double radius = 0.0;
+  for (const ChannelGain& g : {gain.tilt, gain.heading}) {
+    MatX closed = model.F;
+    closed(0, 0) -= g.angle;
+    if (closed.rows() > 1) closed(1, 0) -= g.bias;
+    radius = std::max(radius, Eigen::EigenSolver<MatX>(closed, false).eigenvalues().cwiseAbs().maxCoeff());
+  }
+  return radius;
 }
 
 }  // namespace mpo

@@ -38,4 +38,8 @@ ChannelGain ekf_channel_gain(const ChannelModel& model, double R);
 
 VectorGain vector_gain(const EstimatorConfig& config);
 
+// DESIGN.md 5.6 for the vector model: the spectral radius of each channel's closed loop
+// F - L H, constant because the gain is; the larger of tilt and heading (below 1: stable).
+double vector_spectral_radius(const EstimatorConfig& config, const VectorGain& gain);
+
 }  // namespace mpo

@@ -103,7 +103,10 @@ void VectorObserver::step(const SensorCounts& counts) {
   const Vec3 delta(gain_.tilt.angle * e(0), gain_.tilt.angle * e(1), gain_.heading.angle * e(2));
   const Quat prediction = quat_multiply(q_, quat_from_rotation_vector((last_good_gyro_ - b_) * config_.sample_period()));
   update_bias(e, C, heading_used, diagnostics_.at_rest);
-  q_ = quat_normalized(quat_multiply(quat_from_rotation_vector(delta), prediction));
+  // The correction as [1, delta/2] then eq. 7's normalization: a turn by 2 atan(|delta|/2),
+  // |delta| - |delta|^3/12, with no sine or cosine in the generated step (|delta| < 0.01).
+  const Quat turn(1.0, 0.5 * delta(0), 0.5 * delta(1), 0.5 * delta(2));
+  q_ = quat_normalized(quat_multiply(turn, prediction));
   accel_lowpass_ += delta.cross(accel_lowpass_);  // the low-pass turns with the correction
 }
 

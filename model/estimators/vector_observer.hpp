@@ -4,7 +4,7 @@
 //   innovation e(k) at q(k): tilt  e_xy = (u x [0 0 -1])_xy, u = lowpass(C(q) f) / |.|,
 //                            heading e_z = -(atan2(m_E, m_N) - declination), m = C(q) m_b,
 //                            or the GPS course's error when the switch says so;
-//   q(k+1) = exp(delta/2) (x) q(k) (x) exp((w - b(k)) T / 2),  delta = L_angle o e,
+//   q(k+1) = [1, delta/2] (x) q(k) (x) exp((w - b(k)) T / 2), normalized, delta = L_angle o e,
 //   b(k+1) = b(k) + C(q)^T (L_bias o e), or at rest b + (T/tau)(gyro_lowpass - b).
 // L is the constant per-axis gain of vector_gain.hpp. Inclination is never corrected by
 // the magnetometer (e_z turns about the vertical only) and heading never by the

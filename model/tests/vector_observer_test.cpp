@@ -234,3 +234,21 @@ TEST(VectorConfig, NeedsTheQuaternionForm) {
     EXPECT_EQ(e.key(), "estimator.model");
   }
 }
+
+// The closed loop of one channel, [[1 - L_angle, -T], [-L_bias, 1]], has the characteristic
+// polynomial z^2 - (2 - La) z + (1 - La - T Lb); its roots by the quadratic formula.
+TEST(VectorGain, SpectralRadiusIsTheChannelClosedLoops) {
+  EstimatorConfig c = vector_config();
+  const VectorGain L = vector_gain(c);
+  const double T = c.sample_period();
+  double expected = 0.0;
+  for (const ChannelGain& g : {L.tilt, L.heading}) {
+    const double b = 2.0 - g.angle, k = 1.0 - g.angle - T * g.bias;
+    const double disc = b * b - 4.0 * k;
+    const double r = disc >= 0 ? std::max(std::abs(0.5 * (b + std::sqrt(disc))), std::abs(0.5 * (b - std::sqrt(disc))))
+                               : std::sqrt(k);
+    expected = std::max(expected, r);
+  }
+  EXPECT_NEAR(vector_spectral_radius(c, L), expected, 1e-12);
+  EXPECT_LT(expected, 1.0);
+}

@@ -51,22 +51,38 @@ ChannelGain mpo_channel_gain(const ChannelModel& model, const VectorChannel& cha
   return from_column(gain.reduced(channel_problem(model)));
 }
 
-ChannelGain ekf_channel_gain(const ChannelModel& model, double R) {
+// The predictor Riccati equation P = F P F^T + Qx - F P H^T (H P H^T + R)^-1 H P F^T is the
+// control one X = Q + A^T X (I + G X)^-1 A of the dual system, A = F^T, G = H^T R^-1 H,
+// Q = Qx. The structure-preserving doubling algorithm (Chu, Fan, Lin 2005) squares the
+// closed loop each iteration, so it converges quadratically even where the bias pole sits
+// at 1 - 1e-6 (plain iteration of the recursion would need millions of steps there).
+MatX ekf_steady_covariance(const ChannelModel& model, double R) {
   const GainProblem problem = channel_problem(model);
   const MatX& F = model.F;
-  const MatX H = problem.H;
+  const MatX& H = problem.H;
   const MatX W = problem.W();
-  const MatX Qx = W * W.transpose();
-  MatX P = Qx + MatX::Identity(F.rows(), F.rows()) * 1e-6;
-  for (int iteration = 0; iteration < 2000000; ++iteration) {
-    const double S = (H * P * H.transpose())(0, 0) + R;
-    const MatX K = P * H.transpose() / S;
-    const MatX next = F * (P - K * H * P) * F.transpose() + Qx;
-    const double change = (next - P).norm();
-    P = 0.5 * (next + next.transpose());
-    if (change <= 1e-13 * P.norm()) return from_column(F * K);
+  const int n = static_cast<int>(F.rows());
+  const MatX I = MatX::Identity(n, n);
+  MatX A = F.transpose();
+  MatX G = H.transpose() * H / R;
+  MatX X = W * W.transpose();
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const MatX inverse = (I + G * X).inverse();
+    const MatX A_next = A * inverse * A;
+    const MatX G_next = G + A * inverse * G * A.transpose();
+    const MatX X_next = X + A.transpose() * X * inverse * A;
+    const double change = (X_next - X).norm();
+    A = A_next;
+    G = 0.5 * (G_next + G_next.transpose());
+    X = 0.5 * (X_next + X_next.transpose());
+    if (change <= 1e-14 * X.norm()) return X;
   }
-  throw std::runtime_error("ekf_channel_gain: the Riccati iteration did not converge (Q_bias or R too small?)");
+  throw std::runtime_error("ekf_channel_gain: the doubling iteration did not converge (R or Q not positive?)");
+}
+
+ChannelGain ekf_channel_gain(const ChannelModel& model, double R) {
+  const MatX P = ekf_steady_covariance(model, R);
+  return from_column(model.F * P.col(0) / (P(0, 0) + R));  // L = F P H^T (H P H^T + R)^-1, H = [1 0]
 }
 
 VectorGain vector_gain(const EstimatorConfig& config) {

@@ -32,8 +32,11 @@ ChannelModel channel_model(const VectorParams& p, double T);
 
 // The MPO gain of one channel (reduced form, DESIGN.md 5.3; equal to the literal form).
 ChannelGain mpo_channel_gain(const ChannelModel& model, const VectorChannel& channel, int Np);
-// The EKF's steady-state predictor gain L = F P H^T (H P H^T + R)^-1 of one channel, P
-// iterated to its fixed point; std::runtime_error if it does not converge.
+// The EKF's steady-state predicted covariance P of one channel: the stabilizing solution of
+// P = F P F^T + W W^T - F P H^T (H P H^T + R)^-1 H P F^T (by doubling); std::runtime_error
+// if it does not converge.
+MatX ekf_steady_covariance(const ChannelModel& model, double R);
+// Its predictor gain L = F P H^T (H P H^T + R)^-1.
 ChannelGain ekf_channel_gain(const ChannelModel& model, double R);
 
 VectorGain vector_gain(const EstimatorConfig& config);

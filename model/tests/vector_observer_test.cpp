@@ -252,3 +252,22 @@ TEST(VectorGain, SpectralRadiusIsTheChannelClosedLoops) {
   EXPECT_NEAR(vector_spectral_radius(c, L), expected, 1e-12);
   EXPECT_LT(expected, 1.0);
 }
+
+// Where the bias pole sits next to 1 (Q_bias 1e-14, the tuner's lower bound) the EKF's
+// steady state still converges (plain iteration of the recursion does not, in millions of
+// steps), and its P satisfies the Riccati equation, checked by one step of the recursion.
+TEST(VectorGain, EkfSteadyStateConvergesWithAnAlmostConstantBias) {
+  VectorParams p;
+  p.Q_bias = 1e-14;
+  const double T = 1.0 / 285.714, R = 1e-6;
+  const ChannelModel m = channel_model(p, T);
+  const MatX P = ekf_steady_covariance(m, R);
+  const MatX W = m.G_d * m.Q.cwiseSqrt().asDiagonal();
+  const MatX K = P.col(0) / (P(0, 0) + R);
+  const MatX next = m.F * (P - K * P.row(0)) * m.F.transpose() + W * W.transpose();
+  EXPECT_LT((next - P).norm(), 1e-10 * P.norm());
+  EXPECT_GT(P.eigenvalues().real().minCoeff(), 0.0);
+  const ChannelGain g = ekf_channel_gain(m, R);
+  EXPECT_LT(g.bias, 0.0);
+  EXPECT_NEAR(g.angle, (m.F * K)(0, 0), 1e-15);
+}

@@ -113,7 +113,7 @@ std::vector<std::string> broad_trials_in(const std::string& dir) {
 }
 
 std::vector<std::string> default_logs_for(const std::string& configuration, const std::string& broad_dir) {
-  if (ends_with(configuration, "_broad")) return broad_trials_in(broad_dir);
+  if (ends_with(configuration, "_broad") || ends_with(configuration, "_broad_best")) return broad_trials_in(broad_dir);
   std::vector<std::string> logs = {"uav", "ground"};
   for (const std::string& e : edge_scenario_names()) logs.push_back(e);
   return logs;

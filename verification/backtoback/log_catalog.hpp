@@ -19,7 +19,8 @@ const char* to_string(LogKind kind);
 // neither an existing .csv / .hdf5 file nor a scenario name (and lists the names).
 LogKind classify_log(const std::string& spec);
 
-// The default logs for a configuration: BROAD configurations (*_broad) run on every trial
+// The default logs for a configuration: BROAD configurations (*_broad, and issue 6's tuned
+// *_broad_best) run on every trial
 // in broad_dir (sorted; none when the folder is missing); the others on both field tests
 // and every edge scenario.
 std::vector<std::string> default_logs_for(const std::string& configuration, const std::string& broad_dir);

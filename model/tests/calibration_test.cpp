@@ -1,0 +1,186 @@
+// The magnetometer calibration fits (model/calibration/) against distortions made
+// independently of the fits: hand-built fields with a known offset and soft iron, the
+// simulator's own iron, and a known swing distortion; plus the refusals of logs that
+// cannot pin a calibration down.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/calibration/ellipsoid_fit.hpp"
+#include "model/calibration/orientation_coverage.hpp"
+#include "model/core/types.hpp"
+#include "model/rotations/rotations.hpp"
+#include "model/simulator/magnetic_field.hpp"
+#include "model/simulator/scenario.hpp"
+
+using namespace mpo;
+
+namespace {
+
+constexpr double kField = 47.0;  // uT
+
+Vec3 site_field() { return earth_field_ned(MagneticSite{}); }  // |m_n| = 47 uT, dip 56 deg
+
+// A soft iron far from identity: eigenvalues 0.85, 1.0, 1.2 (about 20% anisotropy each
+// way) about axes rotated by (20, -35, 50) deg, and an offset of several field magnitudes'
+// worth of components.
+Mat3 known_soft_iron() {
+  const Mat3 q = dcm_from_euler(Euler{20.0 * kDegToRad, -35.0 * kDegToRad, 50.0 * kDegToRad});
+  return q * Vec3(0.85, 1.0, 1.2).asDiagonal() * q.transpose();
+}
+const Vec3 kOffset(35.0, -20.0, 60.0);
+
+// Uniformly distributed rotations (normalized Gaussian quaternions), fixed seed.
+std::vector<Mat3> random_rotations(std::size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Mat3> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Quat q(normal(rng), normal(rng), normal(rng), normal(rng));
+    out.push_back(dcm_from_quat(q / q.norm()));
+  }
+  return out;
+}
+
+// Raw samples m_raw = S^-1 C_n^b m_n + b + noise: exactly the model m_cal = S (m_raw - b).
+std::vector<Vec3> distorted(const std::vector<Mat3>& c_bn, const Mat3& s, const Vec3& b, double sigma,
+                            uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);  // unused when 0
+  const Mat3 s_inv = s.inverse();
+  std::vector<Vec3> out;
+  for (const Mat3& c : c_bn) {
+    const Vec3 n = sigma > 0.0 ? Vec3(noise(rng), noise(rng), noise(rng)) : Vec3::Zero();
+    out.push_back(s_inv * (c.transpose() * site_field()) + b + n);
+  }
+  return out;
+}
+
+double max_abs(const Mat3& m) { return m.cwiseAbs().maxCoeff(); }
+
+std::string refusal(const std::vector<Vec3>& m) {
+  try {
+    fit_ellipsoid(m, {});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no refusal)";
+}
+
+}  // namespace
+
+TEST(EllipsoidFit, RecoversExactDistortionWithoutNoise) {
+  const std::vector<Vec3> m = distorted(random_rotations(200, 1), known_soft_iron(), kOffset, 0.0, 2);
+  const EllipsoidFit fit = fit_ellipsoid(m, EllipsoidFitOptions{kField});
+  EXPECT_LT((fit.offset - kOffset).norm(), 1e-5);
+  EXPECT_LT(max_abs(fit.soft_iron - known_soft_iron()), 1e-7);
+  EXPECT_LT(fit.residual_rms_ut, 1e-5);
+  EXPECT_GT(fit.iterations, 0);
+}
+
+// Tolerances from the noise: N samples spread evenly over the sphere each inform the
+// offset along their own direction, so each offset component has a standard error of
+// about sigma sqrt(3 / N); an entry of S multiplies the products x_j x_k of unit
+// directions (variance about 1/15 on the sphere), so its error is about
+// (sigma / F) sqrt(15 / N). Six standard errors for each.
+TEST(EllipsoidFit, RecoversDistortionWithinNoiseBounds) {
+  const std::size_t n = 2000;
+  const double sigma = 0.5;  // uT, twice the ADIS16407's white noise at 50 Hz
+  const std::vector<Vec3> m = distorted(random_rotations(n, 3), known_soft_iron(), kOffset, sigma, 4);
+  const EllipsoidFit fit = fit_ellipsoid(m, EllipsoidFitOptions{kField});
+  const double tol_b = 6.0 * sigma * std::sqrt(3.0 / n);              // 0.12 uT
+  const double tol_s = 6.0 * (sigma / kField) * std::sqrt(15.0 / n);  // 0.0055
+  EXPECT_LT((fit.offset - kOffset).cwiseAbs().maxCoeff(), tol_b);
+  EXPECT_LT(max_abs(fit.soft_iron - known_soft_iron()), tol_s);
+  // The residual is the noise's radial part through S (eigenvalues 0.85..1.2).
+  EXPECT_GT(fit.residual_rms_ut, 0.8 * sigma);
+  EXPECT_LT(fit.residual_rms_ut, 1.25 * sigma);
+  EXPECT_GT(fit.coverage.out_of_plane_deg, 30.0);  // a sphere gives 45, this ellipsoid a little less
+}
+
+// With F free, only the shape is known: S comes out as S_true / det(S_true)^(1/3) and F
+// as 47 / det(S_true)^(1/3).
+TEST(EllipsoidFit, FreeFieldNormalizesDeterminant) {
+  const std::vector<Vec3> m = distorted(random_rotations(2000, 5), known_soft_iron(), kOffset, 0.5, 6);
+  const EllipsoidFit fit = fit_ellipsoid(m);
+  const double k = std::cbrt(known_soft_iron().determinant());
+  EXPECT_FALSE(fit.field_given);
+  EXPECT_NEAR(fit.soft_iron.determinant(), 1.0, 1e-9);
+  EXPECT_NEAR(fit.field_ut, kField / k, 0.05);
+  EXPECT_LT(max_abs(fit.soft_iron - known_soft_iron() / k), 0.0055);
+  EXPECT_LT((fit.offset - kOffset).cwiseAbs().maxCoeff(), 0.12);
+}
+
+// A tumble in place: each Euler angle swings through large angles at incommensurate
+// rates, so the body sees the field from every side within a few minutes.
+Trajectory tumbling() {
+  return [](double t) {
+    PoseState s;
+    s.q = quat_from_euler(Euler{2.8 * std::sin(0.31 * t), 1.4 * std::sin(0.17 * t + 0.5), 0.23 * t});
+    return s;
+  };
+}
+
+TEST(EllipsoidFit, RecoversSimulatorIron) {
+  ScenarioOptions o;
+  o.name = "static";  // labels the log; the trajectory is ours
+  o.duration_s = 240.0;
+  MagnetometerIron iron;
+  iron.hard_iron = Vec3(12.0, -7.0, 20.0);
+  iron.soft_iron << 1.10, 0.06, -0.03, 0.06, 0.92, 0.04, -0.03, 0.04, 1.02;
+  o.sensors.iron = iron;
+  const Log log = simulate_along(o, tumbling());
+  std::vector<Vec3> m;
+  for (const LogSample& s : log.samples)
+    if (s.mag) m.push_back(*s.mag);
+  ASSERT_GT(m.size(), 10000u);
+  // The simulator's model m = S_sim m_b + h inverts to S = S_sim^-1, b = h. Its noise is
+  // 0.25 uT (sensor_models.cpp); the bounds of the test above scaled to it and N.
+  const EllipsoidFit fit = fit_ellipsoid(m, EllipsoidFitOptions{o.site.total_ut});
+  const double n = static_cast<double>(m.size()), sigma = 0.25;
+  EXPECT_LT((fit.offset - iron.hard_iron).cwiseAbs().maxCoeff(), 6.0 * sigma * std::sqrt(3.0 / n));
+  EXPECT_LT(max_abs(fit.soft_iron - iron.soft_iron.inverse()), 6.0 * (sigma / kField) * std::sqrt(15.0 / n));
+  EXPECT_LT(fit.residual_rms_ut, 1.25 * sigma);
+}
+
+TEST(EllipsoidFit, RefusesRotationAboutOneAxis) {
+  std::vector<Mat3> yaw_only;
+  for (int i = 0; i < 720; ++i)
+    yaw_only.push_back(dcm_from_euler(Euler{0.0, 0.0, i * 0.5 * kDegToRad}));
+  const std::string what = refusal(distorted(yaw_only, known_soft_iron(), kOffset, 0.25, 7));
+  EXPECT_NE(what.find("ellipsoid fit: the samples span only"), std::string::npos) << what;
+  EXPECT_NE(what.find("need rotations about at least two axes"), std::string::npos) << what;
+}
+
+TEST(EllipsoidFit, RefusesSimulatorTurningAboutOneAxis) {
+  ScenarioOptions o;
+  o.name = "constant_rate";  // 30 s at 10 deg/s about the body z axis
+  o.duration_s = 60.0;
+  std::vector<Vec3> m;
+  for (const LogSample& s : simulate(o).samples)
+    if (s.mag) m.push_back(*s.mag);
+  const std::string what = refusal(m);
+  EXPECT_NE(what.find("need rotations about at least two axes"), std::string::npos) << what;
+}
+
+TEST(EllipsoidFit, RefusesAStillSensor) {
+  const std::vector<Mat3> still(500, dcm_from_euler(Euler{0.1, 0.2, 0.3}));
+  const std::string what = refusal(distorted(still, known_soft_iron(), kOffset, 0.25, 8));
+  EXPECT_NE(what.find("the sensor hardly turned"), std::string::npos) << what;
+}
+
+TEST(EllipsoidFit, RefusesAHandfulOfSamples) {
+  const std::string what = refusal(distorted(random_rotations(12, 9), known_soft_iron(), kOffset, 0.25, 10));
+  EXPECT_NE(what.find("12 samples; need at least 30"), std::string::npos) << what;
+}
+
+TEST(EllipsoidFit, RefusesNonFiniteSamplesAndField) {
+  std::vector<Vec3> m = distorted(random_rotations(100, 11), known_soft_iron(), kOffset, 0.25, 12);
+  EXPECT_THROW(fit_ellipsoid(m, EllipsoidFitOptions{-1.0}), std::invalid_argument);
+  m[40](1) = std::nan("");
+  EXPECT_NE(refusal(m).find("sample 40 is not a finite number"), std::string::npos);
+}

@@ -12,6 +12,10 @@
 
 #include "model/calibration/ellipsoid_fit.hpp"
 #include "model/calibration/orientation_coverage.hpp"
+#include "model/calibration/swing_fit.hpp"
+#include "model/config/config.hpp"
+#include "model/core/angles.hpp"
+#include "model/log/quantize.hpp"
 #include "model/core/types.hpp"
 #include "model/rotations/rotations.hpp"
 #include "model/simulator/magnetic_field.hpp"
@@ -183,4 +187,111 @@ TEST(EllipsoidFit, RefusesNonFiniteSamplesAndField) {
   EXPECT_THROW(fit_ellipsoid(m, EllipsoidFitOptions{-1.0}), std::invalid_argument);
   m[40](1) = std::nan("");
   EXPECT_NE(refusal(m).find("sample 40 is not a finite number"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------
+// Swing fit (eq. 78-81) against GPS course.
+
+namespace {
+
+constexpr double kDeclination = 5.0 * kDegToRad;
+const SwingCoefficients kSwing{2.0 * kDegToRad, -3.0 * kDegToRad, 1.5 * kDegToRad, 0.8 * kDegToRad,
+                               -0.5 * kDegToRad};
+
+EstimatorConfig swing_config() {
+  EstimatorConfig c = load_preset("ground");  // ADIS16407 LSBs, 50 Hz, switch on at 3 km/h
+  c.measurement.declination = kDeclination;
+  return c;
+}
+
+// A level car whose uncalibrated magnetic heading is psi_hat: the field seen in the body is
+// the magnetic-north field turned by -psi_hat, so eq. 75-77 give psi_hat back. Its true
+// heading, and so its GPS course, is psi_hat + delta psi(psi_hat) (eq. 78) + declination.
+LogSample car_sample(double t, double psi_hat) {
+  const MagneticSite site;
+  const Vec3 m_magnetic_north = site.total_ut * Vec3(std::cos(site.inclination), 0.0, std::sin(site.inclination));
+  LogSample s;
+  s.time = t;
+  s.gyro = Vec3::Zero();
+  s.accel = Vec3(0.0, 0.0, -9.80665);
+  s.mag = dcm_from_euler(Euler{0.0, 0.0, psi_hat}).transpose() * m_magnetic_north;
+  return s;
+}
+
+GpsRecord fix(double speed_mps, double course_rad) {
+  GpsRecord r;
+  r.valid = true;
+  r.speed_mps = speed_mps;
+  r.course_rad = wrap_two_pi(course_rad);
+  return r;
+}
+
+// One fix a second at 50 Hz; the uncalibrated heading runs through `turns` circles at a
+// varying rate over `fixes` fixes. Every third fix is slow (1.8 km/h) or invalid, with a
+// course of 0, which the fit must leave out.
+Log swing_log(std::size_t fixes, double turns, double sector = 2.0 * kPi) {
+  Log log;
+  log.name = "swing_synthetic";
+  log.source = "test";
+  log.sample_period = 0.02;
+  for (std::size_t k = 0; k < fixes * 50; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(fixes * 50);
+    const double psi_hat = wrap_two_pi(sector * turns * (u + 0.05 * std::sin(2.0 * kPi * 3.0 * u)));
+    LogSample s = car_sample(k * 0.02, psi_hat);
+    if (k % 50 == 25) {
+      const std::size_t i = k / 50;
+      if (i % 3 == 1) s.gps = fix(0.5, 0.0);
+      else if (i % 3 == 2) s.gps = GpsRecord{};  // invalid
+      else s.gps = fix(10.0, apply_swing_calibration(psi_hat, kSwing) + kDeclination);
+    }
+    log.samples.push_back(s);
+  }
+  return log;
+}
+
+std::string swing_refusal(const Log& log) {
+  const EstimatorConfig c = swing_config();
+  try {
+    fit_swing(quantize(log, c.sensor), c);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no refusal)";
+}
+
+}  // namespace
+
+// Tolerance from the quantization: the mag LSB of 0.05 uT on a horizontal field of 26 uT
+// gives a heading error of about 0.05 / sqrt(12) / 26 = 5.5e-4 rad per pair; a coefficient
+// of the 5-term fit over N pairs spread evenly then has an error of about
+// 5.5e-4 sqrt(2 / N). Six of those.
+TEST(SwingFit, RecoversKnownSwingFromGpsCourse) {
+  const EstimatorConfig c = swing_config();
+  const QuantizedLog q = quantize(swing_log(900, 2.0), c.sensor);
+  const SwingFit fit = fit_swing(q, c);
+  EXPECT_EQ(fit.pairs, 300u);  // the slow and the invalid fixes are left out
+  const double tol = 6.0 * 5.5e-4 * std::sqrt(2.0 / fit.pairs);
+  EXPECT_NEAR(fit.coefficients.A, kSwing.A, tol);
+  EXPECT_NEAR(fit.coefficients.B, kSwing.B, tol);
+  EXPECT_NEAR(fit.coefficients.C, kSwing.C, tol);
+  EXPECT_NEAR(fit.coefficients.D, kSwing.D, tol);
+  EXPECT_NEAR(fit.coefficients.E, kSwing.E, tol);
+  EXPECT_GT(fit.rms_before_rad, 2.0 * kDegToRad);
+  EXPECT_LT(fit.rms_after_rad, 1e-3);
+}
+
+TEST(SwingFit, RefusesTooFewFixes) {
+  const std::string what = swing_refusal(swing_log(30, 1.0));
+  EXPECT_NE(what.find("swing fit on log 'swing_synthetic': 10 usable GPS fixes"), std::string::npos) << what;
+  EXPECT_NE(what.find("need at least 20"), std::string::npos) << what;
+}
+
+TEST(SwingFit, RefusesPartOfTheCircle) {
+  // 0 to 120 deg: the sectors from 0, 45 and 90 deg.
+  std::string what = swing_refusal(swing_log(300, 1.0, 120.0 * kDegToRad));
+  EXPECT_NE(what.find("swing fit on log 'swing_synthetic': the 100 headings cover only 3 of the 8 45-deg sectors"),
+            std::string::npos)
+      << what;
+  what = swing_refusal(swing_log(300, 1.0, 10.0 * kDegToRad));
+  EXPECT_NE(what.find("cover only 1 of the 8"), std::string::npos) << what;
 }

@@ -19,7 +19,8 @@ endif()
 file(GLOB MPO_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(mpo ${MPO_CLI_SOURCES})
 target_compile_options(mpo PRIVATE ${MPO_HOST_WARNINGS})
-target_link_libraries(mpo PRIVATE mpo_verification mpo_codegen mpo_firmware CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mpo PRIVATE mpo_verification mpo_codegen mpo_firmware mpo_calibration CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::TOMLPP)
 if(TARGET mpo_backtoback)  # `mpo verify` needs the generated code compiled in
   target_link_libraries(mpo PRIVATE mpo_backtoback mpo_report mpo_firmware_run)
   target_compile_definitions(mpo PRIVATE MPO_HAVE_GENERATED=1 MPO_BROAD_DIR="${MPO_BROAD_DIR}")
@@ -39,7 +40,7 @@ if(MPO_CLI_TESTS)
   target_compile_options(verification_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_compile_definitions(verification_tests PRIVATE MPO_EXE="$<TARGET_FILE:mpo>" MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MPO_BROAD_DIR="${MPO_BROAD_DIR}")
-  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen mpo_test_support GTest::gtest_main)
+  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen mpo_calibration mpo_test_support GTest::gtest_main)
   target_compile_definitions(verification_tests PRIVATE MPO_MATHFN_DATA_DIR="${PROJECT_SOURCE_DIR}/codegen/mathfn/data")
   if(TARGET mpo_generated)
     target_link_libraries(verification_tests PRIVATE mpo_backtoback)

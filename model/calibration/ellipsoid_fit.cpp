@@ -76,6 +76,10 @@ Ellipsoid scaled_to_field(const Vec3& b, const Mat3& E, const std::optional<doub
   return e;
 }
 
+Ellipsoid sphere_start(const std::optional<double>& field) {
+  return scaled_to_field(Vec3::Zero(), Mat3::Identity(), field);  // the mean, unit RMS radius
+}
+
 // Algebraic least squares: x^T A x + g^T x = 1 is linear in the 9 entries of A (symmetric)
 // and g. Its center is b = -A^-1 g / 2, and (x - b)^T (A / k) (x - b) = 1 with
 // k = 1 + b^T A b. Falls back to the sphere about the mean when A / k is not positive
@@ -96,7 +100,7 @@ Ellipsoid algebraic_start(const std::vector<Vec3>& x, const std::optional<double
   const Mat3 E = A / k;
   const bool ellipsoid = c.allFinite() && b.allFinite() && k > 0.0 &&
                          Eigen::SelfAdjointEigenSolver<Mat3>(E).eigenvalues().minCoeff() > 0.0;
-  return ellipsoid ? scaled_to_field(b, E, field) : scaled_to_field(Vec3::Zero(), Mat3::Identity(), field);
+  return ellipsoid ? scaled_to_field(b, E, field) : sphere_start(field);
 }
 
 // Unknowns: b (3), the lower triangle of L (6, rows in order) with S = L L^T, and F when
@@ -286,7 +290,8 @@ EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& m_raw, const EllipsoidFitOpt
   const std::vector<Vec3> x = normalized(m_raw, fit.coverage, &n);
   std::optional<double> field;
   if (options.field_ut) field = *options.field_ut / n.scale;
-  const Ellipsoid e = solve(x, algebraic_start(x, field), field, &fit.iterations);
+  const Ellipsoid start = options.algebraic_start ? algebraic_start(x, field) : sphere_start(field);
+  const Ellipsoid e = solve(x, start, field, &fit.iterations);
   fit.offset = n.center + n.scale * e.b;
   fit.soft_iron = 0.5 * (e.S + e.S.transpose());
   fit.field_ut = n.scale * e.F;

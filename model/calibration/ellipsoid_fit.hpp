@@ -18,6 +18,10 @@ struct EllipsoidFitOptions {
   // it F is free, and since S and F can only be told apart up to a common factor, S is
   // normalized to det S = 1 (it keeps the volume of the raw ellipsoid).
   std::optional<double> field_ut;
+  // Start Ipopt from the algebraic least-squares ellipsoid (close to the answer on a good
+  // log), or from the sphere about the samples' mean (S = I; it makes the solver do all the
+  // work, which the tests use to check it).
+  bool algebraic_start = true;
 };
 
 struct EllipsoidFit {

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
 #include <toml++/toml.h>
 
 #include "model/rotations/rotations.hpp"
@@ -488,6 +489,59 @@ void read_mounting(const Section& root, Mat3& mounting) {
   mounting = dcm_from_euler(e);  // C_s^b, eq. 1 (Rz Ry Rx)
 }
 
+// A 3 x 3 matrix written as three rows of three numbers.
+Mat3 matrix3(const Section& s, const toml::node& n, std::string_view key) {
+  const std::string expected = "expected 3 rows of 3 finite numbers ([[a, b, c], [d, e, f], [g, h, i]])";
+  const toml::array& rows = array_of(s, n, key, 3, expected);
+  Mat3 m;
+  for (std::size_t r = 0; r < 3; ++r) {
+    const std::string where_row = "row " + std::to_string(r + 1);
+    const toml::array& row = array_of(s, rows[r], key, 3, expected + ", " + where_row);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::optional<double> v = as_number(row[c]);
+      if (!v || !std::isfinite(*v))
+        fail_at(s, row[c], key,
+                expected + ", " + where_row + " element " + std::to_string(c + 1) + " is " + describe(row[c]));
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = *v;
+    }
+  }
+  return m;
+}
+
+// S must be symmetric (to 1e-9 of its largest entry: a file written with 17 digits is exact,
+// one typed by hand may round) and positive definite, as the ellipsoid fit makes it; it is
+// then made exactly symmetric so that the reference and the generator see one matrix.
+Mat3 soft_iron_matrix(const Section& s, std::string_view key) {
+  const toml::node* n = s.table->get(key);
+  if (n == nullptr) return Mat3::Identity();
+  const Mat3 m = matrix3(s, *n, key);
+  const double tol = 1e-9 * m.cwiseAbs().maxCoeff();
+  std::ostringstream what;
+  what << std::setprecision(12);
+  for (int r = 0; r < 3; ++r)
+    for (int c = r + 1; c < 3; ++c)
+      if (std::abs(m(r, c) - m(c, r)) > tol) {
+        what << "expected a symmetric matrix, got row " << r + 1 << " column " << c + 1 << " = " << m(r, c)
+             << " but row " << c + 1 << " column " << r + 1 << " = " << m(c, r);
+        fail_at(s, *n, key, what.str());
+      }
+  const Mat3 sym = 0.5 * (m + m.transpose());
+  const double smallest = Eigen::SelfAdjointEigenSolver<Mat3>(sym).eigenvalues().minCoeff();
+  if (!(smallest > 0.0)) {
+    what << "expected a positive definite matrix, got smallest eigenvalue " << smallest;
+    fail_at(s, *n, key, what.str());
+  }
+  return sym;
+}
+
+void read_magnetometer(const Section& root, MagnetometerCalibration& m) {
+  const std::optional<Section> s = subsection(root, "magnetometer", false);
+  if (!s) return;
+  check_known_keys(*s, {"offset", "soft_iron"}, {});
+  m.offset = vec3(*s, "offset", kAnyFinite, std::vector<double>{0.0, 0.0, 0.0});
+  m.soft_iron = soft_iron_matrix(*s, "soft_iron");
+}
+
 // The generator's keys (issue 3, DESIGN.md 6). A bound finer than 1e-9 is below the
 // resolution of a 32-bit word for these outputs (pi / 2^31 = 1.5e-9 rad); one coarser than
 // 1e-3 (0.06 deg) could not keep the attitude within the issue's 0.01 deg of the reference.
@@ -623,7 +677,7 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   const Section root{&path, &doc, ""};
   check_known_keys(
       root, {"name", "base"},
-      {"estimator", "mpo", "ekf", "sensor", "measurement", "gps", "mounting", "fixed_point"});
+      {"estimator", "mpo", "ekf", "sensor", "measurement", "gps", "mounting", "magnetometer", "fixed_point"});
   EstimatorConfig c;
   c.name = text(root, "name", std::nullopt);
   c.source = path;
@@ -634,6 +688,7 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   read_measurement(root, c.measurement);
   read_gps(root, c.gps);
   read_mounting(root, c.mounting);
+  read_magnetometer(root, c.magnetometer);
   read_fixed_point(root, c.fixed_point);
   return c;
 }

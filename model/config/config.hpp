@@ -63,6 +63,15 @@ struct MeasurementParams {
   bool centripetal = false;                // eq. 18 compensation with GPS velocity
 };
 
+// Hard- and soft-iron calibration of the magnetometer ([magnetometer], as `mpo calibrate`
+// writes it): m = S (counts * lsb - b) in the sensor frame, before the mounting rotation.
+struct MagnetometerCalibration {
+  Vec3 offset = Vec3::Zero();          // b, uT, sensor frame
+  Mat3 soft_iron = Mat3::Identity();   // S, symmetric positive definite
+  // No calibration: the inputs are used as they come (and hash as before the table existed).
+  bool is_identity() const { return offset == Vec3::Zero() && soft_iron == Mat3::Identity(); }
+};
+
 struct GpsSwitchParams {
   double speed_on_kmh = 3.0;    // GPS course used at or above this ground speed
   double hysteresis_kmh = 0.5;  // ... and kept until speed drops below on - hysteresis
@@ -101,6 +110,7 @@ struct EstimatorConfig {
   MeasurementParams measurement;
   GpsSwitchParams gps;
   Mat3 mounting = Mat3::Identity();  // C_s^b: sensor to body rotation
+  MagnetometerCalibration magnetometer;
   FixedPointParams fixed_point;
   double sample_period() const { return 1.0 / sample_rate_hz; }
 };

@@ -19,7 +19,11 @@ struct BodyInputs {
 // SI value of one triad of counts: count * lsb, in the sensor frame.
 Vec3 counts_to_si(const int16_t counts[3], const TriadSpec& spec);
 
-// All three triads converted and rotated by the mounting rotation C_s^b.
+// The [magnetometer] calibration in the sensor frame: S (m - b).
+Vec3 calibrated_mag(const Vec3& mag_si, const MagnetometerCalibration& cal);
+
+// All three triads converted and rotated by the mounting rotation C_s^b; the magnetometer
+// calibrated first (calibrated_mag).
 BodyInputs body_inputs(const SensorCounts& counts, const EstimatorConfig& config);
 
 }  // namespace mpo

@@ -4,7 +4,11 @@
 // cannot pin a calibration down.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -13,9 +17,11 @@
 #include "model/calibration/ellipsoid_fit.hpp"
 #include "model/calibration/orientation_coverage.hpp"
 #include "model/calibration/swing_fit.hpp"
+#include "model/calibration/tumble.hpp"
 #include "model/config/config.hpp"
 #include "model/core/angles.hpp"
 #include "model/log/quantize.hpp"
+#include "model/measurements/body_inputs.hpp"
 #include "model/core/types.hpp"
 #include "model/rotations/rotations.hpp"
 #include "model/simulator/magnetic_field.hpp"
@@ -86,6 +92,63 @@ TEST(EllipsoidFit, RecoversExactDistortionWithoutNoise) {
   EXPECT_GT(fit.iterations, 0);
 }
 
+// From the sphere about the mean instead of the algebraic fit (which is already exact
+// here), so that Ipopt has to cover the 20% anisotropy and the offset itself.
+TEST(EllipsoidFit, SolverRecoversDistortionFromTheSphereStart) {
+  const std::vector<Vec3> m = distorted(random_rotations(200, 1), known_soft_iron(), kOffset, 0.0, 2);
+  EllipsoidFitOptions options{kField};
+  options.algebraic_start = false;
+  const EllipsoidFit fit = fit_ellipsoid(m, options);
+  EXPECT_LT((fit.offset - kOffset).norm(), 1e-4);
+  EXPECT_LT(max_abs(fit.soft_iron - known_soft_iron()), 1e-5);
+  EXPECT_GT(fit.iterations, 10);
+  options.field_ut.reset();  // and with F free, through the det S = 1 constraint
+  const EllipsoidFit free = fit_ellipsoid(m, options);
+  const double k = std::cbrt(known_soft_iron().determinant());
+  EXPECT_LT(max_abs(free.soft_iron - known_soft_iron() / k), 1e-5);
+  EXPECT_NEAR(free.field_ut, kField / k, 1e-4);
+}
+
+// Sum of squared geometric residuals, computed here independently of the fit.
+double sum_squares(const std::vector<Vec3>& m, const Vec3& b, const Mat3& s, double f) {
+  double sum = 0.0;
+  for (const Vec3& v : m) sum += std::pow((s * (v - b)).norm() - f, 2);
+  return sum;
+}
+
+// On noisy samples the answer must be the minimum of that sum: along each unknown (an
+// offset component, a symmetric pair of S's entries), the parabola through three points
+// h apart puts the minimum within `tol` of the fit. (A wrong gradient stops Ipopt where
+// only its own formula vanishes.)
+double distance_to_minimum(const std::function<double(double)>& f, double h) {
+  const double lo = f(-h), mid = f(0.0), hi = f(h);
+  return -0.5 * h * (hi - lo) / (hi - 2.0 * mid + lo);
+}
+
+TEST(EllipsoidFit, ResultIsALeastSquaresMinimum) {
+  const std::vector<Vec3> m = distorted(random_rotations(2000, 13), known_soft_iron(), kOffset, 0.5, 14);
+  for (const bool algebraic : {true, false}) {
+    EllipsoidFitOptions options{kField};
+    options.algebraic_start = algebraic;
+    const EllipsoidFit fit = fit_ellipsoid(m, options);
+    double worst_b = 0.0, worst_s = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      worst_b = std::max(worst_b, std::abs(distance_to_minimum([&](double x) {
+        return sum_squares(m, fit.offset + x * Vec3::Unit(i), fit.soft_iron, kField);
+      }, 1e-2)));
+      for (int j = i; j < 3; ++j) {
+        Mat3 step = Mat3::Zero();
+        step(i, j) = step(j, i) = 1.0;
+        worst_s = std::max(worst_s, std::abs(distance_to_minimum([&](double x) {
+          return sum_squares(m, fit.offset, fit.soft_iron + x * step, kField);
+        }, 1e-4)));
+      }
+    }
+    EXPECT_LT(worst_b, 1e-4) << algebraic;  // uT, against a noise of 0.5 uT
+    EXPECT_LT(worst_s, 1e-6) << algebraic;
+  }
+}
+
 // Tolerances from the noise: N samples spread evenly over the sphere each inform the
 // offset along their own direction, so each offset component has a standard error of
 // about sigma sqrt(3 / N); an entry of S multiplies the products x_j x_k of unit
@@ -119,16 +182,6 @@ TEST(EllipsoidFit, FreeFieldNormalizesDeterminant) {
   EXPECT_LT((fit.offset - kOffset).cwiseAbs().maxCoeff(), 0.12);
 }
 
-// A tumble in place: each Euler angle swings through large angles at incommensurate
-// rates, so the body sees the field from every side within a few minutes.
-Trajectory tumbling() {
-  return [](double t) {
-    PoseState s;
-    s.q = quat_from_euler(Euler{2.8 * std::sin(0.31 * t), 1.4 * std::sin(0.17 * t + 0.5), 0.23 * t});
-    return s;
-  };
-}
-
 TEST(EllipsoidFit, RecoversSimulatorIron) {
   ScenarioOptions o;
   o.name = "static";  // labels the log; the trajectory is ours
@@ -137,7 +190,7 @@ TEST(EllipsoidFit, RecoversSimulatorIron) {
   iron.hard_iron = Vec3(12.0, -7.0, 20.0);
   iron.soft_iron << 1.10, 0.06, -0.03, 0.06, 0.92, 0.04, -0.03, 0.04, 1.02;
   o.sensors.iron = iron;
-  const Log log = simulate_along(o, tumbling());
+  const Log log = simulate_along(o, tumble_trajectory());
   std::vector<Vec3> m;
   for (const LogSample& s : log.samples)
     if (s.mag) m.push_back(*s.mag);
@@ -294,4 +347,90 @@ TEST(SwingFit, RefusesPartOfTheCircle) {
       << what;
   what = swing_refusal(swing_log(300, 1.0, 10.0 * kDegToRad));
   EXPECT_NE(what.find("cover only 1 of the 8"), std::string::npos) << what;
+}
+
+// ---------------------------------------------------------------------------------------
+// [magnetometer] in the configuration, and its use on the inputs.
+
+namespace {
+
+class MagnetometerConfig : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("mpo_calibration_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // A preset-based file with the given [magnetometer] body.
+  std::string write(const std::string& table) {
+    const std::string path = (dir_ / "c.toml").string();
+    std::ofstream(path) << "base = \"ground\"\nname = \"cal\"\n\n[magnetometer]\n" << table;
+    return path;
+  }
+  ConfigError error(const std::string& table) {
+    try {
+      load_config(write(table));
+    } catch (const ConfigError& e) {
+      return e;
+    }
+    return ConfigError("", 0, "", "(no error)");
+  }
+
+  std::filesystem::path dir_;
+};
+
+}  // namespace
+
+TEST_F(MagnetometerConfig, DefaultsAreNoCalibration) {
+  const EstimatorConfig c = load_preset("ground");
+  EXPECT_TRUE(c.magnetometer.is_identity());
+}
+
+TEST_F(MagnetometerConfig, AppliedBeforeTheMounting) {
+  EstimatorConfig c = load_config(write("offset = [10.0, -5.0, 2.5]\n"
+                                        "soft_iron = [[1.1, 0.05, 0.0], [0.05, 0.9, -0.02], [0.0, -0.02, 1.0]]\n"));
+  EXPECT_EQ(c.magnetometer.offset, Vec3(10.0, -5.0, 2.5));
+  EXPECT_EQ(c.magnetometer.soft_iron(1, 2), -0.02);
+  c.mounting = dcm_from_euler(Euler{0.0, 0.0, 90.0 * kDegToRad});
+  SensorCounts counts;
+  counts.mag[0] = 400;
+  counts.mag[1] = -200;
+  counts.mag[2] = 900;
+  counts.mag_valid = true;
+  // By hand: counts * 0.05 uT = (20, -10, 45); minus b = (10, -5, 42.5);
+  // S times that = (11 - 0.25, 0.5 - 4.5 - 0.85, 0.1 + 42.5) = (10.75, -4.85, 42.6);
+  // a 90 deg yaw of the mounting takes (x, y, z) to (-y, x, z).
+  const Vec3 m = body_inputs(counts, c).mag;
+  EXPECT_NEAR(m.x(), 4.85, 1e-12);
+  EXPECT_NEAR(m.y(), 10.75, 1e-12);
+  EXPECT_NEAR(m.z(), 42.6, 1e-12);
+}
+
+TEST_F(MagnetometerConfig, RefusesANonSymmetricMatrix) {
+  const ConfigError e = error("soft_iron = [[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\n");
+  EXPECT_EQ(e.key(), "magnetometer.soft_iron");
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_NE(std::string(e.what()).find("expected a symmetric matrix, got row 1 column 2 = 0.1"), std::string::npos)
+      << e.what();
+}
+
+TEST_F(MagnetometerConfig, RefusesAMatrixThatIsNotPositiveDefinite) {
+  const ConfigError e = error("soft_iron = [[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\n");
+  EXPECT_EQ(e.key(), "magnetometer.soft_iron");
+  EXPECT_NE(std::string(e.what()).find("expected a positive definite matrix, got smallest eigenvalue -1"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST_F(MagnetometerConfig, RefusesBadShapesAndValues) {
+  EXPECT_EQ(error("soft_iron = [[1.0, 0.0], [0.0, 1.0]]\n").key(), "magnetometer.soft_iron");
+  EXPECT_NE(std::string(error("soft_iron = [[1.0, 0.0, 0.0], [0.0, nan, 0.0], [0.0, 0.0, 1.0]]\n").what())
+                .find("row 2 element 2 is nan"),
+            std::string::npos);
+  EXPECT_EQ(error("offset = [1.0, inf, 0.0]\n").key(), "magnetometer.offset");
+  EXPECT_EQ(error("offset = [1.0, 2.0]\n").key(), "magnetometer.offset");
+  EXPECT_EQ(error("ofset = [1.0, 2.0, 3.0]\n").key(), "magnetometer.ofset");
 }

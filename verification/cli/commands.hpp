@@ -16,6 +16,7 @@ void add_design_math_command(CLI::App& app);
 void add_cost_command(CLI::App& app);
 void add_profile_command(CLI::App& app);
 void add_nmea_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 #ifdef MPO_HAVE_GENERATED
 void add_verify_command(CLI::App& app);  // needs the generated code compiled in
 void add_firmware_run_command(CLI::App& app);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mpo::cli::add_cost_command(app);
   mpo::cli::add_profile_command(app);
   mpo::cli::add_nmea_command(app);
+  mpo::cli::add_calibrate_command(app);
 #ifdef MPO_HAVE_GENERATED
   mpo::cli::add_verify_command(app);
   mpo::cli::add_firmware_run_command(app);

@@ -151,6 +151,12 @@ std::string canonical_config_text(const EstimatorConfig& config) {
   write_sensor(out, config.sensor);
   write_measurement(out, config.measurement, config.gps);
   out.mat3("mounting.C_s_b", config.mounting);
+  // Written only when set, so that every configuration without a calibration keeps the
+  // hash it had before [magnetometer] existed (and its generated files stay as they are).
+  if (!config.magnetometer.is_identity()) {
+    out.vec3("magnetometer.offset", config.magnetometer.offset);
+    out.mat3("magnetometer.soft_iron", config.magnetometer.soft_iron);
+  }
   write_fixed_point(out, config.fixed_point);
   return out.str();
 }

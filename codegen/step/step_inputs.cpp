@@ -12,15 +12,26 @@ std::array<int, 3> triad_inputs(Graph& g, const char* name, const TriadSpec& spe
   return ids;
 }
 
-// C_s^b * (counts * lsb): the LSB folds into the mounting matrix's constants.
-NodeMatrix to_body(Graph& g, const std::array<int, 3>& counts, double lsb, const Mat3& mounting) {
+// C_s^b * (counts * lsb) - offset: the LSB folds into the mounting matrix's constants.
+NodeMatrix to_body(Graph& g, const std::array<int, 3>& counts, double lsb, const Mat3& mounting,
+                   const Vec3& offset = Vec3::Zero()) {
   NodeMatrix v = constant_matrix(g, 3, 1, 0.0);
   for (int r = 0; r < 3; ++r) {
-    int sum = g.constant(0.0);
+    int sum = g.constant(offset(r) == 0.0 ? 0.0 : -offset(r));  // never -0.0: the same node as before
     for (int c = 0; c < 3; ++c) sum = g.add(sum, g.mul(g.constant(mounting(r, c) * lsb), counts[static_cast<size_t>(c)]));
     v(r, 0) = sum;
   }
   return v;
+}
+
+// [magnetometer] (SCHEMA.md): C_s^b S (counts * lsb - b) = (C_s^b S lsb) counts - C_s^b S b,
+// so the calibration costs only the offset constants. An uncalibrated configuration takes
+// the plain path and keeps the nodes (and generated files) it had.
+NodeMatrix mag_to_body(Graph& g, const std::array<int, 3>& counts, const EstimatorConfig& config) {
+  const MagnetometerCalibration& cal = config.magnetometer;
+  if (cal.is_identity()) return to_body(g, counts, config.sensor.mag.lsb, config.mounting);
+  const Mat3 m = config.mounting * cal.soft_iron;
+  return to_body(g, counts, config.sensor.mag.lsb, m, m * cal.offset);
 }
 
 }  // namespace
@@ -39,7 +50,7 @@ StepInputs make_step_inputs(Graph& g, const EstimatorConfig& config) {
   in.gps_age_samples = g.input("gps_age_samples", Interval{0.0, 65535.0});
   in.gyro = to_body(g, in.gyro_counts, config.sensor.gyro.lsb, config.mounting);
   in.accel = to_body(g, in.accel_counts, config.sensor.accel.lsb, config.mounting);
-  in.mag = to_body(g, in.mag_counts, config.sensor.mag.lsb, config.mounting);
+  in.mag = mag_to_body(g, in.mag_counts, config);
   return in;
 }
 

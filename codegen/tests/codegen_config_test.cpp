@@ -665,6 +665,8 @@ TEST_F(CodegenConfigFiles, EveryFieldIsInTheHash) {
       {"gps.max_age_s", [&](EstimatorConfig& c) { ulp(c.gps.max_age_s); }},
       {"mounting(0,0)", [&](EstimatorConfig& c) { ulp(c.mounting(0, 0)); }},
       {"mounting(2,1)", [&](EstimatorConfig& c) { ulp(c.mounting(2, 1)); }},
+      {"magnetometer.offset", [&](EstimatorConfig& c) { ulp(c.magnetometer.offset.y()); }},
+      {"magnetometer.soft_iron", [&](EstimatorConfig& c) { ulp(c.magnetometer.soft_iron(2, 0)); }},
       {"fixed_point.present", [](EstimatorConfig& c) { c.fixed_point.present = false; }},
       {"fixed_point.rounding",
        [](EstimatorConfig& c) { c.fixed_point.rounding = FixedRounding::half_up; }},
@@ -688,6 +690,17 @@ TEST_F(CodegenConfigFiles, EveryFieldIsInTheHash) {
   moved.source = "/somewhere/else.toml";
   moved.fixed_point.profile_path = "/somewhere/p.csv";
   EXPECT_EQ(config_content_hash(moved), h0);
+}
+
+// A [magnetometer] table that states the defaults leaves the canonical text (and so every
+// generated file's hash) as it was before the table existed.
+TEST_F(CodegenConfigFiles, DefaultMagnetometerCalibrationLeavesTheTextAlone) {
+  const std::string t = canonical_config_text(load_config(write("a.toml", kFull)));
+  EXPECT_EQ(t.find("magnetometer"), std::string::npos);
+  const EstimatorConfig stated = load_config(write(
+      "b.toml", kFull + std::string("\n[magnetometer]\noffset = [0, 0, 0]\n"
+                                    "soft_iron = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n")));
+  EXPECT_EQ(canonical_config_text(stated), t);
 }
 
 TEST(CodegenConfigStrings, EnumNamesMatchTheSchema) {

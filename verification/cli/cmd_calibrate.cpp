@@ -34,12 +34,19 @@ struct Results {
   std::optional<SwingFit> swing;
 };
 
+bool saturated(const int16_t counts[3], const TriadSpec& spec) {
+  for (int i = 0; i < 3; ++i)
+    if (counts[i] <= spec.min_count || counts[i] >= spec.max_count) return true;
+  return false;
+}
+
 // The fit reads the magnetometer as the sensor delivers it (counts * lsb, sensor frame):
-// any calibration already in the configuration is replaced, not stacked.
+// any calibration already in the configuration is replaced, not stacked. A clipped
+// sample is not on the ellipsoid and is left out.
 std::vector<Vec3> raw_mag(const QuantizedLog& q, const SensorSpec& sensor) {
   std::vector<Vec3> m;
   for (const SensorCounts& c : q.inputs)
-    if (c.mag_valid) m.push_back(counts_to_si(c.mag, sensor.mag));
+    if (c.mag_valid && !saturated(c.mag, sensor.mag)) m.push_back(counts_to_si(c.mag, sensor.mag));
   return m;
 }
 

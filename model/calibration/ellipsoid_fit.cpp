@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -59,24 +60,18 @@ struct Ellipsoid {
   double F = 1.0;
 };
 
-// S = E^(1/2) for the unit ellipsoid (x - b)^T E (x - b) = 1, scaled to the field: with F
-// given, |S (x - b)| = F needs S = F E^(1/2); with F free, det S = 1 and F = det(E^(1/2))^(-1/3).
-Ellipsoid scaled_to_field(const Vec3& b, const Mat3& E, const std::optional<double>& field) {
+// S = F E^(1/2) for the unit ellipsoid (x - b)^T E (x - b) = 1, so that |S (x - b)| = F on it.
+Ellipsoid scaled_to_field(const Vec3& b, const Mat3& E, double field) {
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(E);
   const Mat3 root = eig.eigenvectors() * eig.eigenvalues().cwiseSqrt().asDiagonal() * eig.eigenvectors().transpose();
   Ellipsoid e;
   e.b = b;
-  if (field) {
-    e.F = *field;
-    e.S = *field * root;
-  } else {
-    e.F = std::cbrt(1.0 / root.determinant());
-    e.S = e.F * root;
-  }
+  e.F = field;
+  e.S = field * root;
   return e;
 }
 
-Ellipsoid sphere_start(const std::optional<double>& field) {
+Ellipsoid sphere_start(double field) {
   return scaled_to_field(Vec3::Zero(), Mat3::Identity(), field);  // the mean, unit RMS radius
 }
 
@@ -84,7 +79,7 @@ Ellipsoid sphere_start(const std::optional<double>& field) {
 // and g. Its center is b = -A^-1 g / 2, and (x - b)^T (A / k) (x - b) = 1 with
 // k = 1 + b^T A b. Falls back to the sphere about the mean when A / k is not positive
 // definite (noise on a sparse log can give a hyperboloid).
-Ellipsoid algebraic_start(const std::vector<Vec3>& x, const std::optional<double>& field) {
+Ellipsoid algebraic_start(const std::vector<Vec3>& x, double field) {
   Eigen::MatrixXd D(static_cast<Eigen::Index>(x.size()), 9);
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Vec3& p = x[i];
@@ -103,10 +98,10 @@ Ellipsoid algebraic_start(const std::vector<Vec3>& x, const std::optional<double
   return ellipsoid ? scaled_to_field(b, E, field) : sphere_start(field);
 }
 
-// Unknowns: b (3), the lower triangle of L (6, rows in order) with S = L L^T, and F when
-// free. The Cholesky factor keeps S symmetric positive definite for any L with a positive
-// diagonal (the bound below); with F free the one constraint
-// log L00 + log L11 + log L22 = 0 is det S = 1.
+// Unknowns: b (3) and the lower triangle of L (6, rows in order) with S = L L^T; F is held
+// fixed (see fit_ellipsoid for F free). The Cholesky factor keeps S symmetric positive
+// definite for any L with a positive diagonal (the bound below), with no constraint.
+constexpr int kUnknowns = 9;
 constexpr int kLower[6][2] = {{0, 0}, {1, 0}, {1, 1}, {2, 0}, {2, 1}, {2, 2}};
 constexpr int kDiagonal[3] = {3, 5, 8};  // indices of L00, L11, L22 in x
 
@@ -120,42 +115,38 @@ Mat3 factor_of(const Number* x) {
 // unit, so its RMS says how far the samples are from the calibrated sphere).
 class EllipsoidProgram : public Ipopt::TNLP {
  public:
-  EllipsoidProgram(const std::vector<Vec3>& x, const Ellipsoid& start, std::optional<double> field)
-      : x_(x), start_(start), field_(field) {}
+  EllipsoidProgram(const std::vector<Vec3>& x, const Ellipsoid& start) : x_(x), start_(start) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = field_ ? 9 : 10;
-    m = field_ ? 0 : 1;
-    nnz_jac_g = field_ ? 0 : 3;
+    n = kUnknowns;
+    m = 0;
+    nnz_jac_g = 0;
     nnz_h_lag = 0;  // limited-memory Hessian
     index_style = C_STYLE;
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
     std::fill_n(x_l, n, -1e19);  // Ipopt's "no bound"
     std::fill_n(x_u, n, 1e19);
     for (int d : kDiagonal) x_l[d] = 1e-6;  // positive diagonal: S stays SPD
-    if (n == 10) x_l[9] = 1e-6;
-    if (m == 1) g_l[0] = g_u[0] = 0.0;
     return true;
   }
 
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
     const Mat3 L = Eigen::LLT<Mat3>(start_.S).matrixL();
     for (int i = 0; i < 3; ++i) x[i] = start_.b(i);
     for (int k = 0; k < 6; ++k) x[3 + k] = L(kLower[k][0], kLower[k][1]);
-    if (n == 10) x[9] = start_.F;
     return true;
   }
 
-  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
     f = 0.0;
     const Mat3 L = factor_of(x);
     const Mat3 S = L * L.transpose();
     const Vec3 b(x[0], x[1], x[2]);
     for (const Vec3& p : x_) {
-      const double r = (S * (p - b)).norm() - field(n, x);
+      const double r = (S * (p - b)).norm() - start_.F;
       f += r * r;
     }
     f *= 0.5 / static_cast<double>(x_.size());
@@ -163,66 +154,47 @@ class EllipsoidProgram : public Ipopt::TNLP {
   }
 
   // With d = x_i - b, u = L^T d, v = S d = L u, e = v / |v|, w = L^T e:
-  // dr/db = -S e, dr/dL_jk = e_j u_k + d_j w_k (from dv = dL u + L dL^T d), dr/dF = -1.
+  // dr/db = -S e, dr/dL_jk = e_j u_k + d_j w_k (from dv = dL u + L dL^T d).
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
     const Mat3 L = factor_of(x);
     const Mat3 S = L * L.transpose();
     const Vec3 b(x[0], x[1], x[2]);
-    Eigen::Matrix<double, 10, 1> sum = Eigen::Matrix<double, 10, 1>::Zero();
+    Eigen::Matrix<double, kUnknowns, 1> sum = Eigen::Matrix<double, kUnknowns, 1>::Zero();
     for (const Vec3& p : x_) {
       const Vec3 d = p - b, u = L.transpose() * d, v = L * u;
       const double norm = v.norm();
       if (!(norm > 0.0)) return false;
       const Vec3 e = v / norm, w = L.transpose() * e;
-      const double r = norm - field(n, x);
+      const double r = norm - start_.F;
       sum.head<3>() -= r * (S * e);
       for (int k = 0; k < 6; ++k) {
         const int j = kLower[k][0], c = kLower[k][1];
         sum(3 + k) += r * (e(j) * u(c) + d(j) * w(c));
       }
-      sum(9) -= r;
     }
     for (Index i = 0; i < n; ++i) grad[i] = sum(i) / static_cast<double>(x_.size());
     return true;
   }
 
-  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
-    if (m == 1) g[0] = std::log(x[kDiagonal[0]]) + std::log(x[kDiagonal[1]]) + std::log(x[kDiagonal[2]]);
-    return true;
-  }
+  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index m, Index, Index* row, Index* col, Number* values) override {
-    if (m == 0) return true;
-    for (int k = 0; k < 3; ++k) {
-      if (values == nullptr) {
-        row[k] = 0;
-        col[k] = kDiagonal[k];
-      } else {
-        values[k] = 1.0 / x[kDiagonal[k]];
-      }
-    }
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solved_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
     const Mat3 L = factor_of(x);
     result_.b = Vec3(x[0], x[1], x[2]);
     result_.S = L * L.transpose();
-    result_.F = field(n, x);
+    result_.F = start_.F;
   }
 
   bool solved() const { return solved_; }
   const Ellipsoid& result() const { return result_; }
 
  private:
-  double field(Index n, const Number* x) const { return n == 10 ? x[9] : *field_; }
-
   const std::vector<Vec3>& x_;
   Ellipsoid start_;
-  std::optional<double> field_;
   Ellipsoid result_;
   bool solved_ = false;
 };
@@ -238,17 +210,22 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_solver() {
   return app;
 }
 
-Ellipsoid solve(const std::vector<Vec3>& x, const Ellipsoid& start, std::optional<double> field, int* iterations) {
+// The coverage check passes logs that only just turn; on those (or on a field that is no
+// ellipsoid) the solver can fail, and the message then gives the coverage it had.
+Ellipsoid solve(const std::vector<Vec3>& x, const Ellipsoid& start, const OrientationCoverage& coverage,
+                int* iterations) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> solver = make_solver();
-  Ipopt::SmartPtr<EllipsoidProgram> program = new EllipsoidProgram(x, start, field);
+  Ipopt::SmartPtr<EllipsoidProgram> program = new EllipsoidProgram(x, start);
   const Ipopt::ApplicationReturnStatus status = solver->OptimizeTNLP(program);
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver->Statistics();
   *iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
-  if (!program->solved())
-    throw std::invalid_argument(std::string(kWho) + ": Ipopt did not converge (status " +
-                                std::to_string(static_cast<int>(status)) + " after " + std::to_string(*iterations) +
-                                " iterations); the samples are no ellipsoid");
-  return program->result();
+  if (program->solved()) return program->result();
+  std::ostringstream os;
+  os << std::setprecision(3) << kWho << ": Ipopt did not converge (status " << static_cast<int>(status) << " after "
+     << *iterations << " iterations): the samples do not pin an ellipsoid down (spread " << coverage.spread_ut
+     << " uT of RMS magnitude " << coverage.rms_norm_ut << " uT, " << coverage.out_of_plane_deg
+     << " deg out of plane); turn the sensor through more orientations, away from magnetic disturbances";
+  throw std::invalid_argument(os.str());
 }
 
 double residual_rms(const std::vector<Vec3>& m, const EllipsoidFit& fit) {
@@ -288,10 +265,17 @@ EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& m_raw, const EllipsoidFitOpt
   require_coverage(fit.coverage, kWho);
   Normalization n;
   const std::vector<Vec3> x = normalized(m_raw, fit.coverage, &n);
-  std::optional<double> field;
-  if (options.field_ut) field = *options.field_ut / n.scale;
+  // With F free, S and F are known only up to a common factor k (k S and k F fit alike,
+  // and every residual scales by k, so the minimizer is the same): solve on the unit sphere,
+  // then pick k for det S = 1. Held fixed, F leaves Ipopt a problem without constraints.
+  const double field = options.field_ut ? *options.field_ut / n.scale : 1.0;
   const Ellipsoid start = options.algebraic_start ? algebraic_start(x, field) : sphere_start(field);
-  const Ellipsoid e = solve(x, start, field, &fit.iterations);
+  Ellipsoid e = solve(x, start, fit.coverage, &fit.iterations);
+  if (!options.field_ut) {
+    const double k = 1.0 / std::cbrt(e.S.determinant());
+    e.S *= k;
+    e.F *= k;
+  }
   fit.offset = n.center + n.scale * e.b;
   fit.soft_iron = 0.5 * (e.S + e.S.transpose());
   fit.field_ut = n.scale * e.F;

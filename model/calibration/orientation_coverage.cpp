@@ -57,18 +57,20 @@ OrientationCoverage orientation_coverage(const std::vector<Vec3>& m) {
 void require_coverage(const OrientationCoverage& c, const std::string& who) {
   std::ostringstream os;
   os << std::setprecision(3);
+  // One plane first: a still sensor's noise scatters evenly and passes it, a turn about one
+  // axis alone may not pass the spread either, and this says what is missing.
+  if (c.spread_ut > 0.0 && !(c.out_of_plane_deg >= kMinOutOfPlaneDeg)) {
+    os << who << ": the samples span only " << c.out_of_plane_deg
+       << " deg of orientations out of one plane (normal " << vector_text(c.plane_normal)
+       << " in the sensor frame), as when the sensor turns about that axis alone (need at least "
+       << kMinOutOfPlaneDeg << " deg); need rotations about at least two axes";
+    throw std::invalid_argument(os.str());
+  }
   if (!(c.spread_ut >= kMinSpreadFraction * c.rms_norm_ut) || !(c.spread_ut > 0.0)) {
     os << who << ": the " << c.samples << " samples spread only " << c.spread_ut << " uT around their mean ("
        << 100.0 * c.spread_ut / c.rms_norm_ut << "% of their RMS magnitude " << c.rms_norm_ut
        << " uT, need at least " << 100.0 * kMinSpreadFraction
        << "%): the sensor hardly turned; need rotations about at least two axes";
-    throw std::invalid_argument(os.str());
-  }
-  if (!(c.out_of_plane_deg >= kMinOutOfPlaneDeg)) {
-    os << who << ": the samples span only " << c.out_of_plane_deg
-       << " deg of orientations out of one plane (normal " << vector_text(c.plane_normal)
-       << " in the sensor frame), as when the sensor turns about that axis alone (need at least "
-       << kMinOutOfPlaneDeg << " deg); need rotations about at least two axes";
     throw std::invalid_argument(os.str());
   }
 }

@@ -26,12 +26,15 @@ struct OrientationCoverage {
 OrientationCoverage orientation_coverage(const std::vector<Vec3>& m);
 
 // Thresholds of require_coverage.
-constexpr double kMinSpreadFraction = 0.05;  // spread / RMS magnitude
+// Spread / RMS magnitude: a full turn gives R / sqrt(R^2 + |b|^2), above this up to a hard
+// iron of about 4 field magnitudes; BROAD's translation trials (tilts of tens of degrees)
+// give 0.10 to 0.28, and the solver cannot settle on them.
+constexpr double kMinSpreadFraction = 0.25;
 constexpr double kMinOutOfPlaneDeg = 10.0;
 
-// std::invalid_argument starting with `who` when the samples hardly move (spread below
-// kMinSpreadFraction of their magnitude: the sensor did not turn) or stay near one plane
-// (out_of_plane_deg below kMinOutOfPlaneDeg: turns about one axis only).
+// std::invalid_argument starting with `who` when the samples stay near one plane
+// (out_of_plane_deg below kMinOutOfPlaneDeg: turns about one axis only) or hardly move
+// (spread below kMinSpreadFraction of their magnitude: the sensor did not turn enough).
 void require_coverage(const OrientationCoverage& coverage, const std::string& who);
 
 }  // namespace mpo

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_vector_broad_best (mpo, quat, 285.714 Hz)
  * configuration hash:   0a7a007ad78096fe (FNV-1a 64 of its canonical text)
- * generator hash:       999e6c1ff23ff65e (codegen sources and codegen/VERSION)
+ * generator hash:       b55eb193f52c9c41 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  379 (add 50, and 17, atan2 2, clamp 30, div 4, dot 26, less 34, mul 89, neg 7, norm 3, not 18, or 2, select 51, sqrt 1, sub 45)
  * Q formats:            mpo_vector_broad_best/qformats.csv

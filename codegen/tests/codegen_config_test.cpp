@@ -79,20 +79,24 @@ void expect_default_fixed_point(const FixedPointParams& f) {
   EXPECT_EQ(f.profile, "");
 }
 
+// Issue 6's tuned configurations, written by `mpo tune` (verification/tuning/README.md).
+const char* const kTunedConfigs[] = {"mpo_vector_broad_best"};
+
 TEST(CodegenConfigs, TheTwentyFilesAreExactlyTheIssuesList) {
   std::set<std::string> found, wanted;
   for (const std::string& f : generator_config_files(kConfigsDir.string()))
     found.insert(std::filesystem::path(f).stem().string());
   for (const Expected& e : expected_configs()) wanted.insert(e.name);
   EXPECT_EQ(wanted.size(), 20u);
+  for (const char* tuned : kTunedConfigs) wanted.insert(tuned);
   EXPECT_EQ(found, wanted);
 }
 
 TEST(CodegenConfigs, ListingIsSortedFullPaths) {
   const std::vector<std::string> files = generator_config_files(kConfigsDir.string());
-  ASSERT_EQ(files.size(), 20u);
+  ASSERT_EQ(files.size(), 21u);
   EXPECT_EQ(std::filesystem::path(files.front()).filename().string(), "ekf_euler_broad.toml");
-  EXPECT_EQ(std::filesystem::path(files.back()).filename().string(), "mpo_quat_uav_tuned.toml");
+  EXPECT_EQ(std::filesystem::path(files.back()).filename().string(), "mpo_vector_broad_best.toml");
   for (std::size_t i = 1; i < files.size(); ++i) EXPECT_LT(files[i - 1], files[i]);
   EXPECT_THROW(generator_config_files((kConfigsDir / "no_such_folder").string()), ConfigError);
 }
@@ -169,7 +173,7 @@ TEST(CodegenConfigs, HashesAreDistinct) {
   std::set<std::string> hashes;
   for (const std::string& f : generator_config_files(kConfigsDir.string()))
     hashes.insert(config_content_hash(load_config(f)));
-  EXPECT_EQ(hashes.size(), 20u);
+  EXPECT_EQ(hashes.size(), 21u);
 }
 
 // ---------------------------------------------------------------------------------------

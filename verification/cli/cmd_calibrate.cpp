@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "commands.hpp"
+#include "model/config/checked_config_file.hpp"
 #include "log_source.hpp"
 #include "model/calibration/ellipsoid_fit.hpp"
 #include "model/calibration/swing_fit.hpp"
@@ -134,27 +135,12 @@ std::string output_text(const CalibrateArgs& args, const toml::table& doc) {
   return os.str();
 }
 
-// The text is loaded from a file beside the output before the output is written, so that
-// a file that does not load (it should not happen) is never left behind.
-void write_checked(const std::string& out, const std::string& text) {
-  const std::string check = out + ".check.toml";
-  write_file_atomically(check, [&](std::ostream& o) { o << text; });
-  try {
-    load_config(check);
-  } catch (...) {
-    std::filesystem::remove(check);
-    throw;
-  }
-  std::filesystem::remove(check);
-  write_file_atomically(out, [&](std::ostream& o) { o << text; });
-}
-
 void execute(const CalibrateArgs& args) {
   const EstimatorConfig config = load_config(args.config);
   const Results r = run_fits(args, config);
   if (r.ellipsoid) print_ellipsoid(*r.ellipsoid);
   if (r.swing) print_swing(*r.swing);
-  write_checked(args.out, output_text(args, calibrated_document(args, config, r)));
+  write_checked_config(args.out, output_text(args, calibrated_document(args, config, r)));
   std::cout << "wrote " << args.out << "\n";
 }
 

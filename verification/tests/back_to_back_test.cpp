@@ -121,10 +121,11 @@ TEST(RunStatistics, DifferencesAreWrappedPerAngleWithMaxAndRms) {
 
 TEST(Catalog, EveryCompiledConfigurationHasItsTomlAndMatchingHash) {
   const std::vector<std::string> names = resolve_configurations({}, paths());
-  EXPECT_EQ(names.size(), 20u);
+  EXPECT_EQ(names.size(), 21u);  // issue 3's 20 and issue 6's mpo_vector_broad_best
   for (const std::string& n : names) EXPECT_TRUE(std::filesystem::exists(paths().configs_dir + "/" + n + ".toml")) << n;
   EXPECT_TRUE(floors_apply("mpo_quat_uav_tuned"));
   EXPECT_TRUE(floors_apply("ekf_euler_broad"));
+  EXPECT_TRUE(floors_apply("mpo_vector_broad_best"));
   EXPECT_FALSE(floors_apply("mpo_quat_uav"));
 }
 

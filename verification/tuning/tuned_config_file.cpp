@@ -1,11 +1,10 @@
 #include "tuning/tuned_config_file.hpp"
 
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <toml++/toml.h>
 
-#include "model/io/atomic_file.hpp"
+#include "model/config/checked_config_file.hpp"
 
 namespace mpo::tuning {
 
@@ -55,19 +54,6 @@ std::string tuned_config_text(const std::string& source, const std::string& name
   return out.str();
 }
 
-void write_tuned_config(const std::string& path, const std::string& text) {
-  // Checked before it replaces anything: a file the loader rejects (ConfigError naming the
-  // key) is removed and `path` is left as it was. A `base` resolves against model/presets,
-  // not the file's folder, so the file may go anywhere.
-  const std::string check = path + ".check.toml";
-  write_file_atomically(check, [&](std::ostream& o) { o << text; });
-  try {
-    load_config(check);
-  } catch (...) {
-    std::filesystem::remove(check);
-    throw;
-  }
-  std::filesystem::rename(check, path);
-}
+void write_tuned_config(const std::string& path, const std::string& text) { write_checked_config(path, text); }
 
 }  // namespace mpo::tuning

@@ -219,7 +219,9 @@ constexpr double kNearSingularPitchDeg = 70.0;
 
 }  // namespace
 
-TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
+// The BROAD trials of MPO_BROAD_DIR (the environment variable overrides the compile
+// definition; MPO_BROAD_TRIAL picks one file stem), sorted; empty when there are none.
+std::vector<std::string> broad_trial_files(std::string* dir_out) {
   const char* env_dir = std::getenv("MPO_BROAD_DIR");
   const std::string dir = (env_dir && *env_dir) ? env_dir : MPO_BROAD_DIR;
   const char* only = std::getenv("MPO_BROAD_TRIAL");
@@ -228,11 +230,22 @@ TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       if (entry.path().extension() == ".hdf5" && (!only || entry.path().stem() == only)) paths.push_back(entry.path().string());
   std::sort(paths.begin(), paths.end());
-  if (paths.empty()) {
-    const char* ci = std::getenv("CI");
-    if (ci && std::string(ci) == "true") FAIL() << "CI=true but the BROAD trials are missing from " << dir;
-    GTEST_SKIP() << "no BROAD trials in " << dir;
+  *dir_out = dir;
+  return paths;
+}
+
+// Without trials a test skips, except under CI=true, where it fails.
+#define REQUIRE_BROAD_TRIALS(paths, dir)                                                          \
+  if ((paths).empty()) {                                                                          \
+    const char* ci = std::getenv("CI");                                                           \
+    if (ci && std::string(ci) == "true") FAIL() << "CI=true but the BROAD trials are missing from " << (dir); \
+    GTEST_SKIP() << "no BROAD trials in " << (dir);                                              \
   }
+
+TEST(StepGraph, BroadStepsTrackTheDoubleGraphOnTrialSlices) {
+  std::string dir;
+  const std::vector<std::string> paths = broad_trial_files(&dir);
+  REQUIRE_BROAD_TRIALS(paths, dir);
   for (const std::string& path : paths) {
     const Log trial = read_broad_trial(path);
     const double truth_pitch = max_truth_pitch_deg(trial, 60.0);
@@ -470,17 +483,9 @@ TEST(StepGraph, VectorStepsTrackTheReference) {
   o.sample_rate_hz = configs.front().sample_rate_hz;
   const Log simulated = simulate(o);
   for (const EstimatorConfig& c : configs) expect_fixed_point_tracks(c, quantize(simulated, c.sensor), Assert::issue_bounds);
-  const char* env_dir = std::getenv("MPO_BROAD_DIR");
-  const std::string dir = (env_dir && *env_dir) ? env_dir : MPO_BROAD_DIR;
-  if (!std::filesystem::is_directory(dir)) {
-    const char* ci = std::getenv("CI");
-    if (ci && std::string(ci) == "true") FAIL() << "CI=true but the BROAD trials are missing from " << dir;
-    GTEST_SKIP() << "no BROAD trials in " << dir;
-  }
-  std::vector<std::string> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".hdf5") paths.push_back(entry.path().string());
-  std::sort(paths.begin(), paths.end());
+  std::string dir;
+  const std::vector<std::string> paths = broad_trial_files(&dir);
+  REQUIRE_BROAD_TRIALS(paths, dir);
   for (const std::string& path : paths) {
     const Log trial = read_broad_trial(path);
     for (const EstimatorConfig& c : configs) {

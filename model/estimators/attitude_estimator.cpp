@@ -27,8 +27,7 @@ void AttitudeEstimator::init(const SensorCounts& first) {
   const BodyInputs in = body_inputs(first, config_);
   const Quat aligned = align_at_rest(in, config_.measurement).quat;
   if (vector_) {
-    q_ = aligned;
-    vector_->init(in, aligned);
+    vector_->init(in, aligned);  // the vector observer keeps its own attitude
     return;
   }
   init(aligned);
@@ -36,10 +35,9 @@ void AttitudeEstimator::init(const SensorCounts& first) {
 
 void AttitudeEstimator::init(const Quat& attitude) {
   if (vector_) {
-    q_ = attitude.normalized();
     BodyInputs none;  // no sample: the low-pass starts at 1 g down, the field reference unset
     none.accel_valid = none.mag_valid = none.gyro_valid = false;
-    vector_->init(none, q_);
+    vector_->init(none, attitude);  // VectorObserver::init normalizes
     return;
   }
   q_ = attitude.normalized();

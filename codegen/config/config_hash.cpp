@@ -126,7 +126,7 @@ void write_vector(Canonical& out, const EstimatorConfig& c) {
   out.flag("vector.bias", v.bias);
   out.numbers("vector.limits", {v.bias_limit, v.accel_tau, v.accel_gate, v.heading_limit});
   out.numbers("vector.mag", {v.mag_norm_gate, v.mag_dip_gate, v.mag_hold, v.mag_reference_tau});
-  out.numbers("vector.rest", {v.rest_gyro, v.rest_accel, v.rest_time, v.rest_filter_tau, v.rest_bias_tau});
+  out.numbers("vector.rest", {v.rest_gyro, v.rest_accel, v.rest_time, v.rest_bias_tau});
 }
 
 void write_sensor(Canonical& out, const SensorSpec& s) {

@@ -1,5 +1,6 @@
 #include "codegen/emit/function_emitter.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,7 +60,23 @@ class BodyEmitter {
   std::string counter(int id) const {
     const NodeFormat& nf = f_.nodes[static_cast<size_t>(id)];
     if (nf.saturates) return "&" + i_.saturation_counters + "[" + std::to_string(nf.saturation_index) + "]";
+    if (proven_in_range(id)) return "mpo_fixed::proven_in_range";
     return "&" + i_.unexpected_overflows;
+  }
+
+  // A sum, product, negation, select or dot whose range the interval analysis bounds (not
+  // a profile's measurement) at most 2^30 words in its format: its result cannot reach
+  // 2^31 (every format keeps at least one bit of headroom, rounding adds an LSB or two),
+  // so its overflow test is dead and none is emitted (mpo_fixed::proven_in_range). The
+  // operations with a test on their own operands (division by zero, roots, the math
+  // functions) keep their counters.
+  bool proven_in_range(int id) const {
+    const Op op = g_.node(id).op;
+    const bool plain = op == Op::add || op == Op::sub || op == Op::mul || op == Op::neg || op == Op::select ||
+                       (op == Op::dot && !g_.node(id).bounds.bounded());
+    const NodeRange& r = f_.ranges[static_cast<size_t>(id)];
+    if (!plain || r.source == RangeSource::profile || !r.range.bounded()) return false;
+    return std::ldexp(r.range.magnitude(), n(id)) <= std::ldexp(1.0, 30);
   }
 
   std::string arg(const Node& node, size_t k) const { return temp(node.args[k]); }

@@ -24,6 +24,20 @@
 void mpo_fixed_trap();
 #endif
 
+/* The small operations (a shift, a saturation, a sum, a product) are forced inline where
+   the compiler knows how (GCC, Clang; TI's cl2000 accepts the attribute as a GCC
+   extension): the emitted step passes literal Q formats and rounding modes, and only once
+   inlined are its shifts and dispatches folded to constants. Left to its heuristics, GCC
+   keeps them out of line in a step of hundreds of operations (x86, mpo_vector_broad_best:
+   12,700 instructions per update out of line, a third of that inline). A build short of
+   code space (the 256 KB AVR proxy of the paper's Euler forms) defines
+   MPO_STEP_OPS_OUT_OF_LINE: the same arithmetic, bit for bit, in less flash. */
+#if !defined(MPO_STEP_OPS_OUT_OF_LINE) && defined(__GNUC__)
+#define MPO_SMALL_OP inline __attribute__((always_inline))
+#else
+#define MPO_SMALL_OP inline
+#endif
+
 namespace mpo_fixed {
 
 /* ---- Compile-time checks of the data model this code relies on (C++03 style). ---- */
@@ -49,34 +63,40 @@ static const int32_t kMin = -2147483647 - 1;
    up: a bias the state integration accumulates. half_even has none. */
 enum Rounding { floor_rounding = 0, half_up_rounding = 1, half_even_rounding = 2 };
 
-/* v / 2^s, 1 <= s <= 62, rounded to nearest with ties to even: rounded half up, except
-   that an exact tie (the dropped part is exactly half) lands on the even one of the two
-   neighbours, which is the half-up result with its lowest bit cleared. |v| <= 2^62, so
-   v + 2^(s-1) cannot overflow. (One 64-bit shift: on a 16-bit int target a second shift
-   for the kept LSB would double the step's code.) */
-inline int64_t shift_right_half_even(int64_t v, int s) {
-  const int64_t half = static_cast<int64_t>(1) << (s - 1);
-  const int64_t q = (v + half) >> s;
-  return (v & ((half << 1) - 1)) == half ? (q & ~static_cast<int64_t>(1)) : q;
+/* v / 2^s, 1 <= s <= 62, rounded to nearest with ties to even, without a branch: with
+   v = Q 2^s + r (0 <= r < 2^s, the shift being arithmetic), floor((v + 2^(s-1) - 1 +
+   (Q & 1)) / 2^s) is Q for r below half, Q + 1 above it, and Q + (Q & 1), the even one,
+   at a tie. |v| <= 2^62, so the sum cannot overflow. (The comparison with the tie it
+   replaces cost a third more instructions in the inlined x86 step.) */
+MPO_SMALL_OP int64_t shift_right_half_even(int64_t v, int s) {
+  const int64_t odd = (v >> s) & 1;
+  return (v + ((static_cast<int64_t>(1) << (s - 1)) - 1) + odd) >> s;
 }
 
 /* A designed saturation (a clamp into a proven or declared range, DESIGN.md 6): counted,
    saturating at 0xFFFF, also in trap mode, where only overflows trap. */
-inline void count_saturation(uint16_t* counter) {
+MPO_SMALL_OP void count_saturation(uint16_t* counter) {
   if (*counter != 0xFFFFu) ++*counter;
 }
 
-inline void count_overflow(uint16_t* counter) {
+MPO_SMALL_OP void count_overflow(uint16_t* counter) {
 #ifdef MPO_FIXED_TRAP
   (void)counter;
   mpo_fixed_trap();
 #else
-  if (*counter != 0xFFFFu) ++*counter;
+  if (counter != 0 && *counter != 0xFFFFu) ++*counter;
 #endif
 }
 
+/* The counter of an operation whose result the generator proved to fit its word (the
+   interval analysis with at least one bit of headroom, codegen/emit/function_emitter.cpp):
+   saturate() then tests nothing. The bit-true model always passes a real counter, so a
+   proof that failed would show there as a counted overflow, and here as a mismatch. */
+static uint16_t* const proven_in_range = 0;
+
 /* Saturate a 64-bit value into int32_t. */
-inline int32_t saturate(int64_t v, uint16_t* counter) {
+MPO_SMALL_OP int32_t saturate(int64_t v, uint16_t* counter) {
+  if (counter == 0) return static_cast<int32_t>(v); /* proven in range: see proven_in_range */
   if (v > static_cast<int64_t>(kMax)) { count_overflow(counter); return kMax; }
   if (v < static_cast<int64_t>(kMin)) { count_overflow(counter); return kMin; }
   return static_cast<int32_t>(v);

@@ -2,7 +2,7 @@
  *
  * One function per graph operation, with the operands' and the result's Q formats as
  * plain int arguments. The emitted code calls them with literal formats (the compiler folds
- * the shifts after inlining); the bit-true model calls the very same functions with the
+ * the shifts once the small ones are inlined, MPO_SMALL_OP in mpo_fixed.hpp); the bit-true model calls the very same functions with the
  * formats from its table. So the integer semantics are written once, here.
  *
  * C++03, <stdint.h> only, no UB (see mpo_fixed.hpp). Format differences are bounded by the
@@ -20,7 +20,7 @@ typedef mpo_fixed::Rounding Rounding;
 
 /* v * 2^shift for shift >= 0 (0..31; the generator guarantees no 64-bit overflow), or
    v / 2^-shift rounded for shift < 0 (any count: beyond 62 bits only the sign is left). */
-inline int64_t shift64(int64_t v, int shift, Rounding rounding) {
+MPO_SMALL_OP int64_t shift64(int64_t v, int shift, Rounding rounding) {
   if (shift >= 0) return v * (static_cast<int64_t>(1) << (shift > 31 ? 31 : shift));
   const int s = -shift;
   if (s > 62) return (rounding == mpo_fixed::floor_rounding && v < 0) ? -1 : 0;
@@ -39,19 +39,19 @@ inline int64_t shift64(int64_t v, int shift, Rounding rounding) {
    product of two words ties only when its dropped bits are exactly 10...0, and the tie
    test per term doubled the step's code on a 16-bit target; the sum's one rounding to the
    result (dot_finish) is half even. */
-inline int64_t dot_term(int32_t a, int na, int32_t b, int nb, int nacc, Rounding rounding) {
+MPO_SMALL_OP int64_t dot_term(int32_t a, int na, int32_t b, int nb, int nacc, Rounding rounding) {
   const Rounding term = rounding == mpo_fixed::half_even_rounding ? mpo_fixed::half_up_rounding : rounding;
   return shift64(static_cast<int64_t>(a) * static_cast<int64_t>(b), nacc - (na + nb), term);
 }
 
 /* The accumulated sum (IQnacc) rounded once to IQnr, nr <= nacc, saturated and counted. */
-inline int32_t dot_finish(int64_t acc, int nacc, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t dot_finish(int64_t acc, int nacc, int nr, Rounding rounding, uint16_t* counter) {
   return mpo_fixed::saturate(shift64(acc, nr - nacc, rounding), counter);
 }
 
 /* The same, saturated into [lo, hi] (words of IQnr) and counted: a clamp applied to the
    exact sum, so the sum needs no word of its own. */
-inline int32_t dot_finish_clamped(int64_t acc, int nacc, int nr, int32_t lo, int32_t hi, Rounding rounding,
+MPO_SMALL_OP int32_t dot_finish_clamped(int64_t acc, int nacc, int nr, int32_t lo, int32_t hi, Rounding rounding,
                                   uint16_t* counter) {
   const int64_t v = shift64(acc, nr - nacc, rounding);
   if (v > hi) { mpo_fixed::count_saturation(counter); return hi; }
@@ -59,7 +59,7 @@ inline int32_t dot_finish_clamped(int64_t acc, int nacc, int nr, int32_t lo, int
   return static_cast<int32_t>(v);
 }
 
-inline int32_t to_format(int32_t a, int na, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t to_format(int32_t a, int na, int nr, Rounding rounding, uint16_t* counter) {
   return mpo_fixed::saturate(shift64(a, nr - na, rounding), counter);
 }
 
@@ -69,7 +69,7 @@ inline int32_t to_format(int32_t a, int na, int nr, Rounding rounding, uint16_t*
    one bit from each of two words ties half the time, +1/2 LSB each with half_up, a
    bias of 1/2 LSB per sum that the state integration accumulates. Only when the formats
    lie more than 30 bits apart is the finer word rounded first (by 2^-30 of the other). */
-inline int32_t sum_q(int32_t a, int na, int32_t b, int nb, bool subtract, int nr, Rounding rounding,
+MPO_SMALL_OP int32_t sum_q(int32_t a, int na, int32_t b, int nb, bool subtract, int nr, Rounding rounding,
                      uint16_t* counter) {
   const int fine = na > nb ? na : nb;
   const int coarse = na < nb ? na : nb;
@@ -80,19 +80,19 @@ inline int32_t sum_q(int32_t a, int na, int32_t b, int nb, bool subtract, int nr
   return mpo_fixed::saturate(shift64(subtract ? sa - sb : sa + sb, nr - w, rounding), counter);
 }
 
-inline int32_t add_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t add_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
   return sum_q(a, na, b, nb, false, nr, rounding, counter);
 }
 
-inline int32_t sub_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t sub_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
   return sum_q(a, na, b, nb, true, nr, rounding, counter);
 }
 
-inline int32_t neg_q(int32_t a, uint16_t* counter) { return mpo_fixed::neg(a, counter); }
+MPO_SMALL_OP int32_t neg_q(int32_t a, uint16_t* counter) { return mpo_fixed::neg(a, counter); }
 
 /* The product of IQna and IQnb is IQ(na + nb); shifted to IQnr (shift na + nb - nr in
    [-31, 62], guaranteed by the generator). */
-inline int32_t mul_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t mul_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
   const int64_t p = static_cast<int64_t>(a) * static_cast<int64_t>(b);
   const int shift = nr - na - nb;
   if (shift > 0) {
@@ -140,7 +140,7 @@ inline int32_t sqrt_finish(int64_t acc, int nacc, int nr, Rounding rounding, uin
 }
 
 /* Clamp into [lo, hi] (words in IQnr): counts when it acts. */
-inline int32_t clamp_q(int32_t a, int na, int nr, int32_t lo, int32_t hi, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t clamp_q(int32_t a, int na, int nr, int32_t lo, int32_t hi, Rounding rounding, uint16_t* counter) {
   const int64_t v = shift64(a, nr - na, rounding);
   if (v > hi) { mpo_fixed::count_saturation(counter); return hi; }
   if (v < lo) { mpo_fixed::count_saturation(counter); return lo; }
@@ -148,12 +148,12 @@ inline int32_t clamp_q(int32_t a, int na, int nr, int32_t lo, int32_t hi, Roundi
 }
 
 /* a < b, compared in the coarser of the two formats (floor of the finer one). */
-inline bool less_q(int32_t a, int na, int32_t b, int nb) {
+MPO_SMALL_OP bool less_q(int32_t a, int na, int32_t b, int nb) {
   const int m = na < nb ? na : nb;
   return shift64(a, m - na, mpo_fixed::floor_rounding) < shift64(b, m - nb, mpo_fixed::floor_rounding);
 }
 
-inline int32_t select_q(bool c, int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
+MPO_SMALL_OP int32_t select_q(bool c, int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
   return c ? to_format(a, na, nr, rounding, counter) : to_format(b, nb, nr, rounding, counter);
 }
 

@@ -1,5 +1,7 @@
 #include "codegen/step/vector_step_graph.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -8,6 +10,8 @@
 #include "codegen/step/step_parts.hpp"
 #include "model/core/lowpass.hpp"
 #include "model/estimators/vector_gain.hpp"
+#include "model/estimators/vector_observer.hpp"
+#include "model/measurements/rest_detector.hpp"
 
 namespace mpo::ir {
 
@@ -54,25 +58,35 @@ int norm_of(Graph& g, const NodeMatrix& v, double lo, double hi) {
   return limit_node(g, g.sqrt(dot3_node(g, v, v)), lo, hi * 1.01);
 }
 
-// RestDetector::update (model/measurements/rest_detector.cpp): returns at_rest.
-int rest_detector(Graph& g, const EstimatorConfig& c, const StepInputs& in, NodeMatrix* gyro_lowpass) {
-  const VectorParams& p = c.vector;
-  const double alpha = lowpass_coefficient(p.rest_filter_tau, c.sample_period());
-  const double needed = static_cast<double>(samples_of(p.rest_time, c.sample_period()));
+// lo2 <= sum clip(x_i)^2 <= hi2 on integer nodes (count_limits.hpp): every value is an
+// integer below 2^30, so the fixed-point step and the double evaluation agree exactly.
+int within_band(Graph& g, const std::array<int, 3>& x, const CountBand& band) {
+  NodeMatrix v = constant_matrix(g, 3, 1, 0.0);
+  for (int i = 0; i < 3; ++i) v(i, 0) = limit_node(g, x[static_cast<size_t>(i)], -band.clip, band.clip);
+  const int sum = dot3_node(g, v, v);
+  const int below = less_equal(g, sum, g.constant(static_cast<double>(band.hi2)));
+  if (band.lo2 <= 0) return below;
+  return g.logical_and(less_equal(g, g.constant(static_cast<double>(band.lo2)), sum), below);
+}
+
+// RestDetector::update (model/measurements/rest_detector.cpp) on the sensor's counts:
+// returns at_rest.
+int rest_detector(Graph& g, const EstimatorConfig& c, const StepInputs& in) {
+  const double needed = static_cast<double>(rest_samples_needed(c));
+  std::array<int, 3> change{};
+  for (size_t i = 0; i < 3; ++i) {
+    const std::string name = std::string("rest_accel_previous_") + kAxes[i];
+    const Interval counts = g.node(in.accel_counts[i]).bounds;
+    change[i] = g.sub(in.accel_counts[i], g.state(name, counts));
+    g.state_update(name, in.accel_counts[i]);
+  }
+  const int still = g.logical_and(within_band(g, in.gyro_counts, gyro_rest_band(c)),
+                                  within_band(g, change, accel_rest_band(c)));
   const int valid = g.logical_and(in.gyro_valid, in.accel_valid);
-  const NodeMatrix gyro_lp = lowpass(g, state_vector(g, "rest_gyro_lp_", gyro_bound(c)), in.gyro, alpha, valid);
-  const NodeMatrix accel_lp = lowpass(g, state_vector(g, "rest_accel_lp_", accel_bound(c)), in.accel, alpha, valid);
-  update_vector(g, "rest_gyro_lp_", gyro_lp, gyro_bound(c));
-  update_vector(g, "rest_accel_lp_", accel_lp, accel_bound(c));
-  const NodeMatrix deviation = subtract(g, in.accel, accel_lp);
-  // Squared norms against squared thresholds: the same decision without a root.
-  const int slow = less_equal(g, dot3_node(g, gyro_lp, gyro_lp), g.constant(p.rest_gyro * p.rest_gyro));
-  const int steady = less_equal(g, dot3_node(g, deviation, deviation), g.constant(p.rest_accel * p.rest_accel));
   const int count = g.state("rest_count", Interval{0.0, needed});
   const int counted = limit_node(g, g.add(count, g.constant(1.0)), 0.0, needed);
-  const int next = g.select(g.logical_and(valid, g.logical_and(slow, steady)), counted, g.constant(0.0));
+  const int next = g.select(g.logical_and(valid, still), counted, g.constant(0.0));
   g.state_update("rest_count", next);
-  *gyro_lowpass = gyro_lp;
   return less_equal(g, g.constant(needed), next);
 }
 
@@ -82,18 +96,25 @@ NodeMatrix tilt_innovation(Graph& g, const EstimatorConfig& c, const StepInputs&
   const VectorParams& p = c.vector;
   const double gravity = c.measurement.gravity;
   const double A = accel_bound(c);
-  const int norm = norm_of(g, in.accel, 0.0, A * std::sqrt(3.0));  // only compared
-  const int in_gate = g.logical_and(less_equal(g, g.constant(gravity * (1.0 - p.accel_gate)), norm),
-                                    less_equal(g, norm, g.constant(gravity * (1.0 + p.accel_gate))));
-  *accel_used = g.logical_and(in.accel_valid, in_gate);
+  *accel_used = g.logical_and(in.accel_valid, within_band(g, in.accel_counts, accel_gate_band(c)));
   const NodeMatrix f_nav = times(g, C, in.accel, A * std::sqrt(3.0));
   *lowpass_nav = lowpass(g, *lowpass_nav, f_nav, lowpass_coefficient(p.accel_tau, c.sample_period()), *accel_used);
-  const int n = norm_of(g, *lowpass_nav, 0.25 * gravity, 3.0 * A);
-  const int usable = g.less(g.constant(0.5 * gravity), n);
+  // Each component limited to 1.5 g by selects: a limited one alone puts |v|^2 at the
+  // band's upper edge or beyond, so the test and, inside the band, v are unchanged, while
+  // |v|^2 gets a format from 1.5 g rather than from the sensor's full scale.
+  NodeMatrix v = *lowpass_nav;
+  for (int& id : v.ids) id = limit_node(g, id, -1.5 * gravity, 1.5 * gravity);
+  const int n2 = dot3_node(g, v, v);
+  const int usable = g.logical_and(g.less(g.constant(0.25 * gravity * gravity), n2),
+                                   g.less(n2, g.constant(2.25 * gravity * gravity)));
+  // inverse_norm (vector_observer.cpp): two Newton steps from 1 / g.
+  int r = g.constant(1.0 / gravity);
+  for (int i = 0; i < 2; ++i)
+    r = g.mul(r, g.mul(g.constant(0.5), g.sub(g.constant(3.0), g.mul(n2, g.mul(r, r)))));
   NodeMatrix e = constant_matrix(g, 3, 1, 0.0);
-  // u x [0 0 -1] = (-u_y, u_x, 0) with u = lowpass / |lowpass|.
-  e(0, 0) = g.select(usable, g.neg(g.div((*lowpass_nav)(1, 0), n)), g.constant(0.0));
-  e(1, 0) = g.select(usable, g.div((*lowpass_nav)(0, 0), n), g.constant(0.0));
+  // u x [0 0 -1] = (-u_y, u_x, 0) with u = v r.
+  e(0, 0) = g.select(usable, g.neg(g.mul(v(1, 0), r)), g.constant(0.0));
+  e(1, 0) = g.select(usable, g.mul(v(0, 0), r), g.constant(0.0));
   return e;
 }
 
@@ -141,15 +162,19 @@ int heading_innovation(Graph& g, const EstimatorConfig& c, const StepInputs& in,
   const int sin_dip = g.clamp(g.div(m(2, 0), norm), Interval{-1.0, 1.0});
   const int evaluate = g.logical_and(g.logical_not(*gps_in_use), g.logical_and(in.mag_valid, has_horizontal));
   const int mag_used = field_accepts(g, c, evaluate, norm, sin_dip);
-  const int e_mag = g.neg(wrap_pi_node(g, g.sub(g.atan2(m(1, 0), m(0, 0)), g.constant(c.measurement.declination))));
-  // Yaw of q (eq. 13) for the GPS course's error.
-  const int two = g.constant(2.0);
-  const int yaw_y = g.mul(two, g.add(g.mul(q(0, 0), q(3, 0)), g.mul(q(1, 0), q(2, 0))));
-  const int yaw_x = g.sub(g.constant(1.0), g.mul(two, g.add(g.mul(q(2, 0), q(2, 0)), g.mul(q(3, 0), q(3, 0)))));
+  // One atan2 for either source (VectorObserver::heading_innovation): the yaw vector of q
+  // (eq. 13) or the field's horizontal part. The yaw vector is scaled by a power of two
+  // near the field's bound (atan2 does not see the scale) so that the selected words share
+  // a format without losing its bits.
+  const double scale = std::ldexp(1.0, static_cast<int>(std::floor(std::log2(M))) - 1);
+  const int two_scale = g.constant(2.0 * scale);
+  const int yaw_y = g.mul(two_scale, g.add(g.mul(q(0, 0), q(3, 0)), g.mul(q(1, 0), q(2, 0))));
+  const int yaw_x = g.sub(g.constant(scale), g.mul(two_scale, g.add(g.mul(q(2, 0), q(2, 0)), g.mul(q(3, 0), q(3, 0)))));
   const int course = g.mul(in.gps_course_centideg, g.constant(kPi / 18000.0));
-  const int e_gps = wrap_pi_node(g, g.sub(course, g.atan2(yaw_y, yaw_x)));
+  const int target = g.select(*gps_in_use, course, g.constant(c.measurement.declination));
+  const int angle = g.atan2(g.select(*gps_in_use, yaw_y, m(1, 0)), g.select(*gps_in_use, yaw_x, m(0, 0)));
   *heading_used = g.logical_or(*gps_in_use, mag_used);
-  const int e = g.select(*gps_in_use, e_gps, g.select(mag_used, e_mag, g.constant(0.0)));
+  const int e = g.select(*heading_used, wrap_pi_node(g, g.sub(target, angle)), g.constant(0.0));
   return limit_node(g, e, -c.vector.heading_limit, c.vector.heading_limit);
 }
 
@@ -167,11 +192,12 @@ NodeMatrix turned(Graph& g, const NodeMatrix& d, const NodeMatrix& p) {
 }
 
 void normalize_into_states(Graph& g, const NodeMatrix& next, const std::vector<std::string>& names) {
+  // One Newton step, q (3 - |q|^2) / 2 (vector_observer.cpp, newton_normalized).
   int norm2 = g.constant(0.0);
   for (int i = 0; i < 4; ++i) norm2 = g.add(norm2, g.mul(next(i, 0), next(i, 0)));
-  const int inverse_norm = g.div(g.constant(1.0), g.sqrt(g.clamp(norm2, Interval{0.25, 4.0})));
+  const int factor = g.mul(g.constant(0.5), g.sub(g.constant(3.0), limit_node(g, norm2, 0.5, 1.5)));
   for (int i = 0; i < 4; ++i) {
-    const int qi = g.clamp(g.mul(g.clamp(next(i, 0), Interval{-2.0, 2.0}), inverse_norm), Interval{-1.0, 1.0});
+    const int qi = g.clamp(g.mul(g.clamp(next(i, 0), Interval{-2.0, 2.0}), factor), Interval{-1.0, 1.0});
     g.state_update(names[static_cast<size_t>(i)], qi);
     g.output(names[static_cast<size_t>(i)], qi);
   }
@@ -179,7 +205,7 @@ void normalize_into_states(Graph& g, const NodeMatrix& next, const std::vector<s
 
 // VectorObserver::update_bias.
 NodeMatrix next_bias(Graph& g, const EstimatorConfig& c, const NodeMatrix& b, const NodeMatrix& e, const NodeMatrix& C,
-                     int heading_used, int at_rest, const NodeMatrix& gyro_lp) {
+                     int heading_used, int at_rest, const NodeMatrix& gyro) {
   const VectorParams& p = c.vector;
   const VectorGain L = vector_gain(c);
   NodeMatrix nav = constant_matrix(g, 3, 1, 0.0);
@@ -187,7 +213,7 @@ NodeMatrix next_bias(Graph& g, const EstimatorConfig& c, const NodeMatrix& b, co
   nav(1, 0) = g.mul(g.constant(L.tilt.bias), e(1, 0));
   nav(2, 0) = g.select(heading_used, g.mul(g.constant(L.heading.bias), e(2, 0)), g.constant(0.0));
   const NodeMatrix by_gain = add(g, b, multiply(g, transpose(C), nav));
-  const NodeMatrix by_rest = lowpass(g, b, gyro_lp, lowpass_coefficient(p.rest_bias_tau, c.sample_period()), g.constant(1.0));
+  const NodeMatrix by_rest = lowpass(g, b, gyro, lowpass_coefficient(p.rest_bias_tau, c.sample_period()), g.constant(1.0));
   NodeMatrix next = b;
   for (int i = 0; i < 3; ++i)
     next(i, 0) = limit_node(g, g.select(at_rest, by_rest(i, 0), by_gain(i, 0)), -p.bias_limit, p.bias_limit);
@@ -206,8 +232,7 @@ void vector_step(StepGraph& s, const EstimatorConfig& c) {
   const NodeMatrix b = p.bias ? state_vector(g, "bias_", p.bias_limit) : constant_matrix(g, 3, 1, 0.0);
   NodeMatrix lowpass_nav = state_vector(g, "accel_lp_", accel_bound(c) * std::sqrt(3.0));
   const NodeMatrix w = held_gyro(g, c, in);
-  NodeMatrix gyro_lp;
-  const int at_rest = rest_detector(g, c, in, &gyro_lp);
+  const int at_rest = rest_detector(g, c, in);
 
   const NodeMatrix C = dcm_nodes(g, q);
   int accel_used = -1, gps_in_use = -1, heading_used = -1;
@@ -223,7 +248,7 @@ void vector_step(StepGraph& s, const EstimatorConfig& c) {
   NodeMatrix rate = subtract(g, w, b);
   for (int& id : rate.ids) id = g.clamp(id, Interval{-rate_bound, rate_bound});
   const Kinematics k = kinematics(g, symbolic::quaternion_symbolic_model(c.sample_period(), rate_bound), q, rate);
-  if (p.bias) update_vector(g, "bias_", next_bias(g, c, b, e, C, heading_used, at_rest, gyro_lp), p.bias_limit);
+  if (p.bias) update_vector(g, "bias_", next_bias(g, c, b, e, C, heading_used, at_rest, in.gyro), p.bias_limit);
   normalize_into_states(g, turned(g, delta, k.f), s.attitude_states);
   update_vector(g, "accel_lp_", add(g, lowpass_nav, cross_nodes(g, delta, lowpass_nav)), accel_bound(c) * std::sqrt(3.0));
 
@@ -250,8 +275,7 @@ void build_vector_alignment(Graph& g, const EstimatorConfig& c) {
   for (int i = 0; i < 3; ++i) {
     const std::string axis = kAxes[i];
     g.output("accel_lp_" + axis, g.select(in.accel_valid, f_nav(i, 0), g.constant(down[i])));
-    g.output("rest_gyro_lp_" + axis, in.gyro(i, 0));
-    g.output("rest_accel_lp_" + axis, in.accel(i, 0));
+    g.output("rest_accel_previous_" + axis, in.accel_counts[static_cast<size_t>(i)]);
     if (c.vector.bias) g.output("bias_" + axis, zero);
   }
   g.output("rest_count", zero);

@@ -92,6 +92,14 @@ TEST(CodegenConfigs, TheTwentyFilesAreExactlyTheIssuesList) {
   EXPECT_EQ(found, wanted);
 }
 
+// `mpo generate` names the output folder after the configuration's name, and the catalog
+// finds a configuration by its file: the two must agree (a tuned file renamed after
+// `mpo tune` wrote it keeps the old name inside).
+TEST(CodegenConfigs, EveryNameIsItsFileStem) {
+  for (const std::string& file : generator_config_files(kConfigsDir.string()))
+    EXPECT_EQ(load_generator_config(file).name, std::filesystem::path(file).stem().string()) << file;
+}
+
 TEST(CodegenConfigs, ListingIsSortedFullPaths) {
   const std::vector<std::string> files = generator_config_files(kConfigsDir.string());
   ASSERT_EQ(files.size(), 21u);

@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,16 +112,16 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t126 = static_cast<int32_t>(1046657485L);  // IQ32
   const int32_t t127 = static_cast<int32_t>(1046657485L);  // IQ30
@@ -180,68 +180,68 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
   const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
+  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
   const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -252,28 +252,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t122 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t136 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
-  const int32_t t137 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t136 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t137 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -291,42 +291,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
   const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
   const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t171 = mpo_step::atan2_q(t170, 21, t167, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::neg_q(t171, &s->unexpected_overflows);  // IQ28
+  const int32_t t172 = mpo_step::neg_q(t171, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
   const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
   const int32_t t182 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t190 = (mpo_step::less_q(t183, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t193 = (mpo_step::less_q(t191, 26, t173, 27) ? 1 : 0);  // IQ0
   const int32_t t194 = (t193 != 0 ? 0 : 1);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t196 = mpo_step::clamp_q(t195, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
   const int32_t t197 = (mpo_step::less_q(t170, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
@@ -344,75 +344,75 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t210 = ((t11 != 0 && t209 != 0) ? 1 : 0);  // IQ0
   const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
   const int32_t t212 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t214 = ((t118 != 0 || t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t216 = ((t148 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t219 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t221 = (mpo_step::less_q(t219, 28, t215, 27) ? 1 : 0);  // IQ0
-  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t224 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t225 = (mpo_step::less_q(t224, 28, t222, 27) ? 1 : 0);  // IQ0
   const int32_t t226 = (t225 != 0 ? 0 : 1);  // IQ0
-  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
   const int32_t t350 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
   const int32_t t412 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ26
   const int32_t t415 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ26
   const int32_t t418 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t420 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t423 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t424 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t425 = mpo_step::div_q(t424, 30, t423, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t428 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t437 = mpo_step::div_q(t436, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t446 = mpo_step::neg_q(t436, &s->unexpected_overflows);  // IQ31
+  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t446 = mpo_step::neg_q(t436, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t447 = mpo_step::div_q(t434, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t451 = mpo_step::div_q(t450, 31, t448, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ35
+  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t461 = s->ekf_scale;  // ekf_scale  // IQ18
@@ -423,21 +423,21 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t466 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
   const int32_t t467 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
   const int32_t t468 = static_cast<int32_t>(773094113L);  // IQ33
-  const int32_t t469 = mpo_step::mul_q(t461, 18, t468, 33, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t469 = mpo_step::mul_q(t461, 18, t468, 33, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t470 = static_cast<int32_t>(1063004406L);  // IQ30
-  const int32_t t471 = mpo_step::mul_q(t461, 18, t470, 30, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t472 = mpo_step::add_q(t462, 29, t469, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t473 = mpo_step::select_q(t216 != 0, t472, 22, t311, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t471 = mpo_step::mul_q(t461, 18, t470, 30, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t472 = mpo_step::add_q(t462, 29, t469, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t473 = mpo_step::select_q(t216 != 0, t472, 22, t311, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t474 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t475 = mpo_step::select_q(t474 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t475 = mpo_step::select_q(t474 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t476 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t477 = mpo_step::select_q(t476 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t478 = mpo_step::add_q(t465, 29, t471, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t479 = mpo_step::select_q(t148 != 0, t478, 19, t311, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t477 = mpo_step::select_q(t476 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t478 = mpo_step::add_q(t465, 29, t471, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t479 = mpo_step::select_q(t148 != 0, t478, 19, t311, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t480 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t481 = mpo_step::select_q(t480 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t482 = mpo_step::add_q(t467, 29, t471, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t483 = mpo_step::select_q(t214 != 0, t482, 19, t311, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t481 = mpo_step::select_q(t480 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t482 = mpo_step::add_q(t467, 29, t471, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t483 = mpo_step::select_q(t214 != 0, t482, 19, t311, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t484 = mpo_step::clamp_q(t473, 22, 22, static_cast<int32_t>(754975L), static_cast<int32_t>(777289194L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ22
   const int32_t t485 = mpo_step::sqrt_q(t484, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t486 = mpo_step::div_q(t311, 29, t485, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -446,59 +446,59 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t479, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t488, 29, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ19
   const int32_t t493 = mpo_step::sqrt_q(t492, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t494 = mpo_step::div_q(t311, 29, t493, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t495 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t490, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t495 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t490, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t495, 28, 56, mpo_fixed::half_even_rounding), 56, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ26
   const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t483, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t490, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t497, 26, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ19
   const int32_t t500 = mpo_step::sqrt_q(t499, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t501 = mpo_step::div_q(t311, 29, t500, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t502 = mpo_step::select_q(t216 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t503 = mpo_step::select_q(t216 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t504 = mpo_step::select_q(t216 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t505 = mpo_step::select_q(t148 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t506 = mpo_step::select_q(t148 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t507 = mpo_step::select_q(t148 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t508 = mpo_step::select_q(t214 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t509 = mpo_step::select_q(t214 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t510 = mpo_step::select_q(t214 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t502 = mpo_step::select_q(t216 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t503 = mpo_step::select_q(t216 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t504 = mpo_step::select_q(t216 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t505 = mpo_step::select_q(t148 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t506 = mpo_step::select_q(t148 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t507 = mpo_step::select_q(t148 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t508 = mpo_step::select_q(t214 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::select_q(t214 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t510 = mpo_step::select_q(t214 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t502, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t513, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
-  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t516, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
   const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t503, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t521, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t523, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t523, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t524, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
   const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t529, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t528, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t531, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t528, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t531, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t532, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
   const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ30
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t536, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t536, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t537, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ30
-  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t539, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t536, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t539, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t536, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t540, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ30
   const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t526, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ30
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t523, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t544, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t523, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t544, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t545, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ30
-  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t544, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t544, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ30
   const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t534, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ30
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t553, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
-  const int32_t t559 = mpo_step::sub_q(t311, 29, t542, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t560 = mpo_step::neg_q(t539, &s->unexpected_overflows);  // IQ30
-  const int32_t t561 = mpo_step::neg_q(t536, &s->unexpected_overflows);  // IQ30
-  const int32_t t562 = mpo_step::neg_q(t550, &s->unexpected_overflows);  // IQ30
-  const int32_t t563 = mpo_step::sub_q(t311, 29, t547, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t564 = mpo_step::neg_q(t544, &s->unexpected_overflows);  // IQ30
-  const int32_t t565 = mpo_step::neg_q(t558, &s->unexpected_overflows);  // IQ30
-  const int32_t t566 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
-  const int32_t t567 = mpo_step::sub_q(t311, 29, t552, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t559 = mpo_step::sub_q(t311, 29, t542, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t560 = mpo_step::neg_q(t539, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t561 = mpo_step::neg_q(t536, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t562 = mpo_step::neg_q(t550, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t563 = mpo_step::sub_q(t311, 29, t547, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t564 = mpo_step::neg_q(t544, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t565 = mpo_step::neg_q(t558, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t566 = mpo_step::neg_q(t555, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t567 = mpo_step::sub_q(t311, 29, t552, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
   const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
   const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
@@ -519,54 +519,54 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t552, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
   const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 29, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
   const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t608 = mpo_step::add_q(t605, 29, t607, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t608 = mpo_step::add_q(t605, 29, t607, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t609 = mpo_step::clamp_q(t608, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
   const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
   const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
-  const int32_t t614 = mpo_step::add_q(t611, 29, t613, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t614 = mpo_step::add_q(t611, 29, t613, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t615 = mpo_step::clamp_q(t614, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
   const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
   const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
-  const int32_t t620 = mpo_step::add_q(t617, 29, t619, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t620 = mpo_step::add_q(t617, 29, t619, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t621 = mpo_step::clamp_q(t620, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
   const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
   const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
-  const int32_t t626 = mpo_step::add_q(t623, 29, t625, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t626 = mpo_step::add_q(t623, 29, t625, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t627 = mpo_step::clamp_q(t626, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
   const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
   const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t632 = mpo_step::add_q(t629, 29, t631, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t632 = mpo_step::add_q(t629, 29, t631, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t633 = mpo_step::clamp_q(t632, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
   const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t583, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t585, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
   const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t599, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t601, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t603, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t638 = mpo_step::add_q(t635, 29, t637, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t638 = mpo_step::add_q(t635, 29, t637, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t639 = mpo_step::clamp_q(t638, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
-  const int32_t t640 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t640 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t641 = static_cast<int32_t>(687194767L);  // IQ36
   const int32_t t642 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t643 = mpo_step::mul_q(t453, 32, t641, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t643 = mpo_step::mul_q(t453, 32, t641, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
   const int32_t t644 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t645 = mpo_step::mul_q(t455, 32, t644, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t646 = mpo_step::mul_q(t456, 35, t641, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t647 = mpo_step::mul_q(t458, 35, t644, 33, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t648 = mpo_step::mul_q(t459, 32, t641, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t649 = mpo_step::mul_q(t460, 32, t644, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t650 = mpo_step::mul_q(t461, 18, t642, 42, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t651 = mpo_step::mul_q(t461, 18, t643, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t652 = mpo_step::mul_q(t461, 18, t645, 35, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t653 = mpo_step::mul_q(t461, 18, t646, 42, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t654 = mpo_step::mul_q(t461, 18, t647, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t655 = mpo_step::mul_q(t461, 18, t648, 38, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t656 = mpo_step::mul_q(t461, 18, t649, 35, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t657 = mpo_step::dot_finish(mpo_step::dot_term(t609, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t615, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t660 = mpo_step::mul_q(t446, 31, t609, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t661 = mpo_step::mul_q(t446, 31, t615, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t663 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t609, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t664 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t615, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t609, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 27, t657, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t658, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 42, t650, 31, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 38, t651, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 35, t652, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t660, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 42, t653, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 38, t654, 27, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t639, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t663, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t664, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 38, t655, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 35, t656, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t645 = mpo_step::mul_q(t455, 32, t644, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t646 = mpo_step::mul_q(t456, 35, t641, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t647 = mpo_step::mul_q(t458, 35, t644, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t648 = mpo_step::mul_q(t459, 32, t641, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t649 = mpo_step::mul_q(t460, 32, t644, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t650 = mpo_step::mul_q(t461, 18, t642, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t651 = mpo_step::mul_q(t461, 18, t643, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t652 = mpo_step::mul_q(t461, 18, t645, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t653 = mpo_step::mul_q(t461, 18, t646, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t654 = mpo_step::mul_q(t461, 18, t647, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t655 = mpo_step::mul_q(t461, 18, t648, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t656 = mpo_step::mul_q(t461, 18, t649, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t657 = mpo_step::dot_finish(mpo_step::dot_term(t609, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t615, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t660 = mpo_step::mul_q(t446, 31, t609, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t661 = mpo_step::mul_q(t446, 31, t615, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t663 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t609, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t664 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t615, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t609, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 27, t657, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t658, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 42, t650, 31, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 38, t651, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 35, t652, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t660, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 42, t653, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 38, t654, 27, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t639, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t663, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t664, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 38, t655, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 35, t656, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
   const int32_t t669 = static_cast<int32_t>(536870912L);  // IQ31
   const int32_t t670 = (mpo_step::less_q(t666, 18, t669, 31) ? 1 : 0);  // IQ0
   const int32_t t671 = (mpo_step::less_q(t667, 29, t669, 31) ? 1 : 0);  // IQ0
@@ -576,7 +576,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t675 = static_cast<int32_t>(536870912L);  // IQ18
   const int32_t t676 = (mpo_step::less_q(t461, 18, t675, 18) ? 1 : 0);  // IQ0
   const int32_t t677 = ((t674 != 0 && t676 != 0) ? 1 : 0);  // IQ0
-  const int32_t t678 = mpo_step::select_q(t677 != 0, t62, 28, t311, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t678 = mpo_step::select_q(t677 != 0, t62, 28, t311, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t679 = (mpo_step::less_q(t311, 29, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t680 = (mpo_step::less_q(t311, 29, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t681 = (mpo_step::less_q(t311, 29, t668, 18) ? 1 : 0);  // IQ0
@@ -586,7 +586,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t685 = ((t679 != 0 || t680 != 0) ? 1 : 0);  // IQ0
   const int32_t t686 = ((t681 != 0 || t685 != 0) ? 1 : 0);  // IQ0
   const int32_t t687 = ((t684 != 0 && t686 != 0) ? 1 : 0);  // IQ0
-  const int32_t t688 = mpo_step::select_q(t687 != 0, t32, 30, t678, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t688 = mpo_step::select_q(t687 != 0, t32, 30, t678, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t689 = (mpo_step::less_q(t62, 28, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t690 = (mpo_step::less_q(t62, 28, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t691 = (mpo_step::less_q(t62, 28, t668, 18) ? 1 : 0);  // IQ0
@@ -596,7 +596,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t695 = ((t689 != 0 || t690 != 0) ? 1 : 0);  // IQ0
   const int32_t t696 = ((t691 != 0 || t695 != 0) ? 1 : 0);  // IQ0
   const int32_t t697 = ((t694 != 0 && t696 != 0) ? 1 : 0);  // IQ0
-  const int32_t t698 = mpo_step::select_q(t697 != 0, t669, 31, t688, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t698 = mpo_step::select_q(t697 != 0, t669, 31, t688, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t699 = (mpo_step::less_q(t350, 27, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t700 = (mpo_step::less_q(t350, 27, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t701 = (mpo_step::less_q(t350, 27, t668, 18) ? 1 : 0);  // IQ0
@@ -607,7 +607,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t706 = ((t699 != 0 || t700 != 0) ? 1 : 0);  // IQ0
   const int32_t t707 = ((t701 != 0 || t706 != 0) ? 1 : 0);  // IQ0
   const int32_t t708 = ((t704 != 0 && t707 != 0) ? 1 : 0);  // IQ0
-  const int32_t t709 = mpo_step::select_q(t708 != 0, t705, 32, t698, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t709 = mpo_step::select_q(t708 != 0, t705, 32, t698, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t710 = (mpo_step::less_q(t682, 26, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t711 = (mpo_step::less_q(t682, 26, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t712 = (mpo_step::less_q(t682, 26, t668, 18) ? 1 : 0);  // IQ0
@@ -618,7 +618,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t717 = ((t710 != 0 || t711 != 0) ? 1 : 0);  // IQ0
   const int32_t t718 = ((t712 != 0 || t717 != 0) ? 1 : 0);  // IQ0
   const int32_t t719 = ((t715 != 0 && t718 != 0) ? 1 : 0);  // IQ0
-  const int32_t t720 = mpo_step::select_q(t719 != 0, t716, 33, t709, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t720 = mpo_step::select_q(t719 != 0, t716, 33, t709, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t721 = (mpo_step::less_q(t692, 25, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t722 = (mpo_step::less_q(t692, 25, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t723 = (mpo_step::less_q(t692, 25, t668, 18) ? 1 : 0);  // IQ0
@@ -629,7 +629,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t728 = ((t721 != 0 || t722 != 0) ? 1 : 0);  // IQ0
   const int32_t t729 = ((t723 != 0 || t728 != 0) ? 1 : 0);  // IQ0
   const int32_t t730 = ((t726 != 0 && t729 != 0) ? 1 : 0);  // IQ0
-  const int32_t t731 = mpo_step::select_q(t730 != 0, t727, 34, t720, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t731 = mpo_step::select_q(t730 != 0, t727, 34, t720, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t732 = (mpo_step::less_q(t702, 24, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t733 = (mpo_step::less_q(t702, 24, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t734 = (mpo_step::less_q(t702, 24, t668, 18) ? 1 : 0);  // IQ0
@@ -640,7 +640,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t739 = ((t732 != 0 || t733 != 0) ? 1 : 0);  // IQ0
   const int32_t t740 = ((t734 != 0 || t739 != 0) ? 1 : 0);  // IQ0
   const int32_t t741 = ((t737 != 0 && t740 != 0) ? 1 : 0);  // IQ0
-  const int32_t t742 = mpo_step::select_q(t741 != 0, t738, 35, t731, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t742 = mpo_step::select_q(t741 != 0, t738, 35, t731, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t743 = (mpo_step::less_q(t713, 23, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t744 = (mpo_step::less_q(t713, 23, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t745 = (mpo_step::less_q(t713, 23, t668, 18) ? 1 : 0);  // IQ0
@@ -651,7 +651,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t750 = ((t743 != 0 || t744 != 0) ? 1 : 0);  // IQ0
   const int32_t t751 = ((t745 != 0 || t750 != 0) ? 1 : 0);  // IQ0
   const int32_t t752 = ((t748 != 0 && t751 != 0) ? 1 : 0);  // IQ0
-  const int32_t t753 = mpo_step::select_q(t752 != 0, t749, 36, t742, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t753 = mpo_step::select_q(t752 != 0, t749, 36, t742, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t754 = (mpo_step::less_q(t724, 22, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t755 = (mpo_step::less_q(t724, 22, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t756 = (mpo_step::less_q(t724, 22, t668, 18) ? 1 : 0);  // IQ0
@@ -662,7 +662,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t761 = ((t754 != 0 || t755 != 0) ? 1 : 0);  // IQ0
   const int32_t t762 = ((t756 != 0 || t761 != 0) ? 1 : 0);  // IQ0
   const int32_t t763 = ((t759 != 0 && t762 != 0) ? 1 : 0);  // IQ0
-  const int32_t t764 = mpo_step::select_q(t763 != 0, t760, 37, t753, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t764 = mpo_step::select_q(t763 != 0, t760, 37, t753, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t765 = (mpo_step::less_q(t735, 21, t666, 18) ? 1 : 0);  // IQ0
   const int32_t t766 = (mpo_step::less_q(t735, 21, t667, 29) ? 1 : 0);  // IQ0
   const int32_t t767 = (mpo_step::less_q(t735, 21, t668, 18) ? 1 : 0);  // IQ0
@@ -671,157 +671,157 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t770 = ((t765 != 0 || t766 != 0) ? 1 : 0);  // IQ0
   const int32_t t771 = ((t767 != 0 || t770 != 0) ? 1 : 0);  // IQ0
   const int32_t t772 = ((t768 != 0 && t771 != 0) ? 1 : 0);  // IQ0
-  const int32_t t773 = mpo_step::select_q(t772 != 0, t769, 38, t764, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t773 = mpo_step::select_q(t772 != 0, t769, 38, t764, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t775 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 18, t773, 28, 46, mpo_fixed::half_even_rounding), 46, 18, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ18
-  const int32_t t776 = mpo_step::mul_q(t666, 18, t773, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t776 = mpo_step::mul_q(t666, 18, t773, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t777 = (mpo_step::less_q(t311, 29, t776, 17) ? 1 : 0);  // IQ0
   const int32_t t778 = static_cast<int32_t>(791495552L);  // IQ17
   const int32_t t779 = (mpo_step::less_q(t778, 17, t776, 17) ? 1 : 0);  // IQ0
-  const int32_t t780 = mpo_step::select_q(t779 != 0, t778, 17, t776, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t780 = mpo_step::select_q(t779 != 0, t778, 17, t776, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t781 = (mpo_step::less_q(t780, 17, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t782 = mpo_step::select_q(t781 != 0, t311, 29, t780, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t782 = mpo_step::select_q(t781 != 0, t311, 29, t780, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t783 = mpo_step::div_q(t311, 29, t782, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t784 = mpo_step::sqrt_q(t783, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t785 = mpo_step::select_q(t777 != 0, t784, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t786 = mpo_step::mul_q(t773, 28, t785, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t787 = mpo_step::mul_q(t667, 29, t773, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t785 = mpo_step::select_q(t777 != 0, t784, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t786 = mpo_step::mul_q(t773, 28, t785, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t787 = mpo_step::mul_q(t667, 29, t773, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t788 = (mpo_step::less_q(t311, 29, t787, 28) ? 1 : 0);  // IQ0
   const int32_t t789 = static_cast<int32_t>(1022406419L);  // IQ28
   const int32_t t790 = (mpo_step::less_q(t789, 28, t787, 28) ? 1 : 0);  // IQ0
-  const int32_t t791 = mpo_step::select_q(t790 != 0, t789, 28, t787, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t791 = mpo_step::select_q(t790 != 0, t789, 28, t787, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t792 = (mpo_step::less_q(t791, 28, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t793 = mpo_step::select_q(t792 != 0, t311, 29, t791, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t793 = mpo_step::select_q(t792 != 0, t311, 29, t791, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t794 = mpo_step::div_q(t311, 29, t793, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t795 = mpo_step::sqrt_q(t794, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t796 = mpo_step::select_q(t788 != 0, t795, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t797 = mpo_step::mul_q(t773, 28, t796, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t798 = mpo_step::mul_q(t668, 18, t773, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t796 = mpo_step::select_q(t788 != 0, t795, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t797 = mpo_step::mul_q(t773, 28, t796, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t798 = mpo_step::mul_q(t668, 18, t773, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t799 = (mpo_step::less_q(t311, 29, t798, 17) ? 1 : 0);  // IQ0
   const int32_t t800 = static_cast<int32_t>(786539893L);  // IQ17
   const int32_t t801 = (mpo_step::less_q(t800, 17, t798, 17) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t800, 17, t798, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t802 = mpo_step::select_q(t801 != 0, t800, 17, t798, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t803 = (mpo_step::less_q(t802, 17, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t804 = mpo_step::select_q(t803 != 0, t311, 29, t802, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t804 = mpo_step::select_q(t803 != 0, t311, 29, t802, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t805 = mpo_step::div_q(t311, 29, t804, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t806 = mpo_step::sqrt_q(t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t807 = mpo_step::select_q(t799 != 0, t806, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t808 = mpo_step::mul_q(t773, 28, t807, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t809 = mpo_step::mul_q(t609, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t810 = mpo_step::mul_q(t615, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t811 = mpo_step::mul_q(t621, 29, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t812 = mpo_step::mul_q(t615, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t813 = mpo_step::mul_q(t627, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t814 = mpo_step::mul_q(t633, 29, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t815 = mpo_step::mul_q(t621, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t816 = mpo_step::mul_q(t633, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t817 = mpo_step::mul_q(t639, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t818 = mpo_step::mul_q(t640, 27, t786, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t819 = mpo_step::mul_q(t445, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t820 = mpo_step::mul_q(t446, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t821 = mpo_step::mul_q(t447, 27, t808, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t822 = mpo_step::mul_q(t451, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t823 = mpo_step::mul_q(t657, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t824 = mpo_step::mul_q(t658, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t826 = mpo_step::mul_q(t660, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t827 = mpo_step::mul_q(t661, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t829 = mpo_step::mul_q(t663, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t830 = mpo_step::mul_q(t664, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t832 = mpo_step::mul_q(t650, 31, t786, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t833 = mpo_step::mul_q(t651, 27, t786, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t834 = mpo_step::mul_q(t652, 24, t786, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t835 = mpo_step::mul_q(t653, 31, t797, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t836 = mpo_step::mul_q(t654, 27, t797, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t837 = mpo_step::mul_q(t655, 27, t808, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t838 = mpo_step::mul_q(t656, 24, t808, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t839 = mpo_step::mul_q(t609, 29, t785, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t840 = mpo_step::mul_q(t615, 29, t785, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t842 = mpo_step::mul_q(t615, 29, t796, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t843 = mpo_step::mul_q(t627, 29, t796, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t845 = mpo_step::mul_q(t621, 29, t807, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t846 = mpo_step::mul_q(t633, 29, t807, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t848 = mpo_step::mul_q(t640, 27, t785, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t849 = mpo_step::mul_q(t445, 24, t785, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t850 = mpo_step::mul_q(t446, 31, t796, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t851 = mpo_step::mul_q(t447, 27, t807, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t852 = mpo_step::mul_q(t451, 24, t807, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t853 = mpo_step::mul_q(t642, 42, t785, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t854 = mpo_step::mul_q(t643, 38, t785, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t855 = mpo_step::mul_q(t645, 35, t785, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t856 = mpo_step::mul_q(t646, 42, t796, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t857 = mpo_step::mul_q(t647, 38, t796, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t858 = mpo_step::mul_q(t648, 38, t807, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t859 = mpo_step::mul_q(t649, 35, t807, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t807 = mpo_step::select_q(t799 != 0, t806, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t808 = mpo_step::mul_q(t773, 28, t807, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t809 = mpo_step::mul_q(t609, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t810 = mpo_step::mul_q(t615, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t811 = mpo_step::mul_q(t621, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t812 = mpo_step::mul_q(t615, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t813 = mpo_step::mul_q(t627, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t814 = mpo_step::mul_q(t633, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t815 = mpo_step::mul_q(t621, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t816 = mpo_step::mul_q(t633, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t817 = mpo_step::mul_q(t639, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t818 = mpo_step::mul_q(t640, 27, t786, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t819 = mpo_step::mul_q(t445, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t820 = mpo_step::mul_q(t446, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t821 = mpo_step::mul_q(t447, 27, t808, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t822 = mpo_step::mul_q(t451, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t823 = mpo_step::mul_q(t657, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t824 = mpo_step::mul_q(t658, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t826 = mpo_step::mul_q(t660, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t827 = mpo_step::mul_q(t661, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t829 = mpo_step::mul_q(t663, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t830 = mpo_step::mul_q(t664, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t832 = mpo_step::mul_q(t650, 31, t786, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t833 = mpo_step::mul_q(t651, 27, t786, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t834 = mpo_step::mul_q(t652, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t835 = mpo_step::mul_q(t653, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t836 = mpo_step::mul_q(t654, 27, t797, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t837 = mpo_step::mul_q(t655, 27, t808, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t838 = mpo_step::mul_q(t656, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t839 = mpo_step::mul_q(t609, 29, t785, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t840 = mpo_step::mul_q(t615, 29, t785, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t842 = mpo_step::mul_q(t615, 29, t796, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t843 = mpo_step::mul_q(t627, 29, t796, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t845 = mpo_step::mul_q(t621, 29, t807, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t846 = mpo_step::mul_q(t633, 29, t807, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t848 = mpo_step::mul_q(t640, 27, t785, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t849 = mpo_step::mul_q(t445, 24, t785, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t850 = mpo_step::mul_q(t446, 31, t796, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t851 = mpo_step::mul_q(t447, 27, t807, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t852 = mpo_step::mul_q(t451, 24, t807, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t853 = mpo_step::mul_q(t642, 42, t785, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t854 = mpo_step::mul_q(t643, 38, t785, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t855 = mpo_step::mul_q(t645, 35, t785, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t856 = mpo_step::mul_q(t646, 42, t796, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t857 = mpo_step::mul_q(t647, 38, t796, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t858 = mpo_step::mul_q(t648, 38, t807, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t859 = mpo_step::mul_q(t649, 35, t807, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t861 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t785, 29, t809, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t839, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t840, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 30, t853, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t854, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t855, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
   const int32_t t862 = static_cast<int32_t>(810647933L);  // IQ53
-  const int32_t t863 = mpo_step::mul_q(t775, 18, t862, 53, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t863 = mpo_step::mul_q(t775, 18, t862, 53, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t864 = (mpo_step::less_q(t861, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t865 = mpo_step::select_q(t864 != 0, t863, 42, t861, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t865 = mpo_step::select_q(t864 != 0, t863, 42, t861, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t867 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t810, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t842, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t843, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t856, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t857, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
   const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t811, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
   const int32_t t871 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t813, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t842, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t856, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t857, 38, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
   const int32_t t872 = (mpo_step::less_q(t871, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t873 = mpo_step::select_q(t872 != 0, t863, 42, t871, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t873 = mpo_step::select_q(t872 != 0, t863, 42, t871, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t814, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t845, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 30, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t858, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t859, 35, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
   const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t817, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t815, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
   const int32_t t878 = (mpo_step::less_q(t877, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t879 = mpo_step::select_q(t878 != 0, t863, 42, t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t880 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t550, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t881 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t882 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t883 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t542, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t550, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t884 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t885 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t550, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t558, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t889 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t890 = mpo_step::sub_q(t889, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t879 = mpo_step::select_q(t878 != 0, t863, 42, t877, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t880 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t550, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t881 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t882 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t883 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t542, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t550, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t884 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t885 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t550, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t558, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t889 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t890 = mpo_step::sub_q(t889, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t891 = (mpo_step::less_q(t219, 28, t889, 27) ? 1 : 0);  // IQ0
-  const int32_t t892 = mpo_step::select_q(t891 != 0, t890, 26, t889, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t893 = mpo_step::add_q(t173, 27, t892, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t892 = mpo_step::select_q(t891 != 0, t890, 26, t889, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t893 = mpo_step::add_q(t173, 27, t892, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t894 = (mpo_step::less_q(t224, 28, t892, 26) ? 1 : 0);  // IQ0
   const int32_t t895 = (t894 != 0 ? 0 : 1);  // IQ0
-  const int32_t t896 = mpo_step::select_q(t895 != 0, t893, 26, t892, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t896 = mpo_step::select_q(t895 != 0, t893, 26, t892, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t897 = mpo_step::clamp_q(t896, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
-  const int32_t t898 = mpo_step::select_q(t216 != 0, t897, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t899 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t900 = mpo_step::select_q(t148 != 0, t899, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t901 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t902 = mpo_step::sub_q(t901, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t898 = mpo_step::select_q(t216 != 0, t897, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t899 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t900 = mpo_step::select_q(t148 != 0, t899, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t901 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t902 = mpo_step::sub_q(t901, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t903 = (mpo_step::less_q(t219, 28, t901, 27) ? 1 : 0);  // IQ0
-  const int32_t t904 = mpo_step::select_q(t903 != 0, t902, 26, t901, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t905 = mpo_step::add_q(t173, 27, t904, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t904 = mpo_step::select_q(t903 != 0, t902, 26, t901, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t905 = mpo_step::add_q(t173, 27, t904, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t906 = (mpo_step::less_q(t224, 28, t904, 26) ? 1 : 0);  // IQ0
   const int32_t t907 = (t906 != 0 ? 0 : 1);  // IQ0
-  const int32_t t908 = mpo_step::select_q(t907 != 0, t905, 26, t904, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t905, 26, t904, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t909 = mpo_step::clamp_q(t908, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
-  const int32_t t910 = mpo_step::select_q(t214 != 0, t909, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t910 = mpo_step::select_q(t214 != 0, t909, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t911 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t912 = mpo_step::select_q(t911 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t912 = mpo_step::select_q(t911 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t913 = (mpo_step::less_q(t912, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t914 = mpo_step::select_q(t913 != 0, t149, 29, t912, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t914 = mpo_step::select_q(t913 != 0, t149, 29, t912, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t916 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
   const int32_t t918 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t914, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 29, t898, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 30, t900, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 30, t910, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
   const int32_t t920 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
-  const int32_t t921 = mpo_step::sub_q(t916, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t921 = mpo_step::sub_q(t916, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t922 = (mpo_step::less_q(t219, 28, t916, 26) ? 1 : 0);  // IQ0
-  const int32_t t923 = mpo_step::select_q(t922 != 0, t921, 26, t916, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t924 = mpo_step::add_q(t173, 27, t923, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t923 = mpo_step::select_q(t922 != 0, t921, 26, t916, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t924 = mpo_step::add_q(t173, 27, t923, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t925 = (mpo_step::less_q(t224, 28, t923, 26) ? 1 : 0);  // IQ0
   const int32_t t926 = (t925 != 0 ? 0 : 1);  // IQ0
-  const int32_t t927 = mpo_step::select_q(t926 != 0, t924, 26, t923, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t927 = mpo_step::select_q(t926 != 0, t924, 26, t923, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t928 = mpo_step::clamp_q(t927, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
   const int32_t t929 = (mpo_step::less_q(t151, 29, t918, 27) ? 1 : 0);  // IQ0
-  const int32_t t930 = mpo_step::select_q(t929 != 0, t151, 29, t918, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t930 = mpo_step::select_q(t929 != 0, t151, 29, t918, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t931 = (mpo_step::less_q(t930, 27, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t932 = mpo_step::select_q(t931 != 0, t149, 29, t930, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t933 = mpo_step::sub_q(t920, 26, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t932 = mpo_step::select_q(t931 != 0, t149, 29, t930, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t933 = mpo_step::sub_q(t920, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t934 = (mpo_step::less_q(t219, 28, t920, 26) ? 1 : 0);  // IQ0
-  const int32_t t935 = mpo_step::select_q(t934 != 0, t933, 26, t920, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t936 = mpo_step::add_q(t173, 27, t935, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t935 = mpo_step::select_q(t934 != 0, t933, 26, t920, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t936 = mpo_step::add_q(t173, 27, t935, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t937 = (mpo_step::less_q(t224, 28, t935, 26) ? 1 : 0);  // IQ0
   const int32_t t938 = (t937 != 0 ? 0 : 1);  // IQ0
-  const int32_t t939 = mpo_step::select_q(t938 != 0, t936, 26, t935, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t936, 26, t935, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t940 = mpo_step::clamp_q(t939, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
   const int32_t t941 = (t9 != 0 ? 0 : 1);  // IQ0
   out->attitude[0] = t928;

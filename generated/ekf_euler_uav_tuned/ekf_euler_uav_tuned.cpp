@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,16 +112,16 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t126 = static_cast<int32_t>(536870912L);  // IQ29
   const int32_t t127 = static_cast<int32_t>(536870912L);  // IQ20
@@ -179,76 +179,76 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t68 = mpo_step::add_q(t66, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t69 = mpo_step::sub_q(t68, 28, t65, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t70 = mpo_step::mul_q(t58, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t71 = mpo_step::mul_q(t59, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t72 = mpo_step::sub_q(t71, 29, t70, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t76 = mpo_step::add_q(t74, 29, t75, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::add_q(t70, 29, t71, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t80 = mpo_step::add_q(t63, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t81 = mpo_step::add_q(t64, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t82 = mpo_step::sub_q(t81, 28, t80, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t85 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t68 = mpo_step::add_q(t66, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t69 = mpo_step::sub_q(t68, 28, t65, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t70 = mpo_step::mul_q(t58, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t71 = mpo_step::mul_q(t59, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t72 = mpo_step::sub_q(t71, 29, t70, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::add_q(t74, 29, t75, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t78 = mpo_step::add_q(t70, 29, t71, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t80 = mpo_step::add_q(t63, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t81 = mpo_step::add_q(t64, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t82 = mpo_step::sub_q(t81, 28, t80, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t85 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t94 = mpo_step::clamp_q(t69, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
   const int32_t t95 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t72, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t96 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t76, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
@@ -258,7 +258,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
   const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
   const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
+  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
   const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -269,58 +269,58 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = ((t9 != 0 && t118 != 0) ? 1 : 0);  // IQ0
   const int32_t t120 = static_cast<int32_t>(707047061L);  // IQ37
-  const int32_t t121 = mpo_step::mul_q(t13, 0, t120, 37, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t121 = mpo_step::mul_q(t13, 0, t120, 37, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t122 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t123 = mpo_step::mul_q(t14, 0, t122, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t123 = mpo_step::mul_q(t14, 0, t122, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t124 = mpo_step::cos_q(t123, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t121, 20, t124, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t125 = mpo_step::mul_q(t121, 20, t124, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t126 = mpo_step::sin_q(t123, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t121, 20, t126, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t127 = mpo_step::mul_q(t121, 20, t126, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t131 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t97, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
   const int32_t t132 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t95, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t98, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ20
   const int32_t t133 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t96, 29, t125, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 29, t127, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ20
-  const int32_t t134 = mpo_step::mul_q(t20, 27, t132, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t135 = mpo_step::mul_q(t19, 27, t133, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t136 = mpo_step::sub_q(t135, 18, t134, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t137 = mpo_step::mul_q(t18, 27, t133, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t138 = mpo_step::mul_q(t20, 27, t131, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t139 = mpo_step::sub_q(t138, 18, t137, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t140 = mpo_step::mul_q(t19, 27, t131, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t141 = mpo_step::mul_q(t18, 27, t132, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t142 = mpo_step::sub_q(t141, 18, t140, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t134 = mpo_step::mul_q(t20, 27, t132, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t135 = mpo_step::mul_q(t19, 27, t133, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t136 = mpo_step::sub_q(t135, 18, t134, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t137 = mpo_step::mul_q(t18, 27, t133, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t138 = mpo_step::mul_q(t20, 27, t131, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t139 = mpo_step::sub_q(t138, 18, t137, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t140 = mpo_step::mul_q(t19, 27, t131, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t141 = mpo_step::mul_q(t18, 27, t132, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t142 = mpo_step::sub_q(t141, 18, t140, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t143 = mpo_step::clamp_q(t136, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ17
   const int32_t t144 = mpo_step::clamp_q(t139, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ17
   const int32_t t145 = mpo_step::clamp_q(t142, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ17
-  const int32_t t146 = mpo_step::sub_q(t22, 22, t143, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t147 = mpo_step::select_q(t119 != 0, t146, 17, t22, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t148 = mpo_step::sub_q(t23, 22, t144, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t149 = mpo_step::select_q(t119 != 0, t148, 17, t23, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t150 = mpo_step::sub_q(t24, 22, t145, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t151 = mpo_step::select_q(t119 != 0, t150, 17, t24, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t146 = mpo_step::sub_q(t22, 22, t143, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t147 = mpo_step::select_q(t119 != 0, t146, 17, t22, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t148 = mpo_step::sub_q(t23, 22, t144, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t149 = mpo_step::select_q(t119 != 0, t148, 17, t23, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t150 = mpo_step::sub_q(t24, 22, t145, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t151 = mpo_step::select_q(t119 != 0, t150, 17, t24, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t152 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t153 = (mpo_step::less_q(t152, 26, t147, 17) ? 1 : 0);  // IQ0
-  const int32_t t154 = mpo_step::select_q(t153 != 0, t152, 26, t147, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t154 = mpo_step::select_q(t153 != 0, t152, 26, t147, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t155 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t156 = (mpo_step::less_q(t154, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t157 = mpo_step::select_q(t156 != 0, t155, 26, t154, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t157 = mpo_step::select_q(t156 != 0, t155, 26, t154, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t158 = (mpo_step::less_q(t152, 26, t149, 17) ? 1 : 0);  // IQ0
-  const int32_t t159 = mpo_step::select_q(t158 != 0, t152, 26, t149, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t159 = mpo_step::select_q(t158 != 0, t152, 26, t149, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t160 = (mpo_step::less_q(t159, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t161 = mpo_step::select_q(t160 != 0, t155, 26, t159, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t161 = mpo_step::select_q(t160 != 0, t155, 26, t159, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t162 = (mpo_step::less_q(t152, 26, t151, 17) ? 1 : 0);  // IQ0
-  const int32_t t163 = mpo_step::select_q(t162 != 0, t152, 26, t151, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t163 = mpo_step::select_q(t162 != 0, t152, 26, t151, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t164 = (mpo_step::less_q(t163, 17, t155, 26) ? 1 : 0);  // IQ0
-  const int32_t t165 = mpo_step::select_q(t164 != 0, t155, 26, t163, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t165 = mpo_step::select_q(t164 != 0, t155, 26, t163, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t167 = mpo_step::sqrt_finish(mpo_step::dot_term(t157, 26, t157, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 26, t161, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t165, 26, t165, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t168 = mpo_step::clamp_q(t167, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ25
-  const int32_t t169 = mpo_step::neg_q(t165, &s->unexpected_overflows);  // IQ26
-  const int32_t t170 = mpo_step::neg_q(t161, &s->unexpected_overflows);  // IQ26
+  const int32_t t169 = mpo_step::neg_q(t165, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t170 = mpo_step::neg_q(t161, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t171 = mpo_step::atan2_q(t170, 26, t169, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t172 = mpo_step::div_q(t157, 26, t168, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t173 = mpo_step::asin_q(t172, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -338,42 +338,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t185 = (mpo_step::less_q(t184, 29, t173, 29) ? 1 : 0);  // IQ0
   const int32_t t186 = ((t183 != 0 || t185 != 0) ? 1 : 0);  // IQ0
   const int32_t t187 = ((t181 != 0 && t186 != 0) ? 1 : 0);  // IQ0
-  const int32_t t188 = mpo_step::select_q(t181 != 0, t171, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t189 = mpo_step::select_q(t181 != 0, t173, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t188 = mpo_step::select_q(t181 != 0, t171, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t189 = mpo_step::select_q(t181 != 0, t173, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t190 = mpo_step::cos_q(t188, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t191 = mpo_step::sin_q(t188, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t192 = mpo_step::cos_q(t189, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t193 = mpo_step::sin_q(t189, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t194 = mpo_step::mul_q(t190, 29, t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t195 = mpo_step::mul_q(t28, 22, t194, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t196 = mpo_step::mul_q(t191, 29, t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t197 = mpo_step::mul_q(t27, 22, t196, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t198 = mpo_step::mul_q(t26, 22, t192, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t199 = mpo_step::add_q(t197, 22, t198, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t200 = mpo_step::add_q(t195, 22, t199, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t201 = mpo_step::mul_q(t28, 22, t191, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t202 = mpo_step::mul_q(t27, 22, t190, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t203 = mpo_step::sub_q(t202, 22, t201, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t194 = mpo_step::mul_q(t190, 29, t193, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t195 = mpo_step::mul_q(t28, 22, t194, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t196 = mpo_step::mul_q(t191, 29, t193, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t197 = mpo_step::mul_q(t27, 22, t196, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t198 = mpo_step::mul_q(t26, 22, t192, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t199 = mpo_step::add_q(t197, 22, t198, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t200 = mpo_step::add_q(t195, 22, t199, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t201 = mpo_step::mul_q(t28, 22, t191, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t202 = mpo_step::mul_q(t27, 22, t190, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t203 = mpo_step::sub_q(t202, 22, t201, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t204 = mpo_step::atan2_q(t203, 21, t200, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t205 = mpo_step::neg_q(t204, &s->unexpected_overflows);  // IQ28
+  const int32_t t205 = mpo_step::neg_q(t204, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t206 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t207 = mpo_step::add_q(t205, 28, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t207 = mpo_step::add_q(t205, 28, t206, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t208 = (mpo_step::less_q(t205, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t209 = mpo_step::select_q(t208 != 0, t207, 26, t205, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t210 = mpo_step::sub_q(t209, 26, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t209 = mpo_step::select_q(t208 != 0, t207, 26, t205, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t210 = mpo_step::sub_q(t209, 26, t206, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t211 = (mpo_step::less_q(t209, 26, t206, 27) ? 1 : 0);  // IQ0
   const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
-  const int32_t t213 = mpo_step::select_q(t212 != 0, t210, 27, t209, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t213 = mpo_step::select_q(t212 != 0, t210, 27, t209, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t214 = mpo_step::clamp_q(t213, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ27
   const int32_t t215 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t216 = mpo_step::add_q(t214, 27, t215, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t222 = mpo_step::add_q(t206, 27, t216, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t216 = mpo_step::add_q(t214, 27, t215, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t222 = mpo_step::add_q(t206, 27, t216, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t223 = (mpo_step::less_q(t216, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t224 = mpo_step::select_q(t223 != 0, t222, 26, t216, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t225 = mpo_step::sub_q(t224, 26, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t224 = mpo_step::select_q(t223 != 0, t222, 26, t216, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t225 = mpo_step::sub_q(t224, 26, t206, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t226 = (mpo_step::less_q(t224, 26, t206, 27) ? 1 : 0);  // IQ0
   const int32_t t227 = (t226 != 0 ? 0 : 1);  // IQ0
-  const int32_t t228 = mpo_step::select_q(t227 != 0, t225, 27, t224, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t228 = mpo_step::select_q(t227 != 0, t225, 27, t224, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t229 = mpo_step::clamp_q(t228, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ27
   const int32_t t230 = (mpo_step::less_q(t203, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t231 = (t230 != 0 ? 0 : 1);  // IQ0
@@ -391,73 +391,73 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t243 = ((t11 != 0 && t242 != 0) ? 1 : 0);  // IQ0
   const int32_t t244 = ((t241 != 0 && t243 != 0) ? 1 : 0);  // IQ0
   const int32_t t245 = ((t118 != 0 || t244 != 0) ? 1 : 0);  // IQ0
-  const int32_t t246 = mpo_step::select_q(t118 != 0, t123, 27, t229, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t246 = mpo_step::select_q(t118 != 0, t123, 27, t229, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t247 = ((t181 != 0 && t242 != 0) ? 1 : 0);  // IQ0
-  const int32_t t248 = mpo_step::select_q(t247 != 0, t171, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t249 = mpo_step::select_q(t181 != 0, t173, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t248 = mpo_step::select_q(t247 != 0, t171, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t249 = mpo_step::select_q(t181 != 0, t173, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t250 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t251 = mpo_step::sub_q(t246, 27, t206, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t251 = mpo_step::sub_q(t246, 27, t206, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t252 = (mpo_step::less_q(t250, 28, t246, 27) ? 1 : 0);  // IQ0
-  const int32_t t253 = mpo_step::select_q(t252 != 0, t251, 27, t246, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t254 = mpo_step::add_q(t206, 27, t253, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t253 = mpo_step::select_q(t252 != 0, t251, 27, t246, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t254 = mpo_step::add_q(t206, 27, t253, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t255 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t256 = (mpo_step::less_q(t255, 28, t253, 27) ? 1 : 0);  // IQ0
   const int32_t t257 = (t256 != 0 ? 0 : 1);  // IQ0
-  const int32_t t258 = mpo_step::select_q(t257 != 0, t254, 26, t253, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t258 = mpo_step::select_q(t257 != 0, t254, 26, t253, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t259 = mpo_step::clamp_q(t258, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ28
-  const int32_t t260 = mpo_step::select_q(t245 != 0, t259, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t260 = mpo_step::select_q(t245 != 0, t259, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t342 = static_cast<int32_t>(536870912L);  // IQ29
   const int32_t t381 = static_cast<int32_t>(536870912L);  // IQ27
   const int32_t t440 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t441 = mpo_step::select_q(t9 != 0, t18, 27, t440, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t441 = mpo_step::select_q(t9 != 0, t18, 27, t440, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t442 = mpo_step::clamp_q(t441, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
   const int32_t t443 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t444 = mpo_step::select_q(t9 != 0, t19, 27, t443, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t444 = mpo_step::select_q(t9 != 0, t19, 27, t443, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t445 = mpo_step::clamp_q(t444, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ26
   const int32_t t446 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t447 = mpo_step::select_q(t9 != 0, t20, 27, t446, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t447 = mpo_step::select_q(t9 != 0, t20, 27, t446, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t448 = mpo_step::clamp_q(t447, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ26
   const int32_t t449 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t450 = mpo_step::mul_q(t448, 26, t449, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t450 = mpo_step::mul_q(t448, 26, t449, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t451 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t452 = mpo_step::mul_q(t445, 26, t451, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t453 = mpo_step::add_q(t450, 26, t452, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t452 = mpo_step::mul_q(t445, 26, t451, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t453 = mpo_step::add_q(t450, 26, t452, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t454 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t455 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t456 = mpo_step::div_q(t455, 30, t454, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t457 = mpo_step::mul_q(t453, 25, t456, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t458 = mpo_step::add_q(t442, 26, t457, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t457 = mpo_step::mul_q(t453, 25, t456, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t458 = mpo_step::add_q(t442, 26, t457, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t459 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t460 = mpo_step::mul_q(t458, 22, t459, 35, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t461 = mpo_step::add_q(t29, 28, t460, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t462 = mpo_step::mul_q(t445, 26, t449, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t463 = mpo_step::mul_q(t448, 26, t451, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t464 = mpo_step::sub_q(t462, 26, t463, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t465 = mpo_step::mul_q(t459, 35, t464, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t466 = mpo_step::add_q(t30, 29, t465, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t467 = mpo_step::mul_q(t453, 25, t459, 35, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t460 = mpo_step::mul_q(t458, 22, t459, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t461 = mpo_step::add_q(t29, 28, t460, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t462 = mpo_step::mul_q(t445, 26, t449, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t463 = mpo_step::mul_q(t448, 26, t451, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t464 = mpo_step::sub_q(t462, 26, t463, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t465 = mpo_step::mul_q(t459, 35, t464, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t466 = mpo_step::add_q(t30, 29, t465, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t467 = mpo_step::mul_q(t453, 25, t459, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t468 = mpo_step::div_q(t467, 31, t454, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t469 = mpo_step::add_q(t31, 28, t468, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t470 = mpo_step::mul_q(t456, 26, t464, 25, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t471 = mpo_step::mul_q(t459, 35, t470, 22, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t472 = mpo_step::add_q(t342, 29, t471, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t473 = mpo_step::mul_q(t456, 26, t456, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t474 = mpo_step::add_q(t342, 29, t473, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t475 = mpo_step::mul_q(t453, 25, t474, 22, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t476 = mpo_step::mul_q(t459, 35, t475, 18, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t477 = mpo_step::neg_q(t467, &s->unexpected_overflows);  // IQ31
+  const int32_t t469 = mpo_step::add_q(t31, 28, t468, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t470 = mpo_step::mul_q(t456, 26, t464, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t471 = mpo_step::mul_q(t459, 35, t470, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t472 = mpo_step::add_q(t342, 29, t471, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t473 = mpo_step::mul_q(t456, 26, t456, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t474 = mpo_step::add_q(t342, 29, t473, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t475 = mpo_step::mul_q(t453, 25, t474, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t476 = mpo_step::mul_q(t459, 35, t475, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t477 = mpo_step::neg_q(t467, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t478 = mpo_step::div_q(t465, 31, t454, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t479 = mpo_step::mul_q(t454, 29, t454, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t480 = mpo_step::mul_q(t453, 25, t455, 30, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t481 = mpo_step::mul_q(t459, 35, t480, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t479 = mpo_step::mul_q(t454, 29, t454, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t480 = mpo_step::mul_q(t453, 25, t455, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t481 = mpo_step::mul_q(t459, 35, t480, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t482 = mpo_step::div_q(t481, 31, t479, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t483 = mpo_step::mul_q(t451, 29, t456, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t484 = mpo_step::mul_q(t459, 35, t483, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t485 = mpo_step::mul_q(t449, 29, t456, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t486 = mpo_step::mul_q(t459, 35, t485, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t487 = mpo_step::mul_q(t449, 29, t459, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t488 = mpo_step::mul_q(t451, 29, t459, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t489 = mpo_step::neg_q(t488, &s->unexpected_overflows);  // IQ35
+  const int32_t t483 = mpo_step::mul_q(t451, 29, t456, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t484 = mpo_step::mul_q(t459, 35, t483, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t485 = mpo_step::mul_q(t449, 29, t456, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t486 = mpo_step::mul_q(t459, 35, t485, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t487 = mpo_step::mul_q(t449, 29, t459, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t488 = mpo_step::mul_q(t451, 29, t459, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t489 = mpo_step::neg_q(t488, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t490 = mpo_step::div_q(t488, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t491 = mpo_step::div_q(t487, 35, t454, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t492 = s->ekf_scale;  // ekf_scale  // IQ12
@@ -468,21 +468,21 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t497 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
   const int32_t t498 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
   const int32_t t499 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t500 = mpo_step::mul_q(t492, 12, t499, 39, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t500 = mpo_step::mul_q(t492, 12, t499, 39, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t501 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t502 = mpo_step::mul_q(t492, 12, t501, 36, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t503 = mpo_step::add_q(t493, 29, t500, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t504 = mpo_step::select_q(t247 != 0, t503, 22, t342, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t502 = mpo_step::mul_q(t492, 12, t501, 36, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t503 = mpo_step::add_q(t493, 29, t500, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t504 = mpo_step::select_q(t247 != 0, t503, 22, t342, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t505 = ((t181 != 0 && t247 != 0) ? 1 : 0);  // IQ0
-  const int32_t t506 = mpo_step::select_q(t505 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t506 = mpo_step::select_q(t505 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t507 = ((t245 != 0 && t247 != 0) ? 1 : 0);  // IQ0
-  const int32_t t508 = mpo_step::select_q(t507 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t509 = mpo_step::add_q(t496, 29, t500, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t510 = mpo_step::select_q(t181 != 0, t509, 22, t342, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t508 = mpo_step::select_q(t507 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::add_q(t496, 29, t500, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t510 = mpo_step::select_q(t181 != 0, t509, 22, t342, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t511 = ((t181 != 0 && t245 != 0) ? 1 : 0);  // IQ0
-  const int32_t t512 = mpo_step::select_q(t511 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t513 = mpo_step::add_q(t498, 29, t502, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t514 = mpo_step::select_q(t245 != 0, t513, 19, t342, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t512 = mpo_step::select_q(t511 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t513 = mpo_step::add_q(t498, 29, t502, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t514 = mpo_step::select_q(t245 != 0, t513, 19, t342, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t515 = mpo_step::clamp_q(t504, 22, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ22
   const int32_t t516 = mpo_step::sqrt_q(t515, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t517 = mpo_step::div_q(t342, 29, t516, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -491,59 +491,59 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t510, 22, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t519, 29, 51, mpo_fixed::half_even_rounding), 51, 22, static_cast<int32_t>(858994L), static_cast<int32_t>(883804490L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ22
   const int32_t t524 = mpo_step::sqrt_q(t523, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
   const int32_t t525 = mpo_step::div_q(t342, 29, t524, 26, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t521, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t521, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t526, 28, 56, mpo_fixed::half_even_rounding), 56, 27, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ27
   const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t514, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t521, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t528, 27, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(107375L), static_cast<int32_t>(687719743L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ19
   const int32_t t531 = mpo_step::sqrt_q(t530, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t532 = mpo_step::div_q(t342, 29, t531, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t533 = mpo_step::select_q(t247 != 0, t493, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t534 = mpo_step::select_q(t247 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t535 = mpo_step::select_q(t247 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t536 = mpo_step::select_q(t181 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t537 = mpo_step::select_q(t181 != 0, t496, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t538 = mpo_step::select_q(t181 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t539 = mpo_step::select_q(t245 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t540 = mpo_step::select_q(t245 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t541 = mpo_step::select_q(t245 != 0, t498, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t533 = mpo_step::select_q(t247 != 0, t493, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t534 = mpo_step::select_q(t247 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t535 = mpo_step::select_q(t247 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t536 = mpo_step::select_q(t181 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t537 = mpo_step::select_q(t181 != 0, t496, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t538 = mpo_step::select_q(t181 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t539 = mpo_step::select_q(t245 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t540 = mpo_step::select_q(t245 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t541 = mpo_step::select_q(t245 != 0, t498, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t533, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t536, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t543, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t536, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t543, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t544, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
-  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t539, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t546, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t539, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t546, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t547, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
   const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t534, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t537, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t551, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t552 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t537, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t551, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t554 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t552, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t555 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t540, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t551, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t554, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t555 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t540, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t551, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t554, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t555, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
   const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t535, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t538, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t559, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t538, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t559, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t560, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t541, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t559, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t562, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t541, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t559, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t562, 29, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t563, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
   const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t549, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ30
-  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t546, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t567, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t546, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t567, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t568, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ30
-  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t543, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t570, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t567, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t543, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t570, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t567, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t571, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ30
   const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t557, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ30
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t554, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t575, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t554, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t575, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t576, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ30
-  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t551, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t578, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t575, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t551, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t578, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t575, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t579, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ30
   const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t532, 28, t565, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ30
-  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t562, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t583, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t562, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t528, 27, t583, 30, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 28, t584, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ30
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t559, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t586, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t583, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t559, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t519, 29, t586, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t521, 29, t583, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 29, t587, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-838861638L), static_cast<int32_t>(838861638L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ30
-  const int32_t t590 = mpo_step::sub_q(t342, 29, t573, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t591 = mpo_step::neg_q(t570, &s->unexpected_overflows);  // IQ30
-  const int32_t t592 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ30
-  const int32_t t593 = mpo_step::neg_q(t581, &s->unexpected_overflows);  // IQ30
-  const int32_t t594 = mpo_step::sub_q(t342, 29, t578, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t595 = mpo_step::neg_q(t575, &s->unexpected_overflows);  // IQ30
-  const int32_t t596 = mpo_step::neg_q(t589, &s->unexpected_overflows);  // IQ30
-  const int32_t t597 = mpo_step::neg_q(t586, &s->unexpected_overflows);  // IQ30
-  const int32_t t598 = mpo_step::sub_q(t342, 29, t583, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t590 = mpo_step::sub_q(t342, 29, t573, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t591 = mpo_step::neg_q(t570, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t592 = mpo_step::neg_q(t567, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t593 = mpo_step::neg_q(t581, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t594 = mpo_step::sub_q(t342, 29, t578, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t595 = mpo_step::neg_q(t575, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t596 = mpo_step::neg_q(t589, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t597 = mpo_step::neg_q(t586, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t598 = mpo_step::sub_q(t342, 29, t583, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
   const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
   const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t591, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 29, t592, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
@@ -564,52 +564,52 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t502, 19, t583, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
   const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 29, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
   const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t573, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t570, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t639 = mpo_step::add_q(t636, 29, t638, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t639 = mpo_step::add_q(t636, 29, t638, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t640 = mpo_step::clamp_q(t639, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
   const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
   const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t645 = mpo_step::add_q(t642, 29, t644, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t645 = mpo_step::add_q(t642, 29, t644, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t646 = mpo_step::clamp_q(t645, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
   const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t608, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t609, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t610, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
   const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t622, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
-  const int32_t t651 = mpo_step::add_q(t648, 29, t650, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t651 = mpo_step::add_q(t648, 29, t650, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t652 = mpo_step::clamp_q(t651, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
   const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 30, t611, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t612, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t613, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
   const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
-  const int32_t t657 = mpo_step::add_q(t654, 29, t656, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t657 = mpo_step::add_q(t654, 29, t656, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t658 = mpo_step::clamp_q(t657, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
   const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t611, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t612, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t613, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
   const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
-  const int32_t t663 = mpo_step::add_q(t660, 29, t662, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t663 = mpo_step::add_q(t660, 29, t662, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t664 = mpo_step::clamp_q(t663, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
   const int32_t t666 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t614, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t616, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
   const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t589, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t632, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t634, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
-  const int32_t t669 = mpo_step::add_q(t666, 29, t668, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t669 = mpo_step::add_q(t666, 29, t668, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t670 = mpo_step::clamp_q(t669, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
-  const int32_t t671 = mpo_step::sub_q(t472, 27, t342, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t671 = mpo_step::sub_q(t472, 27, t342, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t672 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t673 = mpo_step::mul_q(t484, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t674 = mpo_step::mul_q(t486, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t675 = mpo_step::mul_q(t487, 35, t501, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t676 = mpo_step::mul_q(t489, 35, t501, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t677 = mpo_step::mul_q(t490, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t678 = mpo_step::mul_q(t491, 32, t501, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t679 = mpo_step::mul_q(t492, 12, t672, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t680 = mpo_step::mul_q(t492, 12, t673, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t681 = mpo_step::mul_q(t492, 12, t674, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t682 = mpo_step::mul_q(t492, 12, t675, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t683 = mpo_step::mul_q(t492, 12, t676, 42, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t684 = mpo_step::mul_q(t492, 12, t677, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t685 = mpo_step::mul_q(t492, 12, t678, 38, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t686 = mpo_step::dot_finish(mpo_step::dot_term(t640, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t687 = mpo_step::dot_finish(mpo_step::dot_term(t646, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t689 = mpo_step::mul_q(t477, 31, t640, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t690 = mpo_step::mul_q(t477, 31, t646, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t692 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t640, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t693 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t646, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t695 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t640, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t671, 27, t686, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t687, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t672, 42, t679, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 38, t680, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t674, 38, t681, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t696 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t689, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 42, t682, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t676, 42, t683, 25, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t697 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t670, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t692, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t693, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 38, t684, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 38, t685, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t673 = mpo_step::mul_q(t484, 32, t501, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t674 = mpo_step::mul_q(t486, 32, t501, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t675 = mpo_step::mul_q(t487, 35, t501, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t676 = mpo_step::mul_q(t489, 35, t501, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t677 = mpo_step::mul_q(t490, 32, t501, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t678 = mpo_step::mul_q(t491, 32, t501, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t679 = mpo_step::mul_q(t492, 12, t672, 42, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t680 = mpo_step::mul_q(t492, 12, t673, 38, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t681 = mpo_step::mul_q(t492, 12, t674, 38, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t682 = mpo_step::mul_q(t492, 12, t675, 42, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t683 = mpo_step::mul_q(t492, 12, t676, 42, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t684 = mpo_step::mul_q(t492, 12, t677, 38, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t685 = mpo_step::mul_q(t492, 12, t678, 38, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t686 = mpo_step::dot_finish(mpo_step::dot_term(t640, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t687 = mpo_step::dot_finish(mpo_step::dot_term(t646, 29, t671, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t689 = mpo_step::mul_q(t477, 31, t640, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t690 = mpo_step::mul_q(t477, 31, t646, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t692 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t640, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t646, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t693 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t646, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t658, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t695 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t640, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 29, t671, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t671, 27, t686, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t646, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t687, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t672, 42, t679, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 38, t680, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t674, 38, t681, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t696 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 31, t689, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 42, t682, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t676, 42, t683, 25, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t697 = mpo_step::dot_finish(mpo_step::dot_term(t342, 29, t670, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t652, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 27, t692, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t664, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t693, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 38, t684, 21, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 38, t685, 21, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
   const int32_t t698 = static_cast<int32_t>(536870912L);  // IQ31
   const int32_t t699 = (mpo_step::less_q(t695, 18, t698, 31) ? 1 : 0);  // IQ0
   const int32_t t700 = (mpo_step::less_q(t696, 29, t698, 31) ? 1 : 0);  // IQ0
@@ -619,7 +619,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t704 = static_cast<int32_t>(536870912L);  // IQ12
   const int32_t t705 = (mpo_step::less_q(t492, 12, t704, 12) ? 1 : 0);  // IQ0
   const int32_t t706 = ((t703 != 0 && t705 != 0) ? 1 : 0);  // IQ0
-  const int32_t t707 = mpo_step::select_q(t706 != 0, t62, 28, t342, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t707 = mpo_step::select_q(t706 != 0, t62, 28, t342, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t708 = (mpo_step::less_q(t342, 29, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t709 = (mpo_step::less_q(t342, 29, t696, 29) ? 1 : 0);  // IQ0
   const int32_t t710 = (mpo_step::less_q(t342, 29, t697, 18) ? 1 : 0);  // IQ0
@@ -629,7 +629,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t714 = ((t708 != 0 || t709 != 0) ? 1 : 0);  // IQ0
   const int32_t t715 = ((t710 != 0 || t714 != 0) ? 1 : 0);  // IQ0
   const int32_t t716 = ((t713 != 0 && t715 != 0) ? 1 : 0);  // IQ0
-  const int32_t t717 = mpo_step::select_q(t716 != 0, t32, 30, t707, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t717 = mpo_step::select_q(t716 != 0, t32, 30, t707, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t718 = (mpo_step::less_q(t62, 28, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t719 = (mpo_step::less_q(t62, 28, t696, 29) ? 1 : 0);  // IQ0
   const int32_t t720 = (mpo_step::less_q(t62, 28, t697, 18) ? 1 : 0);  // IQ0
@@ -639,7 +639,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t724 = ((t718 != 0 || t719 != 0) ? 1 : 0);  // IQ0
   const int32_t t725 = ((t720 != 0 || t724 != 0) ? 1 : 0);  // IQ0
   const int32_t t726 = ((t723 != 0 && t725 != 0) ? 1 : 0);  // IQ0
-  const int32_t t727 = mpo_step::select_q(t726 != 0, t698, 31, t717, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t727 = mpo_step::select_q(t726 != 0, t698, 31, t717, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t728 = (mpo_step::less_q(t381, 27, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t729 = (mpo_step::less_q(t381, 27, t696, 29) ? 1 : 0);  // IQ0
   const int32_t t730 = (mpo_step::less_q(t381, 27, t697, 18) ? 1 : 0);  // IQ0
@@ -650,7 +650,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t735 = ((t728 != 0 || t729 != 0) ? 1 : 0);  // IQ0
   const int32_t t736 = ((t730 != 0 || t735 != 0) ? 1 : 0);  // IQ0
   const int32_t t737 = ((t733 != 0 && t736 != 0) ? 1 : 0);  // IQ0
-  const int32_t t738 = mpo_step::select_q(t737 != 0, t734, 32, t727, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t738 = mpo_step::select_q(t737 != 0, t734, 32, t727, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t739 = static_cast<int32_t>(536870912L);  // IQ26
   const int32_t t740 = (mpo_step::less_q(t739, 26, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t741 = (mpo_step::less_q(t739, 26, t696, 29) ? 1 : 0);  // IQ0
@@ -662,7 +662,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t747 = ((t740 != 0 || t741 != 0) ? 1 : 0);  // IQ0
   const int32_t t748 = ((t742 != 0 || t747 != 0) ? 1 : 0);  // IQ0
   const int32_t t749 = ((t745 != 0 && t748 != 0) ? 1 : 0);  // IQ0
-  const int32_t t750 = mpo_step::select_q(t749 != 0, t746, 33, t738, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t750 = mpo_step::select_q(t749 != 0, t746, 33, t738, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t751 = static_cast<int32_t>(536870912L);  // IQ25
   const int32_t t752 = (mpo_step::less_q(t751, 25, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t753 = (mpo_step::less_q(t751, 25, t696, 29) ? 1 : 0);  // IQ0
@@ -674,7 +674,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t759 = ((t752 != 0 || t753 != 0) ? 1 : 0);  // IQ0
   const int32_t t760 = ((t754 != 0 || t759 != 0) ? 1 : 0);  // IQ0
   const int32_t t761 = ((t757 != 0 && t760 != 0) ? 1 : 0);  // IQ0
-  const int32_t t762 = mpo_step::select_q(t761 != 0, t758, 34, t750, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t762 = mpo_step::select_q(t761 != 0, t758, 34, t750, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t763 = static_cast<int32_t>(536870912L);  // IQ24
   const int32_t t764 = (mpo_step::less_q(t763, 24, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t765 = (mpo_step::less_q(t763, 24, t696, 29) ? 1 : 0);  // IQ0
@@ -686,7 +686,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t771 = ((t764 != 0 || t765 != 0) ? 1 : 0);  // IQ0
   const int32_t t772 = ((t766 != 0 || t771 != 0) ? 1 : 0);  // IQ0
   const int32_t t773 = ((t769 != 0 && t772 != 0) ? 1 : 0);  // IQ0
-  const int32_t t774 = mpo_step::select_q(t773 != 0, t770, 35, t762, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t774 = mpo_step::select_q(t773 != 0, t770, 35, t762, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t775 = static_cast<int32_t>(536870912L);  // IQ23
   const int32_t t776 = (mpo_step::less_q(t775, 23, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t777 = (mpo_step::less_q(t775, 23, t696, 29) ? 1 : 0);  // IQ0
@@ -698,7 +698,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t783 = ((t776 != 0 || t777 != 0) ? 1 : 0);  // IQ0
   const int32_t t784 = ((t778 != 0 || t783 != 0) ? 1 : 0);  // IQ0
   const int32_t t785 = ((t781 != 0 && t784 != 0) ? 1 : 0);  // IQ0
-  const int32_t t786 = mpo_step::select_q(t785 != 0, t782, 36, t774, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t786 = mpo_step::select_q(t785 != 0, t782, 36, t774, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t787 = static_cast<int32_t>(536870912L);  // IQ22
   const int32_t t788 = (mpo_step::less_q(t787, 22, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t789 = (mpo_step::less_q(t787, 22, t696, 29) ? 1 : 0);  // IQ0
@@ -710,7 +710,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t795 = ((t788 != 0 || t789 != 0) ? 1 : 0);  // IQ0
   const int32_t t796 = ((t790 != 0 || t795 != 0) ? 1 : 0);  // IQ0
   const int32_t t797 = ((t793 != 0 && t796 != 0) ? 1 : 0);  // IQ0
-  const int32_t t798 = mpo_step::select_q(t797 != 0, t794, 37, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t798 = mpo_step::select_q(t797 != 0, t794, 37, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t799 = static_cast<int32_t>(536870912L);  // IQ21
   const int32_t t800 = (mpo_step::less_q(t799, 21, t695, 18) ? 1 : 0);  // IQ0
   const int32_t t801 = (mpo_step::less_q(t799, 21, t696, 29) ? 1 : 0);  // IQ0
@@ -720,157 +720,157 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t805 = ((t800 != 0 || t801 != 0) ? 1 : 0);  // IQ0
   const int32_t t806 = ((t802 != 0 || t805 != 0) ? 1 : 0);  // IQ0
   const int32_t t807 = ((t803 != 0 && t806 != 0) ? 1 : 0);  // IQ0
-  const int32_t t808 = mpo_step::select_q(t807 != 0, t804, 38, t798, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t808 = mpo_step::select_q(t807 != 0, t804, 38, t798, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t810 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 12, t808, 28, 40, mpo_fixed::half_even_rounding), 40, 12, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ12
-  const int32_t t811 = mpo_step::mul_q(t695, 18, t808, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t811 = mpo_step::mul_q(t695, 18, t808, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t812 = (mpo_step::less_q(t342, 29, t811, 17) ? 1 : 0);  // IQ0
   const int32_t t813 = static_cast<int32_t>(791572657L);  // IQ17
   const int32_t t814 = (mpo_step::less_q(t813, 17, t811, 17) ? 1 : 0);  // IQ0
-  const int32_t t815 = mpo_step::select_q(t814 != 0, t813, 17, t811, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t815 = mpo_step::select_q(t814 != 0, t813, 17, t811, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t816 = (mpo_step::less_q(t815, 17, t342, 29) ? 1 : 0);  // IQ0
-  const int32_t t817 = mpo_step::select_q(t816 != 0, t342, 29, t815, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t817 = mpo_step::select_q(t816 != 0, t342, 29, t815, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t818 = mpo_step::div_q(t342, 29, t817, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t819 = mpo_step::sqrt_q(t818, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t820 = mpo_step::select_q(t812 != 0, t819, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t821 = mpo_step::mul_q(t808, 28, t820, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t822 = mpo_step::mul_q(t696, 29, t808, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t820 = mpo_step::select_q(t812 != 0, t819, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t821 = mpo_step::mul_q(t808, 28, t820, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t822 = mpo_step::mul_q(t696, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t823 = (mpo_step::less_q(t342, 29, t822, 28) ? 1 : 0);  // IQ0
   const int32_t t824 = static_cast<int32_t>(1023593891L);  // IQ28
   const int32_t t825 = (mpo_step::less_q(t824, 28, t822, 28) ? 1 : 0);  // IQ0
-  const int32_t t826 = mpo_step::select_q(t825 != 0, t824, 28, t822, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t826 = mpo_step::select_q(t825 != 0, t824, 28, t822, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t827 = (mpo_step::less_q(t826, 28, t342, 29) ? 1 : 0);  // IQ0
-  const int32_t t828 = mpo_step::select_q(t827 != 0, t342, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t828 = mpo_step::select_q(t827 != 0, t342, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t829 = mpo_step::div_q(t342, 29, t828, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t830 = mpo_step::sqrt_q(t829, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t831 = mpo_step::select_q(t823 != 0, t830, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t832 = mpo_step::mul_q(t808, 28, t831, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t833 = mpo_step::mul_q(t697, 18, t808, 28, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t831 = mpo_step::select_q(t823 != 0, t830, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t832 = mpo_step::mul_q(t808, 28, t831, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t833 = mpo_step::mul_q(t697, 18, t808, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t834 = (mpo_step::less_q(t342, 29, t833, 17) ? 1 : 0);  // IQ0
   const int32_t t835 = static_cast<int32_t>(786616224L);  // IQ17
   const int32_t t836 = (mpo_step::less_q(t835, 17, t833, 17) ? 1 : 0);  // IQ0
-  const int32_t t837 = mpo_step::select_q(t836 != 0, t835, 17, t833, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t837 = mpo_step::select_q(t836 != 0, t835, 17, t833, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t838 = (mpo_step::less_q(t837, 17, t342, 29) ? 1 : 0);  // IQ0
-  const int32_t t839 = mpo_step::select_q(t838 != 0, t342, 29, t837, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t839 = mpo_step::select_q(t838 != 0, t342, 29, t837, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t840 = mpo_step::div_q(t342, 29, t839, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t841 = mpo_step::sqrt_q(t840, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t842 = mpo_step::select_q(t834 != 0, t841, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t843 = mpo_step::mul_q(t808, 28, t842, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t844 = mpo_step::mul_q(t640, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t845 = mpo_step::mul_q(t646, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t846 = mpo_step::mul_q(t652, 29, t821, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t847 = mpo_step::mul_q(t646, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t848 = mpo_step::mul_q(t658, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t849 = mpo_step::mul_q(t664, 29, t832, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t850 = mpo_step::mul_q(t652, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t851 = mpo_step::mul_q(t664, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t852 = mpo_step::mul_q(t670, 29, t843, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t853 = mpo_step::mul_q(t671, 27, t821, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t854 = mpo_step::mul_q(t476, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t855 = mpo_step::mul_q(t477, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t856 = mpo_step::mul_q(t478, 27, t843, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t857 = mpo_step::mul_q(t482, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t858 = mpo_step::mul_q(t686, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t859 = mpo_step::mul_q(t687, 24, t821, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t861 = mpo_step::mul_q(t689, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t862 = mpo_step::mul_q(t690, 31, t832, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t864 = mpo_step::mul_q(t692, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t865 = mpo_step::mul_q(t693, 24, t843, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t867 = mpo_step::mul_q(t679, 25, t821, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t868 = mpo_step::mul_q(t680, 21, t821, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t869 = mpo_step::mul_q(t681, 21, t821, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t870 = mpo_step::mul_q(t682, 25, t832, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t871 = mpo_step::mul_q(t683, 25, t832, 28, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t872 = mpo_step::mul_q(t684, 21, t843, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t873 = mpo_step::mul_q(t685, 21, t843, 28, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t874 = mpo_step::mul_q(t640, 29, t820, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t875 = mpo_step::mul_q(t646, 29, t820, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t877 = mpo_step::mul_q(t646, 29, t831, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t878 = mpo_step::mul_q(t658, 29, t831, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t880 = mpo_step::mul_q(t652, 29, t842, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t881 = mpo_step::mul_q(t664, 29, t842, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t883 = mpo_step::mul_q(t671, 27, t820, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t884 = mpo_step::mul_q(t476, 24, t820, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t885 = mpo_step::mul_q(t477, 31, t831, 29, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t886 = mpo_step::mul_q(t478, 27, t842, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t887 = mpo_step::mul_q(t482, 24, t842, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t888 = mpo_step::mul_q(t672, 42, t820, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t889 = mpo_step::mul_q(t673, 38, t820, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t890 = mpo_step::mul_q(t674, 38, t820, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t891 = mpo_step::mul_q(t675, 42, t831, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t892 = mpo_step::mul_q(t676, 42, t831, 29, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t893 = mpo_step::mul_q(t677, 38, t842, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t894 = mpo_step::mul_q(t678, 38, t842, 29, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t842 = mpo_step::select_q(t834 != 0, t841, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t843 = mpo_step::mul_q(t808, 28, t842, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t844 = mpo_step::mul_q(t640, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t845 = mpo_step::mul_q(t646, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t846 = mpo_step::mul_q(t652, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t847 = mpo_step::mul_q(t646, 29, t832, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t848 = mpo_step::mul_q(t658, 29, t832, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t849 = mpo_step::mul_q(t664, 29, t832, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t850 = mpo_step::mul_q(t652, 29, t843, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t851 = mpo_step::mul_q(t664, 29, t843, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t852 = mpo_step::mul_q(t670, 29, t843, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t853 = mpo_step::mul_q(t671, 27, t821, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t854 = mpo_step::mul_q(t476, 24, t821, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t855 = mpo_step::mul_q(t477, 31, t832, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t856 = mpo_step::mul_q(t478, 27, t843, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t857 = mpo_step::mul_q(t482, 24, t843, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t858 = mpo_step::mul_q(t686, 24, t821, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t859 = mpo_step::mul_q(t687, 24, t821, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t861 = mpo_step::mul_q(t689, 31, t832, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t862 = mpo_step::mul_q(t690, 31, t832, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t864 = mpo_step::mul_q(t692, 24, t843, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t865 = mpo_step::mul_q(t693, 24, t843, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t867 = mpo_step::mul_q(t679, 25, t821, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t868 = mpo_step::mul_q(t680, 21, t821, 28, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t869 = mpo_step::mul_q(t681, 21, t821, 28, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t870 = mpo_step::mul_q(t682, 25, t832, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t871 = mpo_step::mul_q(t683, 25, t832, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t872 = mpo_step::mul_q(t684, 21, t843, 28, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t873 = mpo_step::mul_q(t685, 21, t843, 28, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t874 = mpo_step::mul_q(t640, 29, t820, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t875 = mpo_step::mul_q(t646, 29, t820, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t877 = mpo_step::mul_q(t646, 29, t831, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t878 = mpo_step::mul_q(t658, 29, t831, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t880 = mpo_step::mul_q(t652, 29, t842, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t881 = mpo_step::mul_q(t664, 29, t842, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t883 = mpo_step::mul_q(t671, 27, t820, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t884 = mpo_step::mul_q(t476, 24, t820, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t885 = mpo_step::mul_q(t477, 31, t831, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t886 = mpo_step::mul_q(t478, 27, t842, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t887 = mpo_step::mul_q(t482, 24, t842, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t888 = mpo_step::mul_q(t672, 42, t820, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t889 = mpo_step::mul_q(t673, 38, t820, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t890 = mpo_step::mul_q(t674, 38, t820, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t891 = mpo_step::mul_q(t675, 42, t831, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t892 = mpo_step::mul_q(t676, 42, t831, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t893 = mpo_step::mul_q(t677, 38, t842, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t894 = mpo_step::mul_q(t678, 38, t842, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
   const int32_t t896 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t820, 29, t844, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t874, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t883, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t883, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t875, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t884, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 23, t884, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 24, t888, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t889, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t890, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
   const int32_t t897 = static_cast<int32_t>(922337204L);  // IQ59
-  const int32_t t898 = mpo_step::mul_q(t810, 12, t897, 59, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t898 = mpo_step::mul_q(t810, 12, t897, 59, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t899 = (mpo_step::less_q(t896, 29, t898, 42) ? 1 : 0);  // IQ0
-  const int32_t t900 = mpo_step::select_q(t899 != 0, t898, 42, t896, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t900 = mpo_step::select_q(t899 != 0, t898, 42, t896, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t902 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t831, 29, t845, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t877, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t885, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t885, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t878, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t891, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t892, 42, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
   const int32_t t904 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t846, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 26, t880, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 23, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 23, t881, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 23, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 20, t893, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 20, t894, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
   const int32_t t906 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t831, 29, t848, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 30, t877, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t885, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t885, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 24, t891, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 24, t892, 42, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
   const int32_t t907 = (mpo_step::less_q(t906, 29, t898, 42) ? 1 : 0);  // IQ0
-  const int32_t t908 = mpo_step::select_q(t907 != 0, t898, 42, t906, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t908 = mpo_step::select_q(t907 != 0, t898, 42, t906, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t910 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t849, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 30, t880, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t886, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t886, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 28, t887, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t887, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 24, t893, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 24, t894, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
   const int32_t t912 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t842, 29, t852, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 26, t880, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 28, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 23, t886, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 23, t881, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 28, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 23, t887, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 20, t893, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 20, t894, 38, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
   const int32_t t913 = (mpo_step::less_q(t912, 29, t898, 42) ? 1 : 0);  // IQ0
-  const int32_t t914 = mpo_step::select_q(t913 != 0, t898, 42, t912, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t915 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t581, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t916 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t578, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t917 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t575, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t918 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t573, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t581, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t919 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t578, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t920 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t575, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t921 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t581, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t589, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t922 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t578, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t586, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t923 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t575, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t583, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t924 = mpo_step::sub_q(t248, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t925 = mpo_step::sub_q(t924, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t914 = mpo_step::select_q(t913 != 0, t898, 42, t912, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t915 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t581, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t916 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t578, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t917 = mpo_step::dot_finish(mpo_step::dot_term(t472, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 24, t575, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t918 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t573, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t581, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t919 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t578, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t920 = mpo_step::dot_finish(mpo_step::dot_term(t477, 31, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t575, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t921 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t573, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t581, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t589, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t922 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t570, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t578, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t586, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t923 = mpo_step::dot_finish(mpo_step::dot_term(t478, 27, t567, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 24, t575, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t342, 29, t583, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t924 = mpo_step::sub_q(t248, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t925 = mpo_step::sub_q(t924, 27, t206, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t926 = (mpo_step::less_q(t250, 28, t924, 27) ? 1 : 0);  // IQ0
-  const int32_t t927 = mpo_step::select_q(t926 != 0, t925, 26, t924, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t928 = mpo_step::add_q(t206, 27, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t927 = mpo_step::select_q(t926 != 0, t925, 26, t924, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t928 = mpo_step::add_q(t206, 27, t927, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t929 = (mpo_step::less_q(t255, 28, t927, 26) ? 1 : 0);  // IQ0
   const int32_t t930 = (t929 != 0 ? 0 : 1);  // IQ0
-  const int32_t t931 = mpo_step::select_q(t930 != 0, t928, 26, t927, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t931 = mpo_step::select_q(t930 != 0, t928, 26, t927, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t932 = mpo_step::clamp_q(t931, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ28
-  const int32_t t933 = mpo_step::select_q(t247 != 0, t932, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t934 = mpo_step::sub_q(t249, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t935 = mpo_step::select_q(t181 != 0, t934, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t936 = mpo_step::sub_q(t260, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t937 = mpo_step::sub_q(t936, 27, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t933 = mpo_step::select_q(t247 != 0, t932, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t934 = mpo_step::sub_q(t249, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t935 = mpo_step::select_q(t181 != 0, t934, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t936 = mpo_step::sub_q(t260, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t937 = mpo_step::sub_q(t936, 27, t206, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t938 = (mpo_step::less_q(t250, 28, t936, 27) ? 1 : 0);  // IQ0
-  const int32_t t939 = mpo_step::select_q(t938 != 0, t937, 26, t936, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t940 = mpo_step::add_q(t206, 27, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t937, 26, t936, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t940 = mpo_step::add_q(t206, 27, t939, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t941 = (mpo_step::less_q(t255, 28, t939, 26) ? 1 : 0);  // IQ0
   const int32_t t942 = (t941 != 0 ? 0 : 1);  // IQ0
-  const int32_t t943 = mpo_step::select_q(t942 != 0, t940, 26, t939, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t943 = mpo_step::select_q(t942 != 0, t940, 26, t939, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t944 = mpo_step::clamp_q(t943, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ28
-  const int32_t t945 = mpo_step::select_q(t245 != 0, t944, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t945 = mpo_step::select_q(t245 != 0, t944, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t946 = (mpo_step::less_q(t184, 29, t466, 29) ? 1 : 0);  // IQ0
-  const int32_t t947 = mpo_step::select_q(t946 != 0, t184, 29, t466, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t947 = mpo_step::select_q(t946 != 0, t184, 29, t466, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t948 = (mpo_step::less_q(t947, 29, t182, 29) ? 1 : 0);  // IQ0
-  const int32_t t949 = mpo_step::select_q(t948 != 0, t182, 29, t947, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t949 = mpo_step::select_q(t948 != 0, t182, 29, t947, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t951 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t461, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 24, t933, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 24, t935, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 25, t945, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ26
   const int32_t t953 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t949, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 29, t933, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 29, t935, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 30, t945, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ27
   const int32_t t955 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t342, 29, t469, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 24, t933, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 24, t935, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 25, t945, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ26
-  const int32_t t956 = mpo_step::sub_q(t951, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t956 = mpo_step::sub_q(t951, 26, t206, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t957 = (mpo_step::less_q(t250, 28, t951, 26) ? 1 : 0);  // IQ0
-  const int32_t t958 = mpo_step::select_q(t957 != 0, t956, 26, t951, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t959 = mpo_step::add_q(t206, 27, t958, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t958 = mpo_step::select_q(t957 != 0, t956, 26, t951, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t959 = mpo_step::add_q(t206, 27, t958, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t960 = (mpo_step::less_q(t255, 28, t958, 26) ? 1 : 0);  // IQ0
   const int32_t t961 = (t960 != 0 ? 0 : 1);  // IQ0
-  const int32_t t962 = mpo_step::select_q(t961 != 0, t959, 26, t958, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t962 = mpo_step::select_q(t961 != 0, t959, 26, t958, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t963 = mpo_step::clamp_q(t962, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ28
   const int32_t t964 = (mpo_step::less_q(t184, 29, t953, 27) ? 1 : 0);  // IQ0
-  const int32_t t965 = mpo_step::select_q(t964 != 0, t184, 29, t953, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t965 = mpo_step::select_q(t964 != 0, t184, 29, t953, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t966 = (mpo_step::less_q(t965, 27, t182, 29) ? 1 : 0);  // IQ0
-  const int32_t t967 = mpo_step::select_q(t966 != 0, t182, 29, t965, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t968 = mpo_step::sub_q(t955, 26, t206, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t967 = mpo_step::select_q(t966 != 0, t182, 29, t965, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t968 = mpo_step::sub_q(t955, 26, t206, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t969 = (mpo_step::less_q(t250, 28, t955, 26) ? 1 : 0);  // IQ0
-  const int32_t t970 = mpo_step::select_q(t969 != 0, t968, 26, t955, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t971 = mpo_step::add_q(t206, 27, t970, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t970 = mpo_step::select_q(t969 != 0, t968, 26, t955, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t971 = mpo_step::add_q(t206, 27, t970, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t972 = (mpo_step::less_q(t255, 28, t970, 26) ? 1 : 0);  // IQ0
   const int32_t t973 = (t972 != 0 ? 0 : 1);  // IQ0
-  const int32_t t974 = mpo_step::select_q(t973 != 0, t971, 26, t970, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t974 = mpo_step::select_q(t973 != 0, t971, 26, t970, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t975 = mpo_step::clamp_q(t974, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ28
   const int32_t t976 = (t9 != 0 ? 0 : 1);  // IQ0
   out->attitude[0] = t963;

@@ -33,68 +33,68 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
@@ -110,64 +110,64 @@ void init(State* s, const Inputs* in) {
   const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
   const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
   const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
-  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
   const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
-  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t123 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t127 = mpo_step::cos_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t128 = mpo_step::sin_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t129 = mpo_step::cos_q(t125, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::sin_q(t125, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t131 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t132 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t149 = mpo_step::clamp_q(t137, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t150 = mpo_step::clamp_q(t142, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
   const int32_t t151 = mpo_step::clamp_q(t145, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
   const int32_t t152 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t153 = mpo_step::neg_q(t150, &s->unexpected_overflows);  // IQ29
-  const int32_t t154 = mpo_step::neg_q(t151, &s->unexpected_overflows);  // IQ29
-  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
-  const int32_t t156 = mpo_step::mul_q(t123, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t157 = mpo_step::mul_q(t123, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t158 = mpo_step::mul_q(t123, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t159 = mpo_step::mul_q(t123, 30, t149, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t160 = mpo_step::mul_q(t123, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t123, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t123, 30, t150, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t153 = mpo_step::neg_q(t150, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t154 = mpo_step::neg_q(t151, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::neg_q(t152, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t156 = mpo_step::mul_q(t123, 30, t153, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t157 = mpo_step::mul_q(t123, 30, t154, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t158 = mpo_step::mul_q(t123, 30, t155, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t123, 30, t149, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t123, 30, t151, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t123, 30, t152, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t123, 30, t150, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
   const int32_t t163 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t164 = mpo_step::mul_q(t156, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t165 = mpo_step::mul_q(t157, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t166 = mpo_step::mul_q(t158, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t167 = mpo_step::mul_q(t159, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t168 = mpo_step::mul_q(t160, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t169 = mpo_step::mul_q(t161, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t163, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t164 = mpo_step::mul_q(t156, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t165 = mpo_step::mul_q(t157, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t168 = mpo_step::mul_q(t160, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t169 = mpo_step::mul_q(t161, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t170 = mpo_step::mul_q(t162, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t187 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t156, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t157, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
   const int32_t t188 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
   const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
@@ -243,47 +243,47 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -295,28 +295,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t93 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
+  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -334,40 +334,40 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
   const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
   const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 20, t132, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 20, t134, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t136 = mpo_step::mul_q(t26, 20, t130, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t137 = mpo_step::add_q(t135, 20, t136, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t138 = mpo_step::add_q(t133, 20, t137, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t139 = mpo_step::mul_q(t28, 20, t129, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t140 = mpo_step::mul_q(t27, 20, t128, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t141 = mpo_step::sub_q(t140, 20, t139, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t28, 20, t132, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t27, 20, t134, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t136 = mpo_step::mul_q(t26, 20, t130, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t137 = mpo_step::add_q(t135, 20, t136, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t138 = mpo_step::add_q(t133, 20, t137, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t139 = mpo_step::mul_q(t28, 20, t129, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t140 = mpo_step::mul_q(t27, 20, t128, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t141 = mpo_step::sub_q(t140, 20, t139, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t142 = mpo_step::atan2_q(t141, 19, t138, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t158 = mpo_step::add_q(t144, 27, t152, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t158 = mpo_step::add_q(t144, 27, t152, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t159 = (mpo_step::less_q(t152, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t160 = mpo_step::select_q(t159 != 0, t158, 26, t152, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t161 = mpo_step::sub_q(t160, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t160 = mpo_step::select_q(t159 != 0, t158, 26, t152, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t161 = mpo_step::sub_q(t160, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t162 = (mpo_step::less_q(t160, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t163 = (t162 != 0 ? 0 : 1);  // IQ0
-  const int32_t t164 = mpo_step::select_q(t163 != 0, t161, 27, t160, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t164 = mpo_step::select_q(t163 != 0, t161, 27, t160, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t165 = mpo_step::clamp_q(t164, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
   const int32_t t166 = (mpo_step::less_q(t141, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t167 = (t166 != 0 ? 0 : 1);  // IQ0
@@ -385,82 +385,82 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t179 = ((t11 != 0 && t178 != 0) ? 1 : 0);  // IQ0
   const int32_t t180 = ((t177 != 0 && t179 != 0) ? 1 : 0);  // IQ0
   const int32_t t181 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t182 = mpo_step::mul_q(t14, 0, t181, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t182 = mpo_step::mul_q(t14, 0, t181, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t183 = ((t89 != 0 || t180 != 0) ? 1 : 0);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t89 != 0, t182, 27, t165, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t199 = mpo_step::select_q(t183 != 0, t184, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t184 = mpo_step::select_q(t89 != 0, t182, 27, t165, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t199 = mpo_step::select_q(t183 != 0, t184, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t200 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t201 = mpo_step::mul_q(t126, 28, t200, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t202 = mpo_step::mul_q(t127, 29, t200, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t199, 27, t200, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t201 = mpo_step::mul_q(t126, 28, t200, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t202 = mpo_step::mul_q(t127, 29, t200, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t203 = mpo_step::mul_q(t199, 27, t200, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t204 = mpo_step::cos_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t205 = mpo_step::sin_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t206 = mpo_step::cos_q(t202, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t207 = mpo_step::sin_q(t202, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t208 = mpo_step::cos_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t209 = mpo_step::sin_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t210 = mpo_step::mul_q(t205, 29, t207, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t211 = mpo_step::mul_q(t209, 29, t210, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t212 = mpo_step::mul_q(t204, 29, t206, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t213 = mpo_step::mul_q(t208, 29, t212, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t214 = mpo_step::add_q(t211, 30, t213, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t204, 29, t207, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t216 = mpo_step::mul_q(t209, 29, t215, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t217 = mpo_step::mul_q(t205, 29, t206, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t218 = mpo_step::mul_q(t208, 29, t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t219 = mpo_step::sub_q(t218, 29, t216, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t209, 29, t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t221 = mpo_step::mul_q(t208, 29, t215, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t222 = mpo_step::add_q(t220, 29, t221, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t208, 29, t210, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t224 = mpo_step::mul_q(t209, 29, t212, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::sub_q(t224, 29, t223, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t210 = mpo_step::mul_q(t205, 29, t207, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t211 = mpo_step::mul_q(t209, 29, t210, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t212 = mpo_step::mul_q(t204, 29, t206, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t213 = mpo_step::mul_q(t208, 29, t212, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t214 = mpo_step::add_q(t211, 30, t213, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t215 = mpo_step::mul_q(t204, 29, t207, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t216 = mpo_step::mul_q(t209, 29, t215, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t217 = mpo_step::mul_q(t205, 29, t206, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t218 = mpo_step::mul_q(t208, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t219 = mpo_step::sub_q(t218, 29, t216, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t220 = mpo_step::mul_q(t209, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t221 = mpo_step::mul_q(t208, 29, t215, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t222 = mpo_step::add_q(t220, 29, t221, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t223 = mpo_step::mul_q(t208, 29, t210, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t224 = mpo_step::mul_q(t209, 29, t212, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::sub_q(t224, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t226 = mpo_step::clamp_q(t214, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
   const int32_t t227 = mpo_step::clamp_q(t219, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
   const int32_t t228 = mpo_step::clamp_q(t222, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
   const int32_t t229 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t230 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
+  const int32_t t230 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t232 = mpo_step::sqrt_finish(mpo_step::dot_term(t230, 26, t230, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t233 = mpo_step::clamp_q(t232, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
   const int32_t t234 = mpo_step::div_q(t230, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t235 = mpo_step::div_q(t108, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t236 = mpo_step::div_q(t107, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t237 = mpo_step::mul_q(t27, 20, t236, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t238 = mpo_step::mul_q(t28, 20, t235, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t239 = mpo_step::sub_q(t238, 20, t237, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t240 = mpo_step::mul_q(t28, 20, t234, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t241 = mpo_step::mul_q(t26, 20, t236, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t242 = mpo_step::sub_q(t241, 20, t240, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t243 = mpo_step::mul_q(t26, 20, t235, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t244 = mpo_step::mul_q(t27, 20, t234, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t245 = mpo_step::sub_q(t244, 20, t243, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t237 = mpo_step::mul_q(t27, 20, t236, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t238 = mpo_step::mul_q(t28, 20, t235, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t239 = mpo_step::sub_q(t238, 20, t237, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t240 = mpo_step::mul_q(t28, 20, t234, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t241 = mpo_step::mul_q(t26, 20, t236, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t242 = mpo_step::sub_q(t241, 20, t240, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t243 = mpo_step::mul_q(t26, 20, t235, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t244 = mpo_step::mul_q(t27, 20, t234, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t245 = mpo_step::sub_q(t244, 20, t243, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t247 = mpo_step::sqrt_finish(mpo_step::dot_term(t239, 19, t239, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t242, 19, t242, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 19, t245, 19, 37, mpo_fixed::half_even_rounding), 37, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
   const int32_t t248 = mpo_step::clamp_q(t247, 18, 18, static_cast<int32_t>(1L), static_cast<int32_t>(726476215L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ18
   const int32_t t249 = mpo_step::div_q(t239, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t250 = mpo_step::div_q(t242, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t251 = mpo_step::div_q(t245, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::mul_q(t235, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t253 = mpo_step::mul_q(t236, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::sub_q(t253, 29, t252, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t255 = mpo_step::mul_q(t236, 29, t249, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t256 = mpo_step::mul_q(t234, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t257 = mpo_step::sub_q(t256, 29, t255, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t258 = mpo_step::mul_q(t234, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t259 = mpo_step::mul_q(t235, 29, t249, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t260 = mpo_step::sub_q(t259, 29, t258, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t252 = mpo_step::mul_q(t235, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t253 = mpo_step::mul_q(t236, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t254 = mpo_step::sub_q(t253, 29, t252, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t255 = mpo_step::mul_q(t236, 29, t249, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t256 = mpo_step::mul_q(t234, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t257 = mpo_step::sub_q(t256, 29, t255, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t258 = mpo_step::mul_q(t234, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t259 = mpo_step::mul_q(t235, 29, t249, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t260 = mpo_step::sub_q(t259, 29, t258, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t261 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t262 = mpo_step::add_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t263 = mpo_step::add_q(t236, 29, t262, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t264 = mpo_step::add_q(t261, 29, t263, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t265 = mpo_step::sub_q(t254, 28, t250, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t266 = mpo_step::sub_q(t265, 28, t236, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t267 = mpo_step::add_q(t261, 29, t266, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t268 = mpo_step::sub_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t269 = mpo_step::sub_q(t268, 28, t236, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t270 = mpo_step::add_q(t261, 29, t269, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t271 = mpo_step::sub_q(t236, 29, t254, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t272 = mpo_step::sub_q(t271, 28, t250, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t273 = mpo_step::add_q(t261, 29, t272, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t262 = mpo_step::add_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t263 = mpo_step::add_q(t236, 29, t262, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t264 = mpo_step::add_q(t261, 29, t263, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t265 = mpo_step::sub_q(t254, 28, t250, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t266 = mpo_step::sub_q(t265, 28, t236, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t267 = mpo_step::add_q(t261, 29, t266, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t268 = mpo_step::sub_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t269 = mpo_step::sub_q(t268, 28, t236, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t270 = mpo_step::add_q(t261, 29, t269, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t271 = mpo_step::sub_q(t236, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t272 = mpo_step::sub_q(t271, 28, t250, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t273 = mpo_step::add_q(t261, 29, t272, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t274 = (mpo_step::less_q(t264, 27, t273, 27) ? 1 : 0);  // IQ0
   const int32_t t275 = (t274 != 0 ? 0 : 1);  // IQ0
   const int32_t t276 = (mpo_step::less_q(t264, 27, t270, 27) ? 1 : 0);  // IQ0
@@ -481,144 +481,144 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t291 = ((t281 != 0 || t288 != 0) ? 1 : 0);  // IQ0
   const int32_t t292 = (t291 != 0 ? 0 : 1);  // IQ0
   const int32_t t293 = ((t290 != 0 && t292 != 0) ? 1 : 0);  // IQ0
-  const int32_t t294 = mpo_step::select_q(t293 != 0, t270, 27, t273, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t295 = mpo_step::select_q(t288 != 0, t267, 27, t294, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t296 = mpo_step::select_q(t281 != 0, t264, 27, t295, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t294 = mpo_step::select_q(t293 != 0, t270, 27, t273, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t295 = mpo_step::select_q(t288 != 0, t267, 27, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t296 = mpo_step::select_q(t281 != 0, t264, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t297 = mpo_step::clamp_q(t296, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
   const int32_t t298 = mpo_step::sqrt_q(t297, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t299 = mpo_step::mul_q(t200, 30, t298, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t299 = mpo_step::mul_q(t200, 30, t298, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t300 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t301 = mpo_step::mul_q(t299, 29, t300, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t301 = mpo_step::mul_q(t299, 29, t300, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t302 = mpo_step::div_q(t261, 29, t301, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t303 = mpo_step::sub_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t303 = mpo_step::sub_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t305 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t303, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t306 = mpo_step::sub_q(t260, 28, t234, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t306 = mpo_step::sub_q(t260, 28, t234, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t308 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t306, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t309 = mpo_step::sub_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t309 = mpo_step::sub_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t311 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t309, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t312 = mpo_step::add_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t312 = mpo_step::add_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t314 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t312, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t315 = mpo_step::add_q(t234, 29, t260, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t315 = mpo_step::add_q(t234, 29, t260, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t317 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t315, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t318 = mpo_step::add_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t318 = mpo_step::add_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t320 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t318, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t321 = mpo_step::select_q(t293 != 0, t308, 29, t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t322 = mpo_step::select_q(t288 != 0, t305, 29, t321, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t323 = mpo_step::select_q(t281 != 0, t299, 29, t322, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t324 = mpo_step::select_q(t293 != 0, t314, 29, t317, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t325 = mpo_step::select_q(t288 != 0, t299, 29, t324, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t326 = mpo_step::select_q(t281 != 0, t305, 29, t325, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t327 = mpo_step::select_q(t293 != 0, t299, 29, t320, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t328 = mpo_step::select_q(t288 != 0, t314, 29, t327, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t329 = mpo_step::select_q(t281 != 0, t308, 29, t328, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t330 = mpo_step::select_q(t293 != 0, t320, 29, t299, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t331 = mpo_step::select_q(t288 != 0, t317, 29, t330, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t332 = mpo_step::select_q(t281 != 0, t311, 29, t331, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t333 = mpo_step::select_q(t125 != 0, t323, 29, t226, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t334 = mpo_step::select_q(t125 != 0, t326, 29, t227, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t335 = mpo_step::select_q(t125 != 0, t329, 29, t228, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t336 = mpo_step::select_q(t125 != 0, t332, 29, t229, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t321 = mpo_step::select_q(t293 != 0, t308, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t322 = mpo_step::select_q(t288 != 0, t305, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t323 = mpo_step::select_q(t281 != 0, t299, 29, t322, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t324 = mpo_step::select_q(t293 != 0, t314, 29, t317, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t325 = mpo_step::select_q(t288 != 0, t299, 29, t324, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t326 = mpo_step::select_q(t281 != 0, t305, 29, t325, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t327 = mpo_step::select_q(t293 != 0, t299, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t328 = mpo_step::select_q(t288 != 0, t314, 29, t327, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t329 = mpo_step::select_q(t281 != 0, t308, 29, t328, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t330 = mpo_step::select_q(t293 != 0, t320, 29, t299, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t331 = mpo_step::select_q(t288 != 0, t317, 29, t330, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t332 = mpo_step::select_q(t281 != 0, t311, 29, t331, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t333 = mpo_step::select_q(t125 != 0, t323, 29, t226, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t334 = mpo_step::select_q(t125 != 0, t326, 29, t227, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t335 = mpo_step::select_q(t125 != 0, t329, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t336 = mpo_step::select_q(t125 != 0, t332, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t337 = ((t119 != 0 || t183 != 0) ? 1 : 0);  // IQ0
-  const int32_t t338 = mpo_step::select_q(t125 != 0, t11, 0, t337, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t339 = mpo_step::mul_q(t29, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t340 = mpo_step::mul_q(t30, 29, t334, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t341 = mpo_step::add_q(t339, 29, t340, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t342 = mpo_step::mul_q(t31, 29, t335, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t343 = mpo_step::add_q(t341, 28, t342, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t344 = mpo_step::mul_q(t32, 29, t336, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t345 = mpo_step::add_q(t343, 28, t344, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t338 = mpo_step::select_q(t125 != 0, t11, 0, t337, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t339 = mpo_step::mul_q(t29, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t340 = mpo_step::mul_q(t30, 29, t334, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t341 = mpo_step::add_q(t339, 29, t340, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t342 = mpo_step::mul_q(t31, 29, t335, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t343 = mpo_step::add_q(t341, 28, t342, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t344 = mpo_step::mul_q(t32, 29, t336, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t345 = mpo_step::add_q(t343, 28, t344, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t346 = (mpo_step::less_q(t345, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t347 = mpo_step::neg_q(t333, &s->unexpected_overflows);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t346 != 0, t347, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t338 != 0, t348, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t350 = mpo_step::neg_q(t334, &s->unexpected_overflows);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t346 != 0, t350, 29, t334, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t338 != 0, t351, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t353 = mpo_step::neg_q(t335, &s->unexpected_overflows);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t346 != 0, t353, 29, t335, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t338 != 0, t354, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t356 = mpo_step::neg_q(t336, &s->unexpected_overflows);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t346 != 0, t356, 29, t336, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t338 != 0, t357, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t347 = mpo_step::neg_q(t333, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t348 = mpo_step::select_q(t346 != 0, t347, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t349 = mpo_step::select_q(t338 != 0, t348, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t350 = mpo_step::neg_q(t334, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t351 = mpo_step::select_q(t346 != 0, t350, 29, t334, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t338 != 0, t351, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t353 = mpo_step::neg_q(t335, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t346 != 0, t353, 29, t335, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t338 != 0, t354, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = mpo_step::neg_q(t336, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t346 != 0, t356, 29, t336, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t338 != 0, t357, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t359 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t360 = mpo_step::select_q(t9 != 0, t18, 24, t359, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t360 = mpo_step::select_q(t9 != 0, t18, 24, t359, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t361 = mpo_step::clamp_q(t360, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
   const int32_t t362 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t363 = mpo_step::select_q(t9 != 0, t19, 24, t362, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t363 = mpo_step::select_q(t9 != 0, t19, 24, t362, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t364 = mpo_step::clamp_q(t363, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
   const int32_t t365 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t366 = mpo_step::select_q(t9 != 0, t20, 24, t365, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t366 = mpo_step::select_q(t9 != 0, t20, 24, t365, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t367 = mpo_step::clamp_q(t366, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ24
   const int32_t t368 = static_cast<int32_t>(962073636L);  // IQ39
   const int32_t t369 = static_cast<int32_t>(1029826204L);  // IQ60
   const int32_t t370 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t371 = mpo_step::mul_q(t361, 24, t361, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t372 = mpo_step::mul_q(t364, 24, t364, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t373 = mpo_step::mul_q(t367, 24, t367, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t374 = mpo_step::add_q(t371, 18, t372, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t375 = mpo_step::add_q(t373, 18, t374, 17, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
+  const int32_t t371 = mpo_step::mul_q(t361, 24, t361, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t372 = mpo_step::mul_q(t364, 24, t364, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t373 = mpo_step::mul_q(t367, 24, t367, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t374 = mpo_step::add_q(t371, 18, t372, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t375 = mpo_step::add_q(t373, 18, t374, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
   const int32_t t376 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t377 = mpo_step::mul_q(t375, 16, t376, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t378 = mpo_step::sub_q(t370, 60, t377, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t379 = mpo_step::mul_q(t375, 16, t378, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t380 = mpo_step::sub_q(t369, 60, t379, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t381 = mpo_step::mul_q(t375, 16, t380, 60, 46, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ46
-  const int32_t t382 = mpo_step::sub_q(t368, 39, t381, 46, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t383 = mpo_step::mul_q(t30, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t384 = mpo_step::mul_q(t361, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t385 = mpo_step::mul_q(t31, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t386 = mpo_step::mul_q(t364, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t387 = mpo_step::mul_q(t32, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t388 = mpo_step::mul_q(t367, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t377 = mpo_step::mul_q(t375, 16, t376, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t378 = mpo_step::sub_q(t370, 60, t377, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t379 = mpo_step::mul_q(t375, 16, t378, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t380 = mpo_step::sub_q(t369, 60, t379, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t381 = mpo_step::mul_q(t375, 16, t380, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t382 = mpo_step::sub_q(t368, 39, t381, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t383 = mpo_step::mul_q(t30, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t384 = mpo_step::mul_q(t361, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t385 = mpo_step::mul_q(t31, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t386 = mpo_step::mul_q(t364, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t387 = mpo_step::mul_q(t32, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t388 = mpo_step::mul_q(t367, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t389 = static_cast<int32_t>(862018840L);  // IQ49
   const int32_t t390 = static_cast<int32_t>(450549L);  // IQ60
   const int32_t t391 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t392 = mpo_step::mul_q(t375, 16, t391, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t393 = mpo_step::sub_q(t390, 60, t392, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t394 = mpo_step::mul_q(t375, 16, t393, 60, 57, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ57
-  const int32_t t395 = mpo_step::sub_q(t389, 49, t394, 57, 49, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ49
-  const int32_t t396 = mpo_step::mul_q(t375, 16, t395, 49, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t397 = mpo_step::sub_q(t261, 29, t396, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t398 = mpo_step::mul_q(t29, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t399 = mpo_step::add_q(t384, 33, t386, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t400 = mpo_step::add_q(t388, 33, t399, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t401 = mpo_step::sub_q(t400, 31, t398, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t402 = mpo_step::neg_q(t401, &s->unexpected_overflows);  // IQ29
-  const int32_t t403 = mpo_step::mul_q(t29, 29, t382, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t404 = mpo_step::mul_q(t361, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t405 = mpo_step::mul_q(t367, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t406 = mpo_step::mul_q(t364, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t30, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t408 = mpo_step::add_q(t404, 33, t405, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t409 = mpo_step::sub_q(t408, 32, t406, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t410 = mpo_step::add_q(t407, 29, t409, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t411 = mpo_step::mul_q(t364, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t412 = mpo_step::mul_q(t367, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t413 = mpo_step::mul_q(t361, 24, t387, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t414 = mpo_step::mul_q(t31, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t415 = mpo_step::sub_q(t411, 33, t412, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t416 = mpo_step::add_q(t413, 33, t415, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t417 = mpo_step::add_q(t414, 29, t416, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t418 = mpo_step::mul_q(t367, 24, t403, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t419 = mpo_step::mul_q(t364, 24, t383, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t420 = mpo_step::mul_q(t361, 24, t385, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t421 = mpo_step::mul_q(t32, 29, t397, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t422 = mpo_step::add_q(t418, 33, t419, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t423 = mpo_step::sub_q(t422, 32, t420, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t424 = mpo_step::add_q(t421, 29, t423, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t361, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t426 = mpo_step::neg_q(t425, &s->unexpected_overflows);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t364, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t428 = mpo_step::neg_q(t427, &s->unexpected_overflows);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t367, 24, t382, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t430 = mpo_step::neg_q(t429, &s->unexpected_overflows);  // IQ33
-  const int32_t t431 = mpo_step::mul_q(t30, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t432 = mpo_step::neg_q(t431, &s->unexpected_overflows);  // IQ39
-  const int32_t t433 = mpo_step::mul_q(t31, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t434 = mpo_step::neg_q(t433, &s->unexpected_overflows);  // IQ39
-  const int32_t t435 = mpo_step::mul_q(t32, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t436 = mpo_step::neg_q(t435, &s->unexpected_overflows);  // IQ39
-  const int32_t t437 = mpo_step::mul_q(t29, 29, t368, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t392 = mpo_step::mul_q(t375, 16, t391, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t393 = mpo_step::sub_q(t390, 60, t392, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t394 = mpo_step::mul_q(t375, 16, t393, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t395 = mpo_step::sub_q(t389, 49, t394, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t396 = mpo_step::mul_q(t375, 16, t395, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t397 = mpo_step::sub_q(t261, 29, t396, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t398 = mpo_step::mul_q(t29, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t399 = mpo_step::add_q(t384, 33, t386, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t400 = mpo_step::add_q(t388, 33, t399, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t401 = mpo_step::sub_q(t400, 31, t398, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t402 = mpo_step::neg_q(t401, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t403 = mpo_step::mul_q(t29, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t404 = mpo_step::mul_q(t361, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t405 = mpo_step::mul_q(t367, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t406 = mpo_step::mul_q(t364, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t30, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t408 = mpo_step::add_q(t404, 33, t405, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t409 = mpo_step::sub_q(t408, 32, t406, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t410 = mpo_step::add_q(t407, 29, t409, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t411 = mpo_step::mul_q(t364, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t412 = mpo_step::mul_q(t367, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t413 = mpo_step::mul_q(t361, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t414 = mpo_step::mul_q(t31, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t415 = mpo_step::sub_q(t411, 33, t412, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t416 = mpo_step::add_q(t413, 33, t415, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t417 = mpo_step::add_q(t414, 29, t416, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t418 = mpo_step::mul_q(t367, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t419 = mpo_step::mul_q(t364, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t420 = mpo_step::mul_q(t361, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t421 = mpo_step::mul_q(t32, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t422 = mpo_step::add_q(t418, 33, t419, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t423 = mpo_step::sub_q(t422, 32, t420, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t424 = mpo_step::add_q(t421, 29, t423, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t425 = mpo_step::mul_q(t361, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t426 = mpo_step::neg_q(t425, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t427 = mpo_step::mul_q(t364, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t428 = mpo_step::neg_q(t427, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t367, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t430 = mpo_step::neg_q(t429, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t431 = mpo_step::mul_q(t30, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t432 = mpo_step::neg_q(t431, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t433 = mpo_step::mul_q(t31, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t434 = mpo_step::neg_q(t433, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t435 = mpo_step::mul_q(t32, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t436 = mpo_step::neg_q(t435, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t437 = mpo_step::mul_q(t29, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t438 = s->ekf_scale;  // ekf_scale  // IQ7
   const int32_t t439 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
   const int32_t t440 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
@@ -631,21 +631,21 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t447 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
   const int32_t t448 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
   const int32_t t449 = static_cast<int32_t>(618475291L);  // IQ38
-  const int32_t t450 = mpo_step::mul_q(t438, 7, t449, 38, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t451 = mpo_step::add_q(t439, 29, t450, 16, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t452 = mpo_step::select_q(t338 != 0, t451, 16, t261, 29, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t453 = mpo_step::select_q(t338 != 0, t440, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t454 = mpo_step::select_q(t338 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t455 = mpo_step::select_q(t338 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t456 = mpo_step::add_q(t443, 29, t450, 16, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t457 = mpo_step::select_q(t338 != 0, t456, 16, t261, 29, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t458 = mpo_step::select_q(t338 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t459 = mpo_step::select_q(t338 != 0, t445, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t460 = mpo_step::add_q(t446, 29, t450, 16, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t461 = mpo_step::select_q(t338 != 0, t460, 16, t261, 29, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t462 = mpo_step::select_q(t338 != 0, t447, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t463 = mpo_step::add_q(t448, 29, t450, 16, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t464 = mpo_step::select_q(t338 != 0, t463, 16, t261, 29, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
+  const int32_t t450 = mpo_step::mul_q(t438, 7, t449, 38, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t451 = mpo_step::add_q(t439, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t452 = mpo_step::select_q(t338 != 0, t451, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t453 = mpo_step::select_q(t338 != 0, t440, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t454 = mpo_step::select_q(t338 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t455 = mpo_step::select_q(t338 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t456 = mpo_step::add_q(t443, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t457 = mpo_step::select_q(t338 != 0, t456, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t458 = mpo_step::select_q(t338 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t459 = mpo_step::select_q(t338 != 0, t445, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t460 = mpo_step::add_q(t446, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t461 = mpo_step::select_q(t338 != 0, t460, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t462 = mpo_step::select_q(t338 != 0, t447, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t463 = mpo_step::add_q(t448, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t464 = mpo_step::select_q(t338 != 0, t463, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
   const int32_t t465 = mpo_step::clamp_q(t452, 16, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ16
   const int32_t t466 = mpo_step::sqrt_q(t465, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
   const int32_t t467 = mpo_step::div_q(t261, 29, t466, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -655,94 +655,94 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t457, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t469, 29, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ16
   const int32_t t476 = mpo_step::sqrt_q(t475, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
   const int32_t t477 = mpo_step::div_q(t261, 29, t476, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t478 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t471, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t478 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t471, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t480 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t478, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
-  const int32_t t481 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t473, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t481 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t473, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t483 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t481, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ28
   const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t461, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t471, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t480, 28, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ16
   const int32_t t486 = mpo_step::sqrt_q(t485, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
   const int32_t t487 = mpo_step::div_q(t261, 29, t486, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t473, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t483, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t473, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t483, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t488, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
   const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t464, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t473, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t483, 28, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t490, 26, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ16
   const int32_t t493 = mpo_step::sqrt_q(t492, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
   const int32_t t494 = mpo_step::div_q(t261, 29, t493, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t495 = mpo_step::select_q(t338 != 0, t439, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t496 = mpo_step::select_q(t338 != 0, t443, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t497 = mpo_step::select_q(t338 != 0, t446, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t498 = mpo_step::select_q(t338 != 0, t448, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t495 = mpo_step::select_q(t338 != 0, t439, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t496 = mpo_step::select_q(t338 != 0, t443, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t497 = mpo_step::select_q(t338 != 0, t446, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t498 = mpo_step::select_q(t338 != 0, t448, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t453, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t500, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t453, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t500, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t501, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t454, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t500, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t503, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t454, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t500, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t503, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t504, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t455, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t500, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t503, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t506, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t455, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t500, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t503, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t506, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t507, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
   const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t496, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t496, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t511, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t514 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t510, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t513, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t514 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t510, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t513, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t516 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t514, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t517 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t513, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t516, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t517 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t513, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t516, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t517, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
   const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t454, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t521, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t497, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t520, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t497, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t520, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t524, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t523, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t526, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t523, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t526, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t527, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
   const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t530, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t530, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t531, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t530, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t530, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t534, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t498, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t530, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t533, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t536, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t498, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t530, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t533, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t536, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t537, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
   const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t509, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ30
-  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t506, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t541, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t506, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t541, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t542, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ30
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t503, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t503, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t545, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ30
-  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t500, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t500, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ30
   const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t519, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ30
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t516, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t516, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t553, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ30
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t513, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t513, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ30
-  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t510, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t558, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t510, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t558, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t559, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ30
   const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t529, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ30
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t563, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t563, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t564, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
-  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t523, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t523, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t567, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t569, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t569, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t570, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ30
   const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t539, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t575 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t536, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t574, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t575 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t536, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t574, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t575, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
-  const int32_t t578 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t533, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t578 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t533, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t578, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t581 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t530, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t580, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t581 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t530, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t580, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t581, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ30
-  const int32_t t584 = mpo_step::sub_q(t261, 29, t550, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t585 = mpo_step::neg_q(t547, &s->unexpected_overflows);  // IQ30
-  const int32_t t586 = mpo_step::neg_q(t544, &s->unexpected_overflows);  // IQ30
-  const int32_t t587 = mpo_step::neg_q(t541, &s->unexpected_overflows);  // IQ30
-  const int32_t t588 = mpo_step::neg_q(t561, &s->unexpected_overflows);  // IQ30
-  const int32_t t589 = mpo_step::sub_q(t261, 29, t558, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t590 = mpo_step::neg_q(t555, &s->unexpected_overflows);  // IQ30
-  const int32_t t591 = mpo_step::neg_q(t552, &s->unexpected_overflows);  // IQ30
-  const int32_t t592 = mpo_step::neg_q(t572, &s->unexpected_overflows);  // IQ30
-  const int32_t t593 = mpo_step::neg_q(t569, &s->unexpected_overflows);  // IQ30
-  const int32_t t594 = mpo_step::sub_q(t261, 29, t566, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t595 = mpo_step::neg_q(t563, &s->unexpected_overflows);  // IQ30
-  const int32_t t596 = mpo_step::neg_q(t583, &s->unexpected_overflows);  // IQ30
-  const int32_t t597 = mpo_step::neg_q(t580, &s->unexpected_overflows);  // IQ30
-  const int32_t t598 = mpo_step::neg_q(t577, &s->unexpected_overflows);  // IQ30
-  const int32_t t599 = mpo_step::sub_q(t261, 29, t574, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t584 = mpo_step::sub_q(t261, 29, t550, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t585 = mpo_step::neg_q(t547, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t586 = mpo_step::neg_q(t544, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t587 = mpo_step::neg_q(t541, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t588 = mpo_step::neg_q(t561, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t589 = mpo_step::sub_q(t261, 29, t558, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t590 = mpo_step::neg_q(t555, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t591 = mpo_step::neg_q(t552, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t592 = mpo_step::neg_q(t572, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t593 = mpo_step::neg_q(t569, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t594 = mpo_step::sub_q(t261, 29, t566, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t595 = mpo_step::neg_q(t563, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t596 = mpo_step::neg_q(t583, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t597 = mpo_step::neg_q(t580, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t598 = mpo_step::neg_q(t577, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t599 = mpo_step::sub_q(t261, 29, t574, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
   const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
   const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
@@ -777,80 +777,80 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t574, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
   const int32_t t665 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t585, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
   const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
-  const int32_t t668 = mpo_step::add_q(t665, 29, t667, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t668 = mpo_step::add_q(t665, 29, t667, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t669 = mpo_step::clamp_q(t668, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
   const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t588, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 29, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
   const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t561, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t674 = mpo_step::add_q(t671, 29, t673, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t674 = mpo_step::add_q(t671, 29, t673, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t675 = mpo_step::clamp_q(t674, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
   const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
   const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
-  const int32_t t680 = mpo_step::add_q(t677, 29, t679, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t680 = mpo_step::add_q(t677, 29, t679, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t681 = mpo_step::clamp_q(t680, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
   const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
   const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
-  const int32_t t686 = mpo_step::add_q(t683, 29, t685, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t686 = mpo_step::add_q(t683, 29, t685, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t687 = mpo_step::clamp_q(t686, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
   const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t588, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 29, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
   const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t561, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
-  const int32_t t692 = mpo_step::add_q(t689, 29, t691, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t692 = mpo_step::add_q(t689, 29, t691, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t693 = mpo_step::clamp_q(t692, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
   const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
   const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
-  const int32_t t698 = mpo_step::add_q(t695, 29, t697, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t698 = mpo_step::add_q(t695, 29, t697, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t699 = mpo_step::clamp_q(t698, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
   const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
   const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
-  const int32_t t704 = mpo_step::add_q(t701, 29, t703, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t704 = mpo_step::add_q(t701, 29, t703, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t705 = mpo_step::clamp_q(t704, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
   const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t627, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
   const int32_t t709 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t649, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t651, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t653, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t655, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
-  const int32_t t710 = mpo_step::add_q(t707, 29, t709, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t710 = mpo_step::add_q(t707, 29, t709, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t711 = mpo_step::clamp_q(t710, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
   const int32_t t713 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t627, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
   const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t649, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t651, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t653, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t655, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
-  const int32_t t716 = mpo_step::add_q(t713, 29, t715, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t716 = mpo_step::add_q(t713, 29, t715, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t717 = mpo_step::clamp_q(t716, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
   const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t628, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t629, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t631, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
   const int32_t t721 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t657, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t659, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t661, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t663, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
-  const int32_t t722 = mpo_step::add_q(t719, 29, t721, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t722 = mpo_step::add_q(t719, 29, t721, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t723 = mpo_step::clamp_q(t722, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t724 = mpo_step::sub_q(t397, 29, t261, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t724 = mpo_step::sub_q(t397, 29, t261, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t725 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t726 = mpo_step::mul_q(t432, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t727 = mpo_step::mul_q(t434, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t728 = mpo_step::mul_q(t436, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t729 = mpo_step::mul_q(t437, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t730 = mpo_step::mul_q(t433, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t731 = mpo_step::mul_q(t435, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t732 = mpo_step::mul_q(t431, 39, t725, 36, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t733 = mpo_step::mul_q(t438, 7, t726, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t734 = mpo_step::mul_q(t438, 7, t727, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t735 = mpo_step::mul_q(t438, 7, t728, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t736 = mpo_step::mul_q(t438, 7, t729, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t737 = mpo_step::mul_q(t438, 7, t730, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t738 = mpo_step::mul_q(t438, 7, t731, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t739 = mpo_step::mul_q(t438, 7, t732, 45, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t669, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t743 = mpo_step::dot_finish(mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t744 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t745 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t746 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t747 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t748 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t749 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t750 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t740, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t741, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t742, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t743, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t757 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t693, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t744, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t745, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t746, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t747, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t730, 45, t737, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t758 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t711, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t748, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t749, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t750, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t751, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 45, t738, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t759 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t723, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t752, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t753, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t754, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t755, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 45, t739, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t726 = mpo_step::mul_q(t432, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t727 = mpo_step::mul_q(t434, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t728 = mpo_step::mul_q(t436, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t729 = mpo_step::mul_q(t437, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t730 = mpo_step::mul_q(t433, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t731 = mpo_step::mul_q(t435, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t732 = mpo_step::mul_q(t431, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t733 = mpo_step::mul_q(t438, 7, t726, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t734 = mpo_step::mul_q(t438, 7, t727, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t735 = mpo_step::mul_q(t438, 7, t728, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t736 = mpo_step::mul_q(t438, 7, t729, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t737 = mpo_step::mul_q(t438, 7, t730, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t738 = mpo_step::mul_q(t438, 7, t731, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t739 = mpo_step::mul_q(t438, 7, t732, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t669, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t743 = mpo_step::dot_finish(mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t744 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t745 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t746 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t747 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t748 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t749 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t750 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t740, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t741, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t742, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t743, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t757 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t693, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t744, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t745, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t746, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t747, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t730, 45, t737, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t758 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t711, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t748, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t749, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t750, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t751, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 45, t738, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t759 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t723, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t752, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t753, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t754, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t755, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 45, t739, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t760 = static_cast<int32_t>(536870912L);  // IQ31
   const int32_t t761 = (mpo_step::less_q(t756, 29, t760, 31) ? 1 : 0);  // IQ0
   const int32_t t762 = (mpo_step::less_q(t757, 29, t760, 31) ? 1 : 0);  // IQ0
@@ -862,7 +862,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t768 = static_cast<int32_t>(536870912L);  // IQ7
   const int32_t t769 = (mpo_step::less_q(t438, 7, t768, 7) ? 1 : 0);  // IQ0
   const int32_t t770 = ((t767 != 0 && t769 != 0) ? 1 : 0);  // IQ0
-  const int32_t t771 = mpo_step::select_q(t770 != 0, t33, 28, t261, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t771 = mpo_step::select_q(t770 != 0, t33, 28, t261, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t772 = (mpo_step::less_q(t261, 29, t756, 29) ? 1 : 0);  // IQ0
   const int32_t t773 = (mpo_step::less_q(t261, 29, t757, 29) ? 1 : 0);  // IQ0
   const int32_t t774 = (mpo_step::less_q(t261, 29, t758, 29) ? 1 : 0);  // IQ0
@@ -874,208 +874,208 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t780 = ((t774 != 0 || t779 != 0) ? 1 : 0);  // IQ0
   const int32_t t781 = ((t775 != 0 || t780 != 0) ? 1 : 0);  // IQ0
   const int32_t t782 = ((t778 != 0 && t781 != 0) ? 1 : 0);  // IQ0
-  const int32_t t783 = mpo_step::select_q(t782 != 0, t200, 30, t771, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t783 = mpo_step::select_q(t782 != 0, t200, 30, t771, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t785 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 7, t783, 28, 35, mpo_fixed::half_even_rounding), 35, 7, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ7
-  const int32_t t786 = mpo_step::mul_q(t756, 29, t783, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t786 = mpo_step::mul_q(t756, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t787 = (mpo_step::less_q(t261, 29, t786, 28) ? 1 : 0);  // IQ0
   const int32_t t788 = static_cast<int32_t>(958151660L);  // IQ28
   const int32_t t789 = (mpo_step::less_q(t788, 28, t786, 28) ? 1 : 0);  // IQ0
-  const int32_t t790 = mpo_step::select_q(t789 != 0, t788, 28, t786, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t790 = mpo_step::select_q(t789 != 0, t788, 28, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t791 = (mpo_step::less_q(t790, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t792 = mpo_step::select_q(t791 != 0, t261, 29, t790, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t792 = mpo_step::select_q(t791 != 0, t261, 29, t790, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t793 = mpo_step::div_q(t261, 29, t792, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t794 = mpo_step::sqrt_q(t793, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t795 = mpo_step::select_q(t787 != 0, t794, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t796 = mpo_step::mul_q(t783, 28, t795, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t797 = mpo_step::mul_q(t757, 29, t783, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t795 = mpo_step::select_q(t787 != 0, t794, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t796 = mpo_step::mul_q(t783, 28, t795, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t797 = mpo_step::mul_q(t757, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t798 = (mpo_step::less_q(t261, 29, t797, 28) ? 1 : 0);  // IQ0
   const int32_t t799 = (mpo_step::less_q(t788, 28, t797, 28) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t788, 28, t797, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t800 = mpo_step::select_q(t799 != 0, t788, 28, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t801 = (mpo_step::less_q(t800, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t261, 29, t800, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t802 = mpo_step::select_q(t801 != 0, t261, 29, t800, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t803 = mpo_step::div_q(t261, 29, t802, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t804 = mpo_step::sqrt_q(t803, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t805 = mpo_step::select_q(t798 != 0, t804, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t806 = mpo_step::mul_q(t783, 28, t805, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t807 = mpo_step::mul_q(t758, 29, t783, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t805 = mpo_step::select_q(t798 != 0, t804, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t806 = mpo_step::mul_q(t783, 28, t805, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t807 = mpo_step::mul_q(t758, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t808 = (mpo_step::less_q(t261, 29, t807, 28) ? 1 : 0);  // IQ0
   const int32_t t809 = (mpo_step::less_q(t788, 28, t807, 28) ? 1 : 0);  // IQ0
-  const int32_t t810 = mpo_step::select_q(t809 != 0, t788, 28, t807, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t810 = mpo_step::select_q(t809 != 0, t788, 28, t807, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t811 = (mpo_step::less_q(t810, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t261, 29, t810, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t812 = mpo_step::select_q(t811 != 0, t261, 29, t810, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t813 = mpo_step::div_q(t261, 29, t812, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t814 = mpo_step::sqrt_q(t813, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t815 = mpo_step::select_q(t808 != 0, t814, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t816 = mpo_step::mul_q(t783, 28, t815, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t817 = mpo_step::mul_q(t759, 29, t783, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t815 = mpo_step::select_q(t808 != 0, t814, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t816 = mpo_step::mul_q(t783, 28, t815, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t817 = mpo_step::mul_q(t759, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t818 = (mpo_step::less_q(t261, 29, t817, 28) ? 1 : 0);  // IQ0
   const int32_t t819 = (mpo_step::less_q(t788, 28, t817, 28) ? 1 : 0);  // IQ0
-  const int32_t t820 = mpo_step::select_q(t819 != 0, t788, 28, t817, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t820 = mpo_step::select_q(t819 != 0, t788, 28, t817, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t821 = (mpo_step::less_q(t820, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t822 = mpo_step::select_q(t821 != 0, t261, 29, t820, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t822 = mpo_step::select_q(t821 != 0, t261, 29, t820, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t823 = mpo_step::div_q(t261, 29, t822, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t824 = mpo_step::sqrt_q(t823, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t825 = mpo_step::select_q(t818 != 0, t824, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t826 = mpo_step::mul_q(t783, 28, t825, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t827 = mpo_step::mul_q(t669, 29, t796, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t828 = mpo_step::mul_q(t675, 29, t796, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t829 = mpo_step::mul_q(t681, 29, t796, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t830 = mpo_step::mul_q(t687, 29, t796, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t831 = mpo_step::mul_q(t675, 29, t806, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t832 = mpo_step::mul_q(t693, 29, t806, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t833 = mpo_step::mul_q(t699, 29, t806, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t834 = mpo_step::mul_q(t705, 29, t806, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t835 = mpo_step::mul_q(t681, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t836 = mpo_step::mul_q(t699, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t837 = mpo_step::mul_q(t711, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t838 = mpo_step::mul_q(t717, 29, t816, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t839 = mpo_step::mul_q(t687, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t840 = mpo_step::mul_q(t705, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t841 = mpo_step::mul_q(t717, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t842 = mpo_step::mul_q(t723, 29, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t843 = mpo_step::mul_q(t724, 35, t796, 28, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t844 = mpo_step::mul_q(t426, 33, t796, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t845 = mpo_step::mul_q(t428, 33, t796, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t846 = mpo_step::mul_q(t430, 33, t796, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t847 = mpo_step::mul_q(t425, 33, t806, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t848 = mpo_step::mul_q(t724, 35, t806, 28, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t849 = mpo_step::mul_q(t429, 33, t806, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t850 = mpo_step::mul_q(t428, 33, t806, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t851 = mpo_step::mul_q(t427, 33, t816, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t852 = mpo_step::mul_q(t430, 33, t816, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t853 = mpo_step::mul_q(t724, 35, t816, 28, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t854 = mpo_step::mul_q(t425, 33, t816, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t855 = mpo_step::mul_q(t429, 33, t826, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t856 = mpo_step::mul_q(t427, 33, t826, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t857 = mpo_step::mul_q(t426, 33, t826, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t858 = mpo_step::mul_q(t724, 35, t826, 28, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t859 = mpo_step::mul_q(t740, 31, t796, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t860 = mpo_step::mul_q(t741, 31, t796, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t861 = mpo_step::mul_q(t742, 31, t796, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t862 = mpo_step::mul_q(t743, 31, t796, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t863 = mpo_step::mul_q(t744, 31, t806, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t864 = mpo_step::mul_q(t745, 31, t806, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t865 = mpo_step::mul_q(t746, 31, t806, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t866 = mpo_step::mul_q(t747, 31, t806, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t867 = mpo_step::mul_q(t748, 31, t816, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t868 = mpo_step::mul_q(t749, 31, t816, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t869 = mpo_step::mul_q(t750, 31, t816, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t870 = mpo_step::mul_q(t751, 31, t816, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t871 = mpo_step::mul_q(t752, 31, t826, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t872 = mpo_step::mul_q(t753, 31, t826, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t873 = mpo_step::mul_q(t754, 31, t826, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t874 = mpo_step::mul_q(t755, 31, t826, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t875 = mpo_step::mul_q(t733, 23, t796, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t876 = mpo_step::mul_q(t734, 23, t796, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t877 = mpo_step::mul_q(t735, 23, t796, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t878 = mpo_step::mul_q(t736, 23, t806, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t879 = mpo_step::mul_q(t735, 23, t806, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t880 = mpo_step::mul_q(t737, 23, t806, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t881 = mpo_step::mul_q(t738, 23, t816, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t882 = mpo_step::mul_q(t736, 23, t816, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t883 = mpo_step::mul_q(t733, 23, t816, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t884 = mpo_step::mul_q(t734, 23, t826, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t885 = mpo_step::mul_q(t739, 23, t826, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t886 = mpo_step::mul_q(t736, 23, t826, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t887 = mpo_step::mul_q(t669, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t888 = mpo_step::mul_q(t675, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t889 = mpo_step::mul_q(t681, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t890 = mpo_step::mul_q(t687, 29, t795, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t891 = mpo_step::mul_q(t675, 29, t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t892 = mpo_step::mul_q(t693, 29, t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t893 = mpo_step::mul_q(t699, 29, t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t894 = mpo_step::mul_q(t705, 29, t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t895 = mpo_step::mul_q(t681, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t896 = mpo_step::mul_q(t699, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t897 = mpo_step::mul_q(t711, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t898 = mpo_step::mul_q(t717, 29, t815, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t899 = mpo_step::mul_q(t687, 29, t825, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t900 = mpo_step::mul_q(t705, 29, t825, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t901 = mpo_step::mul_q(t717, 29, t825, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t902 = mpo_step::mul_q(t723, 29, t825, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t903 = mpo_step::mul_q(t724, 35, t795, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t904 = mpo_step::mul_q(t426, 33, t795, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t905 = mpo_step::mul_q(t428, 33, t795, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t906 = mpo_step::mul_q(t430, 33, t795, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t907 = mpo_step::mul_q(t425, 33, t805, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t908 = mpo_step::mul_q(t724, 35, t805, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t909 = mpo_step::mul_q(t429, 33, t805, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t910 = mpo_step::mul_q(t428, 33, t805, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t911 = mpo_step::mul_q(t427, 33, t815, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t912 = mpo_step::mul_q(t430, 33, t815, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t913 = mpo_step::mul_q(t724, 35, t815, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t914 = mpo_step::mul_q(t425, 33, t815, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t915 = mpo_step::mul_q(t429, 33, t825, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t916 = mpo_step::mul_q(t427, 33, t825, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t917 = mpo_step::mul_q(t426, 33, t825, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t918 = mpo_step::mul_q(t724, 35, t825, 29, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t919 = mpo_step::mul_q(t726, 45, t795, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t920 = mpo_step::mul_q(t727, 45, t795, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t921 = mpo_step::mul_q(t728, 45, t795, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t922 = mpo_step::mul_q(t729, 45, t805, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t923 = mpo_step::mul_q(t728, 45, t805, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t924 = mpo_step::mul_q(t730, 45, t805, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t925 = mpo_step::mul_q(t731, 45, t815, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t926 = mpo_step::mul_q(t729, 45, t815, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t927 = mpo_step::mul_q(t726, 45, t815, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t928 = mpo_step::mul_q(t727, 45, t825, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t929 = mpo_step::mul_q(t732, 45, t825, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t930 = mpo_step::mul_q(t729, 45, t825, 29, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t825 = mpo_step::select_q(t818 != 0, t824, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t826 = mpo_step::mul_q(t783, 28, t825, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t827 = mpo_step::mul_q(t669, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t828 = mpo_step::mul_q(t675, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t829 = mpo_step::mul_q(t681, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t830 = mpo_step::mul_q(t687, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t831 = mpo_step::mul_q(t675, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t832 = mpo_step::mul_q(t693, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t833 = mpo_step::mul_q(t699, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t834 = mpo_step::mul_q(t705, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t835 = mpo_step::mul_q(t681, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t836 = mpo_step::mul_q(t699, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t837 = mpo_step::mul_q(t711, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t838 = mpo_step::mul_q(t717, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t839 = mpo_step::mul_q(t687, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t840 = mpo_step::mul_q(t705, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t841 = mpo_step::mul_q(t717, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t842 = mpo_step::mul_q(t723, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t843 = mpo_step::mul_q(t724, 35, t796, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t844 = mpo_step::mul_q(t426, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t845 = mpo_step::mul_q(t428, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t846 = mpo_step::mul_q(t430, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t847 = mpo_step::mul_q(t425, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t848 = mpo_step::mul_q(t724, 35, t806, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t849 = mpo_step::mul_q(t429, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t850 = mpo_step::mul_q(t428, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t851 = mpo_step::mul_q(t427, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t852 = mpo_step::mul_q(t430, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t853 = mpo_step::mul_q(t724, 35, t816, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t854 = mpo_step::mul_q(t425, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t855 = mpo_step::mul_q(t429, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t856 = mpo_step::mul_q(t427, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t857 = mpo_step::mul_q(t426, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t858 = mpo_step::mul_q(t724, 35, t826, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t859 = mpo_step::mul_q(t740, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t860 = mpo_step::mul_q(t741, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t861 = mpo_step::mul_q(t742, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t862 = mpo_step::mul_q(t743, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t863 = mpo_step::mul_q(t744, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t864 = mpo_step::mul_q(t745, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t865 = mpo_step::mul_q(t746, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t866 = mpo_step::mul_q(t747, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t867 = mpo_step::mul_q(t748, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t868 = mpo_step::mul_q(t749, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t869 = mpo_step::mul_q(t750, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t870 = mpo_step::mul_q(t751, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t871 = mpo_step::mul_q(t752, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t872 = mpo_step::mul_q(t753, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t873 = mpo_step::mul_q(t754, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t874 = mpo_step::mul_q(t755, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t875 = mpo_step::mul_q(t733, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t876 = mpo_step::mul_q(t734, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t877 = mpo_step::mul_q(t735, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t878 = mpo_step::mul_q(t736, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t879 = mpo_step::mul_q(t735, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t880 = mpo_step::mul_q(t737, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t881 = mpo_step::mul_q(t738, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t882 = mpo_step::mul_q(t736, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t883 = mpo_step::mul_q(t733, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t884 = mpo_step::mul_q(t734, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t885 = mpo_step::mul_q(t739, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t886 = mpo_step::mul_q(t736, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t887 = mpo_step::mul_q(t669, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t888 = mpo_step::mul_q(t675, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t889 = mpo_step::mul_q(t681, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t890 = mpo_step::mul_q(t687, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t891 = mpo_step::mul_q(t675, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t892 = mpo_step::mul_q(t693, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t893 = mpo_step::mul_q(t699, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t894 = mpo_step::mul_q(t705, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t895 = mpo_step::mul_q(t681, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t896 = mpo_step::mul_q(t699, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t897 = mpo_step::mul_q(t711, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t898 = mpo_step::mul_q(t717, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t899 = mpo_step::mul_q(t687, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t900 = mpo_step::mul_q(t705, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t901 = mpo_step::mul_q(t717, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t902 = mpo_step::mul_q(t723, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t903 = mpo_step::mul_q(t724, 35, t795, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t904 = mpo_step::mul_q(t426, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t905 = mpo_step::mul_q(t428, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t906 = mpo_step::mul_q(t430, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t907 = mpo_step::mul_q(t425, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t908 = mpo_step::mul_q(t724, 35, t805, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t909 = mpo_step::mul_q(t429, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t910 = mpo_step::mul_q(t428, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t911 = mpo_step::mul_q(t427, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t912 = mpo_step::mul_q(t430, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t913 = mpo_step::mul_q(t724, 35, t815, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t914 = mpo_step::mul_q(t425, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t915 = mpo_step::mul_q(t429, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t916 = mpo_step::mul_q(t427, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t917 = mpo_step::mul_q(t426, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t918 = mpo_step::mul_q(t724, 35, t825, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t919 = mpo_step::mul_q(t726, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t920 = mpo_step::mul_q(t727, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t921 = mpo_step::mul_q(t728, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t922 = mpo_step::mul_q(t729, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t923 = mpo_step::mul_q(t728, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t924 = mpo_step::mul_q(t730, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t925 = mpo_step::mul_q(t731, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t926 = mpo_step::mul_q(t729, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t927 = mpo_step::mul_q(t726, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t928 = mpo_step::mul_q(t727, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t929 = mpo_step::mul_q(t732, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t930 = mpo_step::mul_q(t729, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
   const int32_t t932 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t795, 29, t827, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t887, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t903, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t903, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t888, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t904, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t904, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t889, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t905, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t905, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t890, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t906, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t906, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t919, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t920, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t921, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
   const int32_t t933 = static_cast<int32_t>(648518346L);  // IQ58
-  const int32_t t934 = mpo_step::mul_q(t785, 7, t933, 58, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t934 = mpo_step::mul_q(t785, 7, t933, 58, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t935 = (mpo_step::less_q(t932, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t936 = mpo_step::select_q(t935 != 0, t934, 36, t932, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t936 = mpo_step::select_q(t935 != 0, t934, 36, t932, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t938 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t828, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t891, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t892, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t893, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t894, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t922, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t923, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t924, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
   const int32_t t940 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t829, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
   const int32_t t942 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t830, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
   const int32_t t944 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t832, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t891, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t892, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t893, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t894, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t922, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t923, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t924, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
   const int32_t t945 = (mpo_step::less_q(t944, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t946 = mpo_step::select_q(t945 != 0, t934, 36, t944, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t946 = mpo_step::select_q(t945 != 0, t934, 36, t944, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t948 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t833, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
   const int32_t t950 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t834, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
   const int32_t t952 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t837, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 32, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 32, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 34, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
   const int32_t t953 = (mpo_step::less_q(t952, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t954 = mpo_step::select_q(t953 != 0, t934, 36, t952, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t954 = mpo_step::select_q(t953 != 0, t934, 36, t952, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t956 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t838, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 34, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
   const int32_t t958 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t842, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 34, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
   const int32_t t959 = (mpo_step::less_q(t958, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t960 = mpo_step::select_q(t959 != 0, t934, 36, t958, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t961 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t962 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t963 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t964 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t965 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t966 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t967 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t968 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t969 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t970 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t971 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t972 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t973 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t974 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t975 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t976 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t977 = mpo_step::sub_q(t349, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t978 = mpo_step::select_q(t338 != 0, t977, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t979 = mpo_step::sub_q(t352, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t980 = mpo_step::select_q(t338 != 0, t979, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t981 = mpo_step::sub_q(t355, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t982 = mpo_step::select_q(t338 != 0, t981, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t983 = mpo_step::sub_q(t358, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t984 = mpo_step::select_q(t338 != 0, t983, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t960 = mpo_step::select_q(t959 != 0, t934, 36, t958, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t961 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t962 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t963 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t964 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t965 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t966 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t967 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t968 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t969 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t970 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t971 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t972 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t973 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t974 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t975 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t976 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t977 = mpo_step::sub_q(t349, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t978 = mpo_step::select_q(t338 != 0, t977, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t979 = mpo_step::sub_q(t352, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t980 = mpo_step::select_q(t338 != 0, t979, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t981 = mpo_step::sub_q(t355, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t982 = mpo_step::select_q(t338 != 0, t981, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t983 = mpo_step::sub_q(t358, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t984 = mpo_step::select_q(t338 != 0, t983, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t986 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t402, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t961, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t962, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t963, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t964, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ28
   const int32_t t988 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t410, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t965, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t966, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t967, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t968, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ28
   const int32_t t990 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t417, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t969, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t970, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t971, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t972, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ28
   const int32_t t992 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t424, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t973, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t974, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t975, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t976, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ28
-  const int32_t t993 = mpo_step::mul_q(t986, 28, t986, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t994 = mpo_step::mul_q(t988, 28, t988, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t995 = mpo_step::add_q(t993, 27, t994, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t996 = mpo_step::mul_q(t990, 28, t990, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t997 = mpo_step::add_q(t995, 26, t996, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t998 = mpo_step::mul_q(t992, 28, t992, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t999 = mpo_step::add_q(t997, 26, t998, 27, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t993 = mpo_step::mul_q(t986, 28, t986, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t994 = mpo_step::mul_q(t988, 28, t988, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t995 = mpo_step::add_q(t993, 27, t994, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t996 = mpo_step::mul_q(t990, 28, t990, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t997 = mpo_step::add_q(t995, 26, t996, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t998 = mpo_step::mul_q(t992, 28, t992, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t999 = mpo_step::add_q(t997, 26, t998, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t1000 = mpo_step::clamp_q(t999, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ27
   const int32_t t1001 = mpo_step::sqrt_q(t1000, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t1002 = mpo_step::div_q(t261, 29, t1001, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28

@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,68 +112,68 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
   const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
   const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
-  const int32_t t156 = mpo_step::neg_q(t153, &s->unexpected_overflows);  // IQ29
-  const int32_t t157 = mpo_step::neg_q(t154, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t155 = mpo_step::neg_q(t152, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t156 = mpo_step::neg_q(t153, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::neg_q(t154, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
   const int32_t t165 = static_cast<int32_t>(1046657485L);  // IQ30
-  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t168 = static_cast<int32_t>(1046657485L);  // IQ28
-  const int32_t t169 = mpo_step::mul_q(t160, 30, t168, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t170 = mpo_step::mul_q(t161, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t171 = mpo_step::mul_q(t160, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t172 = mpo_step::mul_q(t162, 30, t168, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t173 = mpo_step::mul_q(t163, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t174 = mpo_step::mul_q(t158, 30, t168, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t175 = mpo_step::mul_q(t164, 30, t165, 30, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t176 = mpo_step::mul_q(t161, 30, t168, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t169 = mpo_step::mul_q(t160, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t170 = mpo_step::mul_q(t161, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t171 = mpo_step::mul_q(t160, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t172 = mpo_step::mul_q(t162, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t173 = mpo_step::mul_q(t163, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t174 = mpo_step::mul_q(t158, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t175 = mpo_step::mul_q(t164, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t176 = mpo_step::mul_q(t161, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t158, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
   const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
   const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
@@ -249,47 +249,47 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -301,28 +301,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t93 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
+  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -340,42 +340,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
   const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
   const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t142 = mpo_step::atan2_q(t141, 21, t138, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
   const int32_t t153 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t161 = (mpo_step::less_q(t154, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t164 = (mpo_step::less_q(t162, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t165 = (t164 != 0 ? 0 : 1);  // IQ0
-  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t167 = mpo_step::clamp_q(t166, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
   const int32_t t168 = (mpo_step::less_q(t141, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
@@ -393,102 +393,102 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t181 = ((t11 != 0 && t180 != 0) ? 1 : 0);  // IQ0
   const int32_t t182 = ((t179 != 0 && t181 != 0) ? 1 : 0);  // IQ0
   const int32_t t183 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t185 = ((t89 != 0 || t182 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t202 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t206 = mpo_step::cos_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t207 = mpo_step::sin_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t208 = mpo_step::cos_q(t204, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t209 = mpo_step::sin_q(t204, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t210 = mpo_step::cos_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t211 = mpo_step::sin_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t228 = mpo_step::clamp_q(t216, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
   const int32_t t229 = mpo_step::clamp_q(t221, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
   const int32_t t230 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
   const int32_t t231 = mpo_step::clamp_q(t227, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t232 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
+  const int32_t t232 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t234 = mpo_step::sqrt_finish(mpo_step::dot_term(t232, 26, t232, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t235 = mpo_step::clamp_q(t234, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
   const int32_t t236 = mpo_step::div_q(t232, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t237 = mpo_step::div_q(t108, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t238 = mpo_step::div_q(t107, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t249 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 21, t241, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t244, 21, t244, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t247, 21, t247, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t250 = mpo_step::clamp_q(t249, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
   const int32_t t251 = mpo_step::div_q(t241, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t252 = mpo_step::div_q(t244, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t253 = mpo_step::div_q(t247, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t263 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t265 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t296 = (mpo_step::less_q(t286, 27, t295, 27) ? 1 : 0);  // IQ0
   const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
   const int32_t t298 = (mpo_step::less_q(t286, 27, t292, 27) ? 1 : 0);  // IQ0
@@ -509,144 +509,144 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t313 = ((t303 != 0 || t310 != 0) ? 1 : 0);  // IQ0
   const int32_t t314 = (t313 != 0 ? 0 : 1);  // IQ0
   const int32_t t315 = ((t312 != 0 && t314 != 0) ? 1 : 0);  // IQ0
-  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t319 = mpo_step::clamp_q(t318, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
   const int32_t t320 = mpo_step::sqrt_q(t319, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t322 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t324 = mpo_step::div_q(t283, 29, t323, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t327 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t325, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t330 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t328, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t333 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t331, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t359 = ((t119 != 0 || t185 != 0) ? 1 : 0);  // IQ0
-  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t368 = (mpo_step::less_q(t367, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t369 = mpo_step::neg_q(t355, &s->unexpected_overflows);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t372 = mpo_step::neg_q(t356, &s->unexpected_overflows);  // IQ29
-  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t375 = mpo_step::neg_q(t357, &s->unexpected_overflows);  // IQ29
-  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t378 = mpo_step::neg_q(t358, &s->unexpected_overflows);  // IQ29
-  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t369 = mpo_step::neg_q(t355, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t372 = mpo_step::neg_q(t356, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t375 = mpo_step::neg_q(t357, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t378 = mpo_step::neg_q(t358, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t381 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t383 = mpo_step::clamp_q(t382, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
   const int32_t t384 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t386 = mpo_step::clamp_q(t385, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
   const int32_t t387 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t389 = mpo_step::clamp_q(t388, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
   const int32_t t390 = static_cast<int32_t>(687194767L);  // IQ36
   const int32_t t391 = static_cast<int32_t>(750599938L);  // IQ52
   const int32_t t392 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t398 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t411 = static_cast<int32_t>(879609302L);  // IQ44
   const int32_t t412 = static_cast<int32_t>(480383960L);  // IQ60
   const int32_t t413 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t424 = mpo_step::neg_q(t423, &s->unexpected_overflows);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t448 = mpo_step::neg_q(t447, &s->unexpected_overflows);  // IQ33
-  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t450 = mpo_step::neg_q(t449, &s->unexpected_overflows);  // IQ33
-  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t452 = mpo_step::neg_q(t451, &s->unexpected_overflows);  // IQ33
-  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t454 = mpo_step::neg_q(t453, &s->unexpected_overflows);  // IQ36
-  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t456 = mpo_step::neg_q(t455, &s->unexpected_overflows);  // IQ36
-  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ36
-  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t424 = mpo_step::neg_q(t423, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t448 = mpo_step::neg_q(t447, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t450 = mpo_step::neg_q(t449, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t452 = mpo_step::neg_q(t451, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t454 = mpo_step::neg_q(t453, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t456 = mpo_step::neg_q(t455, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t460 = s->ekf_scale;  // ekf_scale  // IQ14
   const int32_t t461 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
   const int32_t t462 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
@@ -659,22 +659,22 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t469 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
   const int32_t t470 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
   const int32_t t471 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t472 = mpo_step::mul_q(t460, 14, t471, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t473 = mpo_step::mul_q(t390, 36, t460, 14, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t474 = mpo_step::add_q(t461, 29, t472, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t475 = mpo_step::select_q(t360 != 0, t474, 24, t283, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t476 = mpo_step::select_q(t360 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t477 = mpo_step::select_q(t360 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t478 = mpo_step::select_q(t360 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t479 = mpo_step::add_q(t465, 29, t473, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t480 = mpo_step::select_q(t360 != 0, t479, 21, t283, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t481 = mpo_step::select_q(t360 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t482 = mpo_step::select_q(t360 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t483 = mpo_step::add_q(t468, 29, t473, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t484 = mpo_step::select_q(t360 != 0, t483, 21, t283, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t485 = mpo_step::select_q(t360 != 0, t469, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t486 = mpo_step::add_q(t470, 29, t473, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t487 = mpo_step::select_q(t360 != 0, t486, 21, t283, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t472 = mpo_step::mul_q(t460, 14, t471, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t473 = mpo_step::mul_q(t390, 36, t460, 14, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t474 = mpo_step::add_q(t461, 29, t472, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t475 = mpo_step::select_q(t360 != 0, t474, 24, t283, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t476 = mpo_step::select_q(t360 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t477 = mpo_step::select_q(t360 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t478 = mpo_step::select_q(t360 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t479 = mpo_step::add_q(t465, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t480 = mpo_step::select_q(t360 != 0, t479, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t481 = mpo_step::select_q(t360 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t482 = mpo_step::select_q(t360 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t483 = mpo_step::add_q(t468, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t484 = mpo_step::select_q(t360 != 0, t483, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t485 = mpo_step::select_q(t360 != 0, t469, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t486 = mpo_step::add_q(t470, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t487 = mpo_step::select_q(t360 != 0, t486, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t488 = mpo_step::clamp_q(t475, 24, 24, static_cast<int32_t>(536871L), static_cast<int32_t>(566533596L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ24
   const int32_t t489 = mpo_step::sqrt_q(t488, 24, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
   const int32_t t490 = mpo_step::div_q(t283, 29, t489, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -684,94 +684,94 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t480, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t492, 28, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ21
   const int32_t t499 = mpo_step::sqrt_q(t498, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t500 = mpo_step::div_q(t283, 29, t499, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t494, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t494, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t501, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ25
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t496, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t496, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t504, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ25
   const int32_t t508 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t484, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t494, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t503, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ21
   const int32_t t509 = mpo_step::sqrt_q(t508, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t510 = mpo_step::div_q(t283, 29, t509, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t496, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t506, 25, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t496, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t506, 25, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t511, 21, 48, mpo_fixed::half_even_rounding), 48, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ25
   const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t487, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t496, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t506, 25, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t513, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ21
   const int32_t t516 = mpo_step::sqrt_q(t515, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t517 = mpo_step::div_q(t283, 29, t516, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t518 = mpo_step::select_q(t360 != 0, t461, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t519 = mpo_step::select_q(t360 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t520 = mpo_step::select_q(t360 != 0, t468, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t521 = mpo_step::select_q(t360 != 0, t470, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t518 = mpo_step::select_q(t360 != 0, t461, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t519 = mpo_step::select_q(t360 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t520 = mpo_step::select_q(t360 != 0, t468, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t521 = mpo_step::select_q(t360 != 0, t470, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t476, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t476, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t524, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t477, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t526, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t477, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t526, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t527, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t526, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t529, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t526, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t529, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t530, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
   const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t519, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t519, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t534, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t536, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t536, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t537, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t536, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t539, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t536, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t539, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t540, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
   const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t543, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t543, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t544, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t520, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t546, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t520, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t546, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t547, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t546, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t549, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t546, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t549, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t550, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
   const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t553, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t553, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t554, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t556, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t556, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t557, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t521, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t556, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t559, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t521, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t556, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t559, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t560, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
   const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t532, 29, 56, mpo_fixed::half_even_rounding), 56, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ31
-  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t529, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t529, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t565, 27, 54, mpo_fixed::half_even_rounding), 54, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ31
-  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t567, 31, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t567, 31, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t568, 26, 53, mpo_fixed::half_even_rounding), 53, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ31
-  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t523, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t570, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t567, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t564, 31, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t523, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t570, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t567, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t564, 31, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t571, 27, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
   const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t542, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ30
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t539, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t539, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t576, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ30
-  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t536, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t578, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t536, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t578, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t579, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ30
-  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t533, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t581, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t578, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t575, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t533, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t581, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t578, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t575, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t582, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
   const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t552, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ30
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t549, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t549, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t587, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
-  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t589, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t589, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t590, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t593 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t592, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t589, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t586, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t593 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t592, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t589, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t586, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t593, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
   const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t562, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t559, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t559, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t598, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
-  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t556, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t600, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t556, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t600, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t601, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t553, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t603, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t600, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t597, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t553, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t603, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t600, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t597, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t604, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
-  const int32_t t607 = mpo_step::sub_q(t283, 29, t573, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t608 = mpo_step::neg_q(t570, &s->unexpected_overflows);  // IQ31
-  const int32_t t609 = mpo_step::neg_q(t567, &s->unexpected_overflows);  // IQ31
-  const int32_t t610 = mpo_step::neg_q(t564, &s->unexpected_overflows);  // IQ31
-  const int32_t t611 = mpo_step::neg_q(t584, &s->unexpected_overflows);  // IQ29
-  const int32_t t612 = mpo_step::sub_q(t283, 29, t581, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t613 = mpo_step::neg_q(t578, &s->unexpected_overflows);  // IQ30
-  const int32_t t614 = mpo_step::neg_q(t575, &s->unexpected_overflows);  // IQ30
-  const int32_t t615 = mpo_step::neg_q(t595, &s->unexpected_overflows);  // IQ29
-  const int32_t t616 = mpo_step::neg_q(t592, &s->unexpected_overflows);  // IQ30
-  const int32_t t617 = mpo_step::sub_q(t283, 29, t589, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t618 = mpo_step::neg_q(t586, &s->unexpected_overflows);  // IQ30
-  const int32_t t619 = mpo_step::neg_q(t606, &s->unexpected_overflows);  // IQ29
-  const int32_t t620 = mpo_step::neg_q(t603, &s->unexpected_overflows);  // IQ30
-  const int32_t t621 = mpo_step::neg_q(t600, &s->unexpected_overflows);  // IQ30
-  const int32_t t622 = mpo_step::sub_q(t283, 29, t597, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t607 = mpo_step::sub_q(t283, 29, t573, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t608 = mpo_step::neg_q(t570, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t609 = mpo_step::neg_q(t567, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t610 = mpo_step::neg_q(t564, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t611 = mpo_step::neg_q(t584, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t612 = mpo_step::sub_q(t283, 29, t581, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t613 = mpo_step::neg_q(t578, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t614 = mpo_step::neg_q(t575, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t615 = mpo_step::neg_q(t595, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t616 = mpo_step::neg_q(t592, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t617 = mpo_step::sub_q(t283, 29, t589, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t618 = mpo_step::neg_q(t586, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t619 = mpo_step::neg_q(t606, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t620 = mpo_step::neg_q(t603, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t621 = mpo_step::neg_q(t600, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t622 = mpo_step::sub_q(t283, 29, t597, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
   const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
   const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
@@ -806,86 +806,86 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t597, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
   const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t607, 28, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 31, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 31, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 31, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
   const int32_t t690 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t573, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t570, 31, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 31, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 31, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
-  const int32_t t691 = mpo_step::add_q(t688, 29, t690, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t691 = mpo_step::add_q(t688, 29, t690, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t692 = mpo_step::clamp_q(t691, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
   const int32_t t694 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t611, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 29, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 30, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
   const int32_t t696 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t581, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t697 = mpo_step::add_q(t694, 29, t696, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t697 = mpo_step::add_q(t694, 29, t696, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t698 = mpo_step::clamp_q(t697, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
   const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
   const int32_t t702 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
-  const int32_t t703 = mpo_step::add_q(t700, 29, t702, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t703 = mpo_step::add_q(t700, 29, t702, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t704 = mpo_step::clamp_q(t703, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
   const int32_t t706 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
   const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
-  const int32_t t709 = mpo_step::add_q(t706, 29, t708, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t709 = mpo_step::add_q(t706, 29, t708, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t710 = mpo_step::clamp_q(t709, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
   const int32_t t712 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t611, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 29, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 30, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
   const int32_t t714 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t581, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
-  const int32_t t715 = mpo_step::add_q(t712, 29, t714, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t715 = mpo_step::add_q(t712, 29, t714, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t716 = mpo_step::clamp_q(t715, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
   const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
   const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
-  const int32_t t721 = mpo_step::add_q(t718, 29, t720, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t721 = mpo_step::add_q(t718, 29, t720, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t722 = mpo_step::clamp_q(t721, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
   const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
   const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
-  const int32_t t727 = mpo_step::add_q(t724, 29, t726, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t727 = mpo_step::add_q(t724, 29, t726, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t728 = mpo_step::clamp_q(t727, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
   const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t647, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t650, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
   const int32_t t732 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t672, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t676, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t678, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
-  const int32_t t733 = mpo_step::add_q(t730, 29, t732, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t733 = mpo_step::add_q(t730, 29, t732, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t734 = mpo_step::clamp_q(t733, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
   const int32_t t736 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t647, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t650, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
   const int32_t t738 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t672, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t676, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t678, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
-  const int32_t t739 = mpo_step::add_q(t736, 29, t738, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t739 = mpo_step::add_q(t736, 29, t738, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t740 = mpo_step::clamp_q(t739, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
   const int32_t t742 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t651, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t652, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t653, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t654, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
   const int32_t t744 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t680, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t682, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t686, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
-  const int32_t t745 = mpo_step::add_q(t742, 29, t744, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t745 = mpo_step::add_q(t742, 29, t744, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t746 = mpo_step::clamp_q(t745, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t747 = mpo_step::sub_q(t419, 29, t283, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t748 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t749 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t747 = mpo_step::sub_q(t419, 29, t283, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t748 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t749 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
   const int32_t t750 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t751 = mpo_step::mul_q(t458, 36, t750, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t752 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t753 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t754 = mpo_step::mul_q(t455, 36, t750, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t755 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t756 = mpo_step::mul_q(t454, 36, t750, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t757 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t758 = mpo_step::mul_q(t459, 36, t750, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t759 = mpo_step::mul_q(t460, 14, t748, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t760 = mpo_step::mul_q(t460, 14, t749, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t761 = mpo_step::mul_q(t460, 14, t751, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t762 = mpo_step::mul_q(t460, 14, t752, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t763 = mpo_step::mul_q(t460, 14, t753, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t764 = mpo_step::mul_q(t460, 14, t754, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t765 = mpo_step::mul_q(t460, 14, t755, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t766 = mpo_step::mul_q(t460, 14, t756, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t767 = mpo_step::mul_q(t460, 14, t757, 43, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t768 = mpo_step::mul_q(t460, 14, t758, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t692, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t772 = mpo_step::dot_finish(mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t773 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t774 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t775 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t776 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t777 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t778 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t784 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t692, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t769, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t770, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t771, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t772, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t748, 43, t759, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t751, 39, t761, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t786 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t716, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t773, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t774, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t775, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t776, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t753, 43, t763, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t754, 39, t764, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t787 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t777, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t778, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t779, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t780, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 43, t765, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 39, t766, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t746, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t781, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t782, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t783, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t784, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t757, 43, t767, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 39, t768, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t751 = mpo_step::mul_q(t458, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t752 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t753 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t754 = mpo_step::mul_q(t455, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t755 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t756 = mpo_step::mul_q(t454, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t757 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t758 = mpo_step::mul_q(t459, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t759 = mpo_step::mul_q(t460, 14, t748, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t760 = mpo_step::mul_q(t460, 14, t749, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t761 = mpo_step::mul_q(t460, 14, t751, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t762 = mpo_step::mul_q(t460, 14, t752, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t763 = mpo_step::mul_q(t460, 14, t753, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t764 = mpo_step::mul_q(t460, 14, t754, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t765 = mpo_step::mul_q(t460, 14, t755, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t766 = mpo_step::mul_q(t460, 14, t756, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t767 = mpo_step::mul_q(t460, 14, t757, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t768 = mpo_step::mul_q(t460, 14, t758, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t692, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t772 = mpo_step::dot_finish(mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t773 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t774 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t775 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t776 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t777 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t778 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t784 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t692, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t769, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t770, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t771, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t772, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t748, 43, t759, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t751, 39, t761, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t786 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t716, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t773, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t774, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t775, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t776, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t753, 43, t763, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t754, 39, t764, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t787 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t777, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t778, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t779, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t780, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 43, t765, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 39, t766, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t746, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t781, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t782, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t783, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t784, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t757, 43, t767, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 39, t768, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t789 = static_cast<int32_t>(536870912L);  // IQ31
   const int32_t t790 = (mpo_step::less_q(t785, 29, t789, 31) ? 1 : 0);  // IQ0
   const int32_t t791 = (mpo_step::less_q(t786, 29, t789, 31) ? 1 : 0);  // IQ0
@@ -897,7 +897,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t797 = static_cast<int32_t>(536870912L);  // IQ14
   const int32_t t798 = (mpo_step::less_q(t460, 14, t797, 14) ? 1 : 0);  // IQ0
   const int32_t t799 = ((t796 != 0 && t798 != 0) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t33, 28, t283, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t800 = mpo_step::select_q(t799 != 0, t33, 28, t283, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t801 = (mpo_step::less_q(t283, 29, t785, 29) ? 1 : 0);  // IQ0
   const int32_t t802 = (mpo_step::less_q(t283, 29, t786, 29) ? 1 : 0);  // IQ0
   const int32_t t803 = (mpo_step::less_q(t283, 29, t787, 29) ? 1 : 0);  // IQ0
@@ -909,210 +909,210 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t809 = ((t803 != 0 || t808 != 0) ? 1 : 0);  // IQ0
   const int32_t t810 = ((t804 != 0 || t809 != 0) ? 1 : 0);  // IQ0
   const int32_t t811 = ((t807 != 0 && t810 != 0) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t202, 30, t800, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t812 = mpo_step::select_q(t811 != 0, t202, 30, t800, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t814 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 14, t812, 28, 42, mpo_fixed::half_even_rounding), 42, 14, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ14
-  const int32_t t815 = mpo_step::mul_q(t785, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t815 = mpo_step::mul_q(t785, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t816 = (mpo_step::less_q(t283, 29, t815, 28) ? 1 : 0);  // IQ0
   const int32_t t817 = static_cast<int32_t>(905469068L);  // IQ28
   const int32_t t818 = (mpo_step::less_q(t817, 28, t815, 28) ? 1 : 0);  // IQ0
-  const int32_t t819 = mpo_step::select_q(t818 != 0, t817, 28, t815, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t819 = mpo_step::select_q(t818 != 0, t817, 28, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t820 = (mpo_step::less_q(t819, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t821 = mpo_step::select_q(t820 != 0, t283, 29, t819, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t821 = mpo_step::select_q(t820 != 0, t283, 29, t819, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t822 = mpo_step::div_q(t283, 29, t821, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t823 = mpo_step::sqrt_q(t822, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t824 = mpo_step::select_q(t816 != 0, t823, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t825 = mpo_step::mul_q(t812, 28, t824, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t826 = mpo_step::mul_q(t786, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t824 = mpo_step::select_q(t816 != 0, t823, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t825 = mpo_step::mul_q(t812, 28, t824, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t826 = mpo_step::mul_q(t786, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t827 = (mpo_step::less_q(t283, 29, t826, 28) ? 1 : 0);  // IQ0
   const int32_t t828 = static_cast<int32_t>(905469068L);  // IQ28
   const int32_t t829 = (mpo_step::less_q(t828, 28, t826, 28) ? 1 : 0);  // IQ0
-  const int32_t t830 = mpo_step::select_q(t829 != 0, t828, 28, t826, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t830 = mpo_step::select_q(t829 != 0, t828, 28, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t831 = (mpo_step::less_q(t830, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t832 = mpo_step::select_q(t831 != 0, t283, 29, t830, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t832 = mpo_step::select_q(t831 != 0, t283, 29, t830, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t833 = mpo_step::div_q(t283, 29, t832, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t834 = mpo_step::sqrt_q(t833, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t835 = mpo_step::select_q(t827 != 0, t834, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t836 = mpo_step::mul_q(t812, 28, t835, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t837 = mpo_step::mul_q(t787, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t835 = mpo_step::select_q(t827 != 0, t834, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t836 = mpo_step::mul_q(t812, 28, t835, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t837 = mpo_step::mul_q(t787, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t838 = (mpo_step::less_q(t283, 29, t837, 28) ? 1 : 0);  // IQ0
   const int32_t t839 = (mpo_step::less_q(t828, 28, t837, 28) ? 1 : 0);  // IQ0
-  const int32_t t840 = mpo_step::select_q(t839 != 0, t828, 28, t837, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t840 = mpo_step::select_q(t839 != 0, t828, 28, t837, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t841 = (mpo_step::less_q(t840, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t842 = mpo_step::select_q(t841 != 0, t283, 29, t840, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t842 = mpo_step::select_q(t841 != 0, t283, 29, t840, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t843 = mpo_step::div_q(t283, 29, t842, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t844 = mpo_step::sqrt_q(t843, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t845 = mpo_step::select_q(t838 != 0, t844, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t846 = mpo_step::mul_q(t812, 28, t845, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t847 = mpo_step::mul_q(t788, 29, t812, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t845 = mpo_step::select_q(t838 != 0, t844, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t846 = mpo_step::mul_q(t812, 28, t845, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t847 = mpo_step::mul_q(t788, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t848 = (mpo_step::less_q(t283, 29, t847, 28) ? 1 : 0);  // IQ0
   const int32_t t849 = static_cast<int32_t>(905469068L);  // IQ28
   const int32_t t850 = (mpo_step::less_q(t849, 28, t847, 28) ? 1 : 0);  // IQ0
-  const int32_t t851 = mpo_step::select_q(t850 != 0, t849, 28, t847, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t851 = mpo_step::select_q(t850 != 0, t849, 28, t847, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t852 = (mpo_step::less_q(t851, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t853 = mpo_step::select_q(t852 != 0, t283, 29, t851, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t853 = mpo_step::select_q(t852 != 0, t283, 29, t851, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t854 = mpo_step::div_q(t283, 29, t853, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t855 = mpo_step::sqrt_q(t854, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t856 = mpo_step::select_q(t848 != 0, t855, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t857 = mpo_step::mul_q(t812, 28, t856, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t858 = mpo_step::mul_q(t692, 29, t825, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t859 = mpo_step::mul_q(t698, 29, t825, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t860 = mpo_step::mul_q(t704, 29, t825, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t861 = mpo_step::mul_q(t710, 29, t825, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t862 = mpo_step::mul_q(t698, 29, t836, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t863 = mpo_step::mul_q(t716, 29, t836, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t864 = mpo_step::mul_q(t722, 29, t836, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t865 = mpo_step::mul_q(t728, 29, t836, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t866 = mpo_step::mul_q(t704, 29, t846, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t867 = mpo_step::mul_q(t722, 29, t846, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t868 = mpo_step::mul_q(t734, 29, t846, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t869 = mpo_step::mul_q(t740, 29, t846, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t870 = mpo_step::mul_q(t710, 29, t857, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t871 = mpo_step::mul_q(t728, 29, t857, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t872 = mpo_step::mul_q(t740, 29, t857, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t873 = mpo_step::mul_q(t746, 29, t857, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t874 = mpo_step::mul_q(t747, 36, t825, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t875 = mpo_step::mul_q(t448, 33, t825, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t876 = mpo_step::mul_q(t450, 33, t825, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t877 = mpo_step::mul_q(t452, 33, t825, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t878 = mpo_step::mul_q(t447, 33, t836, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t879 = mpo_step::mul_q(t747, 36, t836, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t880 = mpo_step::mul_q(t451, 33, t836, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t881 = mpo_step::mul_q(t450, 33, t836, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t882 = mpo_step::mul_q(t449, 33, t846, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t883 = mpo_step::mul_q(t452, 33, t846, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t884 = mpo_step::mul_q(t747, 36, t846, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t885 = mpo_step::mul_q(t447, 33, t846, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t886 = mpo_step::mul_q(t451, 33, t857, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t887 = mpo_step::mul_q(t449, 33, t857, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t888 = mpo_step::mul_q(t448, 33, t857, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t889 = mpo_step::mul_q(t747, 36, t857, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t890 = mpo_step::mul_q(t769, 31, t825, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t891 = mpo_step::mul_q(t770, 31, t825, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t892 = mpo_step::mul_q(t771, 31, t825, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t893 = mpo_step::mul_q(t772, 31, t825, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t894 = mpo_step::mul_q(t773, 31, t836, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t895 = mpo_step::mul_q(t774, 31, t836, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t896 = mpo_step::mul_q(t775, 31, t836, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t897 = mpo_step::mul_q(t776, 31, t836, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t898 = mpo_step::mul_q(t777, 31, t846, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t899 = mpo_step::mul_q(t778, 31, t846, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t900 = mpo_step::mul_q(t779, 31, t846, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t901 = mpo_step::mul_q(t780, 31, t846, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t902 = mpo_step::mul_q(t781, 31, t857, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t903 = mpo_step::mul_q(t782, 31, t857, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t904 = mpo_step::mul_q(t783, 31, t857, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t905 = mpo_step::mul_q(t784, 31, t857, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t906 = mpo_step::mul_q(t759, 28, t825, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t907 = mpo_step::mul_q(t760, 28, t825, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t908 = mpo_step::mul_q(t761, 24, t825, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t909 = mpo_step::mul_q(t762, 28, t836, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t910 = mpo_step::mul_q(t763, 28, t836, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t911 = mpo_step::mul_q(t764, 24, t836, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t912 = mpo_step::mul_q(t765, 28, t846, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t913 = mpo_step::mul_q(t762, 28, t846, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t914 = mpo_step::mul_q(t766, 24, t846, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t915 = mpo_step::mul_q(t760, 28, t857, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t916 = mpo_step::mul_q(t767, 28, t857, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t917 = mpo_step::mul_q(t768, 24, t857, 28, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t918 = mpo_step::mul_q(t692, 29, t824, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t919 = mpo_step::mul_q(t698, 29, t824, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t920 = mpo_step::mul_q(t704, 29, t824, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t921 = mpo_step::mul_q(t710, 29, t824, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t922 = mpo_step::mul_q(t698, 29, t835, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t923 = mpo_step::mul_q(t716, 29, t835, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t924 = mpo_step::mul_q(t722, 29, t835, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t925 = mpo_step::mul_q(t728, 29, t835, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t926 = mpo_step::mul_q(t704, 29, t845, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t927 = mpo_step::mul_q(t722, 29, t845, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t928 = mpo_step::mul_q(t734, 29, t845, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t929 = mpo_step::mul_q(t740, 29, t845, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t930 = mpo_step::mul_q(t710, 29, t856, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t931 = mpo_step::mul_q(t728, 29, t856, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t932 = mpo_step::mul_q(t740, 29, t856, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t933 = mpo_step::mul_q(t746, 29, t856, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t934 = mpo_step::mul_q(t747, 36, t824, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t935 = mpo_step::mul_q(t448, 33, t824, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t936 = mpo_step::mul_q(t450, 33, t824, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t937 = mpo_step::mul_q(t452, 33, t824, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t938 = mpo_step::mul_q(t447, 33, t835, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t939 = mpo_step::mul_q(t747, 36, t835, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t940 = mpo_step::mul_q(t451, 33, t835, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t941 = mpo_step::mul_q(t450, 33, t835, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t942 = mpo_step::mul_q(t449, 33, t845, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t943 = mpo_step::mul_q(t452, 33, t845, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t944 = mpo_step::mul_q(t747, 36, t845, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t945 = mpo_step::mul_q(t447, 33, t845, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t946 = mpo_step::mul_q(t451, 33, t856, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t947 = mpo_step::mul_q(t449, 33, t856, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t948 = mpo_step::mul_q(t448, 33, t856, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t949 = mpo_step::mul_q(t747, 36, t856, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t950 = mpo_step::mul_q(t748, 43, t824, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t951 = mpo_step::mul_q(t749, 43, t824, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t952 = mpo_step::mul_q(t751, 39, t824, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t953 = mpo_step::mul_q(t752, 43, t835, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t954 = mpo_step::mul_q(t753, 43, t835, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t955 = mpo_step::mul_q(t754, 39, t835, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t956 = mpo_step::mul_q(t755, 43, t845, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t957 = mpo_step::mul_q(t752, 43, t845, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t958 = mpo_step::mul_q(t756, 39, t845, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t959 = mpo_step::mul_q(t749, 43, t856, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t960 = mpo_step::mul_q(t757, 43, t856, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t961 = mpo_step::mul_q(t758, 39, t856, 29, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t856 = mpo_step::select_q(t848 != 0, t855, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t857 = mpo_step::mul_q(t812, 28, t856, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t858 = mpo_step::mul_q(t692, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t859 = mpo_step::mul_q(t698, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t860 = mpo_step::mul_q(t704, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t861 = mpo_step::mul_q(t710, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t862 = mpo_step::mul_q(t698, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t863 = mpo_step::mul_q(t716, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t864 = mpo_step::mul_q(t722, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t865 = mpo_step::mul_q(t728, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t866 = mpo_step::mul_q(t704, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t867 = mpo_step::mul_q(t722, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t868 = mpo_step::mul_q(t734, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t869 = mpo_step::mul_q(t740, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t870 = mpo_step::mul_q(t710, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t871 = mpo_step::mul_q(t728, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t872 = mpo_step::mul_q(t740, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t873 = mpo_step::mul_q(t746, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t874 = mpo_step::mul_q(t747, 36, t825, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t875 = mpo_step::mul_q(t448, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t876 = mpo_step::mul_q(t450, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t877 = mpo_step::mul_q(t452, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t878 = mpo_step::mul_q(t447, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t879 = mpo_step::mul_q(t747, 36, t836, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t880 = mpo_step::mul_q(t451, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t881 = mpo_step::mul_q(t450, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t882 = mpo_step::mul_q(t449, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t883 = mpo_step::mul_q(t452, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t884 = mpo_step::mul_q(t747, 36, t846, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t885 = mpo_step::mul_q(t447, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t886 = mpo_step::mul_q(t451, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t887 = mpo_step::mul_q(t449, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t888 = mpo_step::mul_q(t448, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t889 = mpo_step::mul_q(t747, 36, t857, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t890 = mpo_step::mul_q(t769, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t891 = mpo_step::mul_q(t770, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t892 = mpo_step::mul_q(t771, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t893 = mpo_step::mul_q(t772, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t894 = mpo_step::mul_q(t773, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t895 = mpo_step::mul_q(t774, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t896 = mpo_step::mul_q(t775, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t897 = mpo_step::mul_q(t776, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t898 = mpo_step::mul_q(t777, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t899 = mpo_step::mul_q(t778, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t900 = mpo_step::mul_q(t779, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t901 = mpo_step::mul_q(t780, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t902 = mpo_step::mul_q(t781, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t903 = mpo_step::mul_q(t782, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t904 = mpo_step::mul_q(t783, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t905 = mpo_step::mul_q(t784, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t906 = mpo_step::mul_q(t759, 28, t825, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t907 = mpo_step::mul_q(t760, 28, t825, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t908 = mpo_step::mul_q(t761, 24, t825, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t909 = mpo_step::mul_q(t762, 28, t836, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t910 = mpo_step::mul_q(t763, 28, t836, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t911 = mpo_step::mul_q(t764, 24, t836, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t912 = mpo_step::mul_q(t765, 28, t846, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t913 = mpo_step::mul_q(t762, 28, t846, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t914 = mpo_step::mul_q(t766, 24, t846, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t915 = mpo_step::mul_q(t760, 28, t857, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t916 = mpo_step::mul_q(t767, 28, t857, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t917 = mpo_step::mul_q(t768, 24, t857, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t918 = mpo_step::mul_q(t692, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t919 = mpo_step::mul_q(t698, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t920 = mpo_step::mul_q(t704, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t921 = mpo_step::mul_q(t710, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t922 = mpo_step::mul_q(t698, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t923 = mpo_step::mul_q(t716, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t924 = mpo_step::mul_q(t722, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t925 = mpo_step::mul_q(t728, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t926 = mpo_step::mul_q(t704, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t927 = mpo_step::mul_q(t722, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t928 = mpo_step::mul_q(t734, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t929 = mpo_step::mul_q(t740, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t930 = mpo_step::mul_q(t710, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t931 = mpo_step::mul_q(t728, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t932 = mpo_step::mul_q(t740, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t933 = mpo_step::mul_q(t746, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t934 = mpo_step::mul_q(t747, 36, t824, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t935 = mpo_step::mul_q(t448, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t936 = mpo_step::mul_q(t450, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t937 = mpo_step::mul_q(t452, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t938 = mpo_step::mul_q(t447, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t939 = mpo_step::mul_q(t747, 36, t835, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t940 = mpo_step::mul_q(t451, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t941 = mpo_step::mul_q(t450, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t942 = mpo_step::mul_q(t449, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t943 = mpo_step::mul_q(t452, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t944 = mpo_step::mul_q(t747, 36, t845, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t945 = mpo_step::mul_q(t447, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t946 = mpo_step::mul_q(t451, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t947 = mpo_step::mul_q(t449, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t948 = mpo_step::mul_q(t448, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t949 = mpo_step::mul_q(t747, 36, t856, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t950 = mpo_step::mul_q(t748, 43, t824, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t951 = mpo_step::mul_q(t749, 43, t824, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t952 = mpo_step::mul_q(t751, 39, t824, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t953 = mpo_step::mul_q(t752, 43, t835, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t954 = mpo_step::mul_q(t753, 43, t835, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t955 = mpo_step::mul_q(t754, 39, t835, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t956 = mpo_step::mul_q(t755, 43, t845, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t957 = mpo_step::mul_q(t752, 43, t845, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t958 = mpo_step::mul_q(t756, 39, t845, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t959 = mpo_step::mul_q(t749, 43, t856, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t960 = mpo_step::mul_q(t757, 43, t856, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t961 = mpo_step::mul_q(t758, 39, t856, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t963 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t858, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t918, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t934, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t934, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t919, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t935, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t935, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t920, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t936, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t936, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t921, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t937, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t937, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t950, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t951, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t952, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
   const int32_t t964 = static_cast<int32_t>(576460752L);  // IQ59
-  const int32_t t965 = mpo_step::mul_q(t814, 14, t964, 59, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t965 = mpo_step::mul_q(t814, 14, t964, 59, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
   const int32_t t966 = (mpo_step::less_q(t963, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t967 = mpo_step::select_q(t966 != 0, t965, 44, t963, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t967 = mpo_step::select_q(t966 != 0, t965, 44, t963, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t969 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t835, 29, t859, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t922, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t923, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t924, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t925, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t953, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t954, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t955, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
   const int32_t t971 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t860, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
   const int32_t t973 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t861, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
   const int32_t t975 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t835, 29, t863, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t922, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t923, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t924, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t925, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t953, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t954, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t955, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
   const int32_t t976 = (mpo_step::less_q(t975, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t977 = mpo_step::select_q(t976 != 0, t965, 44, t975, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t977 = mpo_step::select_q(t976 != 0, t965, 44, t975, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t979 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t864, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
   const int32_t t981 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t865, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
   const int32_t t983 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t868, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 32, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 32, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 35, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
   const int32_t t984 = (mpo_step::less_q(t983, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t985 = mpo_step::select_q(t984 != 0, t965, 44, t983, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t985 = mpo_step::select_q(t984 != 0, t965, 44, t983, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t987 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t869, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 35, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
   const int32_t t989 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t873, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 35, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
   const int32_t t990 = (mpo_step::less_q(t989, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t991 = mpo_step::select_q(t990 != 0, t965, 44, t989, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t992 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t993 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t570, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t581, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t592, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t603, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t994 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t578, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t589, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t600, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t995 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t564, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t575, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t586, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t597, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t996 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t997 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t998 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t999 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1000 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1001 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1002 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1003 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1004 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1005 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1006 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1007 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1008 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1009 = mpo_step::select_q(t360 != 0, t1008, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1010 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1011 = mpo_step::select_q(t360 != 0, t1010, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1012 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1013 = mpo_step::select_q(t360 != 0, t1012, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1014 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1015 = mpo_step::select_q(t360 != 0, t1014, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t991 = mpo_step::select_q(t990 != 0, t965, 44, t989, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t992 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t993 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t570, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t581, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t592, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t603, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t994 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t578, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t589, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t600, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t995 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t564, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t575, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t586, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t597, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t996 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t997 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t998 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t999 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1000 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1001 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1002 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1003 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1004 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1005 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1006 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1007 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1008 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1009 = mpo_step::select_q(t360 != 0, t1008, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1010 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1011 = mpo_step::select_q(t360 != 0, t1010, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1012 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1013 = mpo_step::select_q(t360 != 0, t1012, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1014 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1015 = mpo_step::select_q(t360 != 0, t1014, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t1017 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t424, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t992, 29, t1009, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t993, 31, t1011, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t994, 31, t1013, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t995, 31, t1015, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ28
   const int32_t t1019 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t432, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t996, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t997, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t998, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t999, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ28
   const int32_t t1021 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t439, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1000, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1001, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1002, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1003, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ28
   const int32_t t1023 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t446, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1004, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1005, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1006, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1007, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ28
-  const int32_t t1024 = mpo_step::mul_q(t1017, 28, t1017, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1025 = mpo_step::mul_q(t1019, 28, t1019, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1026 = mpo_step::add_q(t1024, 27, t1025, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t1027 = mpo_step::mul_q(t1021, 28, t1021, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1028 = mpo_step::add_q(t1026, 26, t1027, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t1029 = mpo_step::mul_q(t1023, 28, t1023, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1030 = mpo_step::add_q(t1028, 26, t1029, 27, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t1024 = mpo_step::mul_q(t1017, 28, t1017, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1025 = mpo_step::mul_q(t1019, 28, t1019, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1026 = mpo_step::add_q(t1024, 27, t1025, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1027 = mpo_step::mul_q(t1021, 28, t1021, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1028 = mpo_step::add_q(t1026, 26, t1027, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1029 = mpo_step::mul_q(t1023, 28, t1023, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1030 = mpo_step::add_q(t1028, 26, t1029, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t1031 = mpo_step::clamp_q(t1030, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ27
   const int32_t t1032 = mpo_step::sqrt_q(t1031, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t1033 = mpo_step::div_q(t283, 29, t1032, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28

@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,64 +112,64 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
   const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
   const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t155 = mpo_step::neg_q(t152, &s->unexpected_overflows);  // IQ29
-  const int32_t t156 = mpo_step::neg_q(t153, &s->unexpected_overflows);  // IQ29
-  const int32_t t157 = mpo_step::neg_q(t154, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t155 = mpo_step::neg_q(t152, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t156 = mpo_step::neg_q(t153, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::neg_q(t154, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
   const int32_t t165 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t168 = mpo_step::mul_q(t160, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t169 = mpo_step::mul_q(t161, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t171 = mpo_step::mul_q(t163, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::mul_q(t164, 30, t165, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t168 = mpo_step::mul_q(t160, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t169 = mpo_step::mul_q(t161, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t170 = mpo_step::mul_q(t162, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t171 = mpo_step::mul_q(t163, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t172 = mpo_step::mul_q(t164, 30, t165, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t158, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(1760L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
   const int32_t t190 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
   const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
@@ -245,47 +245,47 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t43 = mpo_step::sub_q(t42, 29, t41, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::add_q(t45, 29, t46, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t51 = mpo_step::add_q(t34, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t52 = mpo_step::add_q(t35, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t53 = mpo_step::sub_q(t52, 28, t51, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t56 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t43 = mpo_step::sub_q(t42, 29, t41, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::add_q(t45, 29, t46, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t51 = mpo_step::add_q(t34, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t52 = mpo_step::add_q(t35, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t53 = mpo_step::sub_q(t52, 28, t51, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t56 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t66 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t43, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t67 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t47, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
@@ -295,7 +295,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
   const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
   const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
   const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -307,58 +307,58 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = ((t9 != 0 && t89 != 0) ? 1 : 0);  // IQ0
   const int32_t t91 = static_cast<int32_t>(707047061L);  // IQ37
-  const int32_t t92 = mpo_step::mul_q(t13, 0, t91, 37, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t92 = mpo_step::mul_q(t13, 0, t91, 37, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t93 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t94 = mpo_step::mul_q(t14, 0, t93, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t94 = mpo_step::mul_q(t14, 0, t93, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t95 = mpo_step::cos_q(t94, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t96 = mpo_step::mul_q(t92, 20, t95, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t96 = mpo_step::mul_q(t92, 20, t95, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t97 = mpo_step::sin_q(t94, 27, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t98 = mpo_step::mul_q(t92, 20, t97, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t98 = mpo_step::mul_q(t92, 20, t97, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t102 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t65, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t68, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ20
   const int32_t t103 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t66, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t69, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ20
   const int32_t t104 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t67, 29, t96, 20, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t70, 29, t98, 20, 49, mpo_fixed::half_even_rounding), 49, 20, static_cast<int32_t>(-539434637L), static_cast<int32_t>(539434637L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ20
-  const int32_t t105 = mpo_step::mul_q(t20, 27, t103, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t106 = mpo_step::mul_q(t19, 27, t104, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t107 = mpo_step::sub_q(t106, 18, t105, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t108 = mpo_step::mul_q(t18, 27, t104, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t109 = mpo_step::mul_q(t20, 27, t102, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t110 = mpo_step::sub_q(t109, 18, t108, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t111 = mpo_step::mul_q(t19, 27, t102, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t112 = mpo_step::mul_q(t18, 27, t103, 20, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t113 = mpo_step::sub_q(t112, 18, t111, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t105 = mpo_step::mul_q(t20, 27, t103, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t106 = mpo_step::mul_q(t19, 27, t104, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t107 = mpo_step::sub_q(t106, 18, t105, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t108 = mpo_step::mul_q(t18, 27, t104, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t109 = mpo_step::mul_q(t20, 27, t102, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t110 = mpo_step::sub_q(t109, 18, t108, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t111 = mpo_step::mul_q(t19, 27, t102, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t112 = mpo_step::mul_q(t18, 27, t103, 20, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t113 = mpo_step::sub_q(t112, 18, t111, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t114 = mpo_step::clamp_q(t107, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ17
   const int32_t t115 = mpo_step::clamp_q(t110, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ17
   const int32_t t116 = mpo_step::clamp_q(t113, 17, 17, static_cast<int32_t>(-611516987L), static_cast<int32_t>(611516987L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ17
-  const int32_t t117 = mpo_step::sub_q(t22, 22, t114, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t118 = mpo_step::select_q(t90 != 0, t117, 17, t22, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t119 = mpo_step::sub_q(t23, 22, t115, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t120 = mpo_step::select_q(t90 != 0, t119, 17, t23, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t121 = mpo_step::sub_q(t24, 22, t116, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t122 = mpo_step::select_q(t90 != 0, t121, 17, t24, 22, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t117 = mpo_step::sub_q(t22, 22, t114, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t118 = mpo_step::select_q(t90 != 0, t117, 17, t22, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t119 = mpo_step::sub_q(t23, 22, t115, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t120 = mpo_step::select_q(t90 != 0, t119, 17, t23, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t121 = mpo_step::sub_q(t24, 22, t116, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t122 = mpo_step::select_q(t90 != 0, t121, 17, t24, 22, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t123 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t124 = (mpo_step::less_q(t123, 26, t118, 17) ? 1 : 0);  // IQ0
-  const int32_t t125 = mpo_step::select_q(t124 != 0, t123, 26, t118, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t125 = mpo_step::select_q(t124 != 0, t123, 26, t118, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t126 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t127 = (mpo_step::less_q(t125, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t126, 26, t125, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t126, 26, t125, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t123, 26, t120, 17) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t123, 26, t120, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t123, 26, t120, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t131 = (mpo_step::less_q(t130, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t126, 26, t130, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t126, 26, t130, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t133 = (mpo_step::less_q(t123, 26, t122, 17) ? 1 : 0);  // IQ0
-  const int32_t t134 = mpo_step::select_q(t133 != 0, t123, 26, t122, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t134 = mpo_step::select_q(t133 != 0, t123, 26, t122, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t135 = (mpo_step::less_q(t134, 17, t126, 26) ? 1 : 0);  // IQ0
-  const int32_t t136 = mpo_step::select_q(t135 != 0, t126, 26, t134, 17, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t136 = mpo_step::select_q(t135 != 0, t126, 26, t134, 17, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t138 = mpo_step::sqrt_finish(mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t136, 26, t136, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t139 = mpo_step::clamp_q(t138, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ25
-  const int32_t t140 = mpo_step::neg_q(t136, &s->unexpected_overflows);  // IQ26
-  const int32_t t141 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
+  const int32_t t140 = mpo_step::neg_q(t136, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t141 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t142 = mpo_step::atan2_q(t141, 26, t140, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t143 = mpo_step::div_q(t128, 26, t139, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t144 = mpo_step::asin_q(t143, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -376,42 +376,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t156 = (mpo_step::less_q(t155, 29, t144, 29) ? 1 : 0);  // IQ0
   const int32_t t157 = ((t154 != 0 || t156 != 0) ? 1 : 0);  // IQ0
   const int32_t t158 = ((t152 != 0 && t157 != 0) ? 1 : 0);  // IQ0
-  const int32_t t159 = mpo_step::select_q(t152 != 0, t142, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t160 = mpo_step::select_q(t152 != 0, t144, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t159 = mpo_step::select_q(t152 != 0, t142, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t160 = mpo_step::select_q(t152 != 0, t144, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t161 = mpo_step::cos_q(t159, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t162 = mpo_step::sin_q(t159, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t163 = mpo_step::cos_q(t160, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t164 = mpo_step::sin_q(t160, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t165 = mpo_step::mul_q(t161, 29, t164, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t166 = mpo_step::mul_q(t28, 22, t165, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t167 = mpo_step::mul_q(t162, 29, t164, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t168 = mpo_step::mul_q(t27, 22, t167, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t26, 22, t163, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t170 = mpo_step::add_q(t168, 22, t169, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t171 = mpo_step::add_q(t166, 22, t170, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t172 = mpo_step::mul_q(t28, 22, t162, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t173 = mpo_step::mul_q(t27, 22, t161, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t174 = mpo_step::sub_q(t173, 22, t172, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t165 = mpo_step::mul_q(t161, 29, t164, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::mul_q(t28, 22, t165, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t167 = mpo_step::mul_q(t162, 29, t164, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t168 = mpo_step::mul_q(t27, 22, t167, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t169 = mpo_step::mul_q(t26, 22, t163, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t170 = mpo_step::add_q(t168, 22, t169, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t171 = mpo_step::add_q(t166, 22, t170, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t172 = mpo_step::mul_q(t28, 22, t162, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t173 = mpo_step::mul_q(t27, 22, t161, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t174 = mpo_step::sub_q(t173, 22, t172, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t175 = mpo_step::atan2_q(t174, 21, t171, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t176 = mpo_step::neg_q(t175, &s->unexpected_overflows);  // IQ28
+  const int32_t t176 = mpo_step::neg_q(t175, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t177 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t178 = mpo_step::add_q(t176, 28, t177, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t178 = mpo_step::add_q(t176, 28, t177, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t179 = (mpo_step::less_q(t176, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t178, 26, t176, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t181 = mpo_step::sub_q(t180, 26, t177, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t178, 26, t176, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t181 = mpo_step::sub_q(t180, 26, t177, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t182 = (mpo_step::less_q(t180, 26, t177, 27) ? 1 : 0);  // IQ0
   const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t183 != 0, t181, 27, t180, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t184 = mpo_step::select_q(t183 != 0, t181, 27, t180, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t185 = mpo_step::clamp_q(t184, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ27
   const int32_t t186 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t187 = mpo_step::add_q(t185, 27, t186, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t193 = mpo_step::add_q(t177, 27, t187, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t187 = mpo_step::add_q(t185, 27, t186, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t193 = mpo_step::add_q(t177, 27, t187, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t194 = (mpo_step::less_q(t187, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t193, 26, t187, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t196 = mpo_step::sub_q(t195, 26, t177, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t195 = mpo_step::select_q(t194 != 0, t193, 26, t187, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t196 = mpo_step::sub_q(t195, 26, t177, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t197 = (mpo_step::less_q(t195, 26, t177, 27) ? 1 : 0);  // IQ0
   const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
-  const int32_t t199 = mpo_step::select_q(t198 != 0, t196, 27, t195, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t199 = mpo_step::select_q(t198 != 0, t196, 27, t195, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t200 = mpo_step::clamp_q(t199, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ27
   const int32_t t201 = (mpo_step::less_q(t174, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t202 = (t201 != 0 ? 0 : 1);  // IQ0
@@ -429,100 +429,100 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t214 = ((t11 != 0 && t213 != 0) ? 1 : 0);  // IQ0
   const int32_t t215 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
   const int32_t t216 = ((t89 != 0 || t215 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t89 != 0, t94, 27, t200, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t232 = mpo_step::select_q(t216 != 0, t217, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t217 = mpo_step::select_q(t89 != 0, t94, 27, t200, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t232 = mpo_step::select_q(t216 != 0, t217, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t233 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t234 = mpo_step::mul_q(t159, 28, t233, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t235 = mpo_step::mul_q(t160, 29, t233, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t236 = mpo_step::mul_q(t232, 27, t233, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t234 = mpo_step::mul_q(t159, 28, t233, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t235 = mpo_step::mul_q(t160, 29, t233, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t236 = mpo_step::mul_q(t232, 27, t233, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t237 = mpo_step::cos_q(t234, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t238 = mpo_step::sin_q(t234, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t239 = mpo_step::cos_q(t235, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t240 = mpo_step::sin_q(t235, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t241 = mpo_step::cos_q(t236, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t242 = mpo_step::sin_q(t236, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t243 = mpo_step::mul_q(t238, 29, t240, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t244 = mpo_step::mul_q(t242, 29, t243, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t245 = mpo_step::mul_q(t237, 29, t239, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t246 = mpo_step::mul_q(t241, 29, t245, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t247 = mpo_step::add_q(t244, 30, t246, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t248 = mpo_step::mul_q(t237, 29, t240, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t249 = mpo_step::mul_q(t242, 29, t248, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t250 = mpo_step::mul_q(t238, 29, t239, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t251 = mpo_step::mul_q(t241, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::sub_q(t251, 29, t249, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t253 = mpo_step::mul_q(t242, 29, t250, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::mul_q(t241, 29, t248, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t255 = mpo_step::add_q(t253, 29, t254, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t256 = mpo_step::mul_q(t241, 29, t243, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t257 = mpo_step::mul_q(t242, 29, t245, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t258 = mpo_step::sub_q(t257, 29, t256, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t243 = mpo_step::mul_q(t238, 29, t240, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t244 = mpo_step::mul_q(t242, 29, t243, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t245 = mpo_step::mul_q(t237, 29, t239, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t246 = mpo_step::mul_q(t241, 29, t245, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t247 = mpo_step::add_q(t244, 30, t246, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t248 = mpo_step::mul_q(t237, 29, t240, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t249 = mpo_step::mul_q(t242, 29, t248, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t250 = mpo_step::mul_q(t238, 29, t239, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t251 = mpo_step::mul_q(t241, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t252 = mpo_step::sub_q(t251, 29, t249, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t253 = mpo_step::mul_q(t242, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t254 = mpo_step::mul_q(t241, 29, t248, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t255 = mpo_step::add_q(t253, 29, t254, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t256 = mpo_step::mul_q(t241, 29, t243, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t257 = mpo_step::mul_q(t242, 29, t245, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t258 = mpo_step::sub_q(t257, 29, t256, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t259 = mpo_step::clamp_q(t247, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
   const int32_t t260 = mpo_step::clamp_q(t252, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
   const int32_t t261 = mpo_step::clamp_q(t255, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
   const int32_t t262 = mpo_step::clamp_q(t258, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
-  const int32_t t263 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t263 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t265 = mpo_step::sqrt_finish(mpo_step::dot_term(t263, 26, t263, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 26, t141, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t140, 26, t140, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t266 = mpo_step::clamp_q(t265, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ25
   const int32_t t267 = mpo_step::div_q(t263, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t268 = mpo_step::div_q(t141, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t269 = mpo_step::div_q(t140, 26, t266, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t270 = mpo_step::mul_q(t27, 22, t269, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t271 = mpo_step::mul_q(t28, 22, t268, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t272 = mpo_step::sub_q(t271, 22, t270, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t273 = mpo_step::mul_q(t28, 22, t267, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t274 = mpo_step::mul_q(t26, 22, t269, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t275 = mpo_step::sub_q(t274, 22, t273, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t276 = mpo_step::mul_q(t26, 22, t268, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t277 = mpo_step::mul_q(t27, 22, t267, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t278 = mpo_step::sub_q(t277, 22, t276, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t270 = mpo_step::mul_q(t27, 22, t269, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t271 = mpo_step::mul_q(t28, 22, t268, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t272 = mpo_step::sub_q(t271, 22, t270, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t273 = mpo_step::mul_q(t28, 22, t267, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t274 = mpo_step::mul_q(t26, 22, t269, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t275 = mpo_step::sub_q(t274, 22, t273, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t276 = mpo_step::mul_q(t26, 22, t268, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t277 = mpo_step::mul_q(t27, 22, t267, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t278 = mpo_step::sub_q(t277, 22, t276, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t280 = mpo_step::sqrt_finish(mpo_step::dot_term(t272, 21, t272, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t275, 21, t275, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t278, 21, t278, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t281 = mpo_step::clamp_q(t280, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ20
   const int32_t t282 = mpo_step::div_q(t272, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t283 = mpo_step::div_q(t275, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t284 = mpo_step::div_q(t278, 21, t281, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t285 = mpo_step::mul_q(t268, 29, t284, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t286 = mpo_step::mul_q(t269, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t287 = mpo_step::sub_q(t286, 29, t285, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t288 = mpo_step::mul_q(t269, 29, t282, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t289 = mpo_step::mul_q(t267, 29, t284, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t290 = mpo_step::sub_q(t289, 29, t288, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t291 = mpo_step::mul_q(t267, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t292 = mpo_step::mul_q(t268, 29, t282, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t293 = mpo_step::sub_q(t292, 29, t291, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t285 = mpo_step::mul_q(t268, 29, t284, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t286 = mpo_step::mul_q(t269, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t287 = mpo_step::sub_q(t286, 29, t285, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t288 = mpo_step::mul_q(t269, 29, t282, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t289 = mpo_step::mul_q(t267, 29, t284, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t290 = mpo_step::sub_q(t289, 29, t288, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t291 = mpo_step::mul_q(t267, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t292 = mpo_step::mul_q(t268, 29, t282, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t293 = mpo_step::sub_q(t292, 29, t291, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t294 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t295 = mpo_step::mul_q(t282, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t295 = mpo_step::mul_q(t282, 29, t294, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t296 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t297 = mpo_step::mul_q(t287, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t298 = mpo_step::sub_q(t297, 29, t295, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t299 = mpo_step::mul_q(t282, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t300 = mpo_step::mul_q(t287, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t301 = mpo_step::add_q(t299, 30, t300, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t302 = mpo_step::mul_q(t283, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t303 = mpo_step::mul_q(t290, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t304 = mpo_step::sub_q(t303, 29, t302, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t305 = mpo_step::mul_q(t283, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t306 = mpo_step::mul_q(t290, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t307 = mpo_step::add_q(t305, 30, t306, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t308 = mpo_step::mul_q(t284, 29, t294, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t309 = mpo_step::mul_q(t293, 28, t296, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t310 = mpo_step::sub_q(t309, 29, t308, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t311 = mpo_step::mul_q(t284, 29, t296, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t312 = mpo_step::mul_q(t293, 28, t294, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t313 = mpo_step::add_q(t311, 30, t312, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t297 = mpo_step::mul_q(t287, 28, t296, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t298 = mpo_step::sub_q(t297, 29, t295, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t299 = mpo_step::mul_q(t282, 29, t296, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t300 = mpo_step::mul_q(t287, 28, t294, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t301 = mpo_step::add_q(t299, 30, t300, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t302 = mpo_step::mul_q(t283, 29, t294, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t303 = mpo_step::mul_q(t290, 28, t296, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t304 = mpo_step::sub_q(t303, 29, t302, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t305 = mpo_step::mul_q(t283, 29, t296, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t306 = mpo_step::mul_q(t290, 28, t294, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t307 = mpo_step::add_q(t305, 30, t306, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t308 = mpo_step::mul_q(t284, 29, t294, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t309 = mpo_step::mul_q(t293, 28, t296, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t310 = mpo_step::sub_q(t309, 29, t308, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t311 = mpo_step::mul_q(t284, 29, t296, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t312 = mpo_step::mul_q(t293, 28, t294, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t313 = mpo_step::add_q(t311, 30, t312, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t314 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t315 = mpo_step::add_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t316 = mpo_step::add_q(t269, 29, t315, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t317 = mpo_step::add_q(t314, 29, t316, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t318 = mpo_step::sub_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t319 = mpo_step::sub_q(t318, 28, t269, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t320 = mpo_step::add_q(t314, 29, t319, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t321 = mpo_step::sub_q(t307, 29, t298, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t322 = mpo_step::sub_q(t321, 28, t269, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t323 = mpo_step::add_q(t314, 29, t322, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t324 = mpo_step::sub_q(t269, 29, t298, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t325 = mpo_step::sub_q(t324, 28, t307, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t326 = mpo_step::add_q(t314, 29, t325, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t315 = mpo_step::add_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t316 = mpo_step::add_q(t269, 29, t315, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t317 = mpo_step::add_q(t314, 29, t316, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t318 = mpo_step::sub_q(t298, 28, t307, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t319 = mpo_step::sub_q(t318, 28, t269, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t320 = mpo_step::add_q(t314, 29, t319, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t321 = mpo_step::sub_q(t307, 29, t298, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t322 = mpo_step::sub_q(t321, 28, t269, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t323 = mpo_step::add_q(t314, 29, t322, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t324 = mpo_step::sub_q(t269, 29, t298, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t325 = mpo_step::sub_q(t324, 28, t307, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t326 = mpo_step::add_q(t314, 29, t325, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t327 = (mpo_step::less_q(t317, 27, t326, 27) ? 1 : 0);  // IQ0
   const int32_t t328 = (t327 != 0 ? 0 : 1);  // IQ0
   const int32_t t329 = (mpo_step::less_q(t317, 27, t323, 27) ? 1 : 0);  // IQ0
@@ -543,144 +543,144 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t344 = ((t334 != 0 || t341 != 0) ? 1 : 0);  // IQ0
   const int32_t t345 = (t344 != 0 ? 0 : 1);  // IQ0
   const int32_t t346 = ((t343 != 0 && t345 != 0) ? 1 : 0);  // IQ0
-  const int32_t t347 = mpo_step::select_q(t346 != 0, t323, 27, t326, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t348 = mpo_step::select_q(t341 != 0, t320, 27, t347, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t349 = mpo_step::select_q(t334 != 0, t317, 27, t348, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t347 = mpo_step::select_q(t346 != 0, t323, 27, t326, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t348 = mpo_step::select_q(t341 != 0, t320, 27, t347, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t349 = mpo_step::select_q(t334 != 0, t317, 27, t348, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t350 = mpo_step::clamp_q(t349, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ27
   const int32_t t351 = mpo_step::sqrt_q(t350, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t352 = mpo_step::mul_q(t233, 30, t351, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t352 = mpo_step::mul_q(t233, 30, t351, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t353 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t354 = mpo_step::mul_q(t352, 29, t353, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t354 = mpo_step::mul_q(t352, 29, t353, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t355 = mpo_step::div_q(t314, 29, t354, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t356 = mpo_step::sub_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t356 = mpo_step::sub_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t358 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t356, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t359 = mpo_step::sub_q(t310, 28, t267, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t359 = mpo_step::sub_q(t310, 28, t267, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t361 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t359, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t362 = mpo_step::sub_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t362 = mpo_step::sub_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t364 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t362, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t365 = mpo_step::add_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t365 = mpo_step::add_q(t301, 29, t304, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t367 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t365, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t368 = mpo_step::add_q(t267, 29, t310, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t368 = mpo_step::add_q(t267, 29, t310, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t370 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t368, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t371 = mpo_step::add_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t371 = mpo_step::add_q(t268, 29, t313, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t373 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t355, 30, t371, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
-  const int32_t t374 = mpo_step::select_q(t346 != 0, t361, 29, t364, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t375 = mpo_step::select_q(t341 != 0, t358, 29, t374, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t376 = mpo_step::select_q(t334 != 0, t352, 29, t375, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t377 = mpo_step::select_q(t346 != 0, t367, 29, t370, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t378 = mpo_step::select_q(t341 != 0, t352, 29, t377, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t379 = mpo_step::select_q(t334 != 0, t358, 29, t378, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t380 = mpo_step::select_q(t346 != 0, t352, 29, t373, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t381 = mpo_step::select_q(t341 != 0, t367, 29, t380, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t382 = mpo_step::select_q(t334 != 0, t361, 29, t381, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t383 = mpo_step::select_q(t346 != 0, t373, 29, t352, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t384 = mpo_step::select_q(t341 != 0, t370, 29, t383, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t385 = mpo_step::select_q(t334 != 0, t364, 29, t384, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t386 = mpo_step::select_q(t158 != 0, t376, 29, t259, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t387 = mpo_step::select_q(t158 != 0, t379, 29, t260, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t388 = mpo_step::select_q(t158 != 0, t382, 29, t261, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t389 = mpo_step::select_q(t158 != 0, t385, 29, t262, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t374 = mpo_step::select_q(t346 != 0, t361, 29, t364, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t375 = mpo_step::select_q(t341 != 0, t358, 29, t374, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t376 = mpo_step::select_q(t334 != 0, t352, 29, t375, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t377 = mpo_step::select_q(t346 != 0, t367, 29, t370, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t378 = mpo_step::select_q(t341 != 0, t352, 29, t377, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t334 != 0, t358, 29, t378, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t346 != 0, t352, 29, t373, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t381 = mpo_step::select_q(t341 != 0, t367, 29, t380, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t382 = mpo_step::select_q(t334 != 0, t361, 29, t381, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t383 = mpo_step::select_q(t346 != 0, t373, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t384 = mpo_step::select_q(t341 != 0, t370, 29, t383, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t385 = mpo_step::select_q(t334 != 0, t364, 29, t384, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t386 = mpo_step::select_q(t158 != 0, t376, 29, t259, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t387 = mpo_step::select_q(t158 != 0, t379, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t388 = mpo_step::select_q(t158 != 0, t382, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t389 = mpo_step::select_q(t158 != 0, t385, 29, t262, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t390 = ((t152 != 0 || t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t391 = mpo_step::select_q(t158 != 0, t11, 0, t390, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t392 = mpo_step::mul_q(t29, 29, t386, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t393 = mpo_step::mul_q(t30, 29, t387, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t394 = mpo_step::add_q(t392, 29, t393, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t395 = mpo_step::mul_q(t31, 29, t388, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t396 = mpo_step::add_q(t394, 28, t395, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t397 = mpo_step::mul_q(t32, 29, t389, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t398 = mpo_step::add_q(t396, 28, t397, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t391 = mpo_step::select_q(t158 != 0, t11, 0, t390, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t392 = mpo_step::mul_q(t29, 29, t386, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t393 = mpo_step::mul_q(t30, 29, t387, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t394 = mpo_step::add_q(t392, 29, t393, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t395 = mpo_step::mul_q(t31, 29, t388, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t396 = mpo_step::add_q(t394, 28, t395, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t397 = mpo_step::mul_q(t32, 29, t389, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t398 = mpo_step::add_q(t396, 28, t397, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t399 = (mpo_step::less_q(t398, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t400 = mpo_step::neg_q(t386, &s->unexpected_overflows);  // IQ29
-  const int32_t t401 = mpo_step::select_q(t399 != 0, t400, 29, t386, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t402 = mpo_step::select_q(t391 != 0, t401, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t403 = mpo_step::neg_q(t387, &s->unexpected_overflows);  // IQ29
-  const int32_t t404 = mpo_step::select_q(t399 != 0, t403, 29, t387, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t405 = mpo_step::select_q(t391 != 0, t404, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t406 = mpo_step::neg_q(t388, &s->unexpected_overflows);  // IQ29
-  const int32_t t407 = mpo_step::select_q(t399 != 0, t406, 29, t388, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t408 = mpo_step::select_q(t391 != 0, t407, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t409 = mpo_step::neg_q(t389, &s->unexpected_overflows);  // IQ29
-  const int32_t t410 = mpo_step::select_q(t399 != 0, t409, 29, t389, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t411 = mpo_step::select_q(t391 != 0, t410, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t400 = mpo_step::neg_q(t386, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t401 = mpo_step::select_q(t399 != 0, t400, 29, t386, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t402 = mpo_step::select_q(t391 != 0, t401, 29, t314, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t403 = mpo_step::neg_q(t387, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t404 = mpo_step::select_q(t399 != 0, t403, 29, t387, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t405 = mpo_step::select_q(t391 != 0, t404, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t406 = mpo_step::neg_q(t388, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t407 = mpo_step::select_q(t399 != 0, t406, 29, t388, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t408 = mpo_step::select_q(t391 != 0, t407, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t409 = mpo_step::neg_q(t389, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t410 = mpo_step::select_q(t399 != 0, t409, 29, t389, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t411 = mpo_step::select_q(t391 != 0, t410, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t412 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t413 = mpo_step::select_q(t9 != 0, t18, 27, t412, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t413 = mpo_step::select_q(t9 != 0, t18, 27, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ26
   const int32_t t415 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t416 = mpo_step::select_q(t9 != 0, t19, 27, t415, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t416 = mpo_step::select_q(t9 != 0, t19, 27, t415, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
   const int32_t t418 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t419 = mpo_step::select_q(t9 != 0, t20, 27, t418, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t419 = mpo_step::select_q(t9 != 0, t20, 27, t418, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t420 = mpo_step::clamp_q(t419, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ26
   const int32_t t421 = static_cast<int32_t>(687194767L);  // IQ36
   const int32_t t422 = static_cast<int32_t>(750599938L);  // IQ52
   const int32_t t423 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t424 = mpo_step::mul_q(t414, 26, t414, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t425 = mpo_step::mul_q(t417, 26, t417, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t426 = mpo_step::mul_q(t420, 26, t420, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t427 = mpo_step::add_q(t424, 23, t425, 23, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t428 = mpo_step::add_q(t426, 23, t427, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t424 = mpo_step::mul_q(t414, 26, t414, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t425 = mpo_step::mul_q(t417, 26, t417, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t426 = mpo_step::mul_q(t420, 26, t420, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t427 = mpo_step::add_q(t424, 23, t425, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t428 = mpo_step::add_q(t426, 23, t427, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t429 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t430 = mpo_step::mul_q(t428, 21, t429, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t431 = mpo_step::sub_q(t423, 60, t430, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t432 = mpo_step::mul_q(t428, 21, t431, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t433 = mpo_step::sub_q(t422, 52, t432, 60, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t434 = mpo_step::mul_q(t428, 21, t433, 52, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t435 = mpo_step::sub_q(t421, 36, t434, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t436 = mpo_step::mul_q(t30, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t437 = mpo_step::mul_q(t414, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t438 = mpo_step::mul_q(t31, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t439 = mpo_step::mul_q(t417, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t440 = mpo_step::mul_q(t32, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t441 = mpo_step::mul_q(t420, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t430 = mpo_step::mul_q(t428, 21, t429, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t431 = mpo_step::sub_q(t423, 60, t430, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t432 = mpo_step::mul_q(t428, 21, t431, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t433 = mpo_step::sub_q(t422, 52, t432, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t434 = mpo_step::mul_q(t428, 21, t433, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t435 = mpo_step::sub_q(t421, 36, t434, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t436 = mpo_step::mul_q(t30, 29, t435, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t437 = mpo_step::mul_q(t414, 26, t436, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t31, 29, t435, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t439 = mpo_step::mul_q(t417, 26, t438, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t440 = mpo_step::mul_q(t32, 29, t435, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t441 = mpo_step::mul_q(t420, 26, t440, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t442 = static_cast<int32_t>(879609302L);  // IQ44
   const int32_t t443 = static_cast<int32_t>(480383960L);  // IQ60
   const int32_t t444 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t445 = mpo_step::mul_q(t428, 21, t444, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t446 = mpo_step::sub_q(t443, 60, t445, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t447 = mpo_step::mul_q(t428, 21, t446, 60, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t448 = mpo_step::sub_q(t442, 44, t447, 53, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t449 = mpo_step::mul_q(t428, 21, t448, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t450 = mpo_step::sub_q(t314, 29, t449, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t451 = mpo_step::mul_q(t29, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t452 = mpo_step::add_q(t437, 33, t439, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t453 = mpo_step::add_q(t441, 33, t452, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t454 = mpo_step::sub_q(t453, 31, t451, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t455 = mpo_step::neg_q(t454, &s->unexpected_overflows);  // IQ29
-  const int32_t t456 = mpo_step::mul_q(t29, 29, t435, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t457 = mpo_step::mul_q(t414, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t458 = mpo_step::mul_q(t420, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t459 = mpo_step::mul_q(t417, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t460 = mpo_step::mul_q(t30, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t461 = mpo_step::add_q(t457, 33, t458, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t462 = mpo_step::sub_q(t461, 32, t459, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t463 = mpo_step::add_q(t460, 29, t462, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t464 = mpo_step::mul_q(t417, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t465 = mpo_step::mul_q(t420, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t466 = mpo_step::mul_q(t414, 26, t440, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t467 = mpo_step::mul_q(t31, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t468 = mpo_step::sub_q(t464, 33, t465, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t469 = mpo_step::add_q(t466, 33, t468, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t470 = mpo_step::add_q(t467, 29, t469, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t471 = mpo_step::mul_q(t420, 26, t456, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t472 = mpo_step::mul_q(t417, 26, t436, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t473 = mpo_step::mul_q(t414, 26, t438, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t474 = mpo_step::mul_q(t32, 29, t450, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t475 = mpo_step::add_q(t471, 33, t472, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t476 = mpo_step::sub_q(t475, 32, t473, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t477 = mpo_step::add_q(t474, 29, t476, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t478 = mpo_step::mul_q(t414, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t479 = mpo_step::neg_q(t478, &s->unexpected_overflows);  // IQ33
-  const int32_t t480 = mpo_step::mul_q(t417, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t481 = mpo_step::neg_q(t480, &s->unexpected_overflows);  // IQ33
-  const int32_t t482 = mpo_step::mul_q(t420, 26, t435, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t483 = mpo_step::neg_q(t482, &s->unexpected_overflows);  // IQ33
-  const int32_t t484 = mpo_step::mul_q(t30, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t485 = mpo_step::neg_q(t484, &s->unexpected_overflows);  // IQ36
-  const int32_t t486 = mpo_step::mul_q(t31, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t487 = mpo_step::neg_q(t486, &s->unexpected_overflows);  // IQ36
-  const int32_t t488 = mpo_step::mul_q(t32, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t489 = mpo_step::neg_q(t488, &s->unexpected_overflows);  // IQ36
-  const int32_t t490 = mpo_step::mul_q(t29, 29, t421, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t445 = mpo_step::mul_q(t428, 21, t444, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t446 = mpo_step::sub_q(t443, 60, t445, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t447 = mpo_step::mul_q(t428, 21, t446, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t448 = mpo_step::sub_q(t442, 44, t447, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t449 = mpo_step::mul_q(t428, 21, t448, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t450 = mpo_step::sub_q(t314, 29, t449, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t451 = mpo_step::mul_q(t29, 29, t450, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t452 = mpo_step::add_q(t437, 33, t439, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t453 = mpo_step::add_q(t441, 33, t452, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t454 = mpo_step::sub_q(t453, 31, t451, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t455 = mpo_step::neg_q(t454, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t456 = mpo_step::mul_q(t29, 29, t435, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t457 = mpo_step::mul_q(t414, 26, t456, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t458 = mpo_step::mul_q(t420, 26, t438, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t459 = mpo_step::mul_q(t417, 26, t440, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t460 = mpo_step::mul_q(t30, 29, t450, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t461 = mpo_step::add_q(t457, 33, t458, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t462 = mpo_step::sub_q(t461, 32, t459, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t463 = mpo_step::add_q(t460, 29, t462, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t464 = mpo_step::mul_q(t417, 26, t456, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t465 = mpo_step::mul_q(t420, 26, t436, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t466 = mpo_step::mul_q(t414, 26, t440, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t467 = mpo_step::mul_q(t31, 29, t450, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t468 = mpo_step::sub_q(t464, 33, t465, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t469 = mpo_step::add_q(t466, 33, t468, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t470 = mpo_step::add_q(t467, 29, t469, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t471 = mpo_step::mul_q(t420, 26, t456, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t472 = mpo_step::mul_q(t417, 26, t436, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t473 = mpo_step::mul_q(t414, 26, t438, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t474 = mpo_step::mul_q(t32, 29, t450, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t475 = mpo_step::add_q(t471, 33, t472, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t476 = mpo_step::sub_q(t475, 32, t473, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t477 = mpo_step::add_q(t474, 29, t476, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t478 = mpo_step::mul_q(t414, 26, t435, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t479 = mpo_step::neg_q(t478, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t480 = mpo_step::mul_q(t417, 26, t435, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t481 = mpo_step::neg_q(t480, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t482 = mpo_step::mul_q(t420, 26, t435, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t483 = mpo_step::neg_q(t482, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t484 = mpo_step::mul_q(t30, 29, t421, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t485 = mpo_step::neg_q(t484, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t486 = mpo_step::mul_q(t31, 29, t421, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t487 = mpo_step::neg_q(t486, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t488 = mpo_step::mul_q(t32, 29, t421, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t489 = mpo_step::neg_q(t488, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t490 = mpo_step::mul_q(t29, 29, t421, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t491 = s->ekf_scale;  // ekf_scale  // IQ9
   const int32_t t492 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
   const int32_t t493 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
@@ -693,21 +693,21 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t500 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
   const int32_t t501 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
   const int32_t t502 = static_cast<int32_t>(879609302L);  // IQ39
-  const int32_t t503 = mpo_step::mul_q(t491, 9, t502, 39, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t504 = mpo_step::add_q(t492, 29, t503, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t505 = mpo_step::select_q(t391 != 0, t504, 19, t314, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t506 = mpo_step::select_q(t391 != 0, t493, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t507 = mpo_step::select_q(t391 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t508 = mpo_step::select_q(t391 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t509 = mpo_step::add_q(t496, 29, t503, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t510 = mpo_step::select_q(t391 != 0, t509, 19, t314, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t511 = mpo_step::select_q(t391 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t512 = mpo_step::select_q(t391 != 0, t498, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t513 = mpo_step::add_q(t499, 29, t503, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t514 = mpo_step::select_q(t391 != 0, t513, 19, t314, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t515 = mpo_step::select_q(t391 != 0, t500, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t516 = mpo_step::add_q(t501, 29, t503, 19, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t517 = mpo_step::select_q(t391 != 0, t516, 19, t314, 29, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t503 = mpo_step::mul_q(t491, 9, t502, 39, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t504 = mpo_step::add_q(t492, 29, t503, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t505 = mpo_step::select_q(t391 != 0, t504, 19, t314, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t506 = mpo_step::select_q(t391 != 0, t493, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t507 = mpo_step::select_q(t391 != 0, t494, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t508 = mpo_step::select_q(t391 != 0, t495, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::add_q(t496, 29, t503, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t510 = mpo_step::select_q(t391 != 0, t509, 19, t314, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t511 = mpo_step::select_q(t391 != 0, t497, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t512 = mpo_step::select_q(t391 != 0, t498, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t513 = mpo_step::add_q(t499, 29, t503, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t514 = mpo_step::select_q(t391 != 0, t513, 19, t314, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t515 = mpo_step::select_q(t391 != 0, t500, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t516 = mpo_step::add_q(t501, 29, t503, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t517 = mpo_step::select_q(t391 != 0, t516, 19, t314, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t518 = mpo_step::clamp_q(t505, 19, 19, static_cast<int32_t>(262144L), static_cast<int32_t>(880134470L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ19
   const int32_t t519 = mpo_step::sqrt_q(t518, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t520 = mpo_step::div_q(t314, 29, t519, 24, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -717,94 +717,94 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t510, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t522, 29, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(262144L), static_cast<int32_t>(880134470L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ19
   const int32_t t529 = mpo_step::sqrt_q(t528, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t530 = mpo_step::div_q(t314, 29, t529, 24, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t524, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t524, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t531, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ28
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t526, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t526, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t534, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ28
   const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t514, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t524, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t533, 28, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(262144L), static_cast<int32_t>(880134470L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ19
   const int32_t t539 = mpo_step::sqrt_q(t538, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t540 = mpo_step::div_q(t314, 29, t539, 24, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t536, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t536, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t541, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ26
   const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t517, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t526, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t536, 28, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t543, 26, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(262144L), static_cast<int32_t>(880134470L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ19
   const int32_t t546 = mpo_step::sqrt_q(t545, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t547 = mpo_step::div_q(t314, 29, t546, 24, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t548 = mpo_step::select_q(t391 != 0, t492, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t549 = mpo_step::select_q(t391 != 0, t496, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t550 = mpo_step::select_q(t391 != 0, t499, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t551 = mpo_step::select_q(t391 != 0, t501, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t548 = mpo_step::select_q(t391 != 0, t492, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t549 = mpo_step::select_q(t391 != 0, t496, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t550 = mpo_step::select_q(t391 != 0, t499, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t551 = mpo_step::select_q(t391 != 0, t501, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t548, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t553, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t553, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t554, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t507, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t553, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t556, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t507, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t553, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t556, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t557, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t553, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t556, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t559, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t553, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t556, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t559, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t560, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
   const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t506, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t549, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t563, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t549, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t563, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t564, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
-  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t563, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t566, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t563, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t566, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t567, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
-  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t563, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t566, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t569, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t563, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t566, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t569, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t570, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
   const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t507, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
-  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t573, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t511, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t573, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t574, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
-  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t550, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t573, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t576, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t550, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t573, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t576, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t577, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
-  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t573, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t576, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t579, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t573, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t576, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t579, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t580, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
   const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t508, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
-  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t583, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t583, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t584, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t583, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t586, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t515, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t583, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t586, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t587, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
-  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t551, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t583, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t586, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t589, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t551, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t583, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t586, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t589, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t590, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
   const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t562, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t559, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t594, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t559, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t594, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t595, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ30
-  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t556, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t597, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t594, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t556, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t597, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t594, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t598, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t553, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t600, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t597, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t594, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t553, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t600, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t597, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t594, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t601, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
   const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t572, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t606 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t569, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t605, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t606 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t569, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t605, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t606, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ30
-  const int32_t t609 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t566, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t608, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t605, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t609 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t566, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t608, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t605, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t609, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ30
-  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t563, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t611, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t608, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t605, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t563, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t611, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t608, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t605, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t612, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ30
   const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ30
-  const int32_t t617 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t579, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t616, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t617 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t579, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t616, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t617, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ30
-  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t576, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t619, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t616, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t576, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t619, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t616, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t620, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ30
-  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t573, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t622, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t619, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t616, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t573, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t622, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t619, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t616, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t623, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ30
   const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t547, 29, t592, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ30
-  const int32_t t628 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t589, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t627, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t628 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t589, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t543, 26, t627, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 29, t628, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ30
-  const int32_t t631 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t586, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t630, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t627, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t631 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t586, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t533, 28, t630, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t536, 28, t627, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t530, 29, t631, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ30
-  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t583, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t633, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t630, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t627, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t583, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 29, t633, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t524, 29, t630, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t526, 29, t627, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t634, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ30
-  const int32_t t637 = mpo_step::sub_q(t314, 29, t603, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t638 = mpo_step::neg_q(t600, &s->unexpected_overflows);  // IQ30
-  const int32_t t639 = mpo_step::neg_q(t597, &s->unexpected_overflows);  // IQ30
-  const int32_t t640 = mpo_step::neg_q(t594, &s->unexpected_overflows);  // IQ30
-  const int32_t t641 = mpo_step::neg_q(t614, &s->unexpected_overflows);  // IQ30
-  const int32_t t642 = mpo_step::sub_q(t314, 29, t611, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t643 = mpo_step::neg_q(t608, &s->unexpected_overflows);  // IQ30
-  const int32_t t644 = mpo_step::neg_q(t605, &s->unexpected_overflows);  // IQ30
-  const int32_t t645 = mpo_step::neg_q(t625, &s->unexpected_overflows);  // IQ30
-  const int32_t t646 = mpo_step::neg_q(t622, &s->unexpected_overflows);  // IQ30
-  const int32_t t647 = mpo_step::sub_q(t314, 29, t619, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t648 = mpo_step::neg_q(t616, &s->unexpected_overflows);  // IQ30
-  const int32_t t649 = mpo_step::neg_q(t636, &s->unexpected_overflows);  // IQ30
-  const int32_t t650 = mpo_step::neg_q(t633, &s->unexpected_overflows);  // IQ30
-  const int32_t t651 = mpo_step::neg_q(t630, &s->unexpected_overflows);  // IQ30
-  const int32_t t652 = mpo_step::sub_q(t314, 29, t627, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t637 = mpo_step::sub_q(t314, 29, t603, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t638 = mpo_step::neg_q(t600, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t639 = mpo_step::neg_q(t597, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t640 = mpo_step::neg_q(t594, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t641 = mpo_step::neg_q(t614, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t642 = mpo_step::sub_q(t314, 29, t611, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t643 = mpo_step::neg_q(t608, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t644 = mpo_step::neg_q(t605, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t645 = mpo_step::neg_q(t625, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t646 = mpo_step::neg_q(t622, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t647 = mpo_step::sub_q(t314, 29, t619, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t648 = mpo_step::neg_q(t616, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t649 = mpo_step::neg_q(t636, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t650 = mpo_step::neg_q(t633, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t651 = mpo_step::neg_q(t630, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t652 = mpo_step::sub_q(t314, 29, t627, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t669 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t492, 29, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t493, 29, t638, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t494, 29, t639, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t495, 29, t640, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
   const int32_t t670 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t493, 29, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t496, 29, t638, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t639, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t498, 29, t640, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
   const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t497, 29, t638, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t499, 29, t639, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t500, 29, t640, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
@@ -839,79 +839,79 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t716 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 19, t627, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
   const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t637, 29, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t638, 30, t670, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t639, 30, t671, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 30, t672, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
   const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t603, 30, t686, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t688, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t692, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
-  const int32_t t721 = mpo_step::add_q(t718, 29, t720, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t721 = mpo_step::add_q(t718, 29, t720, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t722 = mpo_step::clamp_q(t721, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
   const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t641, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 29, t670, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 30, t671, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 30, t672, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
   const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t614, 30, t686, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 30, t688, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 30, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t605, 30, t692, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
-  const int32_t t727 = mpo_step::add_q(t724, 29, t726, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t727 = mpo_step::add_q(t724, 29, t726, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t728 = mpo_step::clamp_q(t727, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
   const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t645, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 30, t670, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 29, t671, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 30, t672, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
   const int32_t t732 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 30, t686, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 30, t688, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 30, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t692, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
-  const int32_t t733 = mpo_step::add_q(t730, 29, t732, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t733 = mpo_step::add_q(t730, 29, t732, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t734 = mpo_step::clamp_q(t733, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
   const int32_t t736 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t649, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 30, t670, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 30, t671, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t652, 29, t672, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
   const int32_t t738 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t636, 30, t686, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 30, t688, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t692, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
-  const int32_t t739 = mpo_step::add_q(t736, 29, t738, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t739 = mpo_step::add_q(t736, 29, t738, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t740 = mpo_step::clamp_q(t739, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
   const int32_t t742 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t641, 30, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 29, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 30, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t644, 30, t676, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
   const int32_t t744 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t614, 30, t694, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 30, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 30, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t605, 30, t700, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
-  const int32_t t745 = mpo_step::add_q(t742, 29, t744, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t745 = mpo_step::add_q(t742, 29, t744, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t746 = mpo_step::clamp_q(t745, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
   const int32_t t748 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t645, 30, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 29, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 30, t676, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
   const int32_t t750 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 30, t694, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 30, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 30, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t700, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
-  const int32_t t751 = mpo_step::add_q(t748, 29, t750, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t751 = mpo_step::add_q(t748, 29, t750, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t752 = mpo_step::clamp_q(t751, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
   const int32_t t754 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t649, 30, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 30, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t652, 29, t676, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
   const int32_t t756 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t636, 30, t694, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 30, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t700, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t757 = mpo_step::add_q(t754, 29, t756, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t757 = mpo_step::add_q(t754, 29, t756, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t758 = mpo_step::clamp_q(t757, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ29
   const int32_t t760 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t645, 30, t677, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 30, t678, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 29, t679, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 30, t680, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
   const int32_t t762 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 30, t702, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 30, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 30, t706, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t708, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
-  const int32_t t763 = mpo_step::add_q(t760, 29, t762, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t763 = mpo_step::add_q(t760, 29, t762, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t764 = mpo_step::clamp_q(t763, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
   const int32_t t766 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t649, 30, t677, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 30, t678, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 30, t679, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t652, 29, t680, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
   const int32_t t768 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t636, 30, t702, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 30, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t706, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t708, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
-  const int32_t t769 = mpo_step::add_q(t766, 29, t768, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t769 = mpo_step::add_q(t766, 29, t768, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t770 = mpo_step::clamp_q(t769, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
   const int32_t t772 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t649, 30, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t650, 30, t682, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 30, t683, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t652, 29, t684, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
   const int32_t t774 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t636, 30, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 30, t712, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t714, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t716, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
-  const int32_t t775 = mpo_step::add_q(t772, 29, t774, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t775 = mpo_step::add_q(t772, 29, t774, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t776 = mpo_step::clamp_q(t775, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
-  const int32_t t777 = mpo_step::sub_q(t450, 29, t314, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t778 = mpo_step::mul_q(t421, 36, t485, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t779 = mpo_step::mul_q(t421, 36, t487, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t780 = mpo_step::mul_q(t421, 36, t489, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t781 = mpo_step::mul_q(t421, 36, t490, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t782 = mpo_step::mul_q(t421, 36, t486, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t783 = mpo_step::mul_q(t421, 36, t488, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t784 = mpo_step::mul_q(t421, 36, t484, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t785 = mpo_step::mul_q(t491, 9, t778, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t786 = mpo_step::mul_q(t491, 9, t779, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t787 = mpo_step::mul_q(t491, 9, t780, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t788 = mpo_step::mul_q(t491, 9, t781, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t789 = mpo_step::mul_q(t491, 9, t782, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t790 = mpo_step::mul_q(t491, 9, t783, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t791 = mpo_step::mul_q(t491, 9, t784, 43, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t792 = mpo_step::dot_finish(mpo_step::dot_term(t722, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t793 = mpo_step::dot_finish(mpo_step::dot_term(t728, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t794 = mpo_step::dot_finish(mpo_step::dot_term(t734, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t795 = mpo_step::dot_finish(mpo_step::dot_term(t740, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t796 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t797 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t798 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t799 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t800 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t801 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t802 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t803 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t804 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t805 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t806 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t807 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t808 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t792, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t793, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t794, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t795, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t785, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t786, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t787, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t809 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t746, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t796, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t797, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t798, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t799, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t787, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t789, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t810 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t764, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t800, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t801, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t802, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t803, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t790, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t785, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t811 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t776, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t804, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t805, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t806, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t807, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t786, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t791, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t777 = mpo_step::sub_q(t450, 29, t314, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t778 = mpo_step::mul_q(t421, 36, t485, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t779 = mpo_step::mul_q(t421, 36, t487, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t780 = mpo_step::mul_q(t421, 36, t489, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t781 = mpo_step::mul_q(t421, 36, t490, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t782 = mpo_step::mul_q(t421, 36, t486, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t783 = mpo_step::mul_q(t421, 36, t488, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t784 = mpo_step::mul_q(t421, 36, t484, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t785 = mpo_step::mul_q(t491, 9, t778, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t786 = mpo_step::mul_q(t491, 9, t779, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t787 = mpo_step::mul_q(t491, 9, t780, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t788 = mpo_step::mul_q(t491, 9, t781, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t789 = mpo_step::mul_q(t491, 9, t782, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t790 = mpo_step::mul_q(t491, 9, t783, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t791 = mpo_step::mul_q(t491, 9, t784, 43, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t792 = mpo_step::dot_finish(mpo_step::dot_term(t722, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t793 = mpo_step::dot_finish(mpo_step::dot_term(t728, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t794 = mpo_step::dot_finish(mpo_step::dot_term(t734, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t795 = mpo_step::dot_finish(mpo_step::dot_term(t740, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t796 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t797 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t798 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t799 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t800 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t801 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t758, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t802 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t803 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 29, t777, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t776, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t804 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t805 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t746, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t806 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t752, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t764, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t770, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t807 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t808 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t792, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t793, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t794, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t795, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t785, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t786, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t787, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t809 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t746, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t796, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t797, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t798, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t799, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t780, 43, t787, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t782, 43, t789, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t810 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t764, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t800, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t752, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t801, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t802, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t803, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t783, 43, t790, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t778, 43, t785, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t811 = mpo_step::dot_finish(mpo_step::dot_term(t314, 29, t776, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t804, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t758, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t805, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t770, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t806, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t776, 29, t777, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t777, 36, t807, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t779, 43, t786, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t784, 43, t791, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t781, 43, t788, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t812 = static_cast<int32_t>(536870912L);  // IQ31
   const int32_t t813 = (mpo_step::less_q(t808, 29, t812, 31) ? 1 : 0);  // IQ0
   const int32_t t814 = (mpo_step::less_q(t809, 29, t812, 31) ? 1 : 0);  // IQ0
@@ -923,7 +923,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t820 = static_cast<int32_t>(536870912L);  // IQ9
   const int32_t t821 = (mpo_step::less_q(t491, 9, t820, 9) ? 1 : 0);  // IQ0
   const int32_t t822 = ((t819 != 0 && t821 != 0) ? 1 : 0);  // IQ0
-  const int32_t t823 = mpo_step::select_q(t822 != 0, t33, 28, t314, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t823 = mpo_step::select_q(t822 != 0, t33, 28, t314, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t824 = (mpo_step::less_q(t314, 29, t808, 29) ? 1 : 0);  // IQ0
   const int32_t t825 = (mpo_step::less_q(t314, 29, t809, 29) ? 1 : 0);  // IQ0
   const int32_t t826 = (mpo_step::less_q(t314, 29, t810, 29) ? 1 : 0);  // IQ0
@@ -935,210 +935,210 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t832 = ((t826 != 0 || t831 != 0) ? 1 : 0);  // IQ0
   const int32_t t833 = ((t827 != 0 || t832 != 0) ? 1 : 0);  // IQ0
   const int32_t t834 = ((t830 != 0 && t833 != 0) ? 1 : 0);  // IQ0
-  const int32_t t835 = mpo_step::select_q(t834 != 0, t233, 30, t823, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t835 = mpo_step::select_q(t834 != 0, t233, 30, t823, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t837 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 9, t835, 28, 37, mpo_fixed::half_even_rounding), 37, 9, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ9
-  const int32_t t838 = mpo_step::mul_q(t808, 29, t835, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t838 = mpo_step::mul_q(t808, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t839 = (mpo_step::less_q(t314, 29, t838, 28) ? 1 : 0);  // IQ0
   const int32_t t840 = static_cast<int32_t>(904413536L);  // IQ28
   const int32_t t841 = (mpo_step::less_q(t840, 28, t838, 28) ? 1 : 0);  // IQ0
-  const int32_t t842 = mpo_step::select_q(t841 != 0, t840, 28, t838, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t842 = mpo_step::select_q(t841 != 0, t840, 28, t838, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t843 = (mpo_step::less_q(t842, 28, t314, 29) ? 1 : 0);  // IQ0
-  const int32_t t844 = mpo_step::select_q(t843 != 0, t314, 29, t842, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t844 = mpo_step::select_q(t843 != 0, t314, 29, t842, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t845 = mpo_step::div_q(t314, 29, t844, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t846 = mpo_step::sqrt_q(t845, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t847 = mpo_step::select_q(t839 != 0, t846, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t848 = mpo_step::mul_q(t835, 28, t847, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t849 = mpo_step::mul_q(t809, 29, t835, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t847 = mpo_step::select_q(t839 != 0, t846, 29, t314, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t848 = mpo_step::mul_q(t835, 28, t847, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t849 = mpo_step::mul_q(t809, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t850 = (mpo_step::less_q(t314, 29, t849, 28) ? 1 : 0);  // IQ0
   const int32_t t851 = static_cast<int32_t>(904413536L);  // IQ28
   const int32_t t852 = (mpo_step::less_q(t851, 28, t849, 28) ? 1 : 0);  // IQ0
-  const int32_t t853 = mpo_step::select_q(t852 != 0, t851, 28, t849, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t853 = mpo_step::select_q(t852 != 0, t851, 28, t849, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t854 = (mpo_step::less_q(t853, 28, t314, 29) ? 1 : 0);  // IQ0
-  const int32_t t855 = mpo_step::select_q(t854 != 0, t314, 29, t853, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t855 = mpo_step::select_q(t854 != 0, t314, 29, t853, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t856 = mpo_step::div_q(t314, 29, t855, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t857 = mpo_step::sqrt_q(t856, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t858 = mpo_step::select_q(t850 != 0, t857, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t859 = mpo_step::mul_q(t835, 28, t858, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t860 = mpo_step::mul_q(t810, 29, t835, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t858 = mpo_step::select_q(t850 != 0, t857, 29, t314, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t859 = mpo_step::mul_q(t835, 28, t858, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t860 = mpo_step::mul_q(t810, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t861 = (mpo_step::less_q(t314, 29, t860, 28) ? 1 : 0);  // IQ0
   const int32_t t862 = (mpo_step::less_q(t851, 28, t860, 28) ? 1 : 0);  // IQ0
-  const int32_t t863 = mpo_step::select_q(t862 != 0, t851, 28, t860, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t863 = mpo_step::select_q(t862 != 0, t851, 28, t860, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t864 = (mpo_step::less_q(t863, 28, t314, 29) ? 1 : 0);  // IQ0
-  const int32_t t865 = mpo_step::select_q(t864 != 0, t314, 29, t863, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t865 = mpo_step::select_q(t864 != 0, t314, 29, t863, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t866 = mpo_step::div_q(t314, 29, t865, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t867 = mpo_step::sqrt_q(t866, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t868 = mpo_step::select_q(t861 != 0, t867, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t869 = mpo_step::mul_q(t835, 28, t868, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t870 = mpo_step::mul_q(t811, 29, t835, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t868 = mpo_step::select_q(t861 != 0, t867, 29, t314, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t869 = mpo_step::mul_q(t835, 28, t868, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t870 = mpo_step::mul_q(t811, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t871 = (mpo_step::less_q(t314, 29, t870, 28) ? 1 : 0);  // IQ0
   const int32_t t872 = static_cast<int32_t>(904413536L);  // IQ28
   const int32_t t873 = (mpo_step::less_q(t872, 28, t870, 28) ? 1 : 0);  // IQ0
-  const int32_t t874 = mpo_step::select_q(t873 != 0, t872, 28, t870, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t874 = mpo_step::select_q(t873 != 0, t872, 28, t870, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t875 = (mpo_step::less_q(t874, 28, t314, 29) ? 1 : 0);  // IQ0
-  const int32_t t876 = mpo_step::select_q(t875 != 0, t314, 29, t874, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t876 = mpo_step::select_q(t875 != 0, t314, 29, t874, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t877 = mpo_step::div_q(t314, 29, t876, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t878 = mpo_step::sqrt_q(t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t879 = mpo_step::select_q(t871 != 0, t878, 29, t314, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t880 = mpo_step::mul_q(t835, 28, t879, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t881 = mpo_step::mul_q(t722, 29, t848, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t882 = mpo_step::mul_q(t728, 29, t848, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t883 = mpo_step::mul_q(t734, 29, t848, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t884 = mpo_step::mul_q(t740, 29, t848, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t885 = mpo_step::mul_q(t728, 29, t859, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t886 = mpo_step::mul_q(t746, 29, t859, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t887 = mpo_step::mul_q(t752, 29, t859, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t888 = mpo_step::mul_q(t758, 29, t859, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t889 = mpo_step::mul_q(t734, 29, t869, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t890 = mpo_step::mul_q(t752, 29, t869, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t891 = mpo_step::mul_q(t764, 29, t869, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t892 = mpo_step::mul_q(t770, 29, t869, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t893 = mpo_step::mul_q(t740, 29, t880, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t894 = mpo_step::mul_q(t758, 29, t880, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t895 = mpo_step::mul_q(t770, 29, t880, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t896 = mpo_step::mul_q(t776, 29, t880, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t897 = mpo_step::mul_q(t777, 36, t848, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t898 = mpo_step::mul_q(t479, 33, t848, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t899 = mpo_step::mul_q(t481, 33, t848, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t900 = mpo_step::mul_q(t483, 33, t848, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t901 = mpo_step::mul_q(t478, 33, t859, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t902 = mpo_step::mul_q(t777, 36, t859, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t903 = mpo_step::mul_q(t482, 33, t859, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t904 = mpo_step::mul_q(t481, 33, t859, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t905 = mpo_step::mul_q(t480, 33, t869, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t906 = mpo_step::mul_q(t483, 33, t869, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t907 = mpo_step::mul_q(t777, 36, t869, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t908 = mpo_step::mul_q(t478, 33, t869, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t909 = mpo_step::mul_q(t482, 33, t880, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t910 = mpo_step::mul_q(t480, 33, t880, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t911 = mpo_step::mul_q(t479, 33, t880, 28, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t912 = mpo_step::mul_q(t777, 36, t880, 28, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t913 = mpo_step::mul_q(t792, 31, t848, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t914 = mpo_step::mul_q(t793, 31, t848, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t915 = mpo_step::mul_q(t794, 31, t848, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t916 = mpo_step::mul_q(t795, 31, t848, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t917 = mpo_step::mul_q(t796, 31, t859, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t918 = mpo_step::mul_q(t797, 31, t859, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t919 = mpo_step::mul_q(t798, 31, t859, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t920 = mpo_step::mul_q(t799, 31, t859, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t921 = mpo_step::mul_q(t800, 31, t869, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t922 = mpo_step::mul_q(t801, 31, t869, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t923 = mpo_step::mul_q(t802, 31, t869, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t924 = mpo_step::mul_q(t803, 31, t869, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t925 = mpo_step::mul_q(t804, 31, t880, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t926 = mpo_step::mul_q(t805, 31, t880, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t927 = mpo_step::mul_q(t806, 31, t880, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t928 = mpo_step::mul_q(t807, 31, t880, 28, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t929 = mpo_step::mul_q(t785, 23, t848, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t930 = mpo_step::mul_q(t786, 23, t848, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t931 = mpo_step::mul_q(t787, 23, t848, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t932 = mpo_step::mul_q(t788, 23, t859, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t933 = mpo_step::mul_q(t787, 23, t859, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t934 = mpo_step::mul_q(t789, 23, t859, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t935 = mpo_step::mul_q(t790, 23, t869, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t936 = mpo_step::mul_q(t788, 23, t869, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t937 = mpo_step::mul_q(t785, 23, t869, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t938 = mpo_step::mul_q(t786, 23, t880, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t939 = mpo_step::mul_q(t791, 23, t880, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t940 = mpo_step::mul_q(t788, 23, t880, 28, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t941 = mpo_step::mul_q(t722, 29, t847, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t942 = mpo_step::mul_q(t728, 29, t847, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t943 = mpo_step::mul_q(t734, 29, t847, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t944 = mpo_step::mul_q(t740, 29, t847, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t945 = mpo_step::mul_q(t728, 29, t858, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t946 = mpo_step::mul_q(t746, 29, t858, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t947 = mpo_step::mul_q(t752, 29, t858, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t948 = mpo_step::mul_q(t758, 29, t858, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t949 = mpo_step::mul_q(t734, 29, t868, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t950 = mpo_step::mul_q(t752, 29, t868, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t951 = mpo_step::mul_q(t764, 29, t868, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t952 = mpo_step::mul_q(t770, 29, t868, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t953 = mpo_step::mul_q(t740, 29, t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t954 = mpo_step::mul_q(t758, 29, t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t955 = mpo_step::mul_q(t770, 29, t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t956 = mpo_step::mul_q(t776, 29, t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t957 = mpo_step::mul_q(t777, 36, t847, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t958 = mpo_step::mul_q(t479, 33, t847, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t959 = mpo_step::mul_q(t481, 33, t847, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t960 = mpo_step::mul_q(t483, 33, t847, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t961 = mpo_step::mul_q(t478, 33, t858, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t962 = mpo_step::mul_q(t777, 36, t858, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t963 = mpo_step::mul_q(t482, 33, t858, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t964 = mpo_step::mul_q(t481, 33, t858, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t965 = mpo_step::mul_q(t480, 33, t868, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t966 = mpo_step::mul_q(t483, 33, t868, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t967 = mpo_step::mul_q(t777, 36, t868, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t968 = mpo_step::mul_q(t478, 33, t868, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t969 = mpo_step::mul_q(t482, 33, t879, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t970 = mpo_step::mul_q(t480, 33, t879, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t971 = mpo_step::mul_q(t479, 33, t879, 29, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t972 = mpo_step::mul_q(t777, 36, t879, 29, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t973 = mpo_step::mul_q(t778, 43, t847, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t974 = mpo_step::mul_q(t779, 43, t847, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t975 = mpo_step::mul_q(t780, 43, t847, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t976 = mpo_step::mul_q(t781, 43, t858, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t977 = mpo_step::mul_q(t780, 43, t858, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t978 = mpo_step::mul_q(t782, 43, t858, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t979 = mpo_step::mul_q(t783, 43, t868, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t980 = mpo_step::mul_q(t781, 43, t868, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t981 = mpo_step::mul_q(t778, 43, t868, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t982 = mpo_step::mul_q(t779, 43, t879, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t983 = mpo_step::mul_q(t784, 43, t879, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t984 = mpo_step::mul_q(t781, 43, t879, 29, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t879 = mpo_step::select_q(t871 != 0, t878, 29, t314, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t880 = mpo_step::mul_q(t835, 28, t879, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t881 = mpo_step::mul_q(t722, 29, t848, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t882 = mpo_step::mul_q(t728, 29, t848, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t883 = mpo_step::mul_q(t734, 29, t848, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t884 = mpo_step::mul_q(t740, 29, t848, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t885 = mpo_step::mul_q(t728, 29, t859, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t886 = mpo_step::mul_q(t746, 29, t859, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t887 = mpo_step::mul_q(t752, 29, t859, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t888 = mpo_step::mul_q(t758, 29, t859, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t889 = mpo_step::mul_q(t734, 29, t869, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t890 = mpo_step::mul_q(t752, 29, t869, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t891 = mpo_step::mul_q(t764, 29, t869, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t892 = mpo_step::mul_q(t770, 29, t869, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t893 = mpo_step::mul_q(t740, 29, t880, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t894 = mpo_step::mul_q(t758, 29, t880, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t895 = mpo_step::mul_q(t770, 29, t880, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t896 = mpo_step::mul_q(t776, 29, t880, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t897 = mpo_step::mul_q(t777, 36, t848, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t898 = mpo_step::mul_q(t479, 33, t848, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t899 = mpo_step::mul_q(t481, 33, t848, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t900 = mpo_step::mul_q(t483, 33, t848, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t901 = mpo_step::mul_q(t478, 33, t859, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t902 = mpo_step::mul_q(t777, 36, t859, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t903 = mpo_step::mul_q(t482, 33, t859, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t904 = mpo_step::mul_q(t481, 33, t859, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t905 = mpo_step::mul_q(t480, 33, t869, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t906 = mpo_step::mul_q(t483, 33, t869, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t907 = mpo_step::mul_q(t777, 36, t869, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t908 = mpo_step::mul_q(t478, 33, t869, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t909 = mpo_step::mul_q(t482, 33, t880, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t910 = mpo_step::mul_q(t480, 33, t880, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t911 = mpo_step::mul_q(t479, 33, t880, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t912 = mpo_step::mul_q(t777, 36, t880, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t913 = mpo_step::mul_q(t792, 31, t848, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t914 = mpo_step::mul_q(t793, 31, t848, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t915 = mpo_step::mul_q(t794, 31, t848, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t916 = mpo_step::mul_q(t795, 31, t848, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t917 = mpo_step::mul_q(t796, 31, t859, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t918 = mpo_step::mul_q(t797, 31, t859, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t919 = mpo_step::mul_q(t798, 31, t859, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t920 = mpo_step::mul_q(t799, 31, t859, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t921 = mpo_step::mul_q(t800, 31, t869, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t922 = mpo_step::mul_q(t801, 31, t869, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t923 = mpo_step::mul_q(t802, 31, t869, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t924 = mpo_step::mul_q(t803, 31, t869, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t925 = mpo_step::mul_q(t804, 31, t880, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t926 = mpo_step::mul_q(t805, 31, t880, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t927 = mpo_step::mul_q(t806, 31, t880, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t928 = mpo_step::mul_q(t807, 31, t880, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t929 = mpo_step::mul_q(t785, 23, t848, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t930 = mpo_step::mul_q(t786, 23, t848, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t931 = mpo_step::mul_q(t787, 23, t848, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t932 = mpo_step::mul_q(t788, 23, t859, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t933 = mpo_step::mul_q(t787, 23, t859, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t934 = mpo_step::mul_q(t789, 23, t859, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t935 = mpo_step::mul_q(t790, 23, t869, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t936 = mpo_step::mul_q(t788, 23, t869, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t937 = mpo_step::mul_q(t785, 23, t869, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t938 = mpo_step::mul_q(t786, 23, t880, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t939 = mpo_step::mul_q(t791, 23, t880, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t940 = mpo_step::mul_q(t788, 23, t880, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t941 = mpo_step::mul_q(t722, 29, t847, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t942 = mpo_step::mul_q(t728, 29, t847, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t943 = mpo_step::mul_q(t734, 29, t847, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t944 = mpo_step::mul_q(t740, 29, t847, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t945 = mpo_step::mul_q(t728, 29, t858, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t946 = mpo_step::mul_q(t746, 29, t858, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t947 = mpo_step::mul_q(t752, 29, t858, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t948 = mpo_step::mul_q(t758, 29, t858, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t949 = mpo_step::mul_q(t734, 29, t868, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t950 = mpo_step::mul_q(t752, 29, t868, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t951 = mpo_step::mul_q(t764, 29, t868, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t952 = mpo_step::mul_q(t770, 29, t868, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t953 = mpo_step::mul_q(t740, 29, t879, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t954 = mpo_step::mul_q(t758, 29, t879, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t955 = mpo_step::mul_q(t770, 29, t879, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t956 = mpo_step::mul_q(t776, 29, t879, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t957 = mpo_step::mul_q(t777, 36, t847, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t958 = mpo_step::mul_q(t479, 33, t847, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t959 = mpo_step::mul_q(t481, 33, t847, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t960 = mpo_step::mul_q(t483, 33, t847, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t961 = mpo_step::mul_q(t478, 33, t858, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t962 = mpo_step::mul_q(t777, 36, t858, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t963 = mpo_step::mul_q(t482, 33, t858, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t964 = mpo_step::mul_q(t481, 33, t858, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t965 = mpo_step::mul_q(t480, 33, t868, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t966 = mpo_step::mul_q(t483, 33, t868, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t967 = mpo_step::mul_q(t777, 36, t868, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t968 = mpo_step::mul_q(t478, 33, t868, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t969 = mpo_step::mul_q(t482, 33, t879, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t970 = mpo_step::mul_q(t480, 33, t879, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t971 = mpo_step::mul_q(t479, 33, t879, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t972 = mpo_step::mul_q(t777, 36, t879, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t973 = mpo_step::mul_q(t778, 43, t847, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t974 = mpo_step::mul_q(t779, 43, t847, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t975 = mpo_step::mul_q(t780, 43, t847, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t976 = mpo_step::mul_q(t781, 43, t858, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t977 = mpo_step::mul_q(t780, 43, t858, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t978 = mpo_step::mul_q(t782, 43, t858, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t979 = mpo_step::mul_q(t783, 43, t868, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t980 = mpo_step::mul_q(t781, 43, t868, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t981 = mpo_step::mul_q(t778, 43, t868, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t982 = mpo_step::mul_q(t779, 43, t879, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t983 = mpo_step::mul_q(t784, 43, t879, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t984 = mpo_step::mul_q(t781, 43, t879, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
   const int32_t t986 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t847, 29, t881, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 35, t941, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 28, t957, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 30, t957, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 32, t942, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 28, t958, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 30, t958, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 32, t943, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 28, t959, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 30, t959, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 32, t944, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 28, t960, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 30, t960, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t929, 22, t973, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t930, 22, t974, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t931, 22, t975, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ29
   const int32_t t987 = static_cast<int32_t>(922337204L);  // IQ59
-  const int32_t t988 = mpo_step::mul_q(t837, 9, t987, 59, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t988 = mpo_step::mul_q(t837, 9, t987, 59, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t989 = (mpo_step::less_q(t986, 29, t988, 39) ? 1 : 0);  // IQ0
-  const int32_t t990 = mpo_step::select_q(t989 != 0, t988, 39, t986, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t990 = mpo_step::select_q(t989 != 0, t988, 39, t986, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t992 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t858, 29, t882, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 35, t945, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 28, t961, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 30, t961, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 32, t946, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 28, t962, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 30, t962, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 32, t947, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 28, t963, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 30, t963, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 32, t948, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 28, t964, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 30, t964, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t929, 22, t976, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t930, 22, t977, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t931, 22, t978, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ29
   const int32_t t994 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t868, 29, t883, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 35, t949, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 28, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 30, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 32, t950, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 28, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 30, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 32, t951, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 28, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 30, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 32, t952, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 28, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 30, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t929, 22, t979, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t930, 22, t980, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t931, 22, t981, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ29
   const int32_t t996 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t879, 29, t884, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 35, t953, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 28, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 30, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 32, t954, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 28, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 30, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 32, t955, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 28, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 30, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 32, t956, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 28, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 30, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t929, 22, t982, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t930, 22, t983, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t931, 22, t984, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ29
   const int32_t t998 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t858, 29, t886, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 32, t945, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 28, t961, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 30, t961, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 35, t946, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 28, t962, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 30, t962, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 32, t947, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 28, t963, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 30, t963, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 32, t948, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 28, t964, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 30, t964, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t932, 22, t976, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t933, 22, t977, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t934, 22, t978, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ29
   const int32_t t999 = (mpo_step::less_q(t998, 29, t988, 39) ? 1 : 0);  // IQ0
-  const int32_t t1000 = mpo_step::select_q(t999 != 0, t988, 39, t998, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t1000 = mpo_step::select_q(t999 != 0, t988, 39, t998, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t1002 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t868, 29, t887, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 32, t949, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 28, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 30, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 35, t950, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 28, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 30, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 32, t951, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 28, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 30, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 32, t952, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 28, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 30, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t932, 22, t979, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t933, 22, t980, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t934, 22, t981, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[145]);  // IQ29
   const int32_t t1004 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t879, 29, t888, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 32, t953, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 28, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 30, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 35, t954, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 28, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 30, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 32, t955, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 28, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 30, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 32, t956, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 28, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 30, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t932, 22, t982, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t933, 22, t983, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t934, 22, t984, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[146]);  // IQ29
   const int32_t t1006 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t868, 29, t891, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 32, t949, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 28, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 30, t965, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 32, t950, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 28, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 30, t966, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 35, t951, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 28, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 30, t967, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 32, t952, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 28, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t924, 30, t968, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t935, 22, t979, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t936, 22, t980, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t937, 22, t981, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[147]);  // IQ29
   const int32_t t1007 = (mpo_step::less_q(t1006, 29, t988, 39) ? 1 : 0);  // IQ0
-  const int32_t t1008 = mpo_step::select_q(t1007 != 0, t988, 39, t1006, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t1008 = mpo_step::select_q(t1007 != 0, t988, 39, t1006, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t1010 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t879, 29, t892, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 32, t953, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 28, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 30, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 32, t954, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 28, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 30, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 35, t955, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 28, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 30, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 32, t956, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 28, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t924, 30, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t935, 22, t982, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t936, 22, t983, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t937, 22, t984, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[148]);  // IQ29
   const int32_t t1012 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t879, 29, t896, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 32, t953, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 28, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t925, 30, t969, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 32, t954, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 28, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t926, 30, t970, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 32, t955, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 28, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t927, 30, t971, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 35, t956, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 28, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t928, 30, t972, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t938, 22, t982, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t939, 22, t983, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t940, 22, t984, 43, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[149]);  // IQ29
   const int32_t t1013 = (mpo_step::less_q(t1012, 29, t988, 39) ? 1 : 0);  // IQ0
-  const int32_t t1014 = mpo_step::select_q(t1013 != 0, t988, 39, t1012, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t1015 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1016 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1017 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1018 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1019 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1020 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1021 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1022 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1023 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1024 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1025 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1026 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1027 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1028 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1029 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1030 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t1031 = mpo_step::sub_q(t402, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1032 = mpo_step::select_q(t391 != 0, t1031, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1033 = mpo_step::sub_q(t405, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1034 = mpo_step::select_q(t391 != 0, t1033, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1035 = mpo_step::sub_q(t408, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1036 = mpo_step::select_q(t391 != 0, t1035, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1037 = mpo_step::sub_q(t411, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1038 = mpo_step::select_q(t391 != 0, t1037, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t1014 = mpo_step::select_q(t1013 != 0, t988, 39, t1012, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t1015 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1016 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1017 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1018 = mpo_step::dot_finish(mpo_step::dot_term(t450, 29, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1019 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1020 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1021 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1022 = mpo_step::dot_finish(mpo_step::dot_term(t478, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t482, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t481, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1023 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1024 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1025 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1026 = mpo_step::dot_finish(mpo_step::dot_term(t480, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t483, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 33, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1027 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t603, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t614, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t625, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t636, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1028 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t600, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t611, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t622, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t633, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1029 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t597, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t608, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t619, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t630, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1030 = mpo_step::dot_finish(mpo_step::dot_term(t482, 33, t594, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t480, 33, t605, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 33, t616, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t627, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1031 = mpo_step::sub_q(t402, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1032 = mpo_step::select_q(t391 != 0, t1031, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1033 = mpo_step::sub_q(t405, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1034 = mpo_step::select_q(t391 != 0, t1033, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1035 = mpo_step::sub_q(t408, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1036 = mpo_step::select_q(t391 != 0, t1035, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1037 = mpo_step::sub_q(t411, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1038 = mpo_step::select_q(t391 != 0, t1037, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t1040 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t455, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1015, 30, t1032, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1016, 30, t1034, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1017, 30, t1036, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1018, 30, t1038, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[150]);  // IQ28
   const int32_t t1042 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t463, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1019, 30, t1032, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1020, 30, t1034, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1021, 30, t1036, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1022, 30, t1038, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[151]);  // IQ28
   const int32_t t1044 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t470, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1023, 30, t1032, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1024, 30, t1034, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1025, 30, t1036, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1026, 30, t1038, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[152]);  // IQ28
   const int32_t t1046 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t314, 29, t477, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1027, 30, t1032, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1028, 30, t1034, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1029, 30, t1036, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1030, 30, t1038, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[153]);  // IQ28
-  const int32_t t1047 = mpo_step::mul_q(t1040, 28, t1040, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1048 = mpo_step::mul_q(t1042, 28, t1042, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1049 = mpo_step::add_q(t1047, 27, t1048, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t1050 = mpo_step::mul_q(t1044, 28, t1044, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1051 = mpo_step::add_q(t1049, 26, t1050, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t1052 = mpo_step::mul_q(t1046, 28, t1046, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t1053 = mpo_step::add_q(t1051, 26, t1052, 27, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t1047 = mpo_step::mul_q(t1040, 28, t1040, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1048 = mpo_step::mul_q(t1042, 28, t1042, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1049 = mpo_step::add_q(t1047, 27, t1048, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1050 = mpo_step::mul_q(t1044, 28, t1044, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1051 = mpo_step::add_q(t1049, 26, t1050, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1052 = mpo_step::mul_q(t1046, 28, t1046, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1053 = mpo_step::add_q(t1051, 26, t1052, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t1054 = mpo_step::clamp_q(t1053, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[154]);  // IQ27
   const int32_t t1055 = mpo_step::sqrt_q(t1054, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t1056 = mpo_step::div_q(t314, 29, t1055, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28

@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,16 +112,16 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -163,68 +163,68 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->phi;  // phi  // IQ28
   const int32_t t30 = s->theta;  // theta  // IQ29
   const int32_t t31 = s->psi;  // psi  // IQ28
   const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
   const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, &s->unexpected_overflows);  // IQ29
+  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
   const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -235,28 +235,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
   const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
   const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
   const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t122 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t136 = mpo_step::neg_q(t132, &s->unexpected_overflows);  // IQ26
-  const int32_t t137 = mpo_step::neg_q(t128, &s->unexpected_overflows);  // IQ26
+  const int32_t t136 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t137 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -274,42 +274,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
   const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
   const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t171 = mpo_step::atan2_q(t170, 21, t167, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::neg_q(t171, &s->unexpected_overflows);  // IQ28
+  const int32_t t172 = mpo_step::neg_q(t171, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
   const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
   const int32_t t182 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t190 = (mpo_step::less_q(t183, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t193 = (mpo_step::less_q(t191, 26, t173, 27) ? 1 : 0);  // IQ0
   const int32_t t194 = (t193 != 0 ? 0 : 1);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t196 = mpo_step::clamp_q(t195, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
   const int32_t t197 = (mpo_step::less_q(t170, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
@@ -327,110 +327,110 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t210 = ((t11 != 0 && t209 != 0) ? 1 : 0);  // IQ0
   const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
   const int32_t t212 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t214 = ((t118 != 0 || t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t216 = ((t148 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t219 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t221 = (mpo_step::less_q(t219, 28, t215, 27) ? 1 : 0);  // IQ0
-  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t224 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t225 = (mpo_step::less_q(t224, 28, t222, 27) ? 1 : 0);  // IQ0
   const int32_t t226 = (t225 != 0 ? 0 : 1);  // IQ0
-  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
   const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
   const int32_t t412 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ26
   const int32_t t415 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ26
   const int32_t t418 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t420 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t423 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t424 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t425 = mpo_step::div_q(t424, 30, t423, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t428 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t437 = mpo_step::div_q(t436, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t446 = mpo_step::neg_q(t436, &s->unexpected_overflows);  // IQ31
+  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t446 = mpo_step::neg_q(t436, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t447 = mpo_step::div_q(t434, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
+  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
   const int32_t t451 = mpo_step::div_q(t450, 31, t448, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ35
+  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
   const int32_t t461 = static_cast<int32_t>(687194767L);  // IQ36
   const int32_t t462 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t463 = mpo_step::mul_q(t453, 32, t461, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
+  const int32_t t463 = mpo_step::mul_q(t453, 32, t461, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
   const int32_t t464 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t465 = mpo_step::mul_q(t455, 32, t464, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t466 = mpo_step::mul_q(t456, 35, t461, 36, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t467 = mpo_step::mul_q(t458, 35, t464, 33, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t468 = mpo_step::mul_q(t459, 32, t461, 36, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t469 = mpo_step::mul_q(t460, 32, t464, 33, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t470 = mpo_step::select_q(t216 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t471 = mpo_step::select_q(t148 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t472 = mpo_step::select_q(t214 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t465 = mpo_step::mul_q(t455, 32, t464, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t466 = mpo_step::mul_q(t456, 35, t461, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t467 = mpo_step::mul_q(t458, 35, t464, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t468 = mpo_step::mul_q(t459, 32, t461, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t469 = mpo_step::mul_q(t460, 32, t464, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t470 = mpo_step::select_q(t216 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t471 = mpo_step::select_q(t148 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t472 = mpo_step::select_q(t214 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t473 = static_cast<int32_t>(977338782L);  // IQ42
-  const int32_t t474 = mpo_step::mul_q(t470, 29, t473, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t474 = mpo_step::mul_q(t470, 29, t473, 42, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t475 = static_cast<int32_t>(776892397L);  // IQ39
-  const int32_t t476 = mpo_step::mul_q(t471, 29, t475, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t476 = mpo_step::mul_q(t471, 29, t475, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t477 = static_cast<int32_t>(554756735L);  // IQ38
-  const int32_t t478 = mpo_step::mul_q(t472, 29, t477, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t479 = mpo_step::mul_q(t470, 29, t474, 42, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t480 = mpo_step::mul_q(t471, 29, t476, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t481 = mpo_step::mul_q(t472, 29, t478, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t491 = mpo_step::mul_q(t462, 42, t479, 42, 54, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ54
-  const int32_t t492 = mpo_step::mul_q(t463, 38, t479, 42, 50, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ50
-  const int32_t t493 = mpo_step::mul_q(t466, 42, t480, 39, 51, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ51
-  const int32_t t494 = mpo_step::mul_q(t468, 38, t481, 38, 47, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ47
-  const int32_t t495 = mpo_step::mul_q(t465, 35, t479, 42, 47, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ47
-  const int32_t t496 = mpo_step::mul_q(t467, 38, t480, 39, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t497 = mpo_step::mul_q(t469, 35, t481, 38, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t498 = mpo_step::mul_q(t462, 42, t491, 54, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t463, 38, t492, 50, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 42, t493, 51, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 38, t494, 47, 85, mpo_fixed::half_even_rounding), 85, 56, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ56
-  const int32_t t506 = mpo_step::dot_finish(mpo_step::dot_term(t465, 35, t495, 47, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 38, t496, 48, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 35, t497, 44, 79, mpo_fixed::half_even_rounding), 79, 49, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ49
-  const int32_t t507 = mpo_step::add_q(t311, 29, t498, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t508 = mpo_step::add_q(t311, 29, t502, 56, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t509 = mpo_step::add_q(t311, 29, t506, 49, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::mul_q(t472, 29, t477, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t479 = mpo_step::mul_q(t470, 29, t474, 42, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t480 = mpo_step::mul_q(t471, 29, t476, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t481 = mpo_step::mul_q(t472, 29, t478, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t491 = mpo_step::mul_q(t462, 42, t479, 42, 54, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ54
+  const int32_t t492 = mpo_step::mul_q(t463, 38, t479, 42, 50, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ50
+  const int32_t t493 = mpo_step::mul_q(t466, 42, t480, 39, 51, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ51
+  const int32_t t494 = mpo_step::mul_q(t468, 38, t481, 38, 47, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ47
+  const int32_t t495 = mpo_step::mul_q(t465, 35, t479, 42, 47, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ47
+  const int32_t t496 = mpo_step::mul_q(t467, 38, t480, 39, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t497 = mpo_step::mul_q(t469, 35, t481, 38, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t498 = mpo_step::mul_q(t462, 42, t491, 54, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t463, 38, t492, 50, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 42, t493, 51, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 38, t494, 47, 85, mpo_fixed::half_even_rounding), 85, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
+  const int32_t t506 = mpo_step::dot_finish(mpo_step::dot_term(t465, 35, t495, 47, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 38, t496, 48, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 35, t497, 44, 79, mpo_fixed::half_even_rounding), 79, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t507 = mpo_step::add_q(t311, 29, t498, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t508 = mpo_step::add_q(t311, 29, t502, 56, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::add_q(t311, 29, t506, 49, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 27, t462, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-589528561L), static_cast<int32_t>(1029333652L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ40
   const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t446, 31, t462, 42, 73, mpo_fixed::half_even_rounding), 73, 43, static_cast<int32_t>(-566536392L), static_cast<int32_t>(566536392L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ43
   const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 27, t462, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-812522998L), static_cast<int32_t>(812522998L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ40
@@ -453,7 +453,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 59, t542, 29, 88, mpo_fixed::half_even_rounding), 88, 59, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ59
   const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t536, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t544, 60, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871455L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
   const int32_t t549 = mpo_step::sqrt_q(t548, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t538, 53, 82, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t546, 59, 82, mpo_fixed::half_even_rounding), 82, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
+  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t538, 53, 82, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t546, 59, 82, mpo_fixed::half_even_rounding), 82, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
   const int32_t t551 = mpo_step::div_q(t311, 29, t549, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 53, t551, 29, 82, mpo_fixed::half_even_rounding), 82, 53, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ53
   const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t539, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t546, 59, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t553, 53, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536872085L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
@@ -466,31 +466,31 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t468, 38, t478, 38, 76, mpo_fixed::half_even_rounding), 76, 47, static_cast<int32_t>(-688261739L), static_cast<int32_t>(688261739L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ47
   const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 35, t478, 38, 73, mpo_fixed::half_even_rounding), 73, 44, static_cast<int32_t>(-860168844L), static_cast<int32_t>(860168844L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ44
   const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 29, t564, 54, 83, mpo_fixed::half_even_rounding), 83, 54, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ54
-  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t565, 50, 79, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t572, 54, 79, mpo_fixed::half_even_rounding), 79, 50, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ50
+  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t565, 50, 79, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t572, 54, 79, mpo_fixed::half_even_rounding), 79, 50, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ50
   const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t573, 50, 79, mpo_fixed::half_even_rounding), 79, 50, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ50
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t566, 47, 76, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t572, 54, 76, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t575, 50, 76, mpo_fixed::half_even_rounding), 76, 47, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ47
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t566, 47, 76, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t572, 54, 76, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t575, 50, 76, mpo_fixed::half_even_rounding), 76, 47, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ47
   const int32_t t577 = mpo_step::div_q(t311, 29, t556, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t576, 47, t577, 29, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ47
   const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t567, 51, 80, mpo_fixed::half_even_rounding), 80, 51, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ51
-  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t568, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t581, 51, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
+  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t568, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t581, 51, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
   const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t582, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ48
   const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t569, 47, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ47
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t570, 44, 73, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t586, 47, 73, mpo_fixed::half_even_rounding), 73, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t570, 44, 73, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t586, 47, 73, mpo_fixed::half_even_rounding), 73, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
   const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t587, 44, 73, mpo_fixed::half_even_rounding), 73, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ44
   const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ40
-  const int32_t t592 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t591, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t592 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t591, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t592, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ36
-  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t591, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t594, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t591, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t594, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
   const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t595, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-540421260L), static_cast<int32_t>(540421260L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ32
   const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 43, t542, 29, 72, mpo_fixed::half_even_rounding), 72, 43, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ43
-  const int32_t t600 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t529, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t599, 43, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ40
+  const int32_t t600 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t529, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t599, 43, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ40
   const int32_t t602 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t600, 40, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t603 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t532, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t599, 43, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t602, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t603 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t532, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t599, 43, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t602, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t603, 36, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-562093127L), static_cast<int32_t>(562093127L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ36
   const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t527, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ40
-  const int32_t t608 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t530, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t607, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
+  const int32_t t608 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t530, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 60, t607, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
   const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t608, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ36
-  const int32_t t611 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t533, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t607, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t610, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t611 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t533, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 59, t607, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 53, t610, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
   const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t611, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-541652871L), static_cast<int32_t>(541652871L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ32
   const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 54, t591, 40, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 50, t594, 36, 79, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 47, t597, 32, 79, mpo_fixed::half_even_rounding), 79, 50, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ50
   const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 54, t599, 43, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 50, t602, 40, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 47, t605, 36, 83, mpo_fixed::half_even_rounding), 83, 54, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ54
@@ -501,54 +501,54 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 47, t594, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 44, t597, 32, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ47
   const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 47, t602, 40, 80, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 44, t605, 36, 80, mpo_fixed::half_even_rounding), 80, 51, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ51
   const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 47, t610, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 44, t613, 32, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ47
-  const int32_t t632 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t633 = mpo_step::sub_q(t632, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t632 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t633 = mpo_step::sub_q(t632, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t634 = (mpo_step::less_q(t219, 28, t632, 27) ? 1 : 0);  // IQ0
-  const int32_t t635 = mpo_step::select_q(t634 != 0, t633, 26, t632, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t636 = mpo_step::add_q(t173, 27, t635, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t635 = mpo_step::select_q(t634 != 0, t633, 26, t632, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t636 = mpo_step::add_q(t173, 27, t635, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t637 = (mpo_step::less_q(t224, 28, t635, 26) ? 1 : 0);  // IQ0
   const int32_t t638 = (t637 != 0 ? 0 : 1);  // IQ0
-  const int32_t t639 = mpo_step::select_q(t638 != 0, t636, 26, t635, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t639 = mpo_step::select_q(t638 != 0, t636, 26, t635, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t640 = mpo_step::clamp_q(t639, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ28
-  const int32_t t641 = mpo_step::select_q(t216 != 0, t640, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t642 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t643 = mpo_step::select_q(t148 != 0, t642, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t644 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t645 = mpo_step::sub_q(t644, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t641 = mpo_step::select_q(t216 != 0, t640, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t642 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t643 = mpo_step::select_q(t148 != 0, t642, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t644 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t645 = mpo_step::sub_q(t644, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t646 = (mpo_step::less_q(t219, 28, t644, 27) ? 1 : 0);  // IQ0
-  const int32_t t647 = mpo_step::select_q(t646 != 0, t645, 26, t644, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t648 = mpo_step::add_q(t173, 27, t647, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t647 = mpo_step::select_q(t646 != 0, t645, 26, t644, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t648 = mpo_step::add_q(t173, 27, t647, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t649 = (mpo_step::less_q(t224, 28, t647, 26) ? 1 : 0);  // IQ0
   const int32_t t650 = (t649 != 0 ? 0 : 1);  // IQ0
-  const int32_t t651 = mpo_step::select_q(t650 != 0, t648, 26, t647, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t651 = mpo_step::select_q(t650 != 0, t648, 26, t647, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t652 = mpo_step::clamp_q(t651, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ28
-  const int32_t t653 = mpo_step::select_q(t214 != 0, t652, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t653 = mpo_step::select_q(t214 != 0, t652, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t654 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t655 = mpo_step::select_q(t654 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t655 = mpo_step::select_q(t654 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t656 = (mpo_step::less_q(t655, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t657 = mpo_step::select_q(t656 != 0, t149, 29, t655, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t657 = mpo_step::select_q(t656 != 0, t149, 29, t655, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 50, t641, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t626, 51, t643, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 47, t653, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ27
   const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t657, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t624, 54, t641, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 55, t643, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 51, t653, 28, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
   const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 50, t641, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 51, t643, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 47, t653, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ27
-  const int32_t t664 = mpo_step::sub_q(t659, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t664 = mpo_step::sub_q(t659, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t665 = (mpo_step::less_q(t219, 28, t659, 27) ? 1 : 0);  // IQ0
-  const int32_t t666 = mpo_step::select_q(t665 != 0, t664, 26, t659, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t667 = mpo_step::add_q(t173, 27, t666, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t666 = mpo_step::select_q(t665 != 0, t664, 26, t659, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t667 = mpo_step::add_q(t173, 27, t666, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t668 = (mpo_step::less_q(t224, 28, t666, 26) ? 1 : 0);  // IQ0
   const int32_t t669 = (t668 != 0 ? 0 : 1);  // IQ0
-  const int32_t t670 = mpo_step::select_q(t669 != 0, t667, 26, t666, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t670 = mpo_step::select_q(t669 != 0, t667, 26, t666, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t671 = mpo_step::clamp_q(t670, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
   const int32_t t672 = (mpo_step::less_q(t151, 29, t661, 29) ? 1 : 0);  // IQ0
-  const int32_t t673 = mpo_step::select_q(t672 != 0, t151, 29, t661, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t673 = mpo_step::select_q(t672 != 0, t151, 29, t661, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t674 = (mpo_step::less_q(t673, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t675 = mpo_step::select_q(t674 != 0, t149, 29, t673, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t676 = mpo_step::sub_q(t663, 27, t173, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t675 = mpo_step::select_q(t674 != 0, t149, 29, t673, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t676 = mpo_step::sub_q(t663, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t677 = (mpo_step::less_q(t219, 28, t663, 27) ? 1 : 0);  // IQ0
-  const int32_t t678 = mpo_step::select_q(t677 != 0, t676, 26, t663, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t679 = mpo_step::add_q(t173, 27, t678, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t678 = mpo_step::select_q(t677 != 0, t676, 26, t663, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t679 = mpo_step::add_q(t173, 27, t678, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t680 = (mpo_step::less_q(t224, 28, t678, 26) ? 1 : 0);  // IQ0
   const int32_t t681 = (t680 != 0 ? 0 : 1);  // IQ0
-  const int32_t t682 = mpo_step::select_q(t681 != 0, t679, 26, t678, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t682 = mpo_step::select_q(t681 != 0, t679, 26, t678, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t683 = mpo_step::clamp_q(t682, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ28
   const int32_t t684 = (t9 != 0 ? 0 : 1);  // IQ0
   out->attitude[0] = t671;

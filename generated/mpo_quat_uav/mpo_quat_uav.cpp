@@ -33,70 +33,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
@@ -112,42 +112,42 @@ void init(State* s, const Inputs* in) {
   const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
   const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
   const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
   const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
@@ -194,47 +194,47 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
   const int32_t t32 = s->q4;  // q4  // IQ29
   const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
   const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
   const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
   const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
   const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, &s->unexpected_overflows);  // IQ29
+  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
   const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
@@ -246,28 +246,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
   const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
   const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
   const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
   const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
   const int32_t t90 = static_cast<int32_t>(946037640L);  // IQ26
   const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t93 = static_cast<int32_t>(-946037640L);  // IQ26
   const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, &s->unexpected_overflows);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, &s->unexpected_overflows);  // IQ26
+  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
@@ -285,42 +285,42 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
   const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
   const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t142 = mpo_step::atan2_q(t141, 21, t138, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, &s->unexpected_overflows);  // IQ28
+  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
   const int32_t t153 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t161 = (mpo_step::less_q(t154, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t164 = (mpo_step::less_q(t162, 26, t144, 27) ? 1 : 0);  // IQ0
   const int32_t t165 = (t164 != 0 ? 0 : 1);  // IQ0
-  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t167 = mpo_step::clamp_q(t166, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
   const int32_t t168 = (mpo_step::less_q(t141, 21, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
@@ -338,102 +338,102 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t181 = ((t11 != 0 && t180 != 0) ? 1 : 0);  // IQ0
   const int32_t t182 = ((t179 != 0 && t181 != 0) ? 1 : 0);  // IQ0
   const int32_t t183 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t185 = ((t89 != 0 || t182 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t202 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t206 = mpo_step::cos_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t207 = mpo_step::sin_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t208 = mpo_step::cos_q(t204, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t209 = mpo_step::sin_q(t204, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t210 = mpo_step::cos_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t211 = mpo_step::sin_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t228 = mpo_step::clamp_q(t216, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
   const int32_t t229 = mpo_step::clamp_q(t221, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
   const int32_t t230 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
   const int32_t t231 = mpo_step::clamp_q(t227, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t232 = mpo_step::neg_q(t95, &s->unexpected_overflows);  // IQ26
+  const int32_t t232 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t234 = mpo_step::sqrt_finish(mpo_step::dot_term(t232, 26, t232, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t235 = mpo_step::clamp_q(t234, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
   const int32_t t236 = mpo_step::div_q(t232, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t237 = mpo_step::div_q(t108, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t238 = mpo_step::div_q(t107, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t249 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 21, t241, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t244, 21, t244, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t247, 21, t247, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
   const int32_t t250 = mpo_step::clamp_q(t249, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
   const int32_t t251 = mpo_step::div_q(t241, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t252 = mpo_step::div_q(t244, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t253 = mpo_step::div_q(t247, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t263 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t265 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t296 = (mpo_step::less_q(t286, 27, t295, 27) ? 1 : 0);  // IQ0
   const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
   const int32_t t298 = (mpo_step::less_q(t286, 27, t292, 27) ? 1 : 0);  // IQ0
@@ -454,182 +454,182 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t313 = ((t303 != 0 || t310 != 0) ? 1 : 0);  // IQ0
   const int32_t t314 = (t313 != 0 ? 0 : 1);  // IQ0
   const int32_t t315 = ((t312 != 0 && t314 != 0) ? 1 : 0);  // IQ0
-  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t319 = mpo_step::clamp_q(t318, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
   const int32_t t320 = mpo_step::sqrt_q(t319, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t322 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t324 = mpo_step::div_q(t283, 29, t323, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t327 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t325, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t330 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t328, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t333 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t331, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t359 = ((t119 != 0 || t185 != 0) ? 1 : 0);  // IQ0
-  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t368 = (mpo_step::less_q(t367, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t369 = mpo_step::neg_q(t355, &s->unexpected_overflows);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t372 = mpo_step::neg_q(t356, &s->unexpected_overflows);  // IQ29
-  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t375 = mpo_step::neg_q(t357, &s->unexpected_overflows);  // IQ29
-  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t378 = mpo_step::neg_q(t358, &s->unexpected_overflows);  // IQ29
-  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t369 = mpo_step::neg_q(t355, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t372 = mpo_step::neg_q(t356, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t375 = mpo_step::neg_q(t357, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t378 = mpo_step::neg_q(t358, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t381 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t383 = mpo_step::clamp_q(t382, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
   const int32_t t384 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t386 = mpo_step::clamp_q(t385, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
   const int32_t t387 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t389 = mpo_step::clamp_q(t388, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
   const int32_t t390 = static_cast<int32_t>(687194767L);  // IQ36
   const int32_t t391 = static_cast<int32_t>(750599938L);  // IQ52
   const int32_t t392 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t398 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
+  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
   const int32_t t411 = static_cast<int32_t>(879609302L);  // IQ44
   const int32_t t412 = static_cast<int32_t>(480383960L);  // IQ60
   const int32_t t413 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t424 = mpo_step::neg_q(t423, &s->unexpected_overflows);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t448 = mpo_step::neg_q(t447, &s->unexpected_overflows);  // IQ33
-  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t450 = mpo_step::neg_q(t449, &s->unexpected_overflows);  // IQ33
-  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t452 = mpo_step::neg_q(t451, &s->unexpected_overflows);  // IQ33
-  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t454 = mpo_step::neg_q(t453, &s->unexpected_overflows);  // IQ36
-  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t456 = mpo_step::neg_q(t455, &s->unexpected_overflows);  // IQ36
-  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t458 = mpo_step::neg_q(t457, &s->unexpected_overflows);  // IQ36
-  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ36
-  const int32_t t460 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t461 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
+  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t424 = mpo_step::neg_q(t423, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t448 = mpo_step::neg_q(t447, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t450 = mpo_step::neg_q(t449, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t452 = mpo_step::neg_q(t451, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t454 = mpo_step::neg_q(t453, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t456 = mpo_step::neg_q(t455, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t460 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t461 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
   const int32_t t462 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t463 = mpo_step::mul_q(t458, 36, t462, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t464 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t465 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t466 = mpo_step::mul_q(t455, 36, t462, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t467 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t468 = mpo_step::mul_q(t454, 36, t462, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t469 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t470 = mpo_step::mul_q(t459, 36, t462, 33, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t471 = mpo_step::select_q(t360 != 0, t283, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t463 = mpo_step::mul_q(t458, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t464 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t465 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t466 = mpo_step::mul_q(t455, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t467 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t468 = mpo_step::mul_q(t454, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t469 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t470 = mpo_step::mul_q(t459, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t471 = mpo_step::select_q(t360 != 0, t283, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t472 = static_cast<int32_t>(687191331L);  // IQ35
-  const int32_t t473 = mpo_step::mul_q(t471, 29, t472, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t473 = mpo_step::mul_q(t471, 29, t472, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t474 = static_cast<int32_t>(687160408L);  // IQ35
-  const int32_t t475 = mpo_step::mul_q(t471, 29, t474, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
+  const int32_t t475 = mpo_step::mul_q(t471, 29, t474, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
   const int32_t t476 = static_cast<int32_t>(549753065L);  // IQ38
-  const int32_t t477 = mpo_step::mul_q(t471, 29, t476, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t478 = mpo_step::mul_q(t471, 29, t473, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t479 = mpo_step::mul_q(t471, 29, t475, 35, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t480 = mpo_step::mul_q(t471, 29, t477, 38, 38, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ38
-  const int32_t t493 = mpo_step::mul_q(t460, 43, t478, 35, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t494 = mpo_step::mul_q(t464, 43, t479, 35, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t495 = mpo_step::mul_q(t467, 43, t479, 35, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t496 = mpo_step::mul_q(t461, 43, t480, 38, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t497 = mpo_step::mul_q(t461, 43, t478, 35, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t498 = mpo_step::mul_q(t465, 43, t479, 35, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t499 = mpo_step::mul_q(t469, 43, t480, 38, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
-  const int32_t t500 = mpo_step::mul_q(t463, 39, t478, 35, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t501 = mpo_step::mul_q(t466, 39, t479, 35, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t502 = mpo_step::mul_q(t468, 39, t479, 35, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
-  const int32_t t503 = mpo_step::mul_q(t470, 39, t480, 38, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t460, 43, t493, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t494, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 43, t495, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 43, t496, 52, 90, mpo_fixed::half_even_rounding), 90, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t508 = mpo_step::dot_finish(mpo_step::dot_term(t461, 43, t497, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 43, t498, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t494, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 43, t499, 52, 90, mpo_fixed::half_even_rounding), 90, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t512 = mpo_step::dot_finish(mpo_step::dot_term(t463, 39, t500, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 39, t501, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 39, t502, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 39, t503, 48, 83, mpo_fixed::half_even_rounding), 83, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t513 = mpo_step::add_q(t283, 29, t504, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t514 = mpo_step::add_q(t283, 29, t508, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t515 = mpo_step::add_q(t283, 29, t512, 53, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t477 = mpo_step::mul_q(t471, 29, t476, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t478 = mpo_step::mul_q(t471, 29, t473, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t479 = mpo_step::mul_q(t471, 29, t475, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t480 = mpo_step::mul_q(t471, 29, t477, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t493 = mpo_step::mul_q(t460, 43, t478, 35, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t494 = mpo_step::mul_q(t464, 43, t479, 35, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t495 = mpo_step::mul_q(t467, 43, t479, 35, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t496 = mpo_step::mul_q(t461, 43, t480, 38, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t497 = mpo_step::mul_q(t461, 43, t478, 35, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t498 = mpo_step::mul_q(t465, 43, t479, 35, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t499 = mpo_step::mul_q(t469, 43, t480, 38, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t500 = mpo_step::mul_q(t463, 39, t478, 35, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t501 = mpo_step::mul_q(t466, 39, t479, 35, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t502 = mpo_step::mul_q(t468, 39, t479, 35, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t503 = mpo_step::mul_q(t470, 39, t480, 38, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t460, 43, t493, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t494, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 43, t495, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 43, t496, 52, 90, mpo_fixed::half_even_rounding), 90, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t508 = mpo_step::dot_finish(mpo_step::dot_term(t461, 43, t497, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 43, t498, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t494, 48, 90, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 43, t499, 52, 90, mpo_fixed::half_even_rounding), 90, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t512 = mpo_step::dot_finish(mpo_step::dot_term(t463, 39, t500, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 39, t501, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 39, t502, 45, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 39, t503, 48, 83, mpo_fixed::half_even_rounding), 83, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t513 = mpo_step::add_q(t283, 29, t504, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t514 = mpo_step::add_q(t283, 29, t508, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t515 = mpo_step::add_q(t283, 29, t512, 53, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t419, 29, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ42
   const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 33, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ42
   const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 33, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ42
@@ -655,7 +655,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 57, t556, 29, 86, mpo_fixed::half_even_rounding), 86, 57, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ57
   const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t550, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t558, 60, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871449L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
   const int32_t t563 = mpo_step::sqrt_q(t562, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t552, 57, 86, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t560, 57, 86, mpo_fixed::half_even_rounding), 86, 57, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ57
+  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t552, 57, 86, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t560, 57, 86, mpo_fixed::half_even_rounding), 86, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
   const int32_t t565 = mpo_step::div_q(t283, 29, t563, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t564, 57, t565, 29, 86, mpo_fixed::half_even_rounding), 86, 57, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ57
   const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t553, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t560, 57, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t567, 57, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871482L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
@@ -672,45 +672,45 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 43, t477, 38, 81, mpo_fixed::half_even_rounding), 81, 52, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ52
   const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 39, t477, 38, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ48
   const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t582, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ48
-  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t583, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t594, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
+  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t583, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t594, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
   const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t595, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ48
-  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t584, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t594, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t597, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t584, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t594, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t597, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
   const int32_t t599 = mpo_step::div_q(t283, 29, t570, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t598, 45, t599, 29, 74, mpo_fixed::half_even_rounding), 74, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ45
   const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t585, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ48
-  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t586, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t603, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
+  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t586, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t603, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
   const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t604, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ48
-  const int32_t t607 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t587, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t603, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t606, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t607 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t587, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t603, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t606, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
   const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t607, 45, 74, mpo_fixed::half_even_rounding), 74, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ45
   const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t588, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ48
-  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t585, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t611, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
+  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t585, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t611, 48, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
   const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t612, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ48
-  const int32_t t615 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t589, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t611, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t614, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ45
+  const int32_t t615 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t589, 45, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t611, 48, 74, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t614, 48, 74, mpo_fixed::half_even_rounding), 74, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
   const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t615, 45, 74, mpo_fixed::half_even_rounding), 74, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ45
   const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t556, 29, t590, 52, 81, mpo_fixed::half_even_rounding), 81, 52, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ52
-  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t591, 52, 81, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t619, 52, 81, mpo_fixed::half_even_rounding), 81, 52, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ52
+  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t591, 52, 81, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t619, 52, 81, mpo_fixed::half_even_rounding), 81, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
   const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t620, 52, 81, mpo_fixed::half_even_rounding), 81, 52, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ52
-  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t592, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t619, 52, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t622, 52, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ48
+  const int32_t t623 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t592, 48, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t619, 52, 77, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t622, 52, 77, mpo_fixed::half_even_rounding), 77, 48, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ48
   const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t623, 48, 77, mpo_fixed::half_even_rounding), 77, 48, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ48
   const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 42, t556, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ42
-  const int32_t t628 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t540, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t627, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t628 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t540, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t627, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t628, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ42
-  const int32_t t631 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t544, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t627, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t630, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t631 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t544, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t627, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t630, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t631, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ39
   const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 42, t556, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ42
-  const int32_t t636 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t541, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t635, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t636 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t541, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t635, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t636, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ42
-  const int32_t t639 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t545, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t635, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t638, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t639 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t545, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t635, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t638, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t639, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ39
   const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t538, 42, t556, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ42
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t542, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t643, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t542, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t643, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t644, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ42
-  const int32_t t647 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t643, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t646, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t647 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t643, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t646, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t647, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ39
   const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t539, 42, t556, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ42
-  const int32_t t652 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t651, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
+  const int32_t t652 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t558, 60, t651, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
   const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 29, t652, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ42
-  const int32_t t655 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t547, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t651, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t654, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
+  const int32_t t655 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t547, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t560, 57, t651, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t567, 57, t654, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
   const int32_t t657 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t599, 29, t655, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ39
   const int32_t t674 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 48, t627, 42, 84, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 48, t630, 42, 84, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t601, 45, t633, 39, 84, mpo_fixed::half_even_rounding), 84, 55, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ55
   const int32_t t675 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t594, 48, t635, 42, 84, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 48, t638, 42, 84, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t601, 45, t641, 39, 84, mpo_fixed::half_even_rounding), 84, 55, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ55
@@ -728,25 +728,25 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 52, t635, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 52, t638, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 48, t641, 39, 87, mpo_fixed::half_even_rounding), 87, 58, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ58
   const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 52, t643, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 52, t646, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 48, t649, 39, 87, mpo_fixed::half_even_rounding), 87, 58, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ58
   const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 52, t651, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 52, t654, 42, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 48, t657, 39, 87, mpo_fixed::half_even_rounding), 87, 58, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ58
-  const int32_t t690 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t691 = mpo_step::select_q(t360 != 0, t690, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t692 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t693 = mpo_step::select_q(t360 != 0, t692, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t694 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t695 = mpo_step::select_q(t360 != 0, t694, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t696 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t697 = mpo_step::select_q(t360 != 0, t696, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t690 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t691 = mpo_step::select_q(t360 != 0, t690, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t692 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t693 = mpo_step::select_q(t360 != 0, t692, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t694 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t695 = mpo_step::select_q(t360 != 0, t694, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t696 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t697 = mpo_step::select_q(t360 != 0, t696, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t699 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t424, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t674, 55, t691, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 55, t693, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 55, t695, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 58, t697, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
   const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t432, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 55, t691, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 55, t693, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 55, t695, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 58, t697, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
   const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t439, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t676, 55, t691, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 55, t693, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 55, t695, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 58, t697, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
   const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t446, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 55, t691, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 55, t693, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 55, t695, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 58, t697, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t706 = mpo_step::mul_q(t699, 29, t699, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t707 = mpo_step::mul_q(t701, 29, t701, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t708 = mpo_step::add_q(t706, 29, t707, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t709 = mpo_step::mul_q(t703, 29, t703, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t710 = mpo_step::add_q(t708, 28, t709, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t711 = mpo_step::mul_q(t705, 29, t705, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t712 = mpo_step::add_q(t710, 27, t711, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t706 = mpo_step::mul_q(t699, 29, t699, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t707 = mpo_step::mul_q(t701, 29, t701, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t708 = mpo_step::add_q(t706, 29, t707, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t709 = mpo_step::mul_q(t703, 29, t703, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t710 = mpo_step::add_q(t708, 28, t709, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t711 = mpo_step::mul_q(t705, 29, t705, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t712 = mpo_step::add_q(t710, 27, t711, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t713 = mpo_step::clamp_q(t712, 27, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ27
   const int32_t t714 = mpo_step::sqrt_q(t713, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t715 = mpo_step::div_q(t283, 29, t714, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28

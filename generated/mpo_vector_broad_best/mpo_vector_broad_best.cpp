@@ -23,9 +23,6 @@ void init(State* s, const Inputs* in) {
   uint16_t init_saturations[25];  /* the alignment's clamps, not the step's */
   for (int i = 0; i < 25; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
   const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
   const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
   const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
@@ -35,74 +32,70 @@ void init(State* s, const Inputs* in) {
   const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
   const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
   const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
   const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
   const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, &s->unexpected_overflows);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, &s->unexpected_overflows);  // IQ26
+  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
   const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
-  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ19
+  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
   const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, &s->unexpected_overflows);  // IQ28
+  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
   const int32_t t85 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
   const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
   const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
   const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
@@ -118,71 +111,71 @@ void init(State* s, const Inputs* in) {
   const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
   const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
   const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
   const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
-  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
   const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
   const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
-  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
   const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t123 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t127 = mpo_step::cos_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t128 = mpo_step::sin_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t129 = mpo_step::cos_q(t125, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t130 = mpo_step::sin_q(t125, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
   const int32_t t131 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t132 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   const int32_t t149 = mpo_step::clamp_q(t137, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
   const int32_t t150 = mpo_step::clamp_q(t142, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
   const int32_t t151 = mpo_step::clamp_q(t145, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
   const int32_t t152 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t153 = mpo_step::mul_q(t152, 29, t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t154 = mpo_step::mul_q(t151, 29, t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t155 = mpo_step::add_q(t153, 29, t154, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t156 = mpo_step::mul_q(t150, 29, t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t157 = mpo_step::mul_q(t149, 29, t149, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::add_q(t156, 29, t157, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t159 = mpo_step::sub_q(t158, 28, t155, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t160 = mpo_step::mul_q(t149, 29, t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t150, 29, t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t162 = mpo_step::sub_q(t161, 29, t160, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t164 = mpo_step::mul_q(t149, 29, t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t165 = mpo_step::mul_q(t150, 29, t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t166 = mpo_step::add_q(t164, 29, t165, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t168 = mpo_step::add_q(t160, 29, t161, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t170 = mpo_step::add_q(t153, 29, t156, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t171 = mpo_step::add_q(t154, 29, t157, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::sub_q(t171, 28, t170, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t173 = mpo_step::mul_q(t149, 29, t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t174 = mpo_step::mul_q(t151, 29, t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t175 = mpo_step::sub_q(t174, 29, t173, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t177 = mpo_step::sub_q(t165, 29, t164, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t179 = mpo_step::add_q(t173, 29, t174, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t181 = mpo_step::add_q(t154, 29, t156, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t182 = mpo_step::add_q(t153, 29, t157, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t183 = mpo_step::sub_q(t182, 28, t181, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t153 = mpo_step::mul_q(t152, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t154 = mpo_step::mul_q(t151, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::add_q(t153, 29, t154, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t156 = mpo_step::mul_q(t150, 29, t150, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::mul_q(t149, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t158 = mpo_step::add_q(t156, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t159 = mpo_step::sub_q(t158, 28, t155, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t160 = mpo_step::mul_q(t149, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t161 = mpo_step::mul_q(t150, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t162 = mpo_step::sub_q(t161, 29, t160, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t164 = mpo_step::mul_q(t149, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t165 = mpo_step::mul_q(t150, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::add_q(t164, 29, t165, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t168 = mpo_step::add_q(t160, 29, t161, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t170 = mpo_step::add_q(t153, 29, t156, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t171 = mpo_step::add_q(t154, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t172 = mpo_step::sub_q(t171, 28, t170, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t173 = mpo_step::mul_q(t149, 29, t150, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t174 = mpo_step::mul_q(t151, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t175 = mpo_step::sub_q(t174, 29, t173, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t177 = mpo_step::sub_q(t165, 29, t164, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t179 = mpo_step::add_q(t173, 29, t174, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t181 = mpo_step::add_q(t154, 29, t156, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = mpo_step::add_q(t153, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t183 = mpo_step::sub_q(t182, 28, t181, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t184 = mpo_step::clamp_q(t159, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
   const int32_t t185 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t162, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
   const int32_t t186 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t166, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
@@ -195,22 +188,22 @@ void init(State* s, const Inputs* in) {
   const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t184, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t185, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t186, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ21
   const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t187, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t188, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t189, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[18]);  // IQ21
   const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t190, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t191, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t192, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[19]);  // IQ21
-  const int32_t t199 = mpo_step::select_q(t10 != 0, t196, 21, t16, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t200 = mpo_step::select_q(t10 != 0, t197, 21, t16, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t199 = mpo_step::select_q(t10 != 0, t196, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t200 = mpo_step::select_q(t10 != 0, t197, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t201 = static_cast<int32_t>(-658113141L);  // IQ26
-  const int32_t t202 = mpo_step::select_q(t10 != 0, t198, 21, t201, 26, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
+  const int32_t t202 = mpo_step::select_q(t10 != 0, t198, 21, t201, 26, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
   const int32_t t206 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t184, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t185, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t186, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[20]);  // IQ18
   const int32_t t207 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t187, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t188, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t189, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[21]);  // IQ18
   const int32_t t208 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t190, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t191, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t192, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[22]);  // IQ18
-  const int32_t t209 = mpo_step::dot_finish(mpo_step::dot_term(t206, 18, t206, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t207, 18, t207, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t208, 18, t208, 18, 35, mpo_fixed::half_even_rounding), 35, 5, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ5
+  const int32_t t209 = mpo_step::dot_finish(mpo_step::dot_term(t206, 18, t206, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t207, 18, t207, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t208, 18, t208, 18, 35, mpo_fixed::half_even_rounding), 35, 5, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ5
   const int32_t t210 = (mpo_step::less_q(t16, 60, t209, 5) ? 1 : 0);  // IQ0
   const int32_t t211 = ((t11 != 0 && t210 != 0) ? 1 : 0);  // IQ0
   const int32_t t212 = mpo_step::sqrt_finish(mpo_step::dot_term(t206, 18, t206, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t207, 18, t207, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t208, 18, t208, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
   const int32_t t213 = mpo_step::clamp_q(t212, 17, 17, static_cast<int32_t>(132L), static_cast<int32_t>(566231040L), mpo_fixed::half_even_rounding, &init_saturations[23]);  // IQ17
-  const int32_t t214 = mpo_step::select_q(t211 != 0, t213, 17, t16, 60, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t214 = mpo_step::select_q(t211 != 0, t213, 17, t16, 60, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
   const int32_t t215 = mpo_step::div_q(t208, 18, t213, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
   const int32_t t216 = mpo_step::clamp_q(t215, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[24]);  // IQ29
-  const int32_t t217 = mpo_step::select_q(t211 != 0, t216, 29, t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::select_q(t211 != 0, t216, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   s->q1 = mpo_step::to_format(t149, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q2 = mpo_step::to_format(t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q3 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -220,23 +213,20 @@ void init(State* s, const Inputs* in) {
   s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->accel_lp_x = mpo_step::to_format(t199, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_x = mpo_step::to_format(t18, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_x = mpo_step::to_format(t22, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_x = mpo_step::to_format(t3, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->bias_x = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->accel_lp_y = mpo_step::to_format(t200, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_y = mpo_step::to_format(t19, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_y = mpo_step::to_format(t23, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_y = mpo_step::to_format(t4, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->bias_y = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->accel_lp_z = mpo_step::to_format(t202, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_z = mpo_step::to_format(t20, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_z = mpo_step::to_format(t24, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_z = mpo_step::to_format(t5, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->bias_z = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->rest_count = mpo_step::to_format(t16, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->field_set = mpo_step::to_format(t211, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->field_norm = mpo_step::to_format(t214, 17, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->field_sin_dip = mpo_step::to_format(t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t16, 60, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 47; ++i) s->saturations[i] = 0;
+  s->field_disturbed_count = mpo_step::to_format(t16, 60, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 39; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -253,18 +243,15 @@ void state_words(const State* s, int32_t* words) {
   words[10] = s->gyro_held_x;
   words[11] = s->gyro_held_y;
   words[12] = s->gyro_held_z;
-  words[13] = s->rest_gyro_lp_x;
-  words[14] = s->rest_gyro_lp_y;
-  words[15] = s->rest_gyro_lp_z;
-  words[16] = s->rest_accel_lp_x;
-  words[17] = s->rest_accel_lp_y;
-  words[18] = s->rest_accel_lp_z;
-  words[19] = s->rest_count;
-  words[20] = s->gps_engaged;
-  words[21] = s->field_set;
-  words[22] = s->field_norm;
-  words[23] = s->field_sin_dip;
-  words[24] = s->field_disturbed_count;
+  words[13] = s->rest_accel_previous_x;
+  words[14] = s->rest_accel_previous_y;
+  words[15] = s->rest_accel_previous_z;
+  words[16] = s->rest_count;
+  words[17] = s->gps_engaged;
+  words[18] = s->field_set;
+  words[19] = s->field_norm;
+  words[20] = s->field_sin_dip;
+  words[21] = s->field_disturbed_count;
 }
 
 void step(State* s, const Inputs* in, Outputs* out) {
@@ -287,17 +274,17 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
   const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
   const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
   const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t29 = s->q1;  // q1  // IQ29
   const int32_t t30 = s->q2;  // q2  // IQ29
   const int32_t t31 = s->q3;  // q3  // IQ29
@@ -309,471 +296,488 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t37 = s->accel_lp_y;  // accel_lp_y  // IQ21
   const int32_t t38 = s->accel_lp_z;  // accel_lp_z  // IQ21
   const int32_t t39 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t40 = mpo_step::select_q(t9 != 0, t18, 24, t39, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t40 = mpo_step::select_q(t9 != 0, t18, 24, t39, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t41 = mpo_step::clamp_q(t40, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ24
   const int32_t t42 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t43 = mpo_step::select_q(t9 != 0, t19, 24, t42, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t43 = mpo_step::select_q(t9 != 0, t19, 24, t42, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t44 = mpo_step::clamp_q(t43, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ24
   const int32_t t45 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t46 = mpo_step::select_q(t9 != 0, t20, 24, t45, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t46 = mpo_step::select_q(t9 != 0, t20, 24, t45, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
   const int32_t t47 = mpo_step::clamp_q(t46, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ24
-  const int32_t t48 = ((t9 != 0 && t10 != 0) ? 1 : 0);  // IQ0
-  const int32_t t49 = s->rest_gyro_lp_x;  // rest_gyro_lp_x  // IQ24
-  const int32_t t50 = s->rest_gyro_lp_y;  // rest_gyro_lp_y  // IQ24
-  const int32_t t51 = s->rest_gyro_lp_z;  // rest_gyro_lp_z  // IQ24
-  const int32_t t52 = static_cast<int32_t>(955385928L);  // IQ37
-  const int32_t t53 = mpo_step::sub_q(t18, 24, t49, 24, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t54 = mpo_step::mul_q(t52, 37, t53, 23, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t55 = mpo_step::add_q(t49, 24, t54, 30, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t56 = mpo_step::select_q(t48 != 0, t55, 24, t49, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t57 = mpo_step::sub_q(t19, 24, t50, 24, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t58 = mpo_step::mul_q(t52, 37, t57, 23, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t59 = mpo_step::add_q(t50, 24, t58, 30, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t60 = mpo_step::select_q(t48 != 0, t59, 24, t50, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t61 = mpo_step::sub_q(t20, 24, t51, 24, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t62 = mpo_step::mul_q(t52, 37, t61, 23, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t63 = mpo_step::add_q(t51, 24, t62, 30, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t64 = mpo_step::select_q(t48 != 0, t63, 24, t51, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t65 = s->rest_accel_lp_x;  // rest_accel_lp_x  // IQ21
-  const int32_t t66 = s->rest_accel_lp_y;  // rest_accel_lp_y  // IQ21
-  const int32_t t67 = s->rest_accel_lp_z;  // rest_accel_lp_z  // IQ21
-  const int32_t t68 = mpo_step::sub_q(t22, 22, t65, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t69 = mpo_step::mul_q(t52, 37, t68, 21, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t70 = mpo_step::add_q(t65, 21, t69, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t71 = mpo_step::select_q(t48 != 0, t70, 21, t65, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t72 = mpo_step::sub_q(t23, 22, t66, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t73 = mpo_step::mul_q(t52, 37, t72, 21, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t74 = mpo_step::add_q(t66, 21, t73, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t75 = mpo_step::select_q(t48 != 0, t74, 21, t66, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t76 = mpo_step::sub_q(t24, 22, t67, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t77 = mpo_step::mul_q(t52, 37, t76, 21, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::add_q(t67, 21, t77, 28, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t79 = mpo_step::select_q(t48 != 0, t78, 21, t67, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t80 = mpo_step::clamp_q(t56, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ24
-  const int32_t t81 = mpo_step::clamp_q(t60, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ24
-  const int32_t t82 = mpo_step::clamp_q(t64, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ24
-  const int32_t t83 = mpo_step::clamp_q(t71, 21, 21, static_cast<int32_t>(-592301827L), static_cast<int32_t>(592301827L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ21
-  const int32_t t84 = mpo_step::clamp_q(t75, 21, 21, static_cast<int32_t>(-592301827L), static_cast<int32_t>(592301827L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ21
-  const int32_t t85 = mpo_step::clamp_q(t79, 21, 21, static_cast<int32_t>(-592301827L), static_cast<int32_t>(592301827L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ21
-  const int32_t t86 = mpo_step::sub_q(t22, 22, t71, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t87 = mpo_step::sub_q(t23, 22, t75, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t88 = mpo_step::sub_q(t24, 22, t79, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t89 = static_cast<int32_t>(991188923L);  // IQ39
-  const int32_t t90 = mpo_step::dot_finish(mpo_step::dot_term(t56, 24, t56, 24, 46, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t60, 24, t60, 24, 46, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t64, 24, t64, 24, 46, mpo_fixed::half_even_rounding), 46, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t91 = (mpo_step::less_q(t89, 39, t90, 16) ? 1 : 0);  // IQ0
-  const int32_t t92 = (t91 != 0 ? 0 : 1);  // IQ0
-  const int32_t t93 = static_cast<int32_t>(630418057L);  // IQ30
-  const int32_t t94 = mpo_step::dot_finish(mpo_step::dot_term(t86, 21, t86, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t87, 21, t87, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t88, 21, t88, 21, 40, mpo_fixed::half_even_rounding), 40, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ10
-  const int32_t t95 = (mpo_step::less_q(t93, 30, t94, 10) ? 1 : 0);  // IQ0
-  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = s->rest_count;  // rest_count  // IQ21
-  const int32_t t98 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t99 = mpo_step::add_q(t97, 21, t98, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t100 = static_cast<int32_t>(899678208L);  // IQ21
-  const int32_t t101 = (mpo_step::less_q(t100, 21, t99, 21) ? 1 : 0);  // IQ0
-  const int32_t t102 = mpo_step::select_q(t101 != 0, t100, 21, t99, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t103 = (mpo_step::less_q(t102, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t104 = mpo_step::select_q(t103 != 0, t16, 60, t102, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t105 = ((t92 != 0 && t96 != 0) ? 1 : 0);  // IQ0
-  const int32_t t106 = ((t48 != 0 && t105 != 0) ? 1 : 0);  // IQ0
-  const int32_t t107 = mpo_step::select_q(t106 != 0, t104, 21, t16, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t108 = (mpo_step::less_q(t107, 21, t100, 21) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t111 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t112 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t113 = mpo_step::add_q(t111, 29, t112, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t114 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t115 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t116 = mpo_step::add_q(t114, 29, t115, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t117 = mpo_step::sub_q(t116, 28, t113, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t118 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t119 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t120 = mpo_step::sub_q(t119, 29, t118, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t122 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t123 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t124 = mpo_step::add_q(t122, 29, t123, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t126 = mpo_step::add_q(t118, 29, t119, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t127 = mpo_step::mul_q(t110, 28, t126, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t128 = mpo_step::add_q(t111, 29, t114, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t129 = mpo_step::add_q(t112, 29, t115, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t130 = mpo_step::sub_q(t129, 28, t128, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t131 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::sub_q(t132, 29, t131, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t135 = mpo_step::sub_q(t123, 29, t122, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t137 = mpo_step::add_q(t131, 29, t132, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t139 = mpo_step::add_q(t112, 29, t114, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t140 = mpo_step::add_q(t111, 29, t115, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t141 = mpo_step::sub_q(t140, 28, t139, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t142 = mpo_step::clamp_q(t117, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t143 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t120, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t144 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t124, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t145 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t126, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t146 = mpo_step::clamp_q(t130, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
-  const int32_t t147 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t133, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
-  const int32_t t148 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t135, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
-  const int32_t t149 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t110, 28, t137, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t150 = mpo_step::clamp_q(t141, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t152 = mpo_step::sqrt_finish(mpo_step::dot_term(t22, 22, t22, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t23, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t24, 22, 43, mpo_fixed::half_even_rounding), 43, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t153 = static_cast<int32_t>(1036155826L);  // IQ21
-  const int32_t t154 = (mpo_step::less_q(t153, 21, t152, 21) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t154 != 0, t153, 21, t152, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t156 = (mpo_step::less_q(t155, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t157 = mpo_step::select_q(t156 != 0, t16, 60, t155, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t158 = static_cast<int32_t>(1038584801L);  // IQ20
-  const int32_t t159 = (mpo_step::less_q(t158, 20, t157, 21) ? 1 : 0);  // IQ0
-  const int32_t t160 = (t159 != 0 ? 0 : 1);  // IQ0
-  const int32_t t161 = static_cast<int32_t>(-1018018765L);  // IQ20
-  const int32_t t162 = (mpo_step::less_q(t157, 21, t161, 20) ? 1 : 0);  // IQ0
-  const int32_t t163 = (t162 != 0 ? 0 : 1);  // IQ0
-  const int32_t t164 = ((t160 != 0 && t163 != 0) ? 1 : 0);  // IQ0
-  const int32_t t165 = ((t10 != 0 && t164 != 0) ? 1 : 0);  // IQ0
-  const int32_t t169 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t142, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t143, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t144, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ21
-  const int32_t t170 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t145, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t146, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t147, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ21
-  const int32_t t171 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t148, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t149, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t150, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ21
-  const int32_t t172 = static_cast<int32_t>(783419807L);  // IQ39
-  const int32_t t173 = mpo_step::sub_q(t169, 21, t36, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t174 = mpo_step::mul_q(t172, 39, t173, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t175 = mpo_step::add_q(t36, 21, t174, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t176 = mpo_step::select_q(t165 != 0, t175, 21, t36, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t177 = mpo_step::sub_q(t170, 21, t37, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t178 = mpo_step::mul_q(t172, 39, t177, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t179 = mpo_step::add_q(t37, 21, t178, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t180 = mpo_step::select_q(t165 != 0, t179, 21, t37, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t181 = mpo_step::sub_q(t171, 21, t38, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t182 = mpo_step::mul_q(t172, 39, t181, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t183 = mpo_step::add_q(t38, 21, t182, 29, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t184 = mpo_step::select_q(t165 != 0, t183, 21, t38, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t186 = mpo_step::sqrt_finish(mpo_step::dot_term(t176, 21, t176, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t180, 21, t180, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t184, 21, t184, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t187 = static_cast<int32_t>(897337268L);  // IQ20
-  const int32_t t188 = (mpo_step::less_q(t187, 20, t186, 20) ? 1 : 0);  // IQ0
-  const int32_t t189 = mpo_step::select_q(t188 != 0, t187, 20, t186, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t190 = static_cast<int32_t>(658113141L);  // IQ28
-  const int32_t t191 = (mpo_step::less_q(t189, 20, t190, 28) ? 1 : 0);  // IQ0
-  const int32_t t192 = mpo_step::select_q(t191 != 0, t190, 28, t189, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t193 = static_cast<int32_t>(658113141L);  // IQ27
-  const int32_t t194 = (mpo_step::less_q(t193, 27, t192, 20) ? 1 : 0);  // IQ0
-  const int32_t t195 = mpo_step::div_q(t180, 21, t192, 20, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t196 = mpo_step::neg_q(t195, &s->unexpected_overflows);  // IQ22
-  const int32_t t197 = mpo_step::select_q(t194 != 0, t196, 22, t16, 60, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t198 = mpo_step::div_q(t176, 21, t192, 20, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t199 = mpo_step::select_q(t194 != 0, t198, 22, t16, 60, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t200 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t201 = static_cast<int32_t>(598736896L);  // IQ20
-  const int32_t t202 = (mpo_step::less_q(t201, 20, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
-  const int32_t t204 = ((t12 != 0 && t203 != 0) ? 1 : 0);  // IQ0
-  const int32_t t205 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t206 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t207 = mpo_step::select_q(t200 != 0, t206, 22, t205, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t208 = (mpo_step::less_q(t13, 0, t207, 22) ? 1 : 0);  // IQ0
-  const int32_t t209 = (t208 != 0 ? 0 : 1);  // IQ0
-  const int32_t t210 = ((t204 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t214 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t142, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t143, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t144, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ18
-  const int32_t t215 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t145, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t146, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t147, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ18
-  const int32_t t216 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t148, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t149, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t150, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ18
-  const int32_t t217 = mpo_step::mul_q(t215, 18, t215, 18, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ7
-  const int32_t t218 = mpo_step::mul_q(t214, 18, t214, 18, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ7
-  const int32_t t219 = mpo_step::add_q(t217, 7, t218, 7, 6, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ6
-  const int32_t t220 = (mpo_step::less_q(t16, 60, t219, 6) ? 1 : 0);  // IQ0
-  const int32_t t222 = mpo_step::sqrt_finish(mpo_step::dot_term(t214, 18, t214, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t223 = static_cast<int32_t>(571893350L);  // IQ17
-  const int32_t t224 = (mpo_step::less_q(t223, 17, t222, 17) ? 1 : 0);  // IQ0
-  const int32_t t225 = mpo_step::select_q(t224 != 0, t223, 17, t222, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t226 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t227 = (mpo_step::less_q(t225, 17, t226, 39) ? 1 : 0);  // IQ0
-  const int32_t t228 = mpo_step::select_q(t227 != 0, t226, 39, t225, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t229 = mpo_step::div_q(t216, 18, t228, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t230 = mpo_step::clamp_q(t229, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
-  const int32_t t231 = ((t11 != 0 && t220 != 0) ? 1 : 0);  // IQ0
-  const int32_t t232 = (t210 != 0 ? 0 : 1);  // IQ0
-  const int32_t t233 = ((t231 != 0 && t232 != 0) ? 1 : 0);  // IQ0
-  const int32_t t234 = s->field_set;  // field_set  // IQ0
-  const int32_t t235 = s->field_norm;  // field_norm  // IQ18
-  const int32_t t236 = s->field_sin_dip;  // field_sin_dip  // IQ29
-  const int32_t t237 = s->field_disturbed_count;  // field_disturbed_count  // IQ17
-  const int32_t t238 = static_cast<int32_t>(825931923L);  // IQ33
-  const int32_t t239 = mpo_step::sub_q(t230, 29, t236, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t240 = static_cast<int32_t>(-825931923L);  // IQ33
-  const int32_t t241 = (mpo_step::less_q(t239, 28, t240, 33) ? 1 : 0);  // IQ0
-  const int32_t t242 = (t241 != 0 ? 0 : 1);  // IQ0
-  const int32_t t243 = (mpo_step::less_q(t238, 33, t239, 28) ? 1 : 0);  // IQ0
-  const int32_t t244 = (t243 != 0 ? 0 : 1);  // IQ0
-  const int32_t t245 = ((t242 != 0 && t244 != 0) ? 1 : 0);  // IQ0
-  const int32_t t246 = static_cast<int32_t>(761306141L);  // IQ33
-  const int32_t t247 = mpo_step::mul_q(t235, 18, t246, 33, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t248 = mpo_step::sub_q(t228, 17, t235, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t249 = mpo_step::neg_q(t247, &s->unexpected_overflows);  // IQ22
-  const int32_t t250 = (mpo_step::less_q(t248, 17, t249, 22) ? 1 : 0);  // IQ0
-  const int32_t t251 = (t250 != 0 ? 0 : 1);  // IQ0
-  const int32_t t252 = (mpo_step::less_q(t247, 22, t248, 17) ? 1 : 0);  // IQ0
-  const int32_t t253 = (t252 != 0 ? 0 : 1);  // IQ0
-  const int32_t t254 = ((t251 != 0 && t253 != 0) ? 1 : 0);  // IQ0
-  const int32_t t255 = ((t245 != 0 && t254 != 0) ? 1 : 0);  // IQ0
-  const int32_t t256 = static_cast<int32_t>(619315200L);  // IQ17
-  const int32_t t257 = (mpo_step::less_q(t237, 17, t256, 17) ? 1 : 0);  // IQ0
-  const int32_t t258 = (t255 != 0 ? 0 : 1);  // IQ0
-  const int32_t t259 = ((t257 != 0 && t258 != 0) ? 1 : 0);  // IQ0
-  const int32_t t260 = ((t234 != 0 && t259 != 0) ? 1 : 0);  // IQ0
-  const int32_t t261 = ((t234 != 0 && t255 != 0) ? 1 : 0);  // IQ0
-  const int32_t t262 = (t261 != 0 ? 0 : 1);  // IQ0
-  const int32_t t263 = (t260 != 0 ? 0 : 1);  // IQ0
-  const int32_t t264 = ((t262 != 0 && t263 != 0) ? 1 : 0);  // IQ0
-  const int32_t t265 = static_cast<int32_t>(1026092168L);  // IQ43
-  const int32_t t266 = mpo_step::mul_q(t248, 17, t265, 43, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t267 = mpo_step::add_q(t235, 18, t266, 31, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t268 = mpo_step::mul_q(t239, 28, t265, 43, 42, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ42
-  const int32_t t269 = mpo_step::add_q(t236, 29, t268, 42, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t270 = mpo_step::select_q(t261 != 0, t267, 18, t235, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t271 = mpo_step::select_q(t264 != 0, t228, 17, t270, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t272 = mpo_step::select_q(t261 != 0, t269, 29, t236, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t273 = mpo_step::select_q(t264 != 0, t230, 29, t272, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t274 = mpo_step::add_q(t98, 29, t237, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t275 = mpo_step::select_q(t260 != 0, t274, 17, t16, 60, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t276 = ((t234 != 0 || t264 != 0) ? 1 : 0);  // IQ0
-  const int32_t t277 = mpo_step::select_q(t233 != 0, t276, 0, t234, 0, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t278 = mpo_step::select_q(t233 != 0, t271, 17, t235, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t279 = mpo_step::clamp_q(t278, 17, 18, static_cast<int32_t>(0L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ18
-  const int32_t t280 = mpo_step::select_q(t233 != 0, t273, 29, t236, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t281 = mpo_step::clamp_q(t280, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t282 = mpo_step::select_q(t233 != 0, t275, 17, t237, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t283 = ((t233 != 0 && t263 != 0) ? 1 : 0);  // IQ0
-  const int32_t t284 = mpo_step::atan2_q(t215, 18, t214, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t285 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t286 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t287 = mpo_step::sub_q(t284, 28, t286, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t288 = (mpo_step::less_q(t285, 28, t284, 28) ? 1 : 0);  // IQ0
-  const int32_t t289 = mpo_step::select_q(t288 != 0, t287, 26, t284, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t290 = mpo_step::add_q(t286, 27, t289, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t291 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t292 = (mpo_step::less_q(t291, 28, t289, 26) ? 1 : 0);  // IQ0
-  const int32_t t293 = (t292 != 0 ? 0 : 1);  // IQ0
-  const int32_t t294 = mpo_step::select_q(t293 != 0, t290, 26, t289, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t295 = mpo_step::clamp_q(t294, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ28
-  const int32_t t296 = mpo_step::neg_q(t295, &s->unexpected_overflows);  // IQ28
-  const int32_t t297 = mpo_step::mul_q(t110, 28, t113, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t298 = mpo_step::sub_q(t98, 29, t297, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t299 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t300 = mpo_step::mul_q(t14, 0, t299, 42, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t301 = mpo_step::atan2_q(t127, 27, t298, 28, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t302 = mpo_step::sub_q(t300, 27, t301, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t303 = mpo_step::sub_q(t302, 26, t286, 27, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t304 = (mpo_step::less_q(t285, 28, t302, 26) ? 1 : 0);  // IQ0
-  const int32_t t305 = mpo_step::select_q(t304 != 0, t303, 26, t302, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t306 = mpo_step::add_q(t286, 27, t305, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t307 = (mpo_step::less_q(t291, 28, t305, 26) ? 1 : 0);  // IQ0
-  const int32_t t308 = (t307 != 0 ? 0 : 1);  // IQ0
-  const int32_t t309 = mpo_step::select_q(t308 != 0, t306, 26, t305, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t310 = mpo_step::clamp_q(t309, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ28
-  const int32_t t311 = ((t210 != 0 || t283 != 0) ? 1 : 0);  // IQ0
-  const int32_t t312 = mpo_step::select_q(t283 != 0, t296, 28, t16, 60, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t313 = mpo_step::select_q(t210 != 0, t310, 28, t312, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t314 = static_cast<int32_t>(1054634959L);  // IQ31
-  const int32_t t315 = (mpo_step::less_q(t314, 31, t313, 28) ? 1 : 0);  // IQ0
-  const int32_t t316 = mpo_step::select_q(t315 != 0, t314, 31, t313, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t317 = static_cast<int32_t>(-1054634959L);  // IQ31
-  const int32_t t318 = (mpo_step::less_q(t316, 28, t317, 31) ? 1 : 0);  // IQ0
-  const int32_t t319 = mpo_step::select_q(t318 != 0, t317, 31, t316, 28, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t320 = static_cast<int32_t>(680326042L);  // IQ38
-  const int32_t t321 = mpo_step::mul_q(t197, 22, t320, 38, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t322 = mpo_step::mul_q(t199, 22, t320, 38, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t323 = static_cast<int32_t>(573487994L);  // IQ42
-  const int32_t t324 = mpo_step::mul_q(t319, 31, t323, 42, 43, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ43
-  const int32_t t325 = mpo_step::sub_q(t41, 24, t33, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t326 = mpo_step::sub_q(t44, 24, t34, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t327 = mpo_step::sub_q(t47, 24, t35, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t328 = mpo_step::clamp_q(t325, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ24
-  const int32_t t329 = mpo_step::clamp_q(t326, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ24
-  const int32_t t330 = mpo_step::clamp_q(t327, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ24
-  const int32_t t331 = static_cast<int32_t>(962073636L);  // IQ39
-  const int32_t t332 = static_cast<int32_t>(1029826204L);  // IQ60
-  const int32_t t333 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t334 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t335 = mpo_step::mul_q(t328, 24, t328, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t336 = mpo_step::mul_q(t329, 24, t329, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t337 = mpo_step::mul_q(t330, 24, t330, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t338 = mpo_step::add_q(t335, 18, t336, 18, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t339 = mpo_step::add_q(t337, 18, t338, 17, 16, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ16
-  const int32_t t340 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t341 = mpo_step::mul_q(t339, 16, t340, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t342 = mpo_step::sub_q(t334, 60, t341, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t343 = mpo_step::mul_q(t339, 16, t342, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t344 = mpo_step::sub_q(t333, 60, t343, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t345 = mpo_step::mul_q(t339, 16, t344, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t346 = mpo_step::sub_q(t332, 60, t345, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t347 = mpo_step::mul_q(t339, 16, t346, 60, 46, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ46
-  const int32_t t348 = mpo_step::sub_q(t331, 39, t347, 46, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t349 = mpo_step::mul_q(t30, 29, t348, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t350 = mpo_step::mul_q(t328, 24, t349, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t351 = mpo_step::mul_q(t31, 29, t348, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t352 = mpo_step::mul_q(t329, 24, t351, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t353 = mpo_step::mul_q(t32, 29, t348, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t354 = mpo_step::mul_q(t330, 24, t353, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t355 = static_cast<int32_t>(862018840L);  // IQ49
-  const int32_t t356 = static_cast<int32_t>(450549L);  // IQ60
-  const int32_t t357 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t358 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t359 = mpo_step::mul_q(t339, 16, t358, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t360 = mpo_step::sub_q(t357, 60, t359, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t361 = mpo_step::mul_q(t339, 16, t360, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t362 = mpo_step::sub_q(t356, 60, t361, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t363 = mpo_step::mul_q(t339, 16, t362, 60, 57, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ57
-  const int32_t t364 = mpo_step::sub_q(t355, 49, t363, 57, 49, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ49
-  const int32_t t365 = mpo_step::mul_q(t339, 16, t364, 49, 35, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ35
-  const int32_t t366 = mpo_step::sub_q(t98, 29, t365, 35, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t367 = mpo_step::mul_q(t29, 29, t366, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t368 = mpo_step::add_q(t350, 33, t352, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t369 = mpo_step::add_q(t354, 33, t368, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t370 = mpo_step::sub_q(t369, 31, t367, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t371 = mpo_step::neg_q(t370, &s->unexpected_overflows);  // IQ29
-  const int32_t t372 = mpo_step::mul_q(t29, 29, t348, 39, 39, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ39
-  const int32_t t373 = mpo_step::mul_q(t328, 24, t372, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t374 = mpo_step::mul_q(t330, 24, t351, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t375 = mpo_step::mul_q(t329, 24, t353, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t376 = mpo_step::mul_q(t30, 29, t366, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t377 = mpo_step::add_q(t373, 33, t374, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t378 = mpo_step::sub_q(t377, 32, t375, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t379 = mpo_step::add_q(t376, 29, t378, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t380 = mpo_step::mul_q(t329, 24, t372, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t381 = mpo_step::mul_q(t330, 24, t349, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t382 = mpo_step::mul_q(t328, 24, t353, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t383 = mpo_step::mul_q(t31, 29, t366, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t384 = mpo_step::sub_q(t380, 33, t381, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t385 = mpo_step::add_q(t382, 33, t384, 32, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t386 = mpo_step::add_q(t383, 29, t385, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t387 = mpo_step::mul_q(t330, 24, t372, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t388 = mpo_step::mul_q(t329, 24, t349, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t389 = mpo_step::mul_q(t328, 24, t351, 39, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t390 = mpo_step::mul_q(t32, 29, t366, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t391 = mpo_step::add_q(t387, 33, t388, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t392 = mpo_step::sub_q(t391, 32, t389, 33, 31, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ31
-  const int32_t t393 = mpo_step::add_q(t390, 29, t392, 31, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t407 = static_cast<int32_t>(-180912716L);  // IQ60
-  const int32_t t408 = mpo_step::mul_q(t197, 22, t407, 60, 54, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ54
-  const int32_t t409 = mpo_step::mul_q(t199, 22, t407, 60, 54, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ54
-  const int32_t t410 = static_cast<int32_t>(-9523239L);  // IQ60
-  const int32_t t411 = mpo_step::mul_q(t319, 31, t410, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t412 = mpo_step::select_q(t311 != 0, t411, 60, t16, 60, 60, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ60
-  const int32_t t413 = mpo_step::dot_finish(mpo_step::dot_term(t142, 29, t408, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t145, 29, t409, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t148, 29, t412, 60, 83, mpo_fixed::half_even_rounding), 83, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t414 = mpo_step::dot_finish(mpo_step::dot_term(t143, 29, t408, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t146, 29, t409, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t149, 29, t412, 60, 83, mpo_fixed::half_even_rounding), 83, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t415 = mpo_step::dot_finish(mpo_step::dot_term(t144, 29, t408, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t147, 29, t409, 54, 83, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t150, 29, t412, 60, 83, mpo_fixed::half_even_rounding), 83, 53, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ53
-  const int32_t t416 = mpo_step::add_q(t33, 33, t413, 53, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t417 = mpo_step::add_q(t34, 33, t414, 53, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t418 = mpo_step::add_q(t35, 33, t415, 53, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t419 = static_cast<int32_t>(989210107L);  // IQ39
-  const int32_t t420 = mpo_step::sub_q(t56, 24, t33, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t421 = mpo_step::mul_q(t419, 39, t420, 24, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t422 = mpo_step::add_q(t33, 33, t421, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t423 = mpo_step::sub_q(t60, 24, t34, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t424 = mpo_step::mul_q(t419, 39, t423, 24, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t425 = mpo_step::add_q(t34, 33, t424, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t426 = mpo_step::sub_q(t64, 24, t35, 33, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t427 = mpo_step::mul_q(t419, 39, t426, 24, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t428 = mpo_step::add_q(t35, 33, t427, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t429 = mpo_step::select_q(t109 != 0, t422, 32, t416, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t430 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t431 = (mpo_step::less_q(t430, 33, t429, 32) ? 1 : 0);  // IQ0
-  const int32_t t432 = mpo_step::select_q(t431 != 0, t430, 33, t429, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t433 = static_cast<int32_t>(-749613206L);  // IQ33
-  const int32_t t434 = (mpo_step::less_q(t432, 32, t433, 33) ? 1 : 0);  // IQ0
-  const int32_t t435 = mpo_step::select_q(t434 != 0, t433, 33, t432, 32, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t436 = mpo_step::select_q(t109 != 0, t425, 32, t417, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t437 = (mpo_step::less_q(t430, 33, t436, 32) ? 1 : 0);  // IQ0
-  const int32_t t438 = mpo_step::select_q(t437 != 0, t430, 33, t436, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t439 = (mpo_step::less_q(t438, 32, t433, 33) ? 1 : 0);  // IQ0
-  const int32_t t440 = mpo_step::select_q(t439 != 0, t433, 33, t438, 32, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t441 = mpo_step::select_q(t109 != 0, t428, 32, t418, 33, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t442 = (mpo_step::less_q(t430, 33, t441, 32) ? 1 : 0);  // IQ0
-  const int32_t t443 = mpo_step::select_q(t442 != 0, t430, 33, t441, 32, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t444 = (mpo_step::less_q(t443, 32, t433, 33) ? 1 : 0);  // IQ0
-  const int32_t t445 = mpo_step::select_q(t444 != 0, t433, 33, t443, 32, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ33
-  const int32_t t446 = mpo_step::clamp_q(t435, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ33
-  const int32_t t447 = mpo_step::clamp_q(t440, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ33
-  const int32_t t448 = mpo_step::clamp_q(t445, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ33
-  const int32_t t449 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t450 = mpo_step::mul_q(t321, 31, t449, 30, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t451 = mpo_step::mul_q(t322, 31, t449, 30, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t452 = mpo_step::mul_q(t324, 43, t449, 30, 44, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ44
-  const int32_t t453 = mpo_step::dot_finish(mpo_step::dot_term(t98, 29, t371, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t379, 29, t450, 32, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t386, 29, t451, 32, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t393, 29, t452, 44, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t454 = mpo_step::neg_q(t452, &s->unexpected_overflows);  // IQ44
-  const int32_t t455 = mpo_step::dot_finish(mpo_step::dot_term(t371, 29, t450, 32, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t393, 29, t451, 32, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t386, 29, t454, 44, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t456 = mpo_step::add_q(t379, 29, t455, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t457 = mpo_step::neg_q(t450, &s->unexpected_overflows);  // IQ32
-  const int32_t t458 = mpo_step::dot_finish(mpo_step::dot_term(t371, 29, t451, 32, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t379, 29, t452, 44, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t393, 29, t457, 32, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t459 = mpo_step::add_q(t386, 29, t458, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t460 = mpo_step::neg_q(t451, &s->unexpected_overflows);  // IQ32
-  const int32_t t461 = mpo_step::dot_finish(mpo_step::dot_term(t371, 29, t452, 44, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t386, 29, t450, 32, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t379, 29, t460, 32, 60, mpo_fixed::half_even_rounding), 60, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t462 = mpo_step::add_q(t393, 29, t461, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t463 = mpo_step::mul_q(t453, 29, t453, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t464 = mpo_step::mul_q(t456, 29, t456, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t465 = mpo_step::add_q(t463, 28, t464, 28, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t466 = mpo_step::mul_q(t459, 29, t459, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t467 = mpo_step::add_q(t465, 27, t466, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t468 = mpo_step::mul_q(t462, 29, t462, 29, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t469 = mpo_step::add_q(t467, 26, t468, 28, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t470 = mpo_step::clamp_q(t469, 26, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ27
-  const int32_t t471 = mpo_step::sqrt_q(t470, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t472 = mpo_step::div_q(t98, 29, t471, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t473 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t98, 29, t371, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t379, 29, t450, 32, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t386, 29, t451, 32, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t393, 29, t452, 44, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 28, t473, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t476 = mpo_step::clamp_q(t456, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
-  const int32_t t478 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 28, t476, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t479 = mpo_step::clamp_q(t459, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t481 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 28, t479, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t482 = mpo_step::clamp_q(t462, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t484 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 28, t482, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t485 = mpo_step::mul_q(t180, 21, t324, 43, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t486 = mpo_step::mul_q(t184, 21, t322, 31, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t487 = mpo_step::sub_q(t486, 22, t485, 34, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t488 = mpo_step::mul_q(t184, 21, t321, 31, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t489 = mpo_step::mul_q(t176, 21, t324, 43, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t490 = mpo_step::sub_q(t489, 34, t488, 22, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t491 = mpo_step::mul_q(t176, 21, t322, 31, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t492 = mpo_step::mul_q(t180, 21, t321, 31, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t493 = mpo_step::sub_q(t492, 22, t491, 22, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ21
-  const int32_t t494 = mpo_step::add_q(t176, 21, t487, 22, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t495 = mpo_step::add_q(t180, 21, t490, 22, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t496 = mpo_step::add_q(t184, 21, t493, 21, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t497 = mpo_step::clamp_q(t494, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ21
-  const int32_t t498 = mpo_step::clamp_q(t495, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ21
-  const int32_t t499 = mpo_step::clamp_q(t496, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ21
-  const int32_t t500 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t475;
-  out->attitude[1] = t478;
-  out->attitude[2] = t481;
-  out->attitude[3] = t484;
-  flags[0] = t500;
-  flags[1] = t165;
-  flags[2] = t311;
-  flags[3] = t210;
+  const int32_t t48 = s->rest_accel_previous_x;  // rest_accel_previous_x  // IQ15
+  const int32_t t49 = mpo_step::sub_q(t3, 0, t48, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t50 = s->rest_accel_previous_y;  // rest_accel_previous_y  // IQ15
+  const int32_t t51 = mpo_step::sub_q(t4, 0, t50, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t52 = s->rest_accel_previous_z;  // rest_accel_previous_z  // IQ15
+  const int32_t t53 = mpo_step::sub_q(t5, 0, t52, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t54 = static_cast<int32_t>(738197504L);  // IQ22
+  const int32_t t55 = (mpo_step::less_q(t54, 22, t49, 14) ? 1 : 0);  // IQ0
+  const int32_t t56 = mpo_step::select_q(t55 != 0, t54, 22, t49, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t57 = static_cast<int32_t>(-738197504L);  // IQ22
+  const int32_t t58 = (mpo_step::less_q(t56, 14, t57, 22) ? 1 : 0);  // IQ0
+  const int32_t t59 = mpo_step::select_q(t58 != 0, t57, 22, t56, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t60 = (mpo_step::less_q(t54, 22, t51, 14) ? 1 : 0);  // IQ0
+  const int32_t t61 = mpo_step::select_q(t60 != 0, t54, 22, t51, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t62 = (mpo_step::less_q(t61, 14, t57, 22) ? 1 : 0);  // IQ0
+  const int32_t t63 = mpo_step::select_q(t62 != 0, t57, 22, t61, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t64 = (mpo_step::less_q(t54, 22, t53, 14) ? 1 : 0);  // IQ0
+  const int32_t t65 = mpo_step::select_q(t64 != 0, t54, 22, t53, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t66 = (mpo_step::less_q(t65, 14, t57, 22) ? 1 : 0);  // IQ0
+  const int32_t t67 = mpo_step::select_q(t66 != 0, t57, 22, t65, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t68 = mpo_step::dot_finish(mpo_step::dot_term(t59, 22, t59, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t63, 22, t63, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t67, 22, t67, 22, 43, mpo_fixed::half_even_rounding), 43, 13, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ13
+  const int32_t t69 = static_cast<int32_t>(1013055488L);  // IQ15
+  const int32_t t70 = (mpo_step::less_q(t69, 15, t68, 13) ? 1 : 0);  // IQ0
+  const int32_t t71 = (t70 != 0 ? 0 : 1);  // IQ0
+  const int32_t t72 = static_cast<int32_t>(637534208L);  // IQ25
+  const int32_t t73 = (mpo_step::less_q(t72, 25, t0, 0) ? 1 : 0);  // IQ0
+  const int32_t t74 = mpo_step::select_q(t73 != 0, t72, 25, t0, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t75 = static_cast<int32_t>(-637534208L);  // IQ25
+  const int32_t t76 = (mpo_step::less_q(t74, 15, t75, 25) ? 1 : 0);  // IQ0
+  const int32_t t77 = mpo_step::select_q(t76 != 0, t75, 25, t74, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t78 = (mpo_step::less_q(t72, 25, t1, 0) ? 1 : 0);  // IQ0
+  const int32_t t79 = mpo_step::select_q(t78 != 0, t72, 25, t1, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t80 = (mpo_step::less_q(t79, 15, t75, 25) ? 1 : 0);  // IQ0
+  const int32_t t81 = mpo_step::select_q(t80 != 0, t75, 25, t79, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t82 = (mpo_step::less_q(t72, 25, t2, 0) ? 1 : 0);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t72, 25, t2, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t84 = (mpo_step::less_q(t83, 15, t75, 25) ? 1 : 0);  // IQ0
+  const int32_t t85 = mpo_step::select_q(t84 != 0, t75, 25, t83, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t86 = mpo_step::dot_finish(mpo_step::dot_term(t77, 25, t77, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t81, 25, t81, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t85, 25, t85, 25, 49, mpo_fixed::half_even_rounding), 49, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t87 = static_cast<int32_t>(681574400L);  // IQ21
+  const int32_t t88 = (mpo_step::less_q(t87, 21, t86, 19) ? 1 : 0);  // IQ0
+  const int32_t t89 = (t88 != 0 ? 0 : 1);  // IQ0
+  const int32_t t90 = ((t71 != 0 && t89 != 0) ? 1 : 0);  // IQ0
+  const int32_t t91 = ((t9 != 0 && t10 != 0) ? 1 : 0);  // IQ0
+  const int32_t t92 = s->rest_count;  // rest_count  // IQ21
+  const int32_t t93 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t94 = mpo_step::add_q(t92, 21, t93, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t95 = static_cast<int32_t>(899678208L);  // IQ21
+  const int32_t t96 = (mpo_step::less_q(t95, 21, t94, 21) ? 1 : 0);  // IQ0
+  const int32_t t97 = mpo_step::select_q(t96 != 0, t95, 21, t94, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t98 = (mpo_step::less_q(t97, 21, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t99 = mpo_step::select_q(t98 != 0, t16, 60, t97, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t100 = ((t90 != 0 && t91 != 0) ? 1 : 0);  // IQ0
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t99, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t102 = (mpo_step::less_q(t101, 21, t95, 21) ? 1 : 0);  // IQ0
+  const int32_t t103 = (t102 != 0 ? 0 : 1);  // IQ0
+  const int32_t t104 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t105 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t106 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t107 = mpo_step::add_q(t105, 29, t106, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t108 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t109 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t110 = mpo_step::add_q(t108, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t111 = mpo_step::sub_q(t110, 28, t107, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t112 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t113 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t114 = mpo_step::sub_q(t113, 29, t112, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t116 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t117 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t118 = mpo_step::add_q(t116, 29, t117, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t120 = mpo_step::add_q(t112, 29, t113, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t122 = mpo_step::add_q(t105, 29, t108, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t123 = mpo_step::add_q(t106, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t124 = mpo_step::sub_q(t123, 28, t122, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t125 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t126 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t127 = mpo_step::sub_q(t126, 29, t125, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t129 = mpo_step::sub_q(t117, 29, t116, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t131 = mpo_step::add_q(t125, 29, t126, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t133 = mpo_step::add_q(t106, 29, t108, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = mpo_step::add_q(t105, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t135 = mpo_step::sub_q(t134, 28, t133, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t136 = mpo_step::clamp_q(t111, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
+  const int32_t t137 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t114, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
+  const int32_t t138 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t118, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
+  const int32_t t139 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t120, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
+  const int32_t t140 = mpo_step::clamp_q(t124, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
+  const int32_t t141 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t127, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ29
+  const int32_t t142 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t129, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t143 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t131, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t144 = mpo_step::clamp_q(t135, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t145 = static_cast<int32_t>(1073676288L);  // IQ16
+  const int32_t t146 = (mpo_step::less_q(t145, 16, t3, 0) ? 1 : 0);  // IQ0
+  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 16, t3, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t148 = static_cast<int32_t>(-1073676288L);  // IQ16
+  const int32_t t149 = (mpo_step::less_q(t147, 15, t148, 16) ? 1 : 0);  // IQ0
+  const int32_t t150 = mpo_step::select_q(t149 != 0, t148, 16, t147, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t151 = (mpo_step::less_q(t145, 16, t4, 0) ? 1 : 0);  // IQ0
+  const int32_t t152 = mpo_step::select_q(t151 != 0, t145, 16, t4, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t153 = (mpo_step::less_q(t152, 15, t148, 16) ? 1 : 0);  // IQ0
+  const int32_t t154 = mpo_step::select_q(t153 != 0, t148, 16, t152, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t155 = (mpo_step::less_q(t145, 16, t5, 0) ? 1 : 0);  // IQ0
+  const int32_t t156 = mpo_step::select_q(t155 != 0, t145, 16, t5, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t157 = (mpo_step::less_q(t156, 15, t148, 16) ? 1 : 0);  // IQ0
+  const int32_t t158 = mpo_step::select_q(t157 != 0, t148, 16, t156, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t159 = mpo_step::dot_finish(mpo_step::dot_term(t150, 16, t150, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t154, 16, t154, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 16, t158, 16, 30, mpo_fixed::half_even_rounding), 30, 0, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ0
+  const int32_t t160 = static_cast<int32_t>(805208067L);  // IQ0
+  const int32_t t161 = (mpo_step::less_q(t160, 0, t159, 0) ? 1 : 0);  // IQ0
+  const int32_t t162 = (t161 != 0 ? 0 : 1);  // IQ0
+  const int32_t t163 = ((t10 != 0 && t162 != 0) ? 1 : 0);  // IQ0
+  const int32_t t167 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t136, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t137, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t138, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ21
+  const int32_t t168 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t139, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t140, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t141, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ21
+  const int32_t t169 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t142, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t143, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t144, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ21
+  const int32_t t170 = static_cast<int32_t>(830527989L);  // IQ38
+  const int32_t t171 = mpo_step::sub_q(t167, 21, t36, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t172 = mpo_step::mul_q(t170, 38, t171, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t173 = mpo_step::add_q(t36, 21, t172, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t174 = mpo_step::select_q(t163 != 0, t173, 21, t36, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t175 = mpo_step::sub_q(t168, 21, t37, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t176 = mpo_step::mul_q(t170, 38, t175, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t177 = mpo_step::add_q(t37, 21, t176, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t178 = mpo_step::select_q(t163 != 0, t177, 21, t37, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t179 = mpo_step::sub_q(t169, 21, t38, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t180 = mpo_step::mul_q(t170, 38, t179, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t181 = mpo_step::add_q(t38, 21, t180, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t182 = mpo_step::select_q(t163 != 0, t181, 21, t38, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t183 = static_cast<int32_t>(987169712L);  // IQ26
+  const int32_t t184 = (mpo_step::less_q(t183, 26, t174, 21) ? 1 : 0);  // IQ0
+  const int32_t t185 = mpo_step::select_q(t184 != 0, t183, 26, t174, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t186 = static_cast<int32_t>(-987169712L);  // IQ26
+  const int32_t t187 = (mpo_step::less_q(t185, 21, t186, 26) ? 1 : 0);  // IQ0
+  const int32_t t188 = mpo_step::select_q(t187 != 0, t186, 26, t185, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t189 = (mpo_step::less_q(t183, 26, t178, 21) ? 1 : 0);  // IQ0
+  const int32_t t190 = mpo_step::select_q(t189 != 0, t183, 26, t178, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t191 = (mpo_step::less_q(t190, 21, t186, 26) ? 1 : 0);  // IQ0
+  const int32_t t192 = mpo_step::select_q(t191 != 0, t186, 26, t190, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t193 = (mpo_step::less_q(t183, 26, t182, 21) ? 1 : 0);  // IQ0
+  const int32_t t194 = mpo_step::select_q(t193 != 0, t183, 26, t182, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t195 = (mpo_step::less_q(t194, 21, t186, 26) ? 1 : 0);  // IQ0
+  const int32_t t196 = mpo_step::select_q(t195 != 0, t186, 26, t194, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t197 = mpo_step::dot_finish(mpo_step::dot_term(t188, 26, t188, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t192, 26, t192, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t196, 26, t196, 26, 50, mpo_fixed::half_even_rounding), 50, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t198 = static_cast<int32_t>(907577611L);  // IQ22
+  const int32_t t199 = (mpo_step::less_q(t197, 20, t198, 22) ? 1 : 0);  // IQ0
+  const int32_t t200 = static_cast<int32_t>(806735654L);  // IQ25
+  const int32_t t201 = (mpo_step::less_q(t200, 25, t197, 20) ? 1 : 0);  // IQ0
+  const int32_t t202 = ((t199 != 0 && t201 != 0) ? 1 : 0);  // IQ0
+  const int32_t t203 = static_cast<int32_t>(875929557L);  // IQ33
+  const int32_t t204 = static_cast<int32_t>(714559657L);  // IQ36
+  const int32_t t205 = mpo_step::mul_q(t197, 20, t204, 36, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t206 = static_cast<int32_t>(805306368L);  // IQ28
+  const int32_t t207 = mpo_step::sub_q(t206, 28, t205, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t208 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t209 = mpo_step::mul_q(t207, 28, t208, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t210 = mpo_step::mul_q(t203, 33, t209, 29, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t211 = mpo_step::mul_q(t210, 32, t210, 32, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t212 = mpo_step::mul_q(t197, 20, t211, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t213 = mpo_step::sub_q(t206, 28, t212, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t214 = mpo_step::mul_q(t208, 30, t213, 25, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t215 = mpo_step::mul_q(t210, 32, t214, 26, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t216 = mpo_step::mul_q(t192, 26, t215, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t217 = mpo_step::neg_q(t216, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t218 = mpo_step::select_q(t202 != 0, t217, 25, t16, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t219 = mpo_step::mul_q(t188, 26, t215, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t220 = mpo_step::select_q(t202 != 0, t219, 25, t16, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t221 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t222 = static_cast<int32_t>(598736896L);  // IQ20
+  const int32_t t223 = (mpo_step::less_q(t222, 20, t15, 0) ? 1 : 0);  // IQ0
+  const int32_t t224 = (t223 != 0 ? 0 : 1);  // IQ0
+  const int32_t t225 = ((t12 != 0 && t224 != 0) ? 1 : 0);  // IQ0
+  const int32_t t226 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t227 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t228 = mpo_step::select_q(t221 != 0, t227, 22, t226, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t229 = (mpo_step::less_q(t13, 0, t228, 22) ? 1 : 0);  // IQ0
+  const int32_t t230 = (t229 != 0 ? 0 : 1);  // IQ0
+  const int32_t t231 = ((t225 != 0 && t230 != 0) ? 1 : 0);  // IQ0
+  const int32_t t235 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t136, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t137, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t138, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ18
+  const int32_t t236 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t139, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t140, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t141, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ18
+  const int32_t t237 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t142, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t143, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t144, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ18
+  const int32_t t238 = mpo_step::mul_q(t236, 18, t236, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
+  const int32_t t239 = mpo_step::mul_q(t235, 18, t235, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
+  const int32_t t240 = mpo_step::add_q(t238, 7, t239, 7, 6, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ6
+  const int32_t t241 = (mpo_step::less_q(t16, 60, t240, 6) ? 1 : 0);  // IQ0
+  const int32_t t243 = mpo_step::sqrt_finish(mpo_step::dot_term(t235, 18, t235, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t236, 18, t236, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t237, 18, t237, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t244 = static_cast<int32_t>(571893350L);  // IQ17
+  const int32_t t245 = (mpo_step::less_q(t244, 17, t243, 17) ? 1 : 0);  // IQ0
+  const int32_t t246 = mpo_step::select_q(t245 != 0, t244, 17, t243, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t247 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t248 = (mpo_step::less_q(t246, 17, t247, 39) ? 1 : 0);  // IQ0
+  const int32_t t249 = mpo_step::select_q(t248 != 0, t247, 39, t246, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t250 = mpo_step::div_q(t237, 18, t249, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
+  const int32_t t251 = mpo_step::clamp_q(t250, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t252 = ((t11 != 0 && t241 != 0) ? 1 : 0);  // IQ0
+  const int32_t t253 = (t231 != 0 ? 0 : 1);  // IQ0
+  const int32_t t254 = ((t252 != 0 && t253 != 0) ? 1 : 0);  // IQ0
+  const int32_t t255 = s->field_set;  // field_set  // IQ0
+  const int32_t t256 = s->field_norm;  // field_norm  // IQ18
+  const int32_t t257 = s->field_sin_dip;  // field_sin_dip  // IQ29
+  const int32_t t258 = s->field_disturbed_count;  // field_disturbed_count  // IQ20
+  const int32_t t259 = static_cast<int32_t>(874733804L);  // IQ34
+  const int32_t t260 = mpo_step::sub_q(t251, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t261 = static_cast<int32_t>(-874733804L);  // IQ34
+  const int32_t t262 = (mpo_step::less_q(t260, 28, t261, 34) ? 1 : 0);  // IQ0
+  const int32_t t263 = (t262 != 0 ? 0 : 1);  // IQ0
+  const int32_t t264 = (mpo_step::less_q(t259, 34, t260, 28) ? 1 : 0);  // IQ0
+  const int32_t t265 = (t264 != 0 ? 0 : 1);  // IQ0
+  const int32_t t266 = ((t263 != 0 && t265 != 0) ? 1 : 0);  // IQ0
+  const int32_t t267 = static_cast<int32_t>(924532551L);  // IQ34
+  const int32_t t268 = mpo_step::mul_q(t256, 18, t267, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t269 = mpo_step::sub_q(t249, 17, t256, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t270 = mpo_step::neg_q(t268, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t271 = (mpo_step::less_q(t269, 17, t270, 22) ? 1 : 0);  // IQ0
+  const int32_t t272 = (t271 != 0 ? 0 : 1);  // IQ0
+  const int32_t t273 = (mpo_step::less_q(t268, 22, t269, 17) ? 1 : 0);  // IQ0
+  const int32_t t274 = (t273 != 0 ? 0 : 1);  // IQ0
+  const int32_t t275 = ((t272 != 0 && t274 != 0) ? 1 : 0);  // IQ0
+  const int32_t t276 = ((t266 != 0 && t275 != 0) ? 1 : 0);  // IQ0
+  const int32_t t277 = static_cast<int32_t>(995098624L);  // IQ20
+  const int32_t t278 = (mpo_step::less_q(t258, 20, t277, 20) ? 1 : 0);  // IQ0
+  const int32_t t279 = (t276 != 0 ? 0 : 1);  // IQ0
+  const int32_t t280 = ((t278 != 0 && t279 != 0) ? 1 : 0);  // IQ0
+  const int32_t t281 = ((t255 != 0 && t280 != 0) ? 1 : 0);  // IQ0
+  const int32_t t282 = ((t255 != 0 && t276 != 0) ? 1 : 0);  // IQ0
+  const int32_t t283 = (t282 != 0 ? 0 : 1);  // IQ0
+  const int32_t t284 = (t281 != 0 ? 0 : 1);  // IQ0
+  const int32_t t285 = ((t283 != 0 && t284 != 0) ? 1 : 0);  // IQ0
+  const int32_t t286 = static_cast<int32_t>(1026092168L);  // IQ43
+  const int32_t t287 = mpo_step::mul_q(t269, 17, t286, 43, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t288 = mpo_step::add_q(t256, 18, t287, 31, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t289 = mpo_step::mul_q(t260, 28, t286, 43, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t290 = mpo_step::add_q(t257, 29, t289, 42, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t291 = mpo_step::select_q(t282 != 0, t288, 18, t256, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t292 = mpo_step::select_q(t285 != 0, t249, 17, t291, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t293 = mpo_step::select_q(t282 != 0, t290, 29, t257, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t294 = mpo_step::select_q(t285 != 0, t251, 29, t293, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t295 = mpo_step::add_q(t93, 29, t258, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t296 = mpo_step::select_q(t281 != 0, t295, 20, t16, 60, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t297 = ((t255 != 0 || t285 != 0) ? 1 : 0);  // IQ0
+  const int32_t t298 = mpo_step::select_q(t254 != 0, t297, 0, t255, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t299 = mpo_step::select_q(t254 != 0, t292, 17, t256, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t300 = mpo_step::clamp_q(t299, 17, 18, static_cast<int32_t>(0L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ18
+  const int32_t t301 = mpo_step::select_q(t254 != 0, t294, 29, t257, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t302 = mpo_step::clamp_q(t301, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t303 = mpo_step::select_q(t254 != 0, t296, 20, t258, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t304 = ((t254 != 0 && t284 != 0) ? 1 : 0);  // IQ0
+  const int32_t t305 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t306 = mpo_step::mul_q(t120, 28, t305, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t307 = mpo_step::mul_q(t107, 28, t305, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t308 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t309 = mpo_step::sub_q(t308, 19, t307, 17, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t310 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t311 = mpo_step::mul_q(t14, 0, t310, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t312 = mpo_step::select_q(t231 != 0, t311, 27, t16, 60, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t313 = mpo_step::select_q(t231 != 0, t309, 18, t235, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t314 = mpo_step::select_q(t231 != 0, t306, 17, t236, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t315 = mpo_step::atan2_q(t314, 17, t313, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t316 = ((t231 != 0 || t304 != 0) ? 1 : 0);  // IQ0
+  const int32_t t317 = mpo_step::sub_q(t312, 27, t315, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t318 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t319 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t320 = mpo_step::sub_q(t317, 26, t319, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t321 = (mpo_step::less_q(t318, 28, t317, 26) ? 1 : 0);  // IQ0
+  const int32_t t322 = mpo_step::select_q(t321 != 0, t320, 26, t317, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t323 = mpo_step::add_q(t319, 27, t322, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t324 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t325 = (mpo_step::less_q(t324, 28, t322, 26) ? 1 : 0);  // IQ0
+  const int32_t t326 = (t325 != 0 ? 0 : 1);  // IQ0
+  const int32_t t327 = mpo_step::select_q(t326 != 0, t323, 26, t322, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t328 = mpo_step::clamp_q(t327, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ28
+  const int32_t t329 = mpo_step::select_q(t316 != 0, t328, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t330 = static_cast<int32_t>(594380798L);  // IQ31
+  const int32_t t331 = (mpo_step::less_q(t330, 31, t329, 28) ? 1 : 0);  // IQ0
+  const int32_t t332 = mpo_step::select_q(t331 != 0, t330, 31, t329, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t333 = static_cast<int32_t>(-594380798L);  // IQ31
+  const int32_t t334 = (mpo_step::less_q(t332, 28, t333, 31) ? 1 : 0);  // IQ0
+  const int32_t t335 = mpo_step::select_q(t334 != 0, t333, 31, t332, 28, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t336 = static_cast<int32_t>(615093873L);  // IQ39
+  const int32_t t337 = mpo_step::mul_q(t218, 25, t336, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t338 = mpo_step::mul_q(t220, 25, t336, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t339 = static_cast<int32_t>(712482913L);  // IQ42
+  const int32_t t340 = mpo_step::mul_q(t335, 31, t339, 42, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t341 = mpo_step::sub_q(t41, 24, t33, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t342 = mpo_step::sub_q(t44, 24, t34, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t343 = mpo_step::sub_q(t47, 24, t35, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t344 = mpo_step::clamp_q(t341, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
+  const int32_t t345 = mpo_step::clamp_q(t342, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
+  const int32_t t346 = mpo_step::clamp_q(t343, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ24
+  const int32_t t347 = static_cast<int32_t>(962073636L);  // IQ39
+  const int32_t t348 = static_cast<int32_t>(1029826204L);  // IQ60
+  const int32_t t349 = static_cast<int32_t>(158L);  // IQ60
+  const int32_t t350 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t351 = mpo_step::mul_q(t344, 24, t344, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t352 = mpo_step::mul_q(t345, 24, t345, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t353 = mpo_step::mul_q(t346, 24, t346, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t354 = mpo_step::add_q(t351, 18, t352, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t355 = mpo_step::add_q(t353, 18, t354, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t356 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t357 = mpo_step::mul_q(t355, 16, t356, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t358 = mpo_step::sub_q(t350, 60, t357, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t359 = mpo_step::mul_q(t355, 16, t358, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t360 = mpo_step::sub_q(t349, 60, t359, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t361 = mpo_step::mul_q(t355, 16, t360, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t362 = mpo_step::sub_q(t348, 60, t361, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t363 = mpo_step::mul_q(t355, 16, t362, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t364 = mpo_step::sub_q(t347, 39, t363, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t365 = mpo_step::mul_q(t30, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t366 = mpo_step::mul_q(t344, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t367 = mpo_step::mul_q(t31, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t368 = mpo_step::mul_q(t345, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t369 = mpo_step::mul_q(t32, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t370 = mpo_step::mul_q(t346, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t371 = static_cast<int32_t>(862018840L);  // IQ49
+  const int32_t t372 = static_cast<int32_t>(450549L);  // IQ60
+  const int32_t t373 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t374 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t375 = mpo_step::mul_q(t355, 16, t374, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t376 = mpo_step::sub_q(t373, 60, t375, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t377 = mpo_step::mul_q(t355, 16, t376, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t378 = mpo_step::sub_q(t372, 60, t377, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t379 = mpo_step::mul_q(t355, 16, t378, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t380 = mpo_step::sub_q(t371, 49, t379, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t381 = mpo_step::mul_q(t355, 16, t380, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t382 = mpo_step::sub_q(t93, 29, t381, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t383 = mpo_step::mul_q(t29, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t384 = mpo_step::add_q(t366, 33, t368, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t385 = mpo_step::add_q(t370, 33, t384, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t386 = mpo_step::sub_q(t385, 31, t383, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t387 = mpo_step::neg_q(t386, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t388 = mpo_step::mul_q(t29, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t389 = mpo_step::mul_q(t344, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t390 = mpo_step::mul_q(t346, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t391 = mpo_step::mul_q(t345, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t392 = mpo_step::mul_q(t30, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t393 = mpo_step::add_q(t389, 33, t390, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t394 = mpo_step::sub_q(t393, 32, t391, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t395 = mpo_step::add_q(t392, 29, t394, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t396 = mpo_step::mul_q(t345, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t397 = mpo_step::mul_q(t346, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t398 = mpo_step::mul_q(t344, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t399 = mpo_step::mul_q(t31, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t400 = mpo_step::sub_q(t396, 33, t397, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t401 = mpo_step::add_q(t398, 33, t400, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t402 = mpo_step::add_q(t399, 29, t401, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t403 = mpo_step::mul_q(t346, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t404 = mpo_step::mul_q(t345, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t405 = mpo_step::mul_q(t344, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t406 = mpo_step::mul_q(t32, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t407 = mpo_step::add_q(t403, 33, t404, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t408 = mpo_step::sub_q(t407, 32, t405, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t409 = mpo_step::add_q(t406, 29, t408, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t423 = static_cast<int32_t>(-373666030L);  // IQ60
+  const int32_t t424 = mpo_step::mul_q(t218, 25, t423, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
+  const int32_t t425 = mpo_step::mul_q(t220, 25, t423, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
+  const int32_t t426 = static_cast<int32_t>(-54084804L);  // IQ60
+  const int32_t t427 = mpo_step::mul_q(t335, 31, t426, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t428 = mpo_step::select_q(t316 != 0, t427, 60, t16, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t429 = mpo_step::dot_finish(mpo_step::dot_term(t136, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t139, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t142, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t430 = mpo_step::dot_finish(mpo_step::dot_term(t137, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t140, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t143, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t431 = mpo_step::dot_finish(mpo_step::dot_term(t138, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t144, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t432 = mpo_step::add_q(t33, 33, t429, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t433 = mpo_step::add_q(t34, 33, t430, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t434 = mpo_step::add_q(t35, 33, t431, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t435 = static_cast<int32_t>(541188050L);  // IQ37
+  const int32_t t436 = mpo_step::sub_q(t18, 24, t33, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t437 = mpo_step::mul_q(t435, 37, t436, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t438 = mpo_step::add_q(t33, 33, t437, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t439 = mpo_step::sub_q(t19, 24, t34, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t440 = mpo_step::mul_q(t435, 37, t439, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t441 = mpo_step::add_q(t34, 33, t440, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t442 = mpo_step::sub_q(t20, 24, t35, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t443 = mpo_step::mul_q(t435, 37, t442, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t444 = mpo_step::add_q(t35, 33, t443, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t445 = mpo_step::select_q(t103 != 0, t438, 32, t432, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t446 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t447 = (mpo_step::less_q(t446, 33, t445, 32) ? 1 : 0);  // IQ0
+  const int32_t t448 = mpo_step::select_q(t447 != 0, t446, 33, t445, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t449 = static_cast<int32_t>(-749613206L);  // IQ33
+  const int32_t t450 = (mpo_step::less_q(t448, 32, t449, 33) ? 1 : 0);  // IQ0
+  const int32_t t451 = mpo_step::select_q(t450 != 0, t449, 33, t448, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t452 = mpo_step::select_q(t103 != 0, t441, 32, t433, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t453 = (mpo_step::less_q(t446, 33, t452, 32) ? 1 : 0);  // IQ0
+  const int32_t t454 = mpo_step::select_q(t453 != 0, t446, 33, t452, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t455 = (mpo_step::less_q(t454, 32, t449, 33) ? 1 : 0);  // IQ0
+  const int32_t t456 = mpo_step::select_q(t455 != 0, t449, 33, t454, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t457 = mpo_step::select_q(t103 != 0, t444, 32, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t458 = (mpo_step::less_q(t446, 33, t457, 32) ? 1 : 0);  // IQ0
+  const int32_t t459 = mpo_step::select_q(t458 != 0, t446, 33, t457, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t460 = (mpo_step::less_q(t459, 32, t449, 33) ? 1 : 0);  // IQ0
+  const int32_t t461 = mpo_step::select_q(t460 != 0, t449, 33, t459, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t462 = mpo_step::clamp_q(t451, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ33
+  const int32_t t463 = mpo_step::clamp_q(t456, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ33
+  const int32_t t464 = mpo_step::clamp_q(t461, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ33
+  const int32_t t465 = mpo_step::mul_q(t208, 30, t337, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t466 = mpo_step::mul_q(t208, 30, t338, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t467 = mpo_step::mul_q(t208, 30, t340, 44, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t468 = mpo_step::dot_finish(mpo_step::dot_term(t93, 29, t387, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t395, 29, t465, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t402, 29, t466, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t409, 29, t467, 45, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t469 = mpo_step::neg_q(t467, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t470 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t465, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t409, 29, t466, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t402, 29, t469, 45, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t471 = mpo_step::add_q(t395, 29, t470, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t472 = mpo_step::neg_q(t465, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t473 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t466, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t395, 29, t467, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t409, 29, t472, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t474 = mpo_step::add_q(t402, 29, t473, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t475 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t476 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t467, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t402, 29, t465, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t395, 29, t475, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t477 = mpo_step::add_q(t409, 29, t476, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t478 = mpo_step::mul_q(t468, 29, t468, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t479 = mpo_step::mul_q(t471, 29, t471, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t480 = mpo_step::add_q(t478, 29, t479, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t481 = mpo_step::mul_q(t474, 29, t474, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t482 = mpo_step::add_q(t480, 28, t481, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t483 = mpo_step::mul_q(t477, 29, t477, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t484 = mpo_step::add_q(t482, 27, t483, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t485 = static_cast<int32_t>(805306368L);  // IQ29
+  const int32_t t486 = (mpo_step::less_q(t485, 29, t484, 27) ? 1 : 0);  // IQ0
+  const int32_t t487 = mpo_step::select_q(t486 != 0, t485, 29, t484, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t488 = (mpo_step::less_q(t487, 29, t208, 30) ? 1 : 0);  // IQ0
+  const int32_t t489 = mpo_step::select_q(t488 != 0, t208, 30, t487, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t490 = mpo_step::sub_q(t206, 28, t489, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t491 = mpo_step::mul_q(t208, 30, t490, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t93, 29, t387, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t395, 29, t465, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t402, 29, t466, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t409, 29, t467, 45, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t492, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t495 = mpo_step::clamp_q(t471, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
+  const int32_t t498 = mpo_step::clamp_q(t474, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t498, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t501 = mpo_step::clamp_q(t477, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t501, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t504 = mpo_step::mul_q(t178, 21, t340, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t505 = mpo_step::mul_q(t182, 21, t338, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t506 = mpo_step::sub_q(t505, 25, t504, 35, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t507 = mpo_step::mul_q(t182, 21, t337, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t508 = mpo_step::mul_q(t174, 21, t340, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t509 = mpo_step::sub_q(t508, 35, t507, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t510 = mpo_step::mul_q(t174, 21, t338, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t511 = mpo_step::mul_q(t178, 21, t337, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t512 = mpo_step::sub_q(t511, 25, t510, 25, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t513 = mpo_step::add_q(t174, 21, t506, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t514 = mpo_step::add_q(t178, 21, t509, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t515 = mpo_step::add_q(t182, 21, t512, 24, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t516 = mpo_step::clamp_q(t513, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ21
+  const int32_t t517 = mpo_step::clamp_q(t514, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ21
+  const int32_t t518 = mpo_step::clamp_q(t515, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ21
+  const int32_t t519 = (t9 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t494;
+  out->attitude[1] = t497;
+  out->attitude[2] = t500;
+  out->attitude[3] = t503;
+  flags[0] = t519;
+  flags[1] = t163;
+  flags[2] = t316;
+  flags[3] = t231;
   s->gyro_held_x = mpo_step::to_format(t41, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t44, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_z = mpo_step::to_format(t47, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_x = mpo_step::to_format(t80, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_y = mpo_step::to_format(t81, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_gyro_lp_z = mpo_step::to_format(t82, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_x = mpo_step::to_format(t83, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_y = mpo_step::to_format(t84, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_lp_z = mpo_step::to_format(t85, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_count = mpo_step::to_format(t107, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t210, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_set = mpo_step::to_format(t277, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_norm = mpo_step::to_format(t279, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_sin_dip = mpo_step::to_format(t281, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t282, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_x = mpo_step::to_format(t446, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_y = mpo_step::to_format(t447, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_z = mpo_step::to_format(t448, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t475, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t478, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t481, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t484, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_x = mpo_step::to_format(t497, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_y = mpo_step::to_format(t498, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_z = mpo_step::to_format(t499, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_x = mpo_step::to_format(t3, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_y = mpo_step::to_format(t4, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_z = mpo_step::to_format(t5, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_count = mpo_step::to_format(t101, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t231, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_set = mpo_step::to_format(t298, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_norm = mpo_step::to_format(t300, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_sin_dip = mpo_step::to_format(t302, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_disturbed_count = mpo_step::to_format(t303, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_x = mpo_step::to_format(t462, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_y = mpo_step::to_format(t463, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_z = mpo_step::to_format(t464, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t494, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t497, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t500, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t503, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_x = mpo_step::to_format(t516, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_y = mpo_step::to_format(t517, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_z = mpo_step::to_format(t518, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 47; ++i) total += s->saturations[i];
+  for (int i = 0; i < 39; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

@@ -375,7 +375,7 @@ void read_vector(const Section& root, VectorParams& v) {
                    {"Np", "Q_gyro", "Q_bias", "bias", "bias_limit_dps", "accel_tau_s", "accel_gate",
                     "heading_limit_deg", "mag_norm_gate", "mag_dip_gate", "mag_hold_s",
                     "mag_reference_tau_s", "rest_gyro_dps", "rest_accel", "rest_time_s",
-                    "rest_filter_tau_s", "rest_bias_tau_s"},
+                    "rest_bias_tau_s"},
                    {"tilt", "heading"});
   const Bound non_negative{0.0, kInf, true, false, ">= 0"};
   const Bound fraction{0.0, 1.0, false, true, "in (0, 1]"};
@@ -394,7 +394,6 @@ void read_vector(const Section& root, VectorParams& v) {
   v.rest_gyro = number(*s, "rest_gyro_dps", kPositive, 2.0) * kDegToRad;
   v.rest_accel = number(*s, "rest_accel", kPositive, 0.5);
   v.rest_time = number(*s, "rest_time_s", non_negative, 1.5);
-  v.rest_filter_tau = number(*s, "rest_filter_tau_s", kPositive, 0.5);
   v.rest_bias_tau = number(*s, "rest_bias_tau_s", kPositive, 2.0);
   if (const auto t = subsection(*s, "tilt", false)) read_vector_channel(*t, v.tilt);
   if (const auto h = subsection(*s, "heading", false)) read_vector_channel(*h, v.heading);

@@ -89,10 +89,9 @@ struct VectorParams {
   double mag_dip_gate = 0.1;     // departure of sin(dip) from the reference
   double mag_hold = 20.0;        // s a disturbed field may suspend heading before it is taken as the new reference
   double mag_reference_tau = 30.0;  // s, reference field follows an undisturbed field
-  double rest_gyro = 2.0 * kDegToRad;  // rad/s, |low-passed gyro| at rest
-  double rest_accel = 0.5;       // m/s^2, |f - low-passed f| at rest
+  double rest_gyro = 2.0 * kDegToRad;  // rad/s, |gyro| of every sample at rest (tested in counts)
+  double rest_accel = 0.5;       // m/s^2, |f(k) - f(k-1)| of every sample at rest (in counts)
   double rest_time = 1.5;        // s of rest before the bias follows the gyro
-  double rest_filter_tau = 0.5;  // s, the rest detector's low-pass
   double rest_bias_tau = 2.0;    // s, how fast the bias follows the gyro at rest
 };
 

@@ -27,7 +27,7 @@ void AttitudeEstimator::init(const SensorCounts& first) {
   const BodyInputs in = body_inputs(first, config_);
   const Quat aligned = align_at_rest(in, config_.measurement).quat;
   if (vector_) {
-    vector_->init(in, aligned);  // the vector observer keeps its own attitude
+    vector_->init(first, aligned);  // the vector observer keeps its own attitude
     return;
   }
   init(aligned);
@@ -35,8 +35,7 @@ void AttitudeEstimator::init(const SensorCounts& first) {
 
 void AttitudeEstimator::init(const Quat& attitude) {
   if (vector_) {
-    BodyInputs none;  // no sample: the low-pass starts at 1 g down, the field reference unset
-    none.accel_valid = none.mag_valid = none.gyro_valid = false;
+    const SensorCounts none;  // no sample: the low-pass starts at 1 g down, the field reference unset
     vector_->init(none, attitude);  // VectorObserver::init normalizes
     return;
   }

@@ -5,7 +5,7 @@
 //                            heading e_z = -(atan2(m_E, m_N) - declination), m = C(q) m_b,
 //                            or the GPS course's error when the switch says so;
 //   q(k+1) = [1, delta/2] (x) q(k) (x) exp((w - b(k)) T / 2), normalized, delta = L_angle o e,
-//   b(k+1) = b(k) + C(q)^T (L_bias o e), or at rest b + (T/tau)(gyro_lowpass - b).
+//   b(k+1) = b(k) + C(q)^T (L_bias o e), or at rest b + (T/tau)(gyro - b).
 // L is the constant per-axis gain of vector_gain.hpp. Inclination is never corrected by
 // the magnetometer (e_z turns about the vertical only) and heading never by the
 // accelerometer beyond the frame it is measured in.
@@ -22,6 +22,9 @@
 
 namespace mpo {
 
+// The accelerometer gate | |f| / g - 1 | <= accel_gate as a band of counts.
+CountBand accel_gate_band(const EstimatorConfig& config);
+
 struct VectorDiagnostics {
   Vec3 innovation = Vec3::Zero();  // e(k), rad, nav axes (0 where a channel is skipped)
   HeadingSource heading_source = HeadingSource::none;
@@ -34,7 +37,8 @@ class VectorObserver {
  public:
   explicit VectorObserver(const EstimatorConfig& config);
 
-  void init(const BodyInputs& first, const Quat& attitude);
+  // The first sample (its counts also start the rest detector) and the aligned attitude.
+  void init(const SensorCounts& first, const Quat& attitude);
   void step(const SensorCounts& counts);
 
   const Quat& attitude() const { return q_; }
@@ -43,14 +47,15 @@ class VectorObserver {
   const VectorDiagnostics& diagnostics() const { return diagnostics_; }
 
  private:
-  Vec3 tilt_innovation(const BodyInputs& in, const Mat3& C);
+  Vec3 tilt_innovation(const BodyInputs& in, const SensorCounts& counts, const Mat3& C);
   double heading_innovation(const BodyInputs& in, const SensorCounts& counts, const Mat3& C);
-  void update_bias(const Vec3& e, const Mat3& C, bool heading_used, bool at_rest);
+  void update_bias(const Vec3& e, const Mat3& C, const Vec3& gyro, bool heading_used, bool at_rest);
 
   EstimatorConfig config_;
   VectorGain gain_;
   GpsCourseSwitch gps_switch_;
   RestDetector rest_;
+  CountBand accel_gate_;
   FieldReference field_;
   Quat q_ = Quat(1, 0, 0, 0);
   Vec3 b_ = Vec3::Zero();

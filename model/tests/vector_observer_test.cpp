@@ -123,7 +123,7 @@ struct BiasRun {
 BiasRun run_still(const EstimatorConfig& c, const Quat& q, const Vec3& bias, double seconds) {
   VectorObserver observer(c);
   const SensorCounts counts = still_counts(c, q, bias);
-  observer.init(body_inputs(counts, c), q);
+  observer.init(counts, q);
   const long steps = std::lround(seconds * c.sample_rate_hz);
   for (long k = 0; k < steps; ++k) observer.step(counts);
   BiasRun r;
@@ -158,7 +158,7 @@ TEST(VectorObserver, HorizonOfOneNeverEstimatesBias) {
   EXPECT_NEAR(run_still(c, kTilted, kBias, 60.0).error_dps, 1.0, 0.03);
 }
 
-// At rest the bias follows the low-passed gyro: within 0.01 deg/s after rest_time plus
+// At rest the bias follows the gyro: within 0.01 deg/s after rest_time plus
 // ten rest_bias_tau (1.5 + 10 x 2 s).
 TEST(VectorObserver, RestDetectionConvergesFaster) {
   EstimatorConfig c = vector_config();
@@ -180,7 +180,7 @@ TEST(VectorObserver, MagnetometerCorrectsHeadingOnly) {
   const Mat3 turn = dcm_from_euler(Euler{0.0, 0.0, 20.0 * kDegToRad});
   VectorObserver observer(c);
   const SensorCounts counts = still_counts(c, kTilted, Vec3::Zero(), turn * field_ned());
-  observer.init(body_inputs(counts, c), kTilted);
+  observer.init(counts, kTilted);
   for (int k = 0; k < 60 * 286; ++k) observer.step(counts);
   const Euler truth = euler_from_quat(kTilted), e = euler_from_quat(observer.attitude());
   EXPECT_NEAR(e.roll, truth.roll, 0.02 * kDegToRad);
@@ -190,18 +190,76 @@ TEST(VectorObserver, MagnetometerCorrectsHeadingOnly) {
   EXPECT_NEAR(e.yaw - truth.yaw, -20.0 * kDegToRad, 0.15 * kDegToRad);
 }
 
+// The bands in counts^2, by hand: an upper threshold of 10.5 LSB gives floor(10.5^2) =
+// 110 and a clip of floor(sqrt(110)) + 1 = 11 (11^2 = 121 > 110: a clipped axis alone
+// fails); a lower one of 3.2 LSB gives ceil(10.24) = 11.
+TEST(CountBand, LimitsAreTheThresholdsInCounts) {
+  const CountBand r = count_band(3.2 * 0.05, 10.5 * 0.05, 0.05);
+  EXPECT_EQ(r.lo2, 11);
+  EXPECT_EQ(r.hi2, 110);
+  EXPECT_EQ(r.clip, 11);
+  const CountBand exact = count_band(0.0, 12.0, 1.0);  // 144 exactly: the boundary is included
+  EXPECT_EQ(exact.hi2, 144);
+  EXPECT_EQ(exact.clip, 13);
+  static_assert(3LL * kMaxCountClip * kMaxCountClip < (1LL << 30), "the sum of squares stays exact");
+  EXPECT_EQ(count_band(0.0, 1e9, 1.0).clip, kMaxCountClip);  // a threshold beyond the clip's reach
+  const int32_t inside[3] = {6, 8, 3}, below[3] = {3, 1, 0}, above[3] = {6, 8, 4}, huge[3] = {30000, 0, 0};
+  EXPECT_TRUE(within(r, inside));   // 109
+  EXPECT_FALSE(within(r, below));   // 10 < 11
+  EXPECT_FALSE(within(r, above));   // 116 > 110
+  EXPECT_FALSE(within(r, huge));    // clipped to 11: 121 > 110
+}
+
+// The accelerometer gate of the vector model is | |f|/g - 1 | <= accel_gate on the counts.
+TEST(CountBand, AccelerometerGateIsTheSameTestInCounts) {
+  EstimatorConfig c = vector_config();
+  c.vector.accel_gate = 0.1;
+  const CountBand b = accel_gate_band(c);
+  const double lsb = c.sensor.accel.lsb, g = c.measurement.gravity;
+  EXPECT_EQ(b.lo2, static_cast<int64_t>(std::ceil(std::pow(0.9 * g / lsb, 2))));
+  EXPECT_EQ(b.hi2, static_cast<int64_t>(std::floor(std::pow(1.1 * g / lsb, 2))));
+  // Samples along z just inside and outside 1.1 g, in whole counts.
+  const int32_t top = static_cast<int32_t>(std::floor(1.1 * g / lsb));
+  const int32_t in_gate[3] = {0, 0, -top}, out_of_gate[3] = {0, 0, -(top + 1)};
+  EXPECT_TRUE(within(b, in_gate));
+  EXPECT_FALSE(within(b, out_of_gate));
+}
+
+// Still means sum(gyro^2) <= limit2 and sum((f(k) - f(k-1))^2) <= limit2, in counts, for
+// rest_time of valid samples; hand-counted cases on either side of each limit.
 TEST(RestDetector, NeedsRestTimeOfStillSamples) {
-  VectorParams p;
-  p.rest_time = 1.0;
-  const double T = 0.01;
-  RestDetector rest(p, T);
-  rest.reset(Vec3::Zero(), Vec3(0, 0, -kG));
-  for (int k = 0; k < 99; ++k) EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true)) << k;
-  EXPECT_TRUE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true));
-  // A 2 m/s^2 jolt is motion, and the count starts again.
-  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(2.0, 0, -kG), true));
-  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), true));
-  EXPECT_FALSE(rest.update(Vec3::Zero(), Vec3(0, 0, -kG), false));  // an invalid sample is no rest
+  EstimatorConfig c = vector_config();
+  c.sample_rate_hz = 100.0;
+  c.vector.rest_time = 0.1;  // 10 samples
+  c.vector.rest_gyro = 10.5 * c.sensor.gyro.lsb;    // limit 110 counts^2
+  c.vector.rest_accel = 3.2 * c.sensor.accel.lsb;   // limit floor(10.24) = 10 counts^2
+  RestDetector rest(c);
+  SensorCounts s;
+  s.gyro_valid = s.accel_valid = true;
+  s.accel[2] = -300;
+  rest.reset(s);
+  s.gyro[0] = 6;
+  s.gyro[1] = 8;
+  s.gyro[2] = 3;  // 36 + 64 + 9 = 109: slow
+  for (int k = 0; k < 9; ++k) EXPECT_FALSE(rest.update(s)) << k;
+  EXPECT_TRUE(rest.update(s));
+  s.gyro[2] = 4;  // 116: motion, and the count starts again
+  EXPECT_FALSE(rest.update(s));
+  s.gyro[2] = 3;
+  s.gyro[0] = 30000;  // clipped to 11: 121 + 64 + 9, motion however large
+  EXPECT_FALSE(rest.update(s));
+  s.gyro[0] = 6;
+  for (int k = 0; k < 10; ++k) rest.update(s);
+  EXPECT_TRUE(rest.at_rest());
+  s.accel[0] = 3;  // a change of 3 counts: 9 <= 10, still
+  EXPECT_TRUE(rest.update(s));
+  s.accel[0] = 0;
+  s.accel[1] = 2;  // from (3, 0) to (0, 2): 9 + 4 = 13 > 10, motion
+  EXPECT_FALSE(rest.update(s));
+  for (int k = 0; k < 10; ++k) rest.update(s);
+  EXPECT_TRUE(rest.at_rest());
+  s.gyro_valid = false;  // an invalid sample is no rest
+  EXPECT_FALSE(rest.update(s));
 }
 
 TEST(FieldReference, DisturbedFieldIsHeldThenTakenAsTheNewReference) {

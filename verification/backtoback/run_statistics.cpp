@@ -13,12 +13,6 @@ namespace mpo::verify {
 
 namespace {
 
-double value_of(const PreparedConfiguration& p, const std::vector<int32_t>& words, const std::string& name) {
-  const auto& names = p.step.state_names;
-  const std::size_t i = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  return std::ldexp(static_cast<double>(words.at(i)), -p.formats.state_n.at(name));
-}
-
 double angle_of(const Euler& e, int k) { return k == 0 ? e.roll : (k == 1 ? e.pitch : e.yaw); }
 
 constexpr double kRangeTolerance = 1e-3;
@@ -28,16 +22,7 @@ uint32_t magnitude(int32_t w) { return w < 0 ? static_cast<uint32_t>(-(static_ca
 }  // namespace
 
 FixedAttitude fixed_attitude(const PreparedConfiguration& p, const std::vector<int32_t>& words) {
-  FixedAttitude a;
-  if (p.config.form == Form::quat) {
-    a.q = Quat(value_of(p, words, "q1"), value_of(p, words, "q2"), value_of(p, words, "q3"), value_of(p, words, "q4"));
-    a.q.normalize();
-    a.e = euler_from_quat(a.q);
-  } else {
-    a.e = Euler{value_of(p, words, "phi"), value_of(p, words, "theta"), value_of(p, words, "psi")};
-    a.q = quat_from_euler(a.e);
-  }
-  return a;
+  return ir::fixed_attitude(p.step, p.formats, p.config.form, words);
 }
 
 void DifferenceAccumulator::add(const FixedAttitude& fixed, const Quat& reference_q, const Euler& reference_e) {

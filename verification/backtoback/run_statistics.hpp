@@ -7,19 +7,15 @@
 
 #include "backtoback/configuration_catalog.hpp"
 #include "backtoback/verify_result.hpp"
+#include "codegen/bittrue/fixed_attitude.hpp"
 #include "codegen/qformat/formats.hpp"
 #include "model/core/types.hpp"
 #include "model/log/quantize.hpp"
 
 namespace mpo::verify {
 
-// The bit-true model's attitude: the state words as reals, as a quaternion and as Euler
-// angles (the Euler form's own states, not a round trip through a quaternion, which is
-// ill-conditioned at +-90 deg pitch).
-struct FixedAttitude {
-  Quat q;
-  Euler e;
-};
+// The bit-true model's attitude (codegen/bittrue/fixed_attitude.hpp) of a prepared configuration.
+using ir::FixedAttitude;
 FixedAttitude fixed_attitude(const PreparedConfiguration& p, const std::vector<int32_t>& state_words);
 
 // Max and RMS of fixed minus double per angle (wrapped to (-pi, pi]) and as a rotation.

@@ -1,6 +1,7 @@
 // mpo tune: Ipopt over a configuration's continuous parameters (issue 6), minimizing a
-// metric of the double reference on logs with truth; optionally K-fold cross-validated;
-// writes the tuned configuration as TOML that `mpo generate --config` takes as it is.
+// metric of the double reference or of the generated step (--on) on logs with truth; the
+// scores it reports (--score-on) from either; optionally K-fold cross-validated; writes the
+// tuned configuration as TOML that `mpo generate --config` takes as it is.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -27,6 +28,7 @@ struct TuneArgs {
   std::vector<std::string> logs, validate;
   std::string dir;
   std::string metric = "total";
+  std::string on = "reference", score_on;  // score_on empty: the same as on
   std::vector<std::string> params;
   TunerOptions options;
   int threads = 2;
@@ -43,6 +45,14 @@ std::vector<Log> load_logs(const std::vector<std::string>& paths, double rate) {
     logs.push_back(load_log(request));
   }
   return logs;
+}
+
+// An objective on `logs` that scores `subject`.
+std::unique_ptr<TuningObjective> objective_on(const std::vector<Log>& logs, const EstimatorConfig& config, Metric metric,
+                                              int threads, Subject subject) {
+  auto objective = std::make_unique<TuningObjective>(logs, config, metric, threads);
+  if (subject == Subject::generated) objective->score_generated_step(std::string(MPO_SOURCE_DIR) + "/codegen/mathfn/data");
+  return objective;
 }
 
 std::vector<Log> subset(const std::vector<Log>& logs, const std::vector<size_t>& indices) {
@@ -90,7 +100,8 @@ void print_result(const TuningResult& r, const std::vector<TunableParameter>& pa
 std::string header(const TuneArgs& args, const TuningResult& r, const std::vector<std::string>& logs) {
   std::ostringstream h;
   h << "# Written by `mpo tune` (issue 6) from " << args.config.config_path << args.config.preset << ": Ipopt over "
-    << r.values.size() << " parameters, metric '" << args.metric << "' of the double reference, mean over "
+    << r.values.size() << " parameters, metric '" << args.metric << "' of the "
+    << (args.on == "generated" ? "generated step" : "double reference") << ", mean over "
     << logs.size() << " logs,\n# " << args.options.starts << " starts x " << args.options.max_iterations
     << " iterations, finite-difference step " << args.options.step << "; objective " << std::fixed
     << std::setprecision(3) << r.initial_value << " -> " << r.value << " deg in " << std::setprecision(0) << r.seconds
@@ -101,19 +112,21 @@ std::string header(const TuneArgs& args, const TuningResult& r, const std::vecto
 }
 
 void cross_validate(const TuneArgs& args, const EstimatorConfig& config, const std::vector<TunableParameter>& params,
-                    const std::vector<Log>& logs, Metric metric) {
+                    const std::vector<Log>& logs, Metric metric, Subject on, Subject score_on) {
   std::vector<LogScore> held_out(logs.size());
   const auto folds = make_folds(logs.size(), args.folds);
   for (size_t f = 0; f < folds.size(); ++f) {
     std::cout << "fold " << f + 1 << " of " << folds.size() << ": tuning on " << folds[f].tune.size() << " logs\n";
-    const TuningObjective objective(subset(logs, folds[f].tune), config, metric, args.threads);
-    const TuningResult r = tune(config, params, objective, args.options);
+    const auto objective = objective_on(subset(logs, folds[f].tune), config, metric, args.threads, on);
+    const TuningResult r = tune(config, params, *objective, args.options);
     print_result(r, params);
-    const TuningObjective check(subset(logs, folds[f].validate), config, metric, args.threads);
-    const std::vector<LogScore> s = check.scores(r.config);
+    const auto check = objective_on(subset(logs, folds[f].validate), config, metric, args.threads, score_on);
+    const std::vector<LogScore> s = check->scores(r.config);
     for (size_t k = 0; k < s.size(); ++k) held_out[folds[f].validate[k]] = s[k];
   }
-  print_scores("cross-validation, each log scored by the tuning that did not see it", held_out);
+  print_scores(std::string("cross-validation, each log scored by the tuning that did not see it, ") +
+                   (score_on == Subject::generated ? "generated step" : "double reference"),
+               held_out);
   print_group_means(held_out);
 }
 
@@ -129,18 +142,22 @@ void execute(const TuneArgs& args) {
   TuneArgs run = args;
   run.options.progress = &std::cout;
   const std::vector<Log> logs = load_logs(paths, config.sample_rate_hz);
-  if (args.folds > 0) cross_validate(run, config, params, logs, metric);
+  const Subject on = parse_subject(args.on);
+  const Subject score_on = args.score_on.empty() ? on : parse_subject(args.score_on);
+  if (args.folds > 0) cross_validate(run, config, params, logs, metric, on, score_on);
 
-  const TuningObjective objective(logs, config, metric, args.threads);
-  print_scores("before, on the tuning logs", objective.scores(config));
-  const TuningResult r = tune(config, params, objective, run.options);
+  const auto objective = objective_on(logs, config, metric, args.threads, on);
+  const auto scored = objective_on(logs, config, metric, args.threads, score_on);
+  print_scores("before, on the tuning logs", scored->scores(config));
+  const TuningResult r = tune(config, params, *objective, run.options);
   print_result(r, params);
-  print_scores("after, on the tuning logs", objective.scores(r.config));
-  print_group_means(objective.scores(r.config));
+  const std::vector<LogScore> after = scored->scores(r.config);
+  print_scores(std::string("after, on the tuning logs, ") + to_string(score_on), after);
+  print_group_means(after);
   if (!args.validate.empty()) {
-    const TuningObjective check(load_logs(args.validate, config.sample_rate_hz), config, metric, args.threads);
-    print_scores("before, on the validation logs", check.scores(config));
-    print_scores("after, on the validation logs", check.scores(r.config));
+    const auto check = objective_on(load_logs(args.validate, config.sample_rate_hz), config, metric, args.threads, score_on);
+    print_scores("before, on the validation logs", check->scores(config));
+    print_scores("after, on the validation logs", check->scores(r.config));
   }
   if (!args.out.empty()) {
     const std::string name = args.name.empty() ? std::filesystem::path(args.out).stem().string() : args.name;
@@ -160,6 +177,11 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--validate", args->validate, "logs to report on, not tuned on");
   cmd->add_option("--metric", args->metric, "total (BROAD total RMSE), heading, inclination, sd or mean")
       ->capture_default_str();
+  cmd->add_option("--on", args->on, "what is tuned: reference (the double reference) or generated (the generated step's bit-true model)")
+      ->check(CLI::IsMember({"reference", "generated"}))
+      ->capture_default_str();
+  cmd->add_option("--score-on", args->score_on, "what the reported scores run: reference or generated (default: as --on)")
+      ->check(CLI::IsMember({"reference", "generated"}));
   cmd->add_option("--params", args->params, "parameters to tune (default: the model's usual set)")->delimiter(',');
   cmd->add_option("--starts", args->options.starts, "starting points")->capture_default_str();
   cmd->add_option("--max-iter", args->options.max_iterations, "Ipopt iterations per start")->capture_default_str();

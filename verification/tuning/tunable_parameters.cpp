@@ -94,7 +94,6 @@ std::vector<TunableParameter> vector_parameters() {
           vector_key("rest_gyro_dps", &VectorParams::rest_gyro, 0.1, 10.0, true, kDegToRad),
           vector_key("rest_accel", &VectorParams::rest_accel, 0.02, 5.0, true),
           vector_key("rest_time_s", &VectorParams::rest_time, 0.1, 10.0, true),
-          vector_key("rest_filter_tau_s", &VectorParams::rest_filter_tau, 0.05, 5.0, true),
           vector_key("rest_bias_tau_s", &VectorParams::rest_bias_tau, 0.1, 30.0, true)};
 }
 

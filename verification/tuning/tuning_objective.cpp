@@ -38,6 +38,14 @@ const char* to_string(Metric metric) {
   return "total";
 }
 
+Subject parse_subject(const std::string& name) {
+  if (name == "reference") return Subject::reference;
+  if (name == "generated") return Subject::generated;
+  throw std::invalid_argument("unknown subject '" + name + "' (expected reference or generated)");
+}
+
+const char* to_string(Subject subject) { return subject == Subject::generated ? "generated" : "reference"; }
+
 TuningObjective::TuningObjective(const std::vector<Log>& logs, const EstimatorConfig& config, Metric metric, int threads)
     : metric_(metric), threads_(std::max(1, threads)) {
   const bool broad = metric == Metric::total || metric == Metric::heading || metric == Metric::inclination;
@@ -55,10 +63,18 @@ TuningObjective::TuningObjective(const std::vector<Log>& logs, const EstimatorCo
   if (logs_.empty()) throw std::invalid_argument("tuning needs at least one log");
 }
 
-LogScore TuningObjective::score(const EstimatorConfig& config, const QuantizedLog& log) const {
+void TuningObjective::score_generated_step(const std::string& mathfn_dir) {
+  tables_ = std::make_shared<const MathTables>(mathfn_dir);
+}
+
+EstimateSeries TuningObjective::estimate(const EstimatorConfig& config, const GeneratedStepRun* generated,
+                                         const QuantizedLog& log) const {
+  return generated ? generated->run(log) : run_estimator(config, log);
+}
+
+LogScore TuningObjective::score(const QuantizedLog& log, const EstimateSeries& series) const {
   LogScore s;
   s.log = log.name;
-  const EstimateSeries series = run_estimator(config, log);
   s.total = s.heading = s.inclination = std::nan("");
   if (!log.moving.empty()) {
     const BroadErrors b = broad_errors(series.attitude, log.truth, log.moving);
@@ -84,6 +100,9 @@ LogScore TuningObjective::score(const EstimatorConfig& config, const QuantizedLo
 
 std::vector<LogScore> TuningObjective::scores(const EstimatorConfig& config) const {
   std::vector<LogScore> out(logs_.size());
+  // GiNaC is not thread-safe: the step graph is built here, before the threads start.
+  std::unique_ptr<const GeneratedStepRun> generated;
+  if (tables_) generated = std::make_unique<const GeneratedStepRun>(config, *tables_);
   // The logs are independent runs: split them over the threads, each writing its own slots.
   std::vector<std::thread> workers;
   const size_t n = logs_.size();
@@ -92,7 +111,7 @@ std::vector<LogScore> TuningObjective::scores(const EstimatorConfig& config) con
   for (size_t w = 0; w < count; ++w)
     workers.emplace_back([&, w] {
       try {
-        for (size_t i = w; i < n; i += count) out[i] = score(config, logs_[i]);
+        for (size_t i = w; i < n; i += count) out[i] = score(logs_[i], estimate(config, generated.get(), logs_[i]));
       } catch (...) {
         failures[w] = std::current_exception();  // rethrown on the caller's thread
       }

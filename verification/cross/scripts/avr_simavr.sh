@@ -14,7 +14,10 @@ require_tool avr-g++ avr-size simavr timeout
 mkdir -p "$work"
 flash_bytes=262144
 sram_bytes=8192
-avr_flags=(-mmcu=atmega2560 -Os "${CXX03_FLAGS[@]}" -fstack-usage)
+# MPO_STEP_OPS_OUT_OF_LINE (mpo_fixed.hpp): the small operations out of line, as -Os would
+# have them; forced inline, the paper's Euler steps outgrow the part's 256 KB of flash. The
+# arithmetic is the same, so what this run checks (16-bit int) is unchanged.
+avr_flags=(-mmcu=atmega2560 -Os "${CXX03_FLAGS[@]}" -DMPO_STEP_OPS_OUT_OF_LINE -fstack-usage)
 
 # frame SU_FILE [PATTERN [-v]]: the largest stack frame (bytes) of the functions matching
 # (or, with -v, not matching) PATTERN in a -fstack-usage file.

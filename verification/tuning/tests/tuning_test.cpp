@@ -119,3 +119,27 @@ TEST(Tuning, IpoptImprovesABadTuningOnBroad) {
   EXPECT_DOUBLE_EQ(r.value, objective.value(r.config));
   EXPECT_GT(r.config.vector.heading.R, 1e-11);
 }
+
+// The generated step's scores (its bit-true model) and the double reference's are two
+// implementations of one estimator: on a BROAD trial they agree within the 0.01 deg the
+// fixed point is held to, and they are not the same numbers (the fixed point was run).
+TEST(Tuning, GeneratedStepScoresTrackTheReference) {
+  const std::string trial = std::string(MPO_BROAD_DIR) + "/05_undisturbed_slow_rotation_with_breaks_B.hdf5";
+  if (!std::filesystem::exists(trial)) {
+    if (std::getenv("CI")) FAIL() << "BROAD trial missing under CI: " << trial;
+    GTEST_SKIP() << "BROAD data not present";
+  }
+  const Log log = read_broad_trial(trial);
+  const EstimatorConfig config = load_config(write_vector_config("tune_generated"));
+  const TuningObjective reference({log}, config, Metric::total, 1);
+  TuningObjective generated({log}, config, Metric::total, 1);
+  generated.score_generated_step(MPO_MATHFN_DATA_DIR);
+  EXPECT_EQ(generated.subject(), Subject::generated);
+  const LogScore r = reference.scores(config).at(0), g = generated.scores(config).at(0);
+  EXPECT_NEAR(g.total, r.total, 0.01);
+  EXPECT_NEAR(g.heading, r.heading, 0.01);
+  EXPECT_NEAR(g.inclination, r.inclination, 0.01);
+  EXPECT_NE(g.total, r.total);
+  EXPECT_EQ(parse_subject("generated"), Subject::generated);
+  EXPECT_THROW(parse_subject("fixed"), std::invalid_argument);
+}

@@ -1,14 +1,23 @@
 #include "codegen/step/step_inputs.hpp"
 
+#include <cstdint>
+
 namespace mpo::ir {
 
 namespace {
 
+// Any int16_t count, saturated (and counted) into the declared range [min_count,
+// max_count] first (body_inputs.hpp, declared_range_counts, does the same in the
+// reference): a healthy sensor never leaves it, and every range the analysis proves, on
+// which the formats and the operations emitted without an overflow test rest, then holds
+// whatever the SPI bus delivers.
 std::array<int, 3> triad_inputs(Graph& g, const char* name, const TriadSpec& spec) {
   std::array<int, 3> ids{};
   const char* axes[] = {"_x", "_y", "_z"};
-  for (int i = 0; i < 3; ++i)
-    ids[static_cast<size_t>(i)] = g.input(std::string(name) + axes[i], Interval{double(spec.min_count), double(spec.max_count)});
+  for (int i = 0; i < 3; ++i) {
+    const int raw = g.input(std::string(name) + axes[i], Interval{double(INT16_MIN), double(INT16_MAX)});
+    ids[static_cast<size_t>(i)] = g.clamp(raw, Interval{double(spec.min_count), double(spec.max_count)});
+  }
   return ids;
 }
 

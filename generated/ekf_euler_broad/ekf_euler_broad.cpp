@@ -20,125 +20,131 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[5];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 5; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[11];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 11; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
-  const int32_t t101 = (mpo_step::less_q(t16, 60, t73, 19) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = ((t100 != 0 && t102 != 0) ? 1 : 0);  // IQ0
-  const int32_t t104 = (mpo_step::less_q(t70, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = static_cast<int32_t>(904905569L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-904905569L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 20, t73, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 20, t75, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t77 = mpo_step::mul_q(t35, 20, t71, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t78 = mpo_step::add_q(t76, 20, t77, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t79 = mpo_step::add_q(t74, 20, t78, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t80 = mpo_step::mul_q(t37, 20, t70, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t81 = mpo_step::mul_q(t36, 20, t69, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t82 = mpo_step::sub_q(t81, 20, t80, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t83 = mpo_step::atan2_q(t82, 19, t79, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t100 = mpo_step::add_q(t85, 27, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t101 = (mpo_step::less_q(t93, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t102 = mpo_step::select_q(t101 != 0, t100, 26, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = mpo_step::sub_q(t102, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t104 = (mpo_step::less_q(t102, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t105 = (t104 != 0 ? 0 : 1);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t16, 60, t70, 18) ? 1 : 0);  // IQ0
-  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = ((t105 != 0 && t107 != 0) ? 1 : 0);  // IQ0
-  const int32_t t109 = ((t103 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
-  const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
-  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t103, 27, t102, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t107 = mpo_step::clamp_q(t106, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t108 = (mpo_step::less_q(t82, 19, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = (mpo_step::less_q(t25, 60, t82, 19) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = ((t109 != 0 && t111 != 0) ? 1 : 0);  // IQ0
+  const int32_t t113 = (mpo_step::less_q(t79, 18, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t25, 60, t79, 18) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = ((t114 != 0 && t116 != 0) ? 1 : 0);  // IQ0
+  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
-  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t123 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t124 = static_cast<int32_t>(1046657485L);  // IQ34
-  const int32_t t125 = static_cast<int32_t>(588744835L);  // IQ30
-  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t123, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t122, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t124, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t124, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t125, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t85, 28, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 89; ++i) s->saturations[i] = 0;
+  const int32_t t120 = ((t20 != 0 && t119 != 0) ? 1 : 0);  // IQ0
+  const int32_t t121 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t122 = mpo_step::sub_q(t107, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t123 = (mpo_step::less_q(t121, 28, t107, 27) ? 1 : 0);  // IQ0
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 27, t107, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = mpo_step::add_q(t85, 27, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t126 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t127 = (mpo_step::less_q(t126, 28, t124, 27) ? 1 : 0);  // IQ0
+  const int32_t t128 = (t127 != 0 ? 0 : 1);  // IQ0
+  const int32_t t129 = mpo_step::select_q(t128 != 0, t125, 26, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t130 = mpo_step::clamp_q(t129, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t131 = mpo_step::select_q(t120 != 0, t130, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t132 = mpo_step::clamp_q(t68, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t133 = static_cast<int32_t>(1046657485L);  // IQ34
+  const int32_t t134 = static_cast<int32_t>(588744835L);  // IQ30
+  s->phi = mpo_step::to_format(t67, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t132, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t131, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t133, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t133, 34, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t134, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t94, 28, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 98; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -161,718 +167,727 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = s->phi;  // phi  // IQ28
-  const int32_t t30 = s->theta;  // theta  // IQ29
-  const int32_t t31 = s->psi;  // psi  // IQ28
-  const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t109 = static_cast<int32_t>(598736896L);  // IQ20
-  const int32_t t110 = (mpo_step::less_q(t109, 20, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
-  const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = static_cast<int32_t>(904905569L);  // IQ26
-  const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t122 = static_cast<int32_t>(-904905569L);  // IQ26
-  const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t136 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t137 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = static_cast<int32_t>(723924455L);  // IQ26
-  const int32_t t142 = (mpo_step::less_q(t141, 26, t135, 25) ? 1 : 0);  // IQ0
-  const int32_t t143 = (t142 != 0 ? 0 : 1);  // IQ0
-  const int32_t t144 = static_cast<int32_t>(592301827L);  // IQ26
-  const int32_t t145 = (mpo_step::less_q(t135, 25, t144, 26) ? 1 : 0);  // IQ0
-  const int32_t t146 = (t145 != 0 ? 0 : 1);  // IQ0
-  const int32_t t147 = ((t143 != 0 && t146 != 0) ? 1 : 0);  // IQ0
-  const int32_t t148 = ((t10 != 0 && t147 != 0) ? 1 : 0);  // IQ0
-  const int32_t t149 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t150 = (mpo_step::less_q(t140, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t151 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
-  const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
-  const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t28, 20, t161, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t164 = mpo_step::mul_q(t27, 20, t163, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t165 = mpo_step::mul_q(t26, 20, t159, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t166 = mpo_step::add_q(t164, 20, t165, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t167 = mpo_step::add_q(t162, 20, t166, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t168 = mpo_step::mul_q(t28, 20, t158, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t169 = mpo_step::mul_q(t27, 20, t157, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t170 = mpo_step::sub_q(t169, 20, t168, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t171 = mpo_step::atan2_q(t170, 19, t167, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::neg_q(t171, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
-  const int32_t t187 = mpo_step::add_q(t173, 27, t181, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t188 = (mpo_step::less_q(t181, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t189 = mpo_step::select_q(t188 != 0, t187, 26, t181, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t190 = mpo_step::sub_q(t189, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t191 = (mpo_step::less_q(t189, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t192 = (t191 != 0 ? 0 : 1);  // IQ0
-  const int32_t t193 = mpo_step::select_q(t192 != 0, t190, 27, t189, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t194 = mpo_step::clamp_q(t193, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
-  const int32_t t195 = (mpo_step::less_q(t170, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t196 = (t195 != 0 ? 0 : 1);  // IQ0
-  const int32_t t197 = (mpo_step::less_q(t16, 60, t170, 19) ? 1 : 0);  // IQ0
-  const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
-  const int32_t t199 = ((t196 != 0 && t198 != 0) ? 1 : 0);  // IQ0
-  const int32_t t200 = (mpo_step::less_q(t167, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ15
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ15
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ15
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(599690565L);  // IQ39
+  const int32_t t27 = mpo_step::mul_q(t1, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t28 = mpo_step::mul_q(t3, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t29 = mpo_step::mul_q(t5, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = s->phi;  // phi  // IQ28
+  const int32_t t39 = s->theta;  // theta  // IQ29
+  const int32_t t40 = s->psi;  // psi  // IQ28
+  const int32_t t41 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t42 = mpo_step::mul_q(t38, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t43 = mpo_step::mul_q(t39, 29, t41, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t40, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::cos_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::sin_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::cos_q(t43, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t48 = mpo_step::sin_q(t43, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::cos_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::sin_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t46, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t52 = mpo_step::mul_q(t50, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t53 = mpo_step::mul_q(t45, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t49, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::add_q(t52, 30, t54, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t56 = mpo_step::mul_q(t45, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t57 = mpo_step::mul_q(t50, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t58 = mpo_step::mul_q(t46, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t59 = mpo_step::mul_q(t49, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t60 = mpo_step::sub_q(t59, 29, t57, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t61 = mpo_step::mul_q(t50, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t62 = mpo_step::mul_q(t49, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t63 = mpo_step::add_q(t61, 29, t62, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t49, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t65 = mpo_step::mul_q(t50, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t66 = mpo_step::sub_q(t65, 29, t64, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::clamp_q(t55, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t68 = mpo_step::clamp_q(t60, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t69 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t70 = mpo_step::clamp_q(t66, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t71 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t72 = mpo_step::mul_q(t70, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t68, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t67, 29, t67, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t67, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t68, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t92 = mpo_step::mul_q(t67, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t93 = mpo_step::mul_q(t69, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t96 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t98 = mpo_step::add_q(t92, 29, t93, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t100 = mpo_step::add_q(t73, 29, t75, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t101 = mpo_step::add_q(t72, 29, t76, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t102 = mpo_step::sub_q(t101, 28, t100, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t109 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t96, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t110 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t98, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t111 = mpo_step::clamp_q(t102, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t112 = mpo_step::neg_q(t109, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t113 = mpo_step::clamp_q(t112, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t114 = mpo_step::asin_q(t113, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t115 = mpo_step::atan2_q(t110, 29, t111, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t117 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t118 = static_cast<int32_t>(598736896L);  // IQ20
+  const int32_t t119 = (mpo_step::less_q(t118, 20, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = (t119 != 0 ? 0 : 1);  // IQ0
+  const int32_t t121 = ((t21 != 0 && t120 != 0) ? 1 : 0);  // IQ0
+  const int32_t t122 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t123 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t124 = mpo_step::select_q(t117 != 0, t123, 22, t122, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t125 = (mpo_step::less_q(t22, 0, t124, 22) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t121 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = static_cast<int32_t>(904905569L);  // IQ26
+  const int32_t t129 = (mpo_step::less_q(t128, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t128, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t131 = static_cast<int32_t>(-904905569L);  // IQ26
+  const int32_t t132 = (mpo_step::less_q(t130, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t133 = mpo_step::select_q(t132 != 0, t131, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t134 = (mpo_step::less_q(t128, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t134 != 0, t128, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t136 = (mpo_step::less_q(t135, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t137 = mpo_step::select_q(t136 != 0, t131, 26, t135, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t138 = (mpo_step::less_q(t128, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t139 = mpo_step::select_q(t138 != 0, t128, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t140 = (mpo_step::less_q(t139, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t141 = mpo_step::select_q(t140 != 0, t131, 26, t139, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t143 = mpo_step::sqrt_finish(mpo_step::dot_term(t133, 26, t133, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t137, 26, t137, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 26, t141, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t144 = mpo_step::clamp_q(t143, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ25
+  const int32_t t145 = mpo_step::neg_q(t141, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t146 = mpo_step::neg_q(t137, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t147 = mpo_step::atan2_q(t146, 26, t145, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t148 = mpo_step::div_q(t133, 26, t144, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t149 = mpo_step::asin_q(t148, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t150 = static_cast<int32_t>(723924455L);  // IQ26
+  const int32_t t151 = (mpo_step::less_q(t150, 26, t144, 25) ? 1 : 0);  // IQ0
+  const int32_t t152 = (t151 != 0 ? 0 : 1);  // IQ0
+  const int32_t t153 = static_cast<int32_t>(592301827L);  // IQ26
+  const int32_t t154 = (mpo_step::less_q(t144, 25, t153, 26) ? 1 : 0);  // IQ0
+  const int32_t t155 = (t154 != 0 ? 0 : 1);  // IQ0
+  const int32_t t156 = ((t152 != 0 && t155 != 0) ? 1 : 0);  // IQ0
+  const int32_t t157 = ((t19 != 0 && t156 != 0) ? 1 : 0);  // IQ0
+  const int32_t t158 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t159 = (mpo_step::less_q(t149, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t160 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t161 = (mpo_step::less_q(t160, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t162 = ((t159 != 0 || t161 != 0) ? 1 : 0);  // IQ0
+  const int32_t t163 = ((t157 != 0 && t162 != 0) ? 1 : 0);  // IQ0
+  const int32_t t164 = mpo_step::select_q(t157 != 0, t147, 28, t115, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t165 = mpo_step::select_q(t157 != 0, t149, 29, t114, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::cos_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t167 = mpo_step::sin_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t168 = mpo_step::cos_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t169 = mpo_step::sin_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t170 = mpo_step::mul_q(t166, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t171 = mpo_step::mul_q(t37, 20, t170, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t172 = mpo_step::mul_q(t167, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t173 = mpo_step::mul_q(t36, 20, t172, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t174 = mpo_step::mul_q(t35, 20, t168, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t175 = mpo_step::add_q(t173, 20, t174, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t176 = mpo_step::add_q(t171, 20, t175, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t177 = mpo_step::mul_q(t37, 20, t167, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t178 = mpo_step::mul_q(t36, 20, t166, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t179 = mpo_step::sub_q(t178, 20, t177, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t180 = mpo_step::atan2_q(t179, 19, t176, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t181 = mpo_step::neg_q(t180, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t183 = mpo_step::add_q(t181, 28, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t184 = (mpo_step::less_q(t181, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t185 = mpo_step::select_q(t184 != 0, t183, 26, t181, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t186 = mpo_step::sub_q(t185, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t187 = (mpo_step::less_q(t185, 26, t182, 27) ? 1 : 0);  // IQ0
+  const int32_t t188 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t189 = mpo_step::select_q(t188 != 0, t186, 27, t185, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t190 = mpo_step::clamp_q(t189, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ27
+  const int32_t t196 = mpo_step::add_q(t182, 27, t190, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t197 = (mpo_step::less_q(t190, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t198 = mpo_step::select_q(t197 != 0, t196, 26, t190, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t199 = mpo_step::sub_q(t198, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t200 = (mpo_step::less_q(t198, 26, t182, 27) ? 1 : 0);  // IQ0
   const int32_t t201 = (t200 != 0 ? 0 : 1);  // IQ0
-  const int32_t t202 = (mpo_step::less_q(t16, 60, t167, 18) ? 1 : 0);  // IQ0
-  const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
-  const int32_t t204 = ((t201 != 0 && t203 != 0) ? 1 : 0);  // IQ0
-  const int32_t t205 = ((t199 != 0 && t204 != 0) ? 1 : 0);  // IQ0
-  const int32_t t206 = (t205 != 0 ? 0 : 1);  // IQ0
-  const int32_t t207 = (t154 != 0 ? 0 : 1);  // IQ0
-  const int32_t t208 = ((t11 != 0 && t207 != 0) ? 1 : 0);  // IQ0
-  const int32_t t209 = ((t206 != 0 && t208 != 0) ? 1 : 0);  // IQ0
-  const int32_t t210 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t211 = mpo_step::mul_q(t14, 0, t210, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t212 = ((t118 != 0 || t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t213 = mpo_step::select_q(t118 != 0, t211, 27, t194, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t214 = ((t148 != 0 && t207 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = mpo_step::select_q(t214 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t216 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t217 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t218 = mpo_step::sub_q(t213, 27, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t219 = (mpo_step::less_q(t217, 28, t213, 27) ? 1 : 0);  // IQ0
-  const int32_t t220 = mpo_step::select_q(t219 != 0, t218, 27, t213, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t221 = mpo_step::add_q(t173, 27, t220, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t222 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t223 = (mpo_step::less_q(t222, 28, t220, 27) ? 1 : 0);  // IQ0
-  const int32_t t224 = (t223 != 0 ? 0 : 1);  // IQ0
-  const int32_t t225 = mpo_step::select_q(t224 != 0, t221, 26, t220, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t226 = mpo_step::clamp_q(t225, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t227 = mpo_step::select_q(t212 != 0, t226, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t289 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t328 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t387 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t388 = mpo_step::select_q(t9 != 0, t18, 24, t387, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t389 = mpo_step::clamp_q(t388, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ24
-  const int32_t t390 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t391 = mpo_step::select_q(t9 != 0, t19, 24, t390, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t392 = mpo_step::clamp_q(t391, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ24
-  const int32_t t393 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t394 = mpo_step::select_q(t9 != 0, t20, 24, t393, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t395 = mpo_step::clamp_q(t394, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ24
-  const int32_t t396 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t397 = mpo_step::mul_q(t395, 24, t396, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t398 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t399 = mpo_step::mul_q(t392, 24, t398, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t400 = mpo_step::add_q(t397, 24, t399, 24, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t401 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t402 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t403 = mpo_step::div_q(t402, 30, t401, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t404 = mpo_step::mul_q(t400, 23, t403, 26, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t405 = mpo_step::add_q(t389, 24, t404, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t406 = static_cast<int32_t>(962073636L);  // IQ38
-  const int32_t t407 = mpo_step::mul_q(t405, 19, t406, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t408 = mpo_step::add_q(t29, 28, t407, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t409 = mpo_step::mul_q(t392, 24, t396, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t410 = mpo_step::mul_q(t395, 24, t398, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t411 = mpo_step::sub_q(t409, 24, t410, 24, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t412 = mpo_step::mul_q(t406, 38, t411, 23, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t413 = mpo_step::add_q(t30, 29, t412, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t414 = mpo_step::mul_q(t400, 23, t406, 38, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t415 = mpo_step::div_q(t414, 31, t401, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t416 = mpo_step::add_q(t31, 28, t415, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t417 = mpo_step::mul_q(t403, 26, t411, 23, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t418 = mpo_step::mul_q(t406, 38, t417, 19, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t419 = mpo_step::add_q(t289, 29, t418, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t420 = mpo_step::mul_q(t403, 26, t403, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t421 = mpo_step::add_q(t289, 29, t420, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t422 = mpo_step::mul_q(t400, 23, t421, 22, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t423 = mpo_step::mul_q(t406, 38, t422, 15, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t424 = mpo_step::neg_q(t414, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t425 = mpo_step::div_q(t412, 31, t401, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t426 = mpo_step::mul_q(t401, 29, t401, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t427 = mpo_step::mul_q(t400, 23, t402, 30, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t428 = mpo_step::mul_q(t406, 38, t427, 23, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t429 = mpo_step::div_q(t428, 31, t426, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t430 = mpo_step::mul_q(t398, 29, t403, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t431 = mpo_step::mul_q(t406, 38, t430, 26, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t432 = mpo_step::mul_q(t396, 29, t403, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t433 = mpo_step::mul_q(t406, 38, t432, 26, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t434 = mpo_step::mul_q(t396, 29, t406, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t435 = mpo_step::mul_q(t398, 29, t406, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t436 = mpo_step::neg_q(t435, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t437 = mpo_step::div_q(t435, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t438 = mpo_step::div_q(t434, 38, t401, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
-  const int32_t t439 = s->ekf_scale;  // ekf_scale  // IQ10
-  const int32_t t440 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
-  const int32_t t441 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
-  const int32_t t442 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
-  const int32_t t443 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
-  const int32_t t444 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
-  const int32_t t445 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
-  const int32_t t446 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t447 = mpo_step::mul_q(t439, 10, t446, 36, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t448 = static_cast<int32_t>(536870912L);  // IQ33
-  const int32_t t449 = mpo_step::mul_q(t439, 10, t448, 33, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t450 = mpo_step::add_q(t440, 29, t447, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t451 = mpo_step::select_q(t214 != 0, t450, 17, t289, 29, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t452 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t453 = mpo_step::select_q(t452 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t454 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t455 = mpo_step::select_q(t454 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t456 = mpo_step::add_q(t443, 29, t447, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t457 = mpo_step::select_q(t148 != 0, t456, 17, t289, 29, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t458 = ((t148 != 0 && t212 != 0) ? 1 : 0);  // IQ0
-  const int32_t t459 = mpo_step::select_q(t458 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t460 = mpo_step::add_q(t445, 29, t449, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t461 = mpo_step::select_q(t212 != 0, t460, 14, t289, 29, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t462 = mpo_step::clamp_q(t451, 17, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ17
-  const int32_t t463 = mpo_step::sqrt_q(t462, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t464 = mpo_step::div_q(t289, 29, t463, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t466 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 29, t464, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ26
-  const int32_t t468 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 29, t464, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ26
-  const int32_t t470 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t457, 17, 46, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t466, 26, 46, mpo_fixed::half_even_rounding), 46, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ17
-  const int32_t t471 = mpo_step::sqrt_q(t470, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t472 = mpo_step::div_q(t289, 29, t471, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t473 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t459, 29, 52, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t468, 26, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t473, 23, 49, mpo_fixed::half_even_rounding), 49, 22, static_cast<int32_t>(-759262469L), static_cast<int32_t>(759262469L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ22
-  const int32_t t477 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t461, 14, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t468, 26, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t475, 22, 43, mpo_fixed::half_even_rounding), 43, 14, static_cast<int32_t>(82L), static_cast<int32_t>(536887832L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ14
-  const int32_t t478 = mpo_step::sqrt_q(t477, 14, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
-  const int32_t t479 = mpo_step::div_q(t289, 29, t478, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t480 = mpo_step::select_q(t214 != 0, t440, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t481 = mpo_step::select_q(t214 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t482 = mpo_step::select_q(t214 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t483 = mpo_step::select_q(t148 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t484 = mpo_step::select_q(t148 != 0, t443, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t485 = mpo_step::select_q(t148 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t486 = mpo_step::select_q(t212 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t487 = mpo_step::select_q(t212 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t488 = mpo_step::select_q(t212 != 0, t445, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t480, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t491 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t483, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t490, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t493 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t491, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
-  const int32_t t494 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t486, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t490, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t493, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t494, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
-  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t481, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
-  const int32_t t499 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t484, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t498, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t499, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
-  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t487, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t498, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t501, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t504 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t502, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t482, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t485, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t506, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t507, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t488, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t506, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t509, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t510, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t514 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t496, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
-  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t493, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t514, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t515, 21, 47, mpo_fixed::half_even_rounding), 47, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ27
-  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t490, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t517, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t514, 28, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t518, 23, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t504, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ28
-  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t501, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t522, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t523, 21, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
-  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t498, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t525, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t522, 28, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t526, 25, 51, mpo_fixed::half_even_rounding), 51, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ27
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 26, t512, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t509, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 22, t530, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 26, t531, 22, 48, mpo_fixed::half_even_rounding), 48, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ27
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t506, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t466, 26, t533, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t468, 26, t530, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 26, t534, 24, 50, mpo_fixed::half_even_rounding), 50, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ27
-  const int32_t t537 = mpo_step::sub_q(t289, 29, t520, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t538 = mpo_step::neg_q(t517, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t539 = mpo_step::neg_q(t514, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t540 = mpo_step::neg_q(t528, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t541 = mpo_step::sub_q(t289, 29, t525, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t542 = mpo_step::neg_q(t522, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t543 = mpo_step::neg_q(t536, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t544 = mpo_step::neg_q(t533, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t545 = mpo_step::sub_q(t289, 29, t530, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t537, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t538, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t539, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t560 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t540, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t541, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t542, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t543, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t544, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t545, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t520, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t517, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t514, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
-  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t528, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t525, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t522, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t536, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 17, t533, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 14, t530, 29, 43, mpo_fixed::half_even_rounding), 43, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 28, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t538, 27, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
-  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t520, 29, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t517, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t514, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t586 = mpo_step::add_q(t583, 29, t585, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t587 = mpo_step::clamp_q(t586, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 27, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 28, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t525, 29, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
-  const int32_t t592 = mpo_step::add_q(t589, 29, t591, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t593 = mpo_step::clamp_q(t592, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t555, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t556, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t557, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
-  const int32_t t598 = mpo_step::add_q(t595, 29, t597, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t599 = mpo_step::clamp_q(t598, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t540, 27, t558, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 28, t559, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 28, t560, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t528, 27, t571, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t525, 29, t573, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t522, 28, t575, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
-  const int32_t t604 = mpo_step::add_q(t601, 29, t603, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t605 = mpo_step::clamp_q(t604, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t558, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t559, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t560, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
-  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t571, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t573, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t575, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t610 = mpo_step::add_q(t607, 29, t609, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t611 = mpo_step::clamp_q(t610, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 27, t561, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 27, t562, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 28, t563, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
-  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 27, t577, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t533, 27, t579, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t530, 29, t581, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t616 = mpo_step::add_q(t613, 29, t615, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t617 = mpo_step::clamp_q(t616, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
-  const int32_t t618 = mpo_step::sub_q(t419, 27, t289, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t619 = static_cast<int32_t>(615727127L);  // IQ44
-  const int32_t t620 = mpo_step::mul_q(t431, 34, t446, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t621 = mpo_step::mul_q(t433, 34, t446, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t622 = mpo_step::mul_q(t434, 38, t446, 36, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t623 = mpo_step::mul_q(t436, 38, t446, 36, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t624 = mpo_step::mul_q(t437, 34, t446, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t625 = mpo_step::mul_q(t438, 34, t446, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t626 = mpo_step::mul_q(t439, 10, t619, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t627 = mpo_step::mul_q(t439, 10, t620, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t628 = mpo_step::mul_q(t439, 10, t621, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t629 = mpo_step::mul_q(t439, 10, t622, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t630 = mpo_step::mul_q(t439, 10, t623, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t631 = mpo_step::mul_q(t439, 10, t624, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t632 = mpo_step::mul_q(t439, 10, t625, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t633 = mpo_step::dot_finish(mpo_step::dot_term(t587, 29, t618, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t593, 29, t618, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t605, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t636 = mpo_step::mul_q(t424, 31, t587, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t637 = mpo_step::mul_q(t424, 31, t593, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t639 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t587, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t593, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t640 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t593, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t605, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t587, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t618, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 29, t618, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 27, t633, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t593, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t634, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 44, t626, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 41, t627, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 41, t628, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t643 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t605, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t424, 31, t636, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 44, t629, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 44, t630, 25, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t289, 29, t617, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t599, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t599, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 27, t639, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t611, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t611, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t640, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t624, 41, t631, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 41, t632, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t645 = static_cast<int32_t>(536870912L);  // IQ31
-  const int32_t t646 = (mpo_step::less_q(t642, 18, t645, 31) ? 1 : 0);  // IQ0
-  const int32_t t647 = (mpo_step::less_q(t643, 28, t645, 31) ? 1 : 0);  // IQ0
-  const int32_t t648 = (mpo_step::less_q(t644, 18, t645, 31) ? 1 : 0);  // IQ0
-  const int32_t t649 = ((t646 != 0 && t647 != 0) ? 1 : 0);  // IQ0
-  const int32_t t650 = ((t648 != 0 && t649 != 0) ? 1 : 0);  // IQ0
-  const int32_t t651 = static_cast<int32_t>(536870912L);  // IQ10
-  const int32_t t652 = (mpo_step::less_q(t439, 10, t651, 10) ? 1 : 0);  // IQ0
-  const int32_t t653 = ((t650 != 0 && t652 != 0) ? 1 : 0);  // IQ0
-  const int32_t t654 = mpo_step::select_q(t653 != 0, t62, 28, t289, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t655 = (mpo_step::less_q(t289, 29, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t656 = (mpo_step::less_q(t289, 29, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t657 = (mpo_step::less_q(t289, 29, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t658 = (mpo_step::less_q(t439, 10, t62, 28) ? 1 : 0);  // IQ0
-  const int32_t t659 = (t658 != 0 ? 0 : 1);  // IQ0
-  const int32_t t660 = ((t655 != 0 || t656 != 0) ? 1 : 0);  // IQ0
-  const int32_t t661 = ((t657 != 0 || t660 != 0) ? 1 : 0);  // IQ0
+  const int32_t t202 = mpo_step::select_q(t201 != 0, t199, 27, t198, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t203 = mpo_step::clamp_q(t202, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ27
+  const int32_t t204 = (mpo_step::less_q(t179, 19, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t205 = (t204 != 0 ? 0 : 1);  // IQ0
+  const int32_t t206 = (mpo_step::less_q(t25, 60, t179, 19) ? 1 : 0);  // IQ0
+  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
+  const int32_t t208 = ((t205 != 0 && t207 != 0) ? 1 : 0);  // IQ0
+  const int32_t t209 = (mpo_step::less_q(t176, 18, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t210 = (t209 != 0 ? 0 : 1);  // IQ0
+  const int32_t t211 = (mpo_step::less_q(t25, 60, t176, 18) ? 1 : 0);  // IQ0
+  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
+  const int32_t t213 = ((t210 != 0 && t212 != 0) ? 1 : 0);  // IQ0
+  const int32_t t214 = ((t208 != 0 && t213 != 0) ? 1 : 0);  // IQ0
+  const int32_t t215 = (t214 != 0 ? 0 : 1);  // IQ0
+  const int32_t t216 = (t163 != 0 ? 0 : 1);  // IQ0
+  const int32_t t217 = ((t20 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t218 = ((t215 != 0 && t217 != 0) ? 1 : 0);  // IQ0
+  const int32_t t219 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t220 = mpo_step::mul_q(t23, 0, t219, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t221 = ((t127 != 0 || t218 != 0) ? 1 : 0);  // IQ0
+  const int32_t t222 = mpo_step::select_q(t127 != 0, t220, 27, t203, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t223 = ((t157 != 0 && t216 != 0) ? 1 : 0);  // IQ0
+  const int32_t t224 = mpo_step::select_q(t223 != 0, t147, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t225 = mpo_step::select_q(t157 != 0, t149, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t226 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t227 = mpo_step::sub_q(t222, 27, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t228 = (mpo_step::less_q(t226, 28, t222, 27) ? 1 : 0);  // IQ0
+  const int32_t t229 = mpo_step::select_q(t228 != 0, t227, 27, t222, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t230 = mpo_step::add_q(t182, 27, t229, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t231 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t232 = (mpo_step::less_q(t231, 28, t229, 27) ? 1 : 0);  // IQ0
+  const int32_t t233 = (t232 != 0 ? 0 : 1);  // IQ0
+  const int32_t t234 = mpo_step::select_q(t233 != 0, t230, 26, t229, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t235 = mpo_step::clamp_q(t234, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ28
+  const int32_t t236 = mpo_step::select_q(t221 != 0, t235, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t298 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t337 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t396 = s->gyro_held_x;  // gyro_held_x  // IQ24
+  const int32_t t397 = mpo_step::select_q(t18 != 0, t27, 24, t396, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t398 = mpo_step::clamp_q(t397, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ24
+  const int32_t t399 = s->gyro_held_y;  // gyro_held_y  // IQ24
+  const int32_t t400 = mpo_step::select_q(t18 != 0, t28, 24, t399, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t401 = mpo_step::clamp_q(t400, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
+  const int32_t t402 = s->gyro_held_z;  // gyro_held_z  // IQ24
+  const int32_t t403 = mpo_step::select_q(t18 != 0, t29, 24, t402, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t404 = mpo_step::clamp_q(t403, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
+  const int32_t t405 = mpo_step::cos_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t406 = mpo_step::mul_q(t404, 24, t405, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t407 = mpo_step::sin_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t408 = mpo_step::mul_q(t401, 24, t407, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t409 = mpo_step::add_q(t406, 24, t408, 24, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t410 = mpo_step::cos_q(t39, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t411 = mpo_step::sin_q(t39, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t412 = mpo_step::div_q(t411, 30, t410, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t413 = mpo_step::mul_q(t409, 23, t412, 26, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t414 = mpo_step::add_q(t398, 24, t413, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t415 = static_cast<int32_t>(962073636L);  // IQ38
+  const int32_t t416 = mpo_step::mul_q(t414, 19, t415, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t417 = mpo_step::add_q(t38, 28, t416, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t418 = mpo_step::mul_q(t401, 24, t405, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t419 = mpo_step::mul_q(t404, 24, t407, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t420 = mpo_step::sub_q(t418, 24, t419, 24, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t421 = mpo_step::mul_q(t415, 38, t420, 23, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t422 = mpo_step::add_q(t39, 29, t421, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t423 = mpo_step::mul_q(t409, 23, t415, 38, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t424 = mpo_step::div_q(t423, 31, t410, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t425 = mpo_step::add_q(t40, 28, t424, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t426 = mpo_step::mul_q(t412, 26, t420, 23, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t427 = mpo_step::mul_q(t415, 38, t426, 19, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t428 = mpo_step::add_q(t298, 29, t427, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t429 = mpo_step::mul_q(t412, 26, t412, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t430 = mpo_step::add_q(t298, 29, t429, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t431 = mpo_step::mul_q(t409, 23, t430, 22, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t432 = mpo_step::mul_q(t415, 38, t431, 15, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t433 = mpo_step::neg_q(t423, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t434 = mpo_step::div_q(t421, 31, t410, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t435 = mpo_step::mul_q(t410, 29, t410, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t436 = mpo_step::mul_q(t409, 23, t411, 30, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t437 = mpo_step::mul_q(t415, 38, t436, 23, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t438 = mpo_step::div_q(t437, 31, t435, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t439 = mpo_step::mul_q(t407, 29, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t440 = mpo_step::mul_q(t415, 38, t439, 26, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t441 = mpo_step::mul_q(t405, 29, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t442 = mpo_step::mul_q(t415, 38, t441, 26, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t443 = mpo_step::mul_q(t405, 29, t415, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t444 = mpo_step::mul_q(t407, 29, t415, 38, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t445 = mpo_step::neg_q(t444, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t446 = mpo_step::div_q(t444, 38, t410, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t447 = mpo_step::div_q(t443, 38, t410, 29, 34, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ34
+  const int32_t t448 = s->ekf_scale;  // ekf_scale  // IQ10
+  const int32_t t449 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t450 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t451 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t452 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t453 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t454 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t455 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t456 = mpo_step::mul_q(t448, 10, t455, 36, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t457 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t458 = mpo_step::mul_q(t448, 10, t457, 33, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t459 = mpo_step::add_q(t449, 29, t456, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t460 = mpo_step::select_q(t223 != 0, t459, 17, t298, 29, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t461 = ((t157 != 0 && t223 != 0) ? 1 : 0);  // IQ0
+  const int32_t t462 = mpo_step::select_q(t461 != 0, t450, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t463 = ((t221 != 0 && t223 != 0) ? 1 : 0);  // IQ0
+  const int32_t t464 = mpo_step::select_q(t463 != 0, t451, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t465 = mpo_step::add_q(t452, 29, t456, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t466 = mpo_step::select_q(t157 != 0, t465, 17, t298, 29, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t467 = ((t157 != 0 && t221 != 0) ? 1 : 0);  // IQ0
+  const int32_t t468 = mpo_step::select_q(t467 != 0, t453, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t469 = mpo_step::add_q(t454, 29, t458, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t470 = mpo_step::select_q(t221 != 0, t469, 14, t298, 29, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t471 = mpo_step::clamp_q(t460, 17, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ17
+  const int32_t t472 = mpo_step::sqrt_q(t471, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t473 = mpo_step::div_q(t298, 29, t472, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t473, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ26
+  const int32_t t477 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t473, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ26
+  const int32_t t479 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t298, 29, t466, 17, 46, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t475, 26, 46, mpo_fixed::half_even_rounding), 46, 17, static_cast<int32_t>(656L), static_cast<int32_t>(687326526L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ17
+  const int32_t t480 = mpo_step::sqrt_q(t479, 17, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t481 = mpo_step::div_q(t298, 29, t480, 23, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t482 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t468, 29, 52, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t477, 26, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t484 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t482, 23, 49, mpo_fixed::half_even_rounding), 49, 22, static_cast<int32_t>(-759262469L), static_cast<int32_t>(759262469L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ22
+  const int32_t t486 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t298, 29, t470, 14, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t477, 26, 43, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t484, 22, 43, mpo_fixed::half_even_rounding), 43, 14, static_cast<int32_t>(82L), static_cast<int32_t>(536887832L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ14
+  const int32_t t487 = mpo_step::sqrt_q(t486, 14, 22, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ22
+  const int32_t t488 = mpo_step::div_q(t298, 29, t487, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t489 = mpo_step::select_q(t223 != 0, t449, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t490 = mpo_step::select_q(t223 != 0, t450, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t491 = mpo_step::select_q(t223 != 0, t451, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t492 = mpo_step::select_q(t157 != 0, t450, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t493 = mpo_step::select_q(t157 != 0, t452, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t494 = mpo_step::select_q(t157 != 0, t453, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t495 = mpo_step::select_q(t221 != 0, t451, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t496 = mpo_step::select_q(t221 != 0, t453, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t497 = mpo_step::select_q(t221 != 0, t454, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t489, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t500 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t492, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t499, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t502 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t500, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
+  const int32_t t503 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t495, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t499, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t502, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t505 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t503, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t507 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t490, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t508 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t493, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t507, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t508, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t496, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t507, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t510, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t511, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t491, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t494, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t516, 26, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t519 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t497, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t515, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t518, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t519, 22, 48, mpo_fixed::half_even_rounding), 48, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t505, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ28
+  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t502, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t523, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t524, 21, 47, mpo_fixed::half_even_rounding), 47, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ27
+  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t499, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t526, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t523, 28, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t527, 23, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t513, 29, 55, mpo_fixed::half_even_rounding), 55, 28, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ28
+  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t510, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t531, 28, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t532, 21, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t535 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t507, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t534, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t531, 28, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t535, 25, 51, mpo_fixed::half_even_rounding), 51, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ27
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t488, 26, t521, 29, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t518, 29, 51, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t484, 22, t539, 29, 51, mpo_fixed::half_even_rounding), 51, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 26, t540, 22, 48, mpo_fixed::half_even_rounding), 48, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ27
+  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t515, 29, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t475, 26, t542, 27, 53, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t477, 26, t539, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 26, t543, 24, 50, mpo_fixed::half_even_rounding), 50, 27, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ27
+  const int32_t t546 = mpo_step::sub_q(t298, 29, t529, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t547 = mpo_step::neg_q(t526, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t548 = mpo_step::neg_q(t523, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t549 = mpo_step::neg_q(t537, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t550 = mpo_step::sub_q(t298, 29, t534, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t551 = mpo_step::neg_q(t531, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t552 = mpo_step::neg_q(t545, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t553 = mpo_step::neg_q(t542, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t554 = mpo_step::sub_q(t298, 29, t539, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t546, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t547, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t548, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t546, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t547, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t548, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t546, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t547, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t548, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t549, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t550, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t551, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t549, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t550, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t551, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t549, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t550, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t551, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t552, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t553, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t554, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t552, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t553, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t554, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t552, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t553, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t554, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t529, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t526, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 14, t523, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t537, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t534, 29, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 14, t531, 28, 42, mpo_fixed::half_even_rounding), 42, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t545, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 17, t542, 27, 44, mpo_fixed::half_even_rounding), 44, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 14, t539, 29, 43, mpo_fixed::half_even_rounding), 43, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t546, 28, t564, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t548, 28, t566, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t529, 29, t574, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t526, 27, t576, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t523, 28, t578, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t595 = mpo_step::add_q(t592, 29, t594, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t596 = mpo_step::clamp_q(t595, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t549, 27, t564, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t550, 28, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t551, 28, t566, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 27, t574, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t534, 29, t576, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t531, 28, t578, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t601 = mpo_step::add_q(t598, 29, t600, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t602 = mpo_step::clamp_q(t601, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t604 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 27, t564, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 27, t565, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t554, 28, t566, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 27, t574, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 27, t576, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 29, t578, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t607 = mpo_step::add_q(t604, 29, t606, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t608 = mpo_step::clamp_q(t607, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t549, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t550, 28, t568, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t551, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 27, t580, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t534, 29, t582, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t531, 28, t584, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t613 = mpo_step::add_q(t610, 29, t612, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t614 = mpo_step::clamp_q(t613, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 27, t567, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 27, t568, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t554, 28, t569, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 27, t580, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 27, t582, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 29, t584, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t619 = mpo_step::add_q(t616, 29, t618, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t620 = mpo_step::clamp_q(t619, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t552, 27, t570, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 27, t571, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t554, 28, t572, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 27, t586, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t542, 27, t588, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 29, t590, 29, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
+  const int32_t t625 = mpo_step::add_q(t622, 29, t624, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t626 = mpo_step::clamp_q(t625, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
+  const int32_t t627 = mpo_step::sub_q(t428, 27, t298, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t628 = static_cast<int32_t>(615727127L);  // IQ44
+  const int32_t t629 = mpo_step::mul_q(t440, 34, t455, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t630 = mpo_step::mul_q(t442, 34, t455, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t631 = mpo_step::mul_q(t443, 38, t455, 36, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t632 = mpo_step::mul_q(t445, 38, t455, 36, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t633 = mpo_step::mul_q(t446, 34, t455, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t634 = mpo_step::mul_q(t447, 34, t455, 36, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t635 = mpo_step::mul_q(t448, 10, t628, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t636 = mpo_step::mul_q(t448, 10, t629, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t637 = mpo_step::mul_q(t448, 10, t630, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t638 = mpo_step::mul_q(t448, 10, t631, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t639 = mpo_step::mul_q(t448, 10, t632, 44, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t640 = mpo_step::mul_q(t448, 10, t633, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t641 = mpo_step::mul_q(t448, 10, t634, 41, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t596, 29, t627, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t602, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t643 = mpo_step::dot_finish(mpo_step::dot_term(t602, 29, t627, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t614, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t645 = mpo_step::mul_q(t433, 31, t596, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t646 = mpo_step::mul_q(t433, 31, t602, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t648 = mpo_step::dot_finish(mpo_step::dot_term(t434, 27, t596, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t602, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t649 = mpo_step::dot_finish(mpo_step::dot_term(t434, 27, t602, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t614, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t651 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t596, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 29, t627, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 29, t627, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 27, t642, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t602, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t602, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t643, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 44, t635, 25, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 41, t636, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 41, t637, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t652 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t614, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t433, 31, t602, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t433, 31, t602, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t433, 31, t645, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 44, t638, 25, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t632, 44, t639, 25, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t653 = mpo_step::dot_finish(mpo_step::dot_term(t298, 29, t626, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 27, t608, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 27, t608, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 27, t648, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t620, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t620, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t649, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 41, t640, 22, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t634, 41, t641, 22, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t654 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t655 = (mpo_step::less_q(t651, 18, t654, 31) ? 1 : 0);  // IQ0
+  const int32_t t656 = (mpo_step::less_q(t652, 28, t654, 31) ? 1 : 0);  // IQ0
+  const int32_t t657 = (mpo_step::less_q(t653, 18, t654, 31) ? 1 : 0);  // IQ0
+  const int32_t t658 = ((t655 != 0 && t656 != 0) ? 1 : 0);  // IQ0
+  const int32_t t659 = ((t657 != 0 && t658 != 0) ? 1 : 0);  // IQ0
+  const int32_t t660 = static_cast<int32_t>(536870912L);  // IQ10
+  const int32_t t661 = (mpo_step::less_q(t448, 10, t660, 10) ? 1 : 0);  // IQ0
   const int32_t t662 = ((t659 != 0 && t661 != 0) ? 1 : 0);  // IQ0
-  const int32_t t663 = mpo_step::select_q(t662 != 0, t32, 30, t654, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t664 = (mpo_step::less_q(t62, 28, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t665 = (mpo_step::less_q(t62, 28, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t666 = (mpo_step::less_q(t62, 28, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t667 = (mpo_step::less_q(t439, 10, t328, 27) ? 1 : 0);  // IQ0
+  const int32_t t663 = mpo_step::select_q(t662 != 0, t71, 28, t298, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t664 = (mpo_step::less_q(t298, 29, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t665 = (mpo_step::less_q(t298, 29, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t666 = (mpo_step::less_q(t298, 29, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t667 = (mpo_step::less_q(t448, 10, t71, 28) ? 1 : 0);  // IQ0
   const int32_t t668 = (t667 != 0 ? 0 : 1);  // IQ0
   const int32_t t669 = ((t664 != 0 || t665 != 0) ? 1 : 0);  // IQ0
   const int32_t t670 = ((t666 != 0 || t669 != 0) ? 1 : 0);  // IQ0
   const int32_t t671 = ((t668 != 0 && t670 != 0) ? 1 : 0);  // IQ0
-  const int32_t t672 = mpo_step::select_q(t671 != 0, t645, 31, t663, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t673 = (mpo_step::less_q(t328, 27, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t674 = (mpo_step::less_q(t328, 27, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t675 = (mpo_step::less_q(t328, 27, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t676 = static_cast<int32_t>(536870912L);  // IQ26
-  const int32_t t677 = (mpo_step::less_q(t439, 10, t676, 26) ? 1 : 0);  // IQ0
-  const int32_t t678 = (t677 != 0 ? 0 : 1);  // IQ0
-  const int32_t t679 = static_cast<int32_t>(536870912L);  // IQ32
-  const int32_t t680 = ((t673 != 0 || t674 != 0) ? 1 : 0);  // IQ0
-  const int32_t t681 = ((t675 != 0 || t680 != 0) ? 1 : 0);  // IQ0
-  const int32_t t682 = ((t678 != 0 && t681 != 0) ? 1 : 0);  // IQ0
-  const int32_t t683 = mpo_step::select_q(t682 != 0, t679, 32, t672, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t684 = (mpo_step::less_q(t676, 26, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t685 = (mpo_step::less_q(t676, 26, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t686 = (mpo_step::less_q(t676, 26, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t687 = static_cast<int32_t>(536870912L);  // IQ25
-  const int32_t t688 = (mpo_step::less_q(t439, 10, t687, 25) ? 1 : 0);  // IQ0
-  const int32_t t689 = (t688 != 0 ? 0 : 1);  // IQ0
-  const int32_t t690 = ((t684 != 0 || t685 != 0) ? 1 : 0);  // IQ0
-  const int32_t t691 = ((t686 != 0 || t690 != 0) ? 1 : 0);  // IQ0
-  const int32_t t692 = ((t689 != 0 && t691 != 0) ? 1 : 0);  // IQ0
-  const int32_t t693 = mpo_step::select_q(t692 != 0, t448, 33, t683, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t694 = (mpo_step::less_q(t687, 25, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t695 = (mpo_step::less_q(t687, 25, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t696 = (mpo_step::less_q(t687, 25, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t697 = static_cast<int32_t>(536870912L);  // IQ24
-  const int32_t t698 = (mpo_step::less_q(t439, 10, t697, 24) ? 1 : 0);  // IQ0
-  const int32_t t699 = (t698 != 0 ? 0 : 1);  // IQ0
-  const int32_t t700 = static_cast<int32_t>(536870912L);  // IQ34
-  const int32_t t701 = ((t694 != 0 || t695 != 0) ? 1 : 0);  // IQ0
-  const int32_t t702 = ((t696 != 0 || t701 != 0) ? 1 : 0);  // IQ0
-  const int32_t t703 = ((t699 != 0 && t702 != 0) ? 1 : 0);  // IQ0
-  const int32_t t704 = mpo_step::select_q(t703 != 0, t700, 34, t693, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t705 = (mpo_step::less_q(t697, 24, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t706 = (mpo_step::less_q(t697, 24, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t707 = (mpo_step::less_q(t697, 24, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t708 = static_cast<int32_t>(536870912L);  // IQ23
-  const int32_t t709 = (mpo_step::less_q(t439, 10, t708, 23) ? 1 : 0);  // IQ0
-  const int32_t t710 = (t709 != 0 ? 0 : 1);  // IQ0
-  const int32_t t711 = static_cast<int32_t>(536870912L);  // IQ35
-  const int32_t t712 = ((t705 != 0 || t706 != 0) ? 1 : 0);  // IQ0
-  const int32_t t713 = ((t707 != 0 || t712 != 0) ? 1 : 0);  // IQ0
-  const int32_t t714 = ((t710 != 0 && t713 != 0) ? 1 : 0);  // IQ0
-  const int32_t t715 = mpo_step::select_q(t714 != 0, t711, 35, t704, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t716 = (mpo_step::less_q(t708, 23, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t717 = (mpo_step::less_q(t708, 23, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t718 = (mpo_step::less_q(t708, 23, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t719 = static_cast<int32_t>(536870912L);  // IQ22
-  const int32_t t720 = (mpo_step::less_q(t439, 10, t719, 22) ? 1 : 0);  // IQ0
-  const int32_t t721 = (t720 != 0 ? 0 : 1);  // IQ0
-  const int32_t t722 = static_cast<int32_t>(536870912L);  // IQ36
-  const int32_t t723 = ((t716 != 0 || t717 != 0) ? 1 : 0);  // IQ0
-  const int32_t t724 = ((t718 != 0 || t723 != 0) ? 1 : 0);  // IQ0
-  const int32_t t725 = ((t721 != 0 && t724 != 0) ? 1 : 0);  // IQ0
-  const int32_t t726 = mpo_step::select_q(t725 != 0, t722, 36, t715, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t727 = (mpo_step::less_q(t719, 22, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t728 = (mpo_step::less_q(t719, 22, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t729 = (mpo_step::less_q(t719, 22, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t730 = static_cast<int32_t>(536870912L);  // IQ21
-  const int32_t t731 = (mpo_step::less_q(t439, 10, t730, 21) ? 1 : 0);  // IQ0
-  const int32_t t732 = (t731 != 0 ? 0 : 1);  // IQ0
-  const int32_t t733 = static_cast<int32_t>(536870912L);  // IQ37
-  const int32_t t734 = ((t727 != 0 || t728 != 0) ? 1 : 0);  // IQ0
-  const int32_t t735 = ((t729 != 0 || t734 != 0) ? 1 : 0);  // IQ0
-  const int32_t t736 = ((t732 != 0 && t735 != 0) ? 1 : 0);  // IQ0
-  const int32_t t737 = mpo_step::select_q(t736 != 0, t733, 37, t726, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t738 = (mpo_step::less_q(t730, 21, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t739 = (mpo_step::less_q(t730, 21, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t740 = (mpo_step::less_q(t730, 21, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t741 = static_cast<int32_t>(536870912L);  // IQ20
-  const int32_t t742 = (mpo_step::less_q(t439, 10, t741, 20) ? 1 : 0);  // IQ0
-  const int32_t t743 = (t742 != 0 ? 0 : 1);  // IQ0
-  const int32_t t744 = static_cast<int32_t>(536870912L);  // IQ38
-  const int32_t t745 = ((t738 != 0 || t739 != 0) ? 1 : 0);  // IQ0
-  const int32_t t746 = ((t740 != 0 || t745 != 0) ? 1 : 0);  // IQ0
-  const int32_t t747 = ((t743 != 0 && t746 != 0) ? 1 : 0);  // IQ0
-  const int32_t t748 = mpo_step::select_q(t747 != 0, t744, 38, t737, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t749 = (mpo_step::less_q(t741, 20, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t750 = (mpo_step::less_q(t741, 20, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t751 = (mpo_step::less_q(t741, 20, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t752 = static_cast<int32_t>(536870912L);  // IQ19
-  const int32_t t753 = (mpo_step::less_q(t439, 10, t752, 19) ? 1 : 0);  // IQ0
-  const int32_t t754 = (t753 != 0 ? 0 : 1);  // IQ0
-  const int32_t t755 = static_cast<int32_t>(536870912L);  // IQ39
-  const int32_t t756 = ((t749 != 0 || t750 != 0) ? 1 : 0);  // IQ0
-  const int32_t t757 = ((t751 != 0 || t756 != 0) ? 1 : 0);  // IQ0
-  const int32_t t758 = ((t754 != 0 && t757 != 0) ? 1 : 0);  // IQ0
-  const int32_t t759 = mpo_step::select_q(t758 != 0, t755, 39, t748, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t760 = (mpo_step::less_q(t752, 19, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t761 = (mpo_step::less_q(t752, 19, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t762 = (mpo_step::less_q(t752, 19, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t763 = static_cast<int32_t>(536870912L);  // IQ18
-  const int32_t t764 = (mpo_step::less_q(t439, 10, t763, 18) ? 1 : 0);  // IQ0
-  const int32_t t765 = (t764 != 0 ? 0 : 1);  // IQ0
-  const int32_t t766 = static_cast<int32_t>(536870912L);  // IQ40
-  const int32_t t767 = ((t760 != 0 || t761 != 0) ? 1 : 0);  // IQ0
-  const int32_t t768 = ((t762 != 0 || t767 != 0) ? 1 : 0);  // IQ0
-  const int32_t t769 = ((t765 != 0 && t768 != 0) ? 1 : 0);  // IQ0
-  const int32_t t770 = mpo_step::select_q(t769 != 0, t766, 40, t759, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t771 = (mpo_step::less_q(t763, 18, t642, 18) ? 1 : 0);  // IQ0
-  const int32_t t772 = (mpo_step::less_q(t763, 18, t643, 28) ? 1 : 0);  // IQ0
-  const int32_t t773 = (mpo_step::less_q(t763, 18, t644, 18) ? 1 : 0);  // IQ0
-  const int32_t t774 = static_cast<int32_t>(536870912L);  // IQ17
-  const int32_t t775 = (mpo_step::less_q(t439, 10, t774, 17) ? 1 : 0);  // IQ0
-  const int32_t t776 = (t775 != 0 ? 0 : 1);  // IQ0
-  const int32_t t777 = static_cast<int32_t>(536870912L);  // IQ41
-  const int32_t t778 = ((t771 != 0 || t772 != 0) ? 1 : 0);  // IQ0
-  const int32_t t779 = ((t773 != 0 || t778 != 0) ? 1 : 0);  // IQ0
-  const int32_t t780 = ((t776 != 0 && t779 != 0) ? 1 : 0);  // IQ0
-  const int32_t t781 = mpo_step::select_q(t780 != 0, t777, 41, t770, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t783 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 10, t781, 28, 38, mpo_fixed::half_even_rounding), 38, 10, static_cast<int32_t>(1024L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ10
-  const int32_t t784 = mpo_step::mul_q(t642, 18, t781, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t785 = (mpo_step::less_q(t289, 29, t784, 17) ? 1 : 0);  // IQ0
-  const int32_t t786 = static_cast<int32_t>(1071380522L);  // IQ17
-  const int32_t t787 = (mpo_step::less_q(t786, 17, t784, 17) ? 1 : 0);  // IQ0
-  const int32_t t788 = mpo_step::select_q(t787 != 0, t786, 17, t784, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t789 = (mpo_step::less_q(t788, 17, t289, 29) ? 1 : 0);  // IQ0
-  const int32_t t790 = mpo_step::select_q(t789 != 0, t289, 29, t788, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t791 = mpo_step::div_q(t289, 29, t790, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t792 = mpo_step::sqrt_q(t791, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t793 = mpo_step::select_q(t785 != 0, t792, 29, t289, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t794 = mpo_step::mul_q(t781, 28, t793, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t795 = mpo_step::mul_q(t643, 28, t781, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t796 = (mpo_step::less_q(t289, 29, t795, 27) ? 1 : 0);  // IQ0
-  const int32_t t797 = static_cast<int32_t>(556836614L);  // IQ27
-  const int32_t t798 = (mpo_step::less_q(t797, 27, t795, 27) ? 1 : 0);  // IQ0
-  const int32_t t799 = mpo_step::select_q(t798 != 0, t797, 27, t795, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t800 = (mpo_step::less_q(t799, 27, t289, 29) ? 1 : 0);  // IQ0
-  const int32_t t801 = mpo_step::select_q(t800 != 0, t289, 29, t799, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t802 = mpo_step::div_q(t289, 29, t801, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t803 = mpo_step::sqrt_q(t802, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t804 = mpo_step::select_q(t796 != 0, t803, 29, t289, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t805 = mpo_step::mul_q(t781, 28, t804, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t806 = mpo_step::mul_q(t644, 18, t781, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t807 = (mpo_step::less_q(t289, 29, t806, 17) ? 1 : 0);  // IQ0
-  const int32_t t808 = static_cast<int32_t>(1064650125L);  // IQ17
-  const int32_t t809 = (mpo_step::less_q(t808, 17, t806, 17) ? 1 : 0);  // IQ0
-  const int32_t t810 = mpo_step::select_q(t809 != 0, t808, 17, t806, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t811 = (mpo_step::less_q(t810, 17, t289, 29) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t289, 29, t810, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t813 = mpo_step::div_q(t289, 29, t812, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t814 = mpo_step::sqrt_q(t813, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t815 = mpo_step::select_q(t807 != 0, t814, 29, t289, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t816 = mpo_step::mul_q(t781, 28, t815, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t817 = mpo_step::mul_q(t587, 29, t794, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t818 = mpo_step::mul_q(t593, 29, t794, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t819 = mpo_step::mul_q(t599, 29, t794, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t820 = mpo_step::mul_q(t593, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t821 = mpo_step::mul_q(t605, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t822 = mpo_step::mul_q(t611, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t823 = mpo_step::mul_q(t599, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t824 = mpo_step::mul_q(t611, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t825 = mpo_step::mul_q(t617, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t826 = mpo_step::mul_q(t618, 27, t794, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t827 = mpo_step::mul_q(t423, 24, t794, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t828 = mpo_step::mul_q(t424, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t829 = mpo_step::mul_q(t425, 27, t816, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t830 = mpo_step::mul_q(t429, 24, t816, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t831 = mpo_step::mul_q(t633, 24, t794, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t832 = mpo_step::mul_q(t634, 24, t794, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t834 = mpo_step::mul_q(t636, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t835 = mpo_step::mul_q(t637, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t837 = mpo_step::mul_q(t639, 24, t816, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t838 = mpo_step::mul_q(t640, 24, t816, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t840 = mpo_step::mul_q(t626, 25, t794, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t841 = mpo_step::mul_q(t627, 22, t794, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t842 = mpo_step::mul_q(t628, 22, t794, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t843 = mpo_step::mul_q(t629, 25, t805, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t844 = mpo_step::mul_q(t630, 25, t805, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t845 = mpo_step::mul_q(t631, 22, t816, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t846 = mpo_step::mul_q(t632, 22, t816, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t847 = mpo_step::mul_q(t587, 29, t793, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t848 = mpo_step::mul_q(t593, 29, t793, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t850 = mpo_step::mul_q(t593, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t851 = mpo_step::mul_q(t605, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t853 = mpo_step::mul_q(t599, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t854 = mpo_step::mul_q(t611, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t856 = mpo_step::mul_q(t618, 27, t793, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t857 = mpo_step::mul_q(t423, 24, t793, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t858 = mpo_step::mul_q(t424, 31, t804, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t859 = mpo_step::mul_q(t425, 27, t815, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t860 = mpo_step::mul_q(t429, 24, t815, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t861 = mpo_step::mul_q(t619, 44, t793, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t862 = mpo_step::mul_q(t620, 41, t793, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t863 = mpo_step::mul_q(t621, 41, t793, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t864 = mpo_step::mul_q(t622, 44, t804, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t865 = mpo_step::mul_q(t623, 44, t804, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t866 = mpo_step::mul_q(t624, 41, t815, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t867 = mpo_step::mul_q(t625, 41, t815, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
-  const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t793, 29, t817, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t847, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t856, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t856, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t848, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t857, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t857, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 24, t861, 44, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t862, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t863, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
-  const int32_t t870 = static_cast<int32_t>(720575940L);  // IQ56
-  const int32_t t871 = mpo_step::mul_q(t783, 10, t870, 56, 37, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ37
-  const int32_t t872 = (mpo_step::less_q(t869, 29, t871, 37) ? 1 : 0);  // IQ0
-  const int32_t t873 = mpo_step::select_q(t872 != 0, t871, 37, t869, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t804, 29, t818, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t850, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t858, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t858, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t851, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t864, 44, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t865, 44, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
-  const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t819, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 26, t853, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t817, 28, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 23, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 21, t866, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 21, t867, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
-  const int32_t t879 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t804, 29, t821, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 30, t850, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 28, t858, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 30, t858, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 24, t864, 44, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 24, t865, 44, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
-  const int32_t t880 = (mpo_step::less_q(t879, 29, t871, 37) ? 1 : 0);  // IQ0
-  const int32_t t881 = mpo_step::select_q(t880 != 0, t871, 37, t879, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t883 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t822, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 30, t853, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 28, t859, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 30, t859, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 28, t860, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t860, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 24, t866, 41, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 24, t867, 41, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
-  const int32_t t885 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t825, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 26, t853, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 28, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 23, t859, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 23, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 28, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t860, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 21, t866, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 21, t867, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
-  const int32_t t886 = (mpo_step::less_q(t885, 29, t871, 37) ? 1 : 0);  // IQ0
-  const int32_t t887 = mpo_step::select_q(t886 != 0, t871, 37, t885, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t520, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t528, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t889 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t517, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t525, 29, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t890 = mpo_step::dot_finish(mpo_step::dot_term(t419, 27, t514, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t423, 24, t522, 28, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t520, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t528, 27, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t517, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t525, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t893 = mpo_step::dot_finish(mpo_step::dot_term(t424, 31, t514, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t522, 28, 57, mpo_fixed::half_even_rounding), 57, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t894 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t520, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t528, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t536, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t895 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t517, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t525, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t533, 27, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t896 = mpo_step::dot_finish(mpo_step::dot_term(t425, 27, t514, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 24, t522, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t289, 29, t530, 29, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t897 = mpo_step::sub_q(t215, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t898 = mpo_step::sub_q(t897, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t899 = (mpo_step::less_q(t217, 28, t897, 27) ? 1 : 0);  // IQ0
-  const int32_t t900 = mpo_step::select_q(t899 != 0, t898, 26, t897, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t901 = mpo_step::add_q(t173, 27, t900, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t902 = (mpo_step::less_q(t222, 28, t900, 26) ? 1 : 0);  // IQ0
-  const int32_t t903 = (t902 != 0 ? 0 : 1);  // IQ0
-  const int32_t t904 = mpo_step::select_q(t903 != 0, t901, 26, t900, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t905 = mpo_step::clamp_q(t904, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
-  const int32_t t906 = mpo_step::select_q(t214 != 0, t905, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t907 = mpo_step::sub_q(t216, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t908 = mpo_step::select_q(t148 != 0, t907, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t909 = mpo_step::sub_q(t227, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t910 = mpo_step::sub_q(t909, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t911 = (mpo_step::less_q(t217, 28, t909, 27) ? 1 : 0);  // IQ0
-  const int32_t t912 = mpo_step::select_q(t911 != 0, t910, 26, t909, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t913 = mpo_step::add_q(t173, 27, t912, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t914 = (mpo_step::less_q(t222, 28, t912, 26) ? 1 : 0);  // IQ0
-  const int32_t t915 = (t914 != 0 ? 0 : 1);  // IQ0
-  const int32_t t916 = mpo_step::select_q(t915 != 0, t913, 26, t912, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t917 = mpo_step::clamp_q(t916, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
-  const int32_t t918 = mpo_step::select_q(t212 != 0, t917, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t919 = (mpo_step::less_q(t151, 29, t413, 29) ? 1 : 0);  // IQ0
-  const int32_t t920 = mpo_step::select_q(t919 != 0, t151, 29, t413, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t921 = (mpo_step::less_q(t920, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t922 = mpo_step::select_q(t921 != 0, t149, 29, t920, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t924 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t408, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 21, t906, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 23, t908, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 23, t918, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
-  const int32_t t926 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t922, 29, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 27, t906, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 28, t908, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 28, t918, 28, 54, mpo_fixed::half_even_rounding), 54, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
-  const int32_t t928 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t289, 29, t416, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 21, t906, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 23, t908, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 23, t918, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
-  const int32_t t929 = mpo_step::sub_q(t924, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t930 = (mpo_step::less_q(t217, 28, t924, 26) ? 1 : 0);  // IQ0
-  const int32_t t931 = mpo_step::select_q(t930 != 0, t929, 26, t924, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t932 = mpo_step::add_q(t173, 27, t931, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t933 = (mpo_step::less_q(t222, 28, t931, 26) ? 1 : 0);  // IQ0
-  const int32_t t934 = (t933 != 0 ? 0 : 1);  // IQ0
-  const int32_t t935 = mpo_step::select_q(t934 != 0, t932, 26, t931, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t936 = mpo_step::clamp_q(t935, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
-  const int32_t t937 = (mpo_step::less_q(t151, 29, t926, 27) ? 1 : 0);  // IQ0
-  const int32_t t938 = mpo_step::select_q(t937 != 0, t151, 29, t926, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t939 = (mpo_step::less_q(t938, 27, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t940 = mpo_step::select_q(t939 != 0, t149, 29, t938, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t941 = mpo_step::sub_q(t928, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t942 = (mpo_step::less_q(t217, 28, t928, 26) ? 1 : 0);  // IQ0
-  const int32_t t943 = mpo_step::select_q(t942 != 0, t941, 26, t928, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t944 = mpo_step::add_q(t173, 27, t943, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t945 = (mpo_step::less_q(t222, 28, t943, 26) ? 1 : 0);  // IQ0
-  const int32_t t946 = (t945 != 0 ? 0 : 1);  // IQ0
-  const int32_t t947 = mpo_step::select_q(t946 != 0, t944, 26, t943, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t948 = mpo_step::clamp_q(t947, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
-  const int32_t t949 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t936;
-  out->attitude[1] = t940;
-  out->attitude[2] = t948;
-  flags[0] = t949;
-  flags[1] = t148;
-  flags[2] = t212;
-  flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t389, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t392, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t395, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t783, 10, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t873, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t875, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t877, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t881, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t883, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t887, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t936, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t940, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t948, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t672 = mpo_step::select_q(t671 != 0, t41, 30, t663, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t673 = (mpo_step::less_q(t71, 28, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t674 = (mpo_step::less_q(t71, 28, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t675 = (mpo_step::less_q(t71, 28, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t676 = (mpo_step::less_q(t448, 10, t337, 27) ? 1 : 0);  // IQ0
+  const int32_t t677 = (t676 != 0 ? 0 : 1);  // IQ0
+  const int32_t t678 = ((t673 != 0 || t674 != 0) ? 1 : 0);  // IQ0
+  const int32_t t679 = ((t675 != 0 || t678 != 0) ? 1 : 0);  // IQ0
+  const int32_t t680 = ((t677 != 0 && t679 != 0) ? 1 : 0);  // IQ0
+  const int32_t t681 = mpo_step::select_q(t680 != 0, t654, 31, t672, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t682 = (mpo_step::less_q(t337, 27, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t683 = (mpo_step::less_q(t337, 27, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t684 = (mpo_step::less_q(t337, 27, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t685 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t686 = (mpo_step::less_q(t448, 10, t685, 26) ? 1 : 0);  // IQ0
+  const int32_t t687 = (t686 != 0 ? 0 : 1);  // IQ0
+  const int32_t t688 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t689 = ((t682 != 0 || t683 != 0) ? 1 : 0);  // IQ0
+  const int32_t t690 = ((t684 != 0 || t689 != 0) ? 1 : 0);  // IQ0
+  const int32_t t691 = ((t687 != 0 && t690 != 0) ? 1 : 0);  // IQ0
+  const int32_t t692 = mpo_step::select_q(t691 != 0, t688, 32, t681, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t693 = (mpo_step::less_q(t685, 26, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t694 = (mpo_step::less_q(t685, 26, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t695 = (mpo_step::less_q(t685, 26, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t696 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t697 = (mpo_step::less_q(t448, 10, t696, 25) ? 1 : 0);  // IQ0
+  const int32_t t698 = (t697 != 0 ? 0 : 1);  // IQ0
+  const int32_t t699 = ((t693 != 0 || t694 != 0) ? 1 : 0);  // IQ0
+  const int32_t t700 = ((t695 != 0 || t699 != 0) ? 1 : 0);  // IQ0
+  const int32_t t701 = ((t698 != 0 && t700 != 0) ? 1 : 0);  // IQ0
+  const int32_t t702 = mpo_step::select_q(t701 != 0, t457, 33, t692, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t703 = (mpo_step::less_q(t696, 25, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t704 = (mpo_step::less_q(t696, 25, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t705 = (mpo_step::less_q(t696, 25, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t706 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t707 = (mpo_step::less_q(t448, 10, t706, 24) ? 1 : 0);  // IQ0
+  const int32_t t708 = (t707 != 0 ? 0 : 1);  // IQ0
+  const int32_t t709 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t710 = ((t703 != 0 || t704 != 0) ? 1 : 0);  // IQ0
+  const int32_t t711 = ((t705 != 0 || t710 != 0) ? 1 : 0);  // IQ0
+  const int32_t t712 = ((t708 != 0 && t711 != 0) ? 1 : 0);  // IQ0
+  const int32_t t713 = mpo_step::select_q(t712 != 0, t709, 34, t702, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t714 = (mpo_step::less_q(t706, 24, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t715 = (mpo_step::less_q(t706, 24, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t716 = (mpo_step::less_q(t706, 24, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t717 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t718 = (mpo_step::less_q(t448, 10, t717, 23) ? 1 : 0);  // IQ0
+  const int32_t t719 = (t718 != 0 ? 0 : 1);  // IQ0
+  const int32_t t720 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t721 = ((t714 != 0 || t715 != 0) ? 1 : 0);  // IQ0
+  const int32_t t722 = ((t716 != 0 || t721 != 0) ? 1 : 0);  // IQ0
+  const int32_t t723 = ((t719 != 0 && t722 != 0) ? 1 : 0);  // IQ0
+  const int32_t t724 = mpo_step::select_q(t723 != 0, t720, 35, t713, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t725 = (mpo_step::less_q(t717, 23, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t726 = (mpo_step::less_q(t717, 23, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t727 = (mpo_step::less_q(t717, 23, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t728 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t729 = (mpo_step::less_q(t448, 10, t728, 22) ? 1 : 0);  // IQ0
+  const int32_t t730 = (t729 != 0 ? 0 : 1);  // IQ0
+  const int32_t t731 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t732 = ((t725 != 0 || t726 != 0) ? 1 : 0);  // IQ0
+  const int32_t t733 = ((t727 != 0 || t732 != 0) ? 1 : 0);  // IQ0
+  const int32_t t734 = ((t730 != 0 && t733 != 0) ? 1 : 0);  // IQ0
+  const int32_t t735 = mpo_step::select_q(t734 != 0, t731, 36, t724, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t736 = (mpo_step::less_q(t728, 22, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t737 = (mpo_step::less_q(t728, 22, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t738 = (mpo_step::less_q(t728, 22, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t739 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t740 = (mpo_step::less_q(t448, 10, t739, 21) ? 1 : 0);  // IQ0
+  const int32_t t741 = (t740 != 0 ? 0 : 1);  // IQ0
+  const int32_t t742 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t743 = ((t736 != 0 || t737 != 0) ? 1 : 0);  // IQ0
+  const int32_t t744 = ((t738 != 0 || t743 != 0) ? 1 : 0);  // IQ0
+  const int32_t t745 = ((t741 != 0 && t744 != 0) ? 1 : 0);  // IQ0
+  const int32_t t746 = mpo_step::select_q(t745 != 0, t742, 37, t735, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t747 = (mpo_step::less_q(t739, 21, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t748 = (mpo_step::less_q(t739, 21, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t749 = (mpo_step::less_q(t739, 21, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t750 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t751 = (mpo_step::less_q(t448, 10, t750, 20) ? 1 : 0);  // IQ0
+  const int32_t t752 = (t751 != 0 ? 0 : 1);  // IQ0
+  const int32_t t753 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t754 = ((t747 != 0 || t748 != 0) ? 1 : 0);  // IQ0
+  const int32_t t755 = ((t749 != 0 || t754 != 0) ? 1 : 0);  // IQ0
+  const int32_t t756 = ((t752 != 0 && t755 != 0) ? 1 : 0);  // IQ0
+  const int32_t t757 = mpo_step::select_q(t756 != 0, t753, 38, t746, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t758 = (mpo_step::less_q(t750, 20, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t759 = (mpo_step::less_q(t750, 20, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t760 = (mpo_step::less_q(t750, 20, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t761 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t762 = (mpo_step::less_q(t448, 10, t761, 19) ? 1 : 0);  // IQ0
+  const int32_t t763 = (t762 != 0 ? 0 : 1);  // IQ0
+  const int32_t t764 = static_cast<int32_t>(536870912L);  // IQ39
+  const int32_t t765 = ((t758 != 0 || t759 != 0) ? 1 : 0);  // IQ0
+  const int32_t t766 = ((t760 != 0 || t765 != 0) ? 1 : 0);  // IQ0
+  const int32_t t767 = ((t763 != 0 && t766 != 0) ? 1 : 0);  // IQ0
+  const int32_t t768 = mpo_step::select_q(t767 != 0, t764, 39, t757, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t769 = (mpo_step::less_q(t761, 19, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t770 = (mpo_step::less_q(t761, 19, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t771 = (mpo_step::less_q(t761, 19, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t772 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t773 = (mpo_step::less_q(t448, 10, t772, 18) ? 1 : 0);  // IQ0
+  const int32_t t774 = (t773 != 0 ? 0 : 1);  // IQ0
+  const int32_t t775 = static_cast<int32_t>(536870912L);  // IQ40
+  const int32_t t776 = ((t769 != 0 || t770 != 0) ? 1 : 0);  // IQ0
+  const int32_t t777 = ((t771 != 0 || t776 != 0) ? 1 : 0);  // IQ0
+  const int32_t t778 = ((t774 != 0 && t777 != 0) ? 1 : 0);  // IQ0
+  const int32_t t779 = mpo_step::select_q(t778 != 0, t775, 40, t768, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t780 = (mpo_step::less_q(t772, 18, t651, 18) ? 1 : 0);  // IQ0
+  const int32_t t781 = (mpo_step::less_q(t772, 18, t652, 28) ? 1 : 0);  // IQ0
+  const int32_t t782 = (mpo_step::less_q(t772, 18, t653, 18) ? 1 : 0);  // IQ0
+  const int32_t t783 = static_cast<int32_t>(536870912L);  // IQ17
+  const int32_t t784 = (mpo_step::less_q(t448, 10, t783, 17) ? 1 : 0);  // IQ0
+  const int32_t t785 = (t784 != 0 ? 0 : 1);  // IQ0
+  const int32_t t786 = static_cast<int32_t>(536870912L);  // IQ41
+  const int32_t t787 = ((t780 != 0 || t781 != 0) ? 1 : 0);  // IQ0
+  const int32_t t788 = ((t782 != 0 || t787 != 0) ? 1 : 0);  // IQ0
+  const int32_t t789 = ((t785 != 0 && t788 != 0) ? 1 : 0);  // IQ0
+  const int32_t t790 = mpo_step::select_q(t789 != 0, t786, 41, t779, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t792 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t448, 10, t790, 28, 38, mpo_fixed::half_even_rounding), 38, 10, static_cast<int32_t>(1024L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ10
+  const int32_t t793 = mpo_step::mul_q(t651, 18, t790, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t794 = (mpo_step::less_q(t298, 29, t793, 17) ? 1 : 0);  // IQ0
+  const int32_t t795 = static_cast<int32_t>(1071380522L);  // IQ17
+  const int32_t t796 = (mpo_step::less_q(t795, 17, t793, 17) ? 1 : 0);  // IQ0
+  const int32_t t797 = mpo_step::select_q(t796 != 0, t795, 17, t793, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t798 = (mpo_step::less_q(t797, 17, t298, 29) ? 1 : 0);  // IQ0
+  const int32_t t799 = mpo_step::select_q(t798 != 0, t298, 29, t797, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t800 = mpo_step::div_q(t298, 29, t799, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t801 = mpo_step::sqrt_q(t800, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t802 = mpo_step::select_q(t794 != 0, t801, 29, t298, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t803 = mpo_step::mul_q(t790, 28, t802, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t804 = mpo_step::mul_q(t652, 28, t790, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t805 = (mpo_step::less_q(t298, 29, t804, 27) ? 1 : 0);  // IQ0
+  const int32_t t806 = static_cast<int32_t>(556836614L);  // IQ27
+  const int32_t t807 = (mpo_step::less_q(t806, 27, t804, 27) ? 1 : 0);  // IQ0
+  const int32_t t808 = mpo_step::select_q(t807 != 0, t806, 27, t804, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t809 = (mpo_step::less_q(t808, 27, t298, 29) ? 1 : 0);  // IQ0
+  const int32_t t810 = mpo_step::select_q(t809 != 0, t298, 29, t808, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t811 = mpo_step::div_q(t298, 29, t810, 27, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t812 = mpo_step::sqrt_q(t811, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t813 = mpo_step::select_q(t805 != 0, t812, 29, t298, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t814 = mpo_step::mul_q(t790, 28, t813, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t815 = mpo_step::mul_q(t653, 18, t790, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t816 = (mpo_step::less_q(t298, 29, t815, 17) ? 1 : 0);  // IQ0
+  const int32_t t817 = static_cast<int32_t>(1064650125L);  // IQ17
+  const int32_t t818 = (mpo_step::less_q(t817, 17, t815, 17) ? 1 : 0);  // IQ0
+  const int32_t t819 = mpo_step::select_q(t818 != 0, t817, 17, t815, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t820 = (mpo_step::less_q(t819, 17, t298, 29) ? 1 : 0);  // IQ0
+  const int32_t t821 = mpo_step::select_q(t820 != 0, t298, 29, t819, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t822 = mpo_step::div_q(t298, 29, t821, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t823 = mpo_step::sqrt_q(t822, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t824 = mpo_step::select_q(t816 != 0, t823, 29, t298, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t825 = mpo_step::mul_q(t790, 28, t824, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t826 = mpo_step::mul_q(t596, 29, t803, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t827 = mpo_step::mul_q(t602, 29, t803, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t828 = mpo_step::mul_q(t608, 29, t803, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t829 = mpo_step::mul_q(t602, 29, t814, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t830 = mpo_step::mul_q(t614, 29, t814, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t831 = mpo_step::mul_q(t620, 29, t814, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t832 = mpo_step::mul_q(t608, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t833 = mpo_step::mul_q(t620, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t834 = mpo_step::mul_q(t626, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t835 = mpo_step::mul_q(t627, 27, t803, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t836 = mpo_step::mul_q(t432, 24, t803, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t837 = mpo_step::mul_q(t433, 31, t814, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t838 = mpo_step::mul_q(t434, 27, t825, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t839 = mpo_step::mul_q(t438, 24, t825, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t840 = mpo_step::mul_q(t642, 24, t803, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t841 = mpo_step::mul_q(t643, 24, t803, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t843 = mpo_step::mul_q(t645, 31, t814, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t844 = mpo_step::mul_q(t646, 31, t814, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t846 = mpo_step::mul_q(t648, 24, t825, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t847 = mpo_step::mul_q(t649, 24, t825, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t849 = mpo_step::mul_q(t635, 25, t803, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t850 = mpo_step::mul_q(t636, 22, t803, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t851 = mpo_step::mul_q(t637, 22, t803, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t852 = mpo_step::mul_q(t638, 25, t814, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t853 = mpo_step::mul_q(t639, 25, t814, 28, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t854 = mpo_step::mul_q(t640, 22, t825, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t855 = mpo_step::mul_q(t641, 22, t825, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t856 = mpo_step::mul_q(t596, 29, t802, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t857 = mpo_step::mul_q(t602, 29, t802, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t859 = mpo_step::mul_q(t602, 29, t813, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t860 = mpo_step::mul_q(t614, 29, t813, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t862 = mpo_step::mul_q(t608, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t863 = mpo_step::mul_q(t620, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t865 = mpo_step::mul_q(t627, 27, t802, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t866 = mpo_step::mul_q(t432, 24, t802, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t867 = mpo_step::mul_q(t433, 31, t813, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t868 = mpo_step::mul_q(t434, 27, t824, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t869 = mpo_step::mul_q(t438, 24, t824, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t870 = mpo_step::mul_q(t628, 44, t802, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t871 = mpo_step::mul_q(t629, 41, t802, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t872 = mpo_step::mul_q(t630, 41, t802, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t873 = mpo_step::mul_q(t631, 44, t813, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t874 = mpo_step::mul_q(t632, 44, t813, 29, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t875 = mpo_step::mul_q(t633, 41, t824, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t876 = mpo_step::mul_q(t634, 41, t824, 29, 41, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ41
+  const int32_t t878 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t802, 29, t826, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 26, t856, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 28, t865, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 23, t865, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 23, t857, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t866, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 23, t866, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 24, t870, 44, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 21, t871, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 21, t872, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
+  const int32_t t879 = static_cast<int32_t>(720575940L);  // IQ56
+  const int32_t t880 = mpo_step::mul_q(t792, 10, t879, 56, 37, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ37
+  const int32_t t881 = (mpo_step::less_q(t878, 29, t880, 37) ? 1 : 0);  // IQ0
+  const int32_t t882 = mpo_step::select_q(t881 != 0, t880, 37, t878, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t884 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t813, 29, t827, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 26, t859, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 28, t867, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 23, t867, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 23, t860, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 21, t873, 44, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 21, t874, 44, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
+  const int32_t t886 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t828, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 26, t862, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 28, t868, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 23, t868, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 23, t863, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t869, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 23, t869, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 21, t875, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 21, t876, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
+  const int32_t t888 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t813, 29, t830, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 30, t859, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t867, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 30, t867, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 24, t873, 44, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 24, t874, 44, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
+  const int32_t t889 = (mpo_step::less_q(t888, 29, t880, 37) ? 1 : 0);  // IQ0
+  const int32_t t890 = mpo_step::select_q(t889 != 0, t880, 37, t888, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t892 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t831, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 30, t862, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t868, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 30, t868, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t869, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 30, t869, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 24, t875, 41, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 24, t876, 41, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
+  const int32_t t894 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t834, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 26, t862, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t868, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 23, t868, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 23, t863, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t869, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 23, t869, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 21, t875, 41, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 21, t876, 41, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
+  const int32_t t895 = (mpo_step::less_q(t894, 29, t880, 37) ? 1 : 0);  // IQ0
+  const int32_t t896 = mpo_step::select_q(t895 != 0, t880, 37, t894, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t897 = mpo_step::dot_finish(mpo_step::dot_term(t428, 27, t529, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t537, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t898 = mpo_step::dot_finish(mpo_step::dot_term(t428, 27, t526, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t534, 29, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t899 = mpo_step::dot_finish(mpo_step::dot_term(t428, 27, t523, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t432, 24, t531, 28, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t900 = mpo_step::dot_finish(mpo_step::dot_term(t433, 31, t529, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t537, 27, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t901 = mpo_step::dot_finish(mpo_step::dot_term(t433, 31, t526, 27, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t534, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t902 = mpo_step::dot_finish(mpo_step::dot_term(t433, 31, t523, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t531, 28, 57, mpo_fixed::half_even_rounding), 57, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t903 = mpo_step::dot_finish(mpo_step::dot_term(t434, 27, t529, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t537, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t545, 27, 51, mpo_fixed::half_even_rounding), 51, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t904 = mpo_step::dot_finish(mpo_step::dot_term(t434, 27, t526, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t534, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t542, 27, 53, mpo_fixed::half_even_rounding), 53, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t905 = mpo_step::dot_finish(mpo_step::dot_term(t434, 27, t523, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 24, t531, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t298, 29, t539, 29, 52, mpo_fixed::half_even_rounding), 52, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t906 = mpo_step::sub_q(t224, 28, t38, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t907 = mpo_step::sub_q(t906, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t908 = (mpo_step::less_q(t226, 28, t906, 27) ? 1 : 0);  // IQ0
+  const int32_t t909 = mpo_step::select_q(t908 != 0, t907, 26, t906, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t910 = mpo_step::add_q(t182, 27, t909, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t911 = (mpo_step::less_q(t231, 28, t909, 26) ? 1 : 0);  // IQ0
+  const int32_t t912 = (t911 != 0 ? 0 : 1);  // IQ0
+  const int32_t t913 = mpo_step::select_q(t912 != 0, t910, 26, t909, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t914 = mpo_step::clamp_q(t913, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ28
+  const int32_t t915 = mpo_step::select_q(t223 != 0, t914, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t916 = mpo_step::sub_q(t225, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t917 = mpo_step::select_q(t157 != 0, t916, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t918 = mpo_step::sub_q(t236, 28, t40, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t919 = mpo_step::sub_q(t918, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t920 = (mpo_step::less_q(t226, 28, t918, 27) ? 1 : 0);  // IQ0
+  const int32_t t921 = mpo_step::select_q(t920 != 0, t919, 26, t918, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t922 = mpo_step::add_q(t182, 27, t921, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t923 = (mpo_step::less_q(t231, 28, t921, 26) ? 1 : 0);  // IQ0
+  const int32_t t924 = (t923 != 0 ? 0 : 1);  // IQ0
+  const int32_t t925 = mpo_step::select_q(t924 != 0, t922, 26, t921, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t926 = mpo_step::clamp_q(t925, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ28
+  const int32_t t927 = mpo_step::select_q(t221 != 0, t926, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t928 = (mpo_step::less_q(t160, 29, t422, 29) ? 1 : 0);  // IQ0
+  const int32_t t929 = mpo_step::select_q(t928 != 0, t160, 29, t422, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t930 = (mpo_step::less_q(t929, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t931 = mpo_step::select_q(t930 != 0, t158, 29, t929, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t933 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t298, 29, t417, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 21, t915, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 23, t917, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 23, t927, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ26
+  const int32_t t935 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t298, 29, t931, 29, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 27, t915, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 28, t917, 28, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 28, t927, 28, 54, mpo_fixed::half_even_rounding), 54, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ27
+  const int32_t t937 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t298, 29, t425, 26, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 21, t915, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 23, t917, 28, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 23, t927, 28, 49, mpo_fixed::half_even_rounding), 49, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ26
+  const int32_t t938 = mpo_step::sub_q(t933, 26, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t939 = (mpo_step::less_q(t226, 28, t933, 26) ? 1 : 0);  // IQ0
+  const int32_t t940 = mpo_step::select_q(t939 != 0, t938, 26, t933, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t941 = mpo_step::add_q(t182, 27, t940, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t942 = (mpo_step::less_q(t231, 28, t940, 26) ? 1 : 0);  // IQ0
+  const int32_t t943 = (t942 != 0 ? 0 : 1);  // IQ0
+  const int32_t t944 = mpo_step::select_q(t943 != 0, t941, 26, t940, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t945 = mpo_step::clamp_q(t944, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ28
+  const int32_t t946 = (mpo_step::less_q(t160, 29, t935, 27) ? 1 : 0);  // IQ0
+  const int32_t t947 = mpo_step::select_q(t946 != 0, t160, 29, t935, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t948 = (mpo_step::less_q(t947, 27, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t949 = mpo_step::select_q(t948 != 0, t158, 29, t947, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t950 = mpo_step::sub_q(t937, 26, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t951 = (mpo_step::less_q(t226, 28, t937, 26) ? 1 : 0);  // IQ0
+  const int32_t t952 = mpo_step::select_q(t951 != 0, t950, 26, t937, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t953 = mpo_step::add_q(t182, 27, t952, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t954 = (mpo_step::less_q(t231, 28, t952, 26) ? 1 : 0);  // IQ0
+  const int32_t t955 = (t954 != 0 ? 0 : 1);  // IQ0
+  const int32_t t956 = mpo_step::select_q(t955 != 0, t953, 26, t952, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t957 = mpo_step::clamp_q(t956, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ28
+  const int32_t t958 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t945;
+  out->attitude[1] = t949;
+  out->attitude[2] = t957;
+  flags[0] = t958;
+  flags[1] = t157;
+  flags[2] = t221;
+  flags[3] = t127;
+  s->gps_engaged = mpo_step::to_format(t127, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t398, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t401, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t404, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t792, 10, 10, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t882, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t884, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t886, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t890, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t892, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t896, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t945, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t949, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t957, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 89; ++i) total += s->saturations[i];
+  for (int i = 0; i < 98; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

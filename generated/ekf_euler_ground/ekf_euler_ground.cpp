@@ -20,127 +20,133 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[5];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 5; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[11];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 11; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 22, t73, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 22, t75, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t77 = mpo_step::mul_q(t35, 22, t71, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t78 = mpo_step::add_q(t76, 22, t77, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t79 = mpo_step::add_q(t74, 22, t78, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t80 = mpo_step::mul_q(t37, 22, t70, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t81 = mpo_step::mul_q(t36, 22, t69, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t82 = mpo_step::sub_q(t81, 22, t80, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t83 = mpo_step::atan2_q(t82, 21, t79, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t95 = mpo_step::add_q(t93, 27, t94, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t102 = mpo_step::add_q(t85, 27, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t95, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = mpo_step::sub_q(t104, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t106 = (mpo_step::less_q(t104, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
-  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t105, 27, t104, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = mpo_step::clamp_q(t108, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t110 = (mpo_step::less_q(t82, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = (mpo_step::less_q(t25, 60, t82, 21) ? 1 : 0);  // IQ0
+  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
+  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t79, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = (mpo_step::less_q(t25, 60, t79, 20) ? 1 : 0);  // IQ0
+  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
+  const int32_t t119 = ((t116 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = ((t114 != 0 && t119 != 0) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t126 = static_cast<int32_t>(1046657485L);  // IQ32
-  const int32_t t127 = static_cast<int32_t>(1046657485L);  // IQ30
-  const int32_t t128 = static_cast<int32_t>(536870912L);  // IQ24
-  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t126, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t126, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t16, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t127, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t128, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 89; ++i) s->saturations[i] = 0;
+  const int32_t t122 = ((t20 != 0 && t121 != 0) ? 1 : 0);  // IQ0
+  const int32_t t123 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t124 = mpo_step::sub_q(t109, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = (mpo_step::less_q(t123, 28, t109, 27) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t124, 27, t109, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t127 = mpo_step::add_q(t85, 27, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t128 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t129 = (mpo_step::less_q(t128, 28, t126, 27) ? 1 : 0);  // IQ0
+  const int32_t t130 = (t129 != 0 ? 0 : 1);  // IQ0
+  const int32_t t131 = mpo_step::select_q(t130 != 0, t127, 26, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t132 = mpo_step::clamp_q(t131, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t133 = mpo_step::select_q(t122 != 0, t132, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = mpo_step::clamp_q(t68, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t135 = static_cast<int32_t>(1046657485L);  // IQ32
+  const int32_t t136 = static_cast<int32_t>(1046657485L);  // IQ30
+  const int32_t t137 = static_cast<int32_t>(536870912L);  // IQ24
+  s->phi = mpo_step::to_format(t67, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t134, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t133, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t135, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t135, 32, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t25, 60, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t136, 30, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t137, 24, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 98; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -163,690 +169,699 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = s->phi;  // phi  // IQ28
-  const int32_t t30 = s->theta;  // theta  // IQ29
-  const int32_t t31 = s->psi;  // psi  // IQ28
-  const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t109 = static_cast<int32_t>(838860800L);  // IQ23
-  const int32_t t110 = (mpo_step::less_q(t109, 23, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
-  const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t122 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t136 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t137 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t142 = (mpo_step::less_q(t141, 26, t135, 25) ? 1 : 0);  // IQ0
-  const int32_t t143 = (t142 != 0 ? 0 : 1);  // IQ0
-  const int32_t t144 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t145 = (mpo_step::less_q(t135, 25, t144, 26) ? 1 : 0);  // IQ0
-  const int32_t t146 = (t145 != 0 ? 0 : 1);  // IQ0
-  const int32_t t147 = ((t143 != 0 && t146 != 0) ? 1 : 0);  // IQ0
-  const int32_t t148 = ((t10 != 0 && t147 != 0) ? 1 : 0);  // IQ0
-  const int32_t t149 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t150 = (mpo_step::less_q(t140, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t151 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
-  const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
-  const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t171 = mpo_step::atan2_q(t170, 21, t167, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::neg_q(t171, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
-  const int32_t t182 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t190 = (mpo_step::less_q(t183, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t193 = (mpo_step::less_q(t191, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t194 = (t193 != 0 ? 0 : 1);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t196 = mpo_step::clamp_q(t195, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
-  const int32_t t197 = (mpo_step::less_q(t170, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
-  const int32_t t199 = (mpo_step::less_q(t16, 60, t170, 21) ? 1 : 0);  // IQ0
-  const int32_t t200 = (t199 != 0 ? 0 : 1);  // IQ0
-  const int32_t t201 = ((t198 != 0 && t200 != 0) ? 1 : 0);  // IQ0
-  const int32_t t202 = (mpo_step::less_q(t167, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ17
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ17
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ17
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(959504903L);  // IQ40
+  const int32_t t27 = mpo_step::mul_q(t1, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t28 = mpo_step::mul_q(t3, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t29 = mpo_step::mul_q(t5, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = s->phi;  // phi  // IQ28
+  const int32_t t39 = s->theta;  // theta  // IQ29
+  const int32_t t40 = s->psi;  // psi  // IQ28
+  const int32_t t41 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t42 = mpo_step::mul_q(t38, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t43 = mpo_step::mul_q(t39, 29, t41, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t40, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::cos_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::sin_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::cos_q(t43, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t48 = mpo_step::sin_q(t43, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::cos_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::sin_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t46, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t52 = mpo_step::mul_q(t50, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t53 = mpo_step::mul_q(t45, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t49, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::add_q(t52, 30, t54, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t56 = mpo_step::mul_q(t45, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t57 = mpo_step::mul_q(t50, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t58 = mpo_step::mul_q(t46, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t59 = mpo_step::mul_q(t49, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t60 = mpo_step::sub_q(t59, 29, t57, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t61 = mpo_step::mul_q(t50, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t62 = mpo_step::mul_q(t49, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t63 = mpo_step::add_q(t61, 29, t62, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t49, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t65 = mpo_step::mul_q(t50, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t66 = mpo_step::sub_q(t65, 29, t64, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::clamp_q(t55, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t68 = mpo_step::clamp_q(t60, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t69 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t70 = mpo_step::clamp_q(t66, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t71 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t72 = mpo_step::mul_q(t70, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t68, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t67, 29, t67, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t67, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t68, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t92 = mpo_step::mul_q(t67, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t93 = mpo_step::mul_q(t69, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t96 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t98 = mpo_step::add_q(t92, 29, t93, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t100 = mpo_step::add_q(t73, 29, t75, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t101 = mpo_step::add_q(t72, 29, t76, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t102 = mpo_step::sub_q(t101, 28, t100, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t109 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t96, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t110 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t98, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t111 = mpo_step::clamp_q(t102, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t112 = mpo_step::neg_q(t109, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t113 = mpo_step::clamp_q(t112, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t114 = mpo_step::asin_q(t113, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t115 = mpo_step::atan2_q(t110, 29, t111, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t117 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t118 = static_cast<int32_t>(838860800L);  // IQ23
+  const int32_t t119 = (mpo_step::less_q(t118, 23, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = (t119 != 0 ? 0 : 1);  // IQ0
+  const int32_t t121 = ((t21 != 0 && t120 != 0) ? 1 : 0);  // IQ0
+  const int32_t t122 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t123 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t124 = mpo_step::select_q(t117 != 0, t123, 22, t122, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t125 = (mpo_step::less_q(t22, 0, t124, 22) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t121 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t129 = (mpo_step::less_q(t128, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t128, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t131 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t132 = (mpo_step::less_q(t130, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t133 = mpo_step::select_q(t132 != 0, t131, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t134 = (mpo_step::less_q(t128, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t134 != 0, t128, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t136 = (mpo_step::less_q(t135, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t137 = mpo_step::select_q(t136 != 0, t131, 26, t135, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t138 = (mpo_step::less_q(t128, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t139 = mpo_step::select_q(t138 != 0, t128, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t140 = (mpo_step::less_q(t139, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t141 = mpo_step::select_q(t140 != 0, t131, 26, t139, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t143 = mpo_step::sqrt_finish(mpo_step::dot_term(t133, 26, t133, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t137, 26, t137, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 26, t141, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t144 = mpo_step::clamp_q(t143, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ25
+  const int32_t t145 = mpo_step::neg_q(t141, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t146 = mpo_step::neg_q(t137, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t147 = mpo_step::atan2_q(t146, 26, t145, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t148 = mpo_step::div_q(t133, 26, t144, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t149 = mpo_step::asin_q(t148, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t150 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t151 = (mpo_step::less_q(t150, 26, t144, 25) ? 1 : 0);  // IQ0
+  const int32_t t152 = (t151 != 0 ? 0 : 1);  // IQ0
+  const int32_t t153 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t154 = (mpo_step::less_q(t144, 25, t153, 26) ? 1 : 0);  // IQ0
+  const int32_t t155 = (t154 != 0 ? 0 : 1);  // IQ0
+  const int32_t t156 = ((t152 != 0 && t155 != 0) ? 1 : 0);  // IQ0
+  const int32_t t157 = ((t19 != 0 && t156 != 0) ? 1 : 0);  // IQ0
+  const int32_t t158 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t159 = (mpo_step::less_q(t149, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t160 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t161 = (mpo_step::less_q(t160, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t162 = ((t159 != 0 || t161 != 0) ? 1 : 0);  // IQ0
+  const int32_t t163 = ((t157 != 0 && t162 != 0) ? 1 : 0);  // IQ0
+  const int32_t t164 = mpo_step::select_q(t157 != 0, t147, 28, t115, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t165 = mpo_step::select_q(t157 != 0, t149, 29, t114, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::cos_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t167 = mpo_step::sin_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t168 = mpo_step::cos_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t169 = mpo_step::sin_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t170 = mpo_step::mul_q(t166, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t171 = mpo_step::mul_q(t37, 22, t170, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t172 = mpo_step::mul_q(t167, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t173 = mpo_step::mul_q(t36, 22, t172, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t174 = mpo_step::mul_q(t35, 22, t168, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t175 = mpo_step::add_q(t173, 22, t174, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t176 = mpo_step::add_q(t171, 22, t175, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t177 = mpo_step::mul_q(t37, 22, t167, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t178 = mpo_step::mul_q(t36, 22, t166, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t179 = mpo_step::sub_q(t178, 22, t177, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t180 = mpo_step::atan2_q(t179, 21, t176, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t181 = mpo_step::neg_q(t180, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t183 = mpo_step::add_q(t181, 28, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t184 = (mpo_step::less_q(t181, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t185 = mpo_step::select_q(t184 != 0, t183, 26, t181, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t186 = mpo_step::sub_q(t185, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t187 = (mpo_step::less_q(t185, 26, t182, 27) ? 1 : 0);  // IQ0
+  const int32_t t188 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t189 = mpo_step::select_q(t188 != 0, t186, 27, t185, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t190 = mpo_step::clamp_q(t189, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ27
+  const int32_t t191 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t192 = mpo_step::add_q(t190, 27, t191, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t198 = mpo_step::add_q(t182, 27, t192, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t199 = (mpo_step::less_q(t192, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t200 = mpo_step::select_q(t199 != 0, t198, 26, t192, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t201 = mpo_step::sub_q(t200, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t202 = (mpo_step::less_q(t200, 26, t182, 27) ? 1 : 0);  // IQ0
   const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
-  const int32_t t204 = (mpo_step::less_q(t16, 60, t167, 20) ? 1 : 0);  // IQ0
-  const int32_t t205 = (t204 != 0 ? 0 : 1);  // IQ0
-  const int32_t t206 = ((t203 != 0 && t205 != 0) ? 1 : 0);  // IQ0
-  const int32_t t207 = ((t201 != 0 && t206 != 0) ? 1 : 0);  // IQ0
-  const int32_t t208 = (t207 != 0 ? 0 : 1);  // IQ0
-  const int32_t t209 = (t154 != 0 ? 0 : 1);  // IQ0
-  const int32_t t210 = ((t11 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
-  const int32_t t212 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t214 = ((t118 != 0 || t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t216 = ((t148 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t219 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t221 = (mpo_step::less_q(t219, 28, t215, 27) ? 1 : 0);  // IQ0
-  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t224 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t225 = (mpo_step::less_q(t224, 28, t222, 27) ? 1 : 0);  // IQ0
-  const int32_t t226 = (t225 != 0 ? 0 : 1);  // IQ0
-  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t350 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
-  const int32_t t412 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ26
-  const int32_t t415 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ26
-  const int32_t t418 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t420 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t423 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t424 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t425 = mpo_step::div_q(t424, 30, t423, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t428 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t437 = mpo_step::div_q(t436, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t446 = mpo_step::neg_q(t436, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t447 = mpo_step::div_q(t434, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t451 = mpo_step::div_q(t450, 31, t448, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t461 = s->ekf_scale;  // ekf_scale  // IQ18
-  const int32_t t462 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
-  const int32_t t463 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
-  const int32_t t464 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
-  const int32_t t465 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
-  const int32_t t466 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
-  const int32_t t467 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
-  const int32_t t468 = static_cast<int32_t>(773094113L);  // IQ33
-  const int32_t t469 = mpo_step::mul_q(t461, 18, t468, 33, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t470 = static_cast<int32_t>(1063004406L);  // IQ30
-  const int32_t t471 = mpo_step::mul_q(t461, 18, t470, 30, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t472 = mpo_step::add_q(t462, 29, t469, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t473 = mpo_step::select_q(t216 != 0, t472, 22, t311, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t474 = ((t148 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t475 = mpo_step::select_q(t474 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t476 = ((t214 != 0 && t216 != 0) ? 1 : 0);  // IQ0
-  const int32_t t477 = mpo_step::select_q(t476 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t478 = mpo_step::add_q(t465, 29, t471, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t479 = mpo_step::select_q(t148 != 0, t478, 19, t311, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t480 = ((t148 != 0 && t214 != 0) ? 1 : 0);  // IQ0
-  const int32_t t481 = mpo_step::select_q(t480 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t482 = mpo_step::add_q(t467, 29, t471, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t483 = mpo_step::select_q(t214 != 0, t482, 19, t311, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t484 = mpo_step::clamp_q(t473, 22, 22, static_cast<int32_t>(754975L), static_cast<int32_t>(777289194L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ22
-  const int32_t t485 = mpo_step::sqrt_q(t484, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t486 = mpo_step::div_q(t311, 29, t485, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t488 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t486, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t479, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t488, 29, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ19
-  const int32_t t493 = mpo_step::sqrt_q(t492, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t494 = mpo_step::div_q(t311, 29, t493, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t495 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t481, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t490, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t495, 28, 56, mpo_fixed::half_even_rounding), 56, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ26
-  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t483, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t490, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t497, 26, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ19
-  const int32_t t500 = mpo_step::sqrt_q(t499, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t501 = mpo_step::div_q(t311, 29, t500, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t502 = mpo_step::select_q(t216 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t503 = mpo_step::select_q(t216 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t504 = mpo_step::select_q(t216 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t505 = mpo_step::select_q(t148 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t506 = mpo_step::select_q(t148 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t507 = mpo_step::select_q(t148 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t508 = mpo_step::select_q(t214 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t509 = mpo_step::select_q(t214 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t510 = mpo_step::select_q(t214 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t502, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t513, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ29
-  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t508, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t516, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ29
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t503, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t506, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t521, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t509, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t523, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t524, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t529 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t507, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t529, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t532 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t528, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t531, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t532, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ30
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t536, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t537, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ30
-  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t539, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t536, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t540, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ30
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t526, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ30
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t523, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t544, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t545, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ30
-  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t544, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ30
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t501, 28, t534, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ30
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 28, t553, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ30
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t488, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ30
-  const int32_t t559 = mpo_step::sub_q(t311, 29, t542, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t560 = mpo_step::neg_q(t539, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t561 = mpo_step::neg_q(t536, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t562 = mpo_step::neg_q(t550, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t563 = mpo_step::sub_q(t311, 29, t547, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t564 = mpo_step::neg_q(t544, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t565 = mpo_step::neg_q(t558, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t566 = mpo_step::neg_q(t555, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t567 = mpo_step::sub_q(t311, 29, t552, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t559, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t560, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t562, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t563, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t564, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t565, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t566, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t567, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t542, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t539, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t536, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
-  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t550, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t547, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t544, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
-  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 22, t558, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
-  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t555, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 19, t552, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 29, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t560, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t539, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t536, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t608 = mpo_step::add_q(t605, 29, t607, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t609 = mpo_step::clamp_q(t608, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
-  const int32_t t614 = mpo_step::add_q(t611, 29, t613, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t615 = mpo_step::clamp_q(t614, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t577, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t578, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t579, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t587, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t589, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t591, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
-  const int32_t t620 = mpo_step::add_q(t617, 29, t619, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t621 = mpo_step::clamp_q(t620, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 29, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
-  const int32_t t626 = mpo_step::add_q(t623, 29, t625, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t627 = mpo_step::clamp_q(t626, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t580, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t581, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t582, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
-  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t593, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t595, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t597, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t632 = mpo_step::add_q(t629, 29, t631, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t633 = mpo_step::clamp_q(t632, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t565, 30, t583, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 29, t585, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
-  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t558, 30, t599, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t601, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t603, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t638 = mpo_step::add_q(t635, 29, t637, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t639 = mpo_step::clamp_q(t638, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
-  const int32_t t640 = mpo_step::sub_q(t441, 27, t311, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t641 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t642 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t643 = mpo_step::mul_q(t453, 32, t641, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t644 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t645 = mpo_step::mul_q(t455, 32, t644, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t646 = mpo_step::mul_q(t456, 35, t641, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t647 = mpo_step::mul_q(t458, 35, t644, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t648 = mpo_step::mul_q(t459, 32, t641, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t649 = mpo_step::mul_q(t460, 32, t644, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t650 = mpo_step::mul_q(t461, 18, t642, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t651 = mpo_step::mul_q(t461, 18, t643, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t652 = mpo_step::mul_q(t461, 18, t645, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t653 = mpo_step::mul_q(t461, 18, t646, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t654 = mpo_step::mul_q(t461, 18, t647, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t655 = mpo_step::mul_q(t461, 18, t648, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t656 = mpo_step::mul_q(t461, 18, t649, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t657 = mpo_step::dot_finish(mpo_step::dot_term(t609, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t615, 29, t640, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t660 = mpo_step::mul_q(t446, 31, t609, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t661 = mpo_step::mul_q(t446, 31, t615, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t663 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t609, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t664 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t615, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t627, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t609, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 29, t640, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 27, t657, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t615, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t658, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t642, 42, t650, 31, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t643, 38, t651, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t645, 35, t652, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t615, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 31, t660, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t646, 42, t653, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t647, 38, t654, 27, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t668 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t639, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t621, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 27, t663, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t633, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t664, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t648, 38, t655, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 35, t656, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t669 = static_cast<int32_t>(536870912L);  // IQ31
-  const int32_t t670 = (mpo_step::less_q(t666, 18, t669, 31) ? 1 : 0);  // IQ0
-  const int32_t t671 = (mpo_step::less_q(t667, 29, t669, 31) ? 1 : 0);  // IQ0
-  const int32_t t672 = (mpo_step::less_q(t668, 18, t669, 31) ? 1 : 0);  // IQ0
-  const int32_t t673 = ((t670 != 0 && t671 != 0) ? 1 : 0);  // IQ0
-  const int32_t t674 = ((t672 != 0 && t673 != 0) ? 1 : 0);  // IQ0
-  const int32_t t675 = static_cast<int32_t>(536870912L);  // IQ18
-  const int32_t t676 = (mpo_step::less_q(t461, 18, t675, 18) ? 1 : 0);  // IQ0
-  const int32_t t677 = ((t674 != 0 && t676 != 0) ? 1 : 0);  // IQ0
-  const int32_t t678 = mpo_step::select_q(t677 != 0, t62, 28, t311, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t679 = (mpo_step::less_q(t311, 29, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t680 = (mpo_step::less_q(t311, 29, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t681 = (mpo_step::less_q(t311, 29, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t682 = static_cast<int32_t>(536870912L);  // IQ26
-  const int32_t t683 = (mpo_step::less_q(t461, 18, t682, 26) ? 1 : 0);  // IQ0
-  const int32_t t684 = (t683 != 0 ? 0 : 1);  // IQ0
-  const int32_t t685 = ((t679 != 0 || t680 != 0) ? 1 : 0);  // IQ0
-  const int32_t t686 = ((t681 != 0 || t685 != 0) ? 1 : 0);  // IQ0
-  const int32_t t687 = ((t684 != 0 && t686 != 0) ? 1 : 0);  // IQ0
-  const int32_t t688 = mpo_step::select_q(t687 != 0, t32, 30, t678, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t689 = (mpo_step::less_q(t62, 28, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t690 = (mpo_step::less_q(t62, 28, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t691 = (mpo_step::less_q(t62, 28, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t692 = static_cast<int32_t>(536870912L);  // IQ25
-  const int32_t t693 = (mpo_step::less_q(t461, 18, t692, 25) ? 1 : 0);  // IQ0
-  const int32_t t694 = (t693 != 0 ? 0 : 1);  // IQ0
-  const int32_t t695 = ((t689 != 0 || t690 != 0) ? 1 : 0);  // IQ0
-  const int32_t t696 = ((t691 != 0 || t695 != 0) ? 1 : 0);  // IQ0
-  const int32_t t697 = ((t694 != 0 && t696 != 0) ? 1 : 0);  // IQ0
-  const int32_t t698 = mpo_step::select_q(t697 != 0, t669, 31, t688, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t699 = (mpo_step::less_q(t350, 27, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t700 = (mpo_step::less_q(t350, 27, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t701 = (mpo_step::less_q(t350, 27, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t702 = static_cast<int32_t>(536870912L);  // IQ24
-  const int32_t t703 = (mpo_step::less_q(t461, 18, t702, 24) ? 1 : 0);  // IQ0
-  const int32_t t704 = (t703 != 0 ? 0 : 1);  // IQ0
-  const int32_t t705 = static_cast<int32_t>(536870912L);  // IQ32
-  const int32_t t706 = ((t699 != 0 || t700 != 0) ? 1 : 0);  // IQ0
-  const int32_t t707 = ((t701 != 0 || t706 != 0) ? 1 : 0);  // IQ0
-  const int32_t t708 = ((t704 != 0 && t707 != 0) ? 1 : 0);  // IQ0
-  const int32_t t709 = mpo_step::select_q(t708 != 0, t705, 32, t698, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t710 = (mpo_step::less_q(t682, 26, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t711 = (mpo_step::less_q(t682, 26, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t712 = (mpo_step::less_q(t682, 26, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t713 = static_cast<int32_t>(536870912L);  // IQ23
-  const int32_t t714 = (mpo_step::less_q(t461, 18, t713, 23) ? 1 : 0);  // IQ0
-  const int32_t t715 = (t714 != 0 ? 0 : 1);  // IQ0
-  const int32_t t716 = static_cast<int32_t>(536870912L);  // IQ33
-  const int32_t t717 = ((t710 != 0 || t711 != 0) ? 1 : 0);  // IQ0
-  const int32_t t718 = ((t712 != 0 || t717 != 0) ? 1 : 0);  // IQ0
-  const int32_t t719 = ((t715 != 0 && t718 != 0) ? 1 : 0);  // IQ0
-  const int32_t t720 = mpo_step::select_q(t719 != 0, t716, 33, t709, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t721 = (mpo_step::less_q(t692, 25, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t722 = (mpo_step::less_q(t692, 25, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t723 = (mpo_step::less_q(t692, 25, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t724 = static_cast<int32_t>(536870912L);  // IQ22
-  const int32_t t725 = (mpo_step::less_q(t461, 18, t724, 22) ? 1 : 0);  // IQ0
-  const int32_t t726 = (t725 != 0 ? 0 : 1);  // IQ0
-  const int32_t t727 = static_cast<int32_t>(536870912L);  // IQ34
-  const int32_t t728 = ((t721 != 0 || t722 != 0) ? 1 : 0);  // IQ0
-  const int32_t t729 = ((t723 != 0 || t728 != 0) ? 1 : 0);  // IQ0
-  const int32_t t730 = ((t726 != 0 && t729 != 0) ? 1 : 0);  // IQ0
-  const int32_t t731 = mpo_step::select_q(t730 != 0, t727, 34, t720, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t732 = (mpo_step::less_q(t702, 24, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t733 = (mpo_step::less_q(t702, 24, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t734 = (mpo_step::less_q(t702, 24, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t735 = static_cast<int32_t>(536870912L);  // IQ21
-  const int32_t t736 = (mpo_step::less_q(t461, 18, t735, 21) ? 1 : 0);  // IQ0
-  const int32_t t737 = (t736 != 0 ? 0 : 1);  // IQ0
-  const int32_t t738 = static_cast<int32_t>(536870912L);  // IQ35
-  const int32_t t739 = ((t732 != 0 || t733 != 0) ? 1 : 0);  // IQ0
-  const int32_t t740 = ((t734 != 0 || t739 != 0) ? 1 : 0);  // IQ0
-  const int32_t t741 = ((t737 != 0 && t740 != 0) ? 1 : 0);  // IQ0
-  const int32_t t742 = mpo_step::select_q(t741 != 0, t738, 35, t731, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t743 = (mpo_step::less_q(t713, 23, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t744 = (mpo_step::less_q(t713, 23, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t745 = (mpo_step::less_q(t713, 23, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t746 = static_cast<int32_t>(536870912L);  // IQ20
-  const int32_t t747 = (mpo_step::less_q(t461, 18, t746, 20) ? 1 : 0);  // IQ0
-  const int32_t t748 = (t747 != 0 ? 0 : 1);  // IQ0
-  const int32_t t749 = static_cast<int32_t>(536870912L);  // IQ36
-  const int32_t t750 = ((t743 != 0 || t744 != 0) ? 1 : 0);  // IQ0
-  const int32_t t751 = ((t745 != 0 || t750 != 0) ? 1 : 0);  // IQ0
-  const int32_t t752 = ((t748 != 0 && t751 != 0) ? 1 : 0);  // IQ0
-  const int32_t t753 = mpo_step::select_q(t752 != 0, t749, 36, t742, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t754 = (mpo_step::less_q(t724, 22, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t755 = (mpo_step::less_q(t724, 22, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t756 = (mpo_step::less_q(t724, 22, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t757 = static_cast<int32_t>(536870912L);  // IQ19
-  const int32_t t758 = (mpo_step::less_q(t461, 18, t757, 19) ? 1 : 0);  // IQ0
-  const int32_t t759 = (t758 != 0 ? 0 : 1);  // IQ0
-  const int32_t t760 = static_cast<int32_t>(536870912L);  // IQ37
-  const int32_t t761 = ((t754 != 0 || t755 != 0) ? 1 : 0);  // IQ0
-  const int32_t t762 = ((t756 != 0 || t761 != 0) ? 1 : 0);  // IQ0
-  const int32_t t763 = ((t759 != 0 && t762 != 0) ? 1 : 0);  // IQ0
-  const int32_t t764 = mpo_step::select_q(t763 != 0, t760, 37, t753, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t765 = (mpo_step::less_q(t735, 21, t666, 18) ? 1 : 0);  // IQ0
-  const int32_t t766 = (mpo_step::less_q(t735, 21, t667, 29) ? 1 : 0);  // IQ0
-  const int32_t t767 = (mpo_step::less_q(t735, 21, t668, 18) ? 1 : 0);  // IQ0
-  const int32_t t768 = (t676 != 0 ? 0 : 1);  // IQ0
-  const int32_t t769 = static_cast<int32_t>(536870912L);  // IQ38
-  const int32_t t770 = ((t765 != 0 || t766 != 0) ? 1 : 0);  // IQ0
-  const int32_t t771 = ((t767 != 0 || t770 != 0) ? 1 : 0);  // IQ0
+  const int32_t t204 = mpo_step::select_q(t203 != 0, t201, 27, t200, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t205 = mpo_step::clamp_q(t204, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ27
+  const int32_t t206 = (mpo_step::less_q(t179, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
+  const int32_t t208 = (mpo_step::less_q(t25, 60, t179, 21) ? 1 : 0);  // IQ0
+  const int32_t t209 = (t208 != 0 ? 0 : 1);  // IQ0
+  const int32_t t210 = ((t207 != 0 && t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t211 = (mpo_step::less_q(t176, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
+  const int32_t t213 = (mpo_step::less_q(t25, 60, t176, 20) ? 1 : 0);  // IQ0
+  const int32_t t214 = (t213 != 0 ? 0 : 1);  // IQ0
+  const int32_t t215 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t216 = ((t210 != 0 && t215 != 0) ? 1 : 0);  // IQ0
+  const int32_t t217 = (t216 != 0 ? 0 : 1);  // IQ0
+  const int32_t t218 = (t163 != 0 ? 0 : 1);  // IQ0
+  const int32_t t219 = ((t20 != 0 && t218 != 0) ? 1 : 0);  // IQ0
+  const int32_t t220 = ((t217 != 0 && t219 != 0) ? 1 : 0);  // IQ0
+  const int32_t t221 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t222 = mpo_step::mul_q(t23, 0, t221, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t223 = ((t127 != 0 || t220 != 0) ? 1 : 0);  // IQ0
+  const int32_t t224 = mpo_step::select_q(t127 != 0, t222, 27, t205, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t225 = ((t157 != 0 && t218 != 0) ? 1 : 0);  // IQ0
+  const int32_t t226 = mpo_step::select_q(t225 != 0, t147, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t227 = mpo_step::select_q(t157 != 0, t149, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t228 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t229 = mpo_step::sub_q(t224, 27, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t230 = (mpo_step::less_q(t228, 28, t224, 27) ? 1 : 0);  // IQ0
+  const int32_t t231 = mpo_step::select_q(t230 != 0, t229, 27, t224, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t232 = mpo_step::add_q(t182, 27, t231, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t233 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t234 = (mpo_step::less_q(t233, 28, t231, 27) ? 1 : 0);  // IQ0
+  const int32_t t235 = (t234 != 0 ? 0 : 1);  // IQ0
+  const int32_t t236 = mpo_step::select_q(t235 != 0, t232, 26, t231, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t237 = mpo_step::clamp_q(t236, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ28
+  const int32_t t238 = mpo_step::select_q(t223 != 0, t237, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t320 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t359 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t418 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t419 = mpo_step::select_q(t18 != 0, t27, 27, t418, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t420 = mpo_step::clamp_q(t419, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ26
+  const int32_t t421 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t422 = mpo_step::select_q(t18 != 0, t28, 27, t421, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t423 = mpo_step::clamp_q(t422, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
+  const int32_t t424 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t425 = mpo_step::select_q(t18 != 0, t29, 27, t424, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t426 = mpo_step::clamp_q(t425, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
+  const int32_t t427 = mpo_step::cos_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t428 = mpo_step::mul_q(t426, 26, t427, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t429 = mpo_step::sin_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t430 = mpo_step::mul_q(t423, 26, t429, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t431 = mpo_step::add_q(t428, 26, t430, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t432 = mpo_step::cos_q(t39, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t433 = mpo_step::sin_q(t39, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t434 = mpo_step::div_q(t433, 30, t432, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t435 = mpo_step::mul_q(t431, 25, t434, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t436 = mpo_step::add_q(t420, 26, t435, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t437 = static_cast<int32_t>(687194767L);  // IQ35
+  const int32_t t438 = mpo_step::mul_q(t436, 22, t437, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t439 = mpo_step::add_q(t38, 28, t438, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t440 = mpo_step::mul_q(t423, 26, t427, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t441 = mpo_step::mul_q(t426, 26, t429, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t442 = mpo_step::sub_q(t440, 26, t441, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t443 = mpo_step::mul_q(t437, 35, t442, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t444 = mpo_step::add_q(t39, 29, t443, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t445 = mpo_step::mul_q(t431, 25, t437, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t446 = mpo_step::div_q(t445, 31, t432, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t447 = mpo_step::add_q(t40, 28, t446, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t448 = mpo_step::mul_q(t434, 26, t442, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t449 = mpo_step::mul_q(t437, 35, t448, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t450 = mpo_step::add_q(t320, 29, t449, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t451 = mpo_step::mul_q(t434, 26, t434, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t452 = mpo_step::add_q(t320, 29, t451, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t453 = mpo_step::mul_q(t431, 25, t452, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t454 = mpo_step::mul_q(t437, 35, t453, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t455 = mpo_step::neg_q(t445, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t456 = mpo_step::div_q(t443, 31, t432, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t457 = mpo_step::mul_q(t432, 29, t432, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t458 = mpo_step::mul_q(t431, 25, t433, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t459 = mpo_step::mul_q(t437, 35, t458, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t460 = mpo_step::div_q(t459, 31, t457, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t461 = mpo_step::mul_q(t429, 29, t434, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t462 = mpo_step::mul_q(t437, 35, t461, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t463 = mpo_step::mul_q(t427, 29, t434, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t464 = mpo_step::mul_q(t437, 35, t463, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t465 = mpo_step::mul_q(t427, 29, t437, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t466 = mpo_step::mul_q(t429, 29, t437, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t467 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t468 = mpo_step::div_q(t466, 35, t432, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t469 = mpo_step::div_q(t465, 35, t432, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t470 = s->ekf_scale;  // ekf_scale  // IQ18
+  const int32_t t471 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t472 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t473 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t474 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t475 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t476 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t477 = static_cast<int32_t>(773094113L);  // IQ33
+  const int32_t t478 = mpo_step::mul_q(t470, 18, t477, 33, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t479 = static_cast<int32_t>(1063004406L);  // IQ30
+  const int32_t t480 = mpo_step::mul_q(t470, 18, t479, 30, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t481 = mpo_step::add_q(t471, 29, t478, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t482 = mpo_step::select_q(t225 != 0, t481, 22, t320, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t483 = ((t157 != 0 && t225 != 0) ? 1 : 0);  // IQ0
+  const int32_t t484 = mpo_step::select_q(t483 != 0, t472, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t485 = ((t223 != 0 && t225 != 0) ? 1 : 0);  // IQ0
+  const int32_t t486 = mpo_step::select_q(t485 != 0, t473, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t487 = mpo_step::add_q(t474, 29, t480, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t488 = mpo_step::select_q(t157 != 0, t487, 19, t320, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t489 = ((t157 != 0 && t223 != 0) ? 1 : 0);  // IQ0
+  const int32_t t490 = mpo_step::select_q(t489 != 0, t475, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t491 = mpo_step::add_q(t476, 29, t480, 19, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t492 = mpo_step::select_q(t223 != 0, t491, 19, t320, 29, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t493 = mpo_step::clamp_q(t482, 22, 22, static_cast<int32_t>(754975L), static_cast<int32_t>(777289194L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ22
+  const int32_t t494 = mpo_step::sqrt_q(t493, 22, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t495 = mpo_step::div_q(t320, 29, t494, 26, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t484, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t488, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t497, 29, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ19
+  const int32_t t502 = mpo_step::sqrt_q(t501, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t503 = mpo_step::div_q(t320, 29, t502, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t490, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t499, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t504, 28, 56, mpo_fixed::half_even_rounding), 56, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ26
+  const int32_t t508 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t492, 19, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t499, 29, 48, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t506, 26, 48, mpo_fixed::half_even_rounding), 48, 19, static_cast<int32_t>(94372L), static_cast<int32_t>(1063529757L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ19
+  const int32_t t509 = mpo_step::sqrt_q(t508, 19, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t510 = mpo_step::div_q(t320, 29, t509, 24, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t511 = mpo_step::select_q(t225 != 0, t471, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t512 = mpo_step::select_q(t225 != 0, t472, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t513 = mpo_step::select_q(t225 != 0, t473, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t514 = mpo_step::select_q(t157 != 0, t472, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t515 = mpo_step::select_q(t157 != 0, t474, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t516 = mpo_step::select_q(t157 != 0, t475, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t517 = mpo_step::select_q(t223 != 0, t473, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t518 = mpo_step::select_q(t223 != 0, t475, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t519 = mpo_step::select_q(t223 != 0, t476, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t521 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t511, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t522 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t514, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t521, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t522, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
+  const int32_t t525 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t517, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t521, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t524, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t525, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
+  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t512, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t515, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t529, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t530, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
+  const int32_t t533 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t518, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t529, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t532, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t533, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t513, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t538 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t516, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t537, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t538, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t541 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t519, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t537, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t540, 29, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t541, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t527, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ30
+  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t524, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t545, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t546, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ30
+  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t521, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t548, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t545, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t549, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ30
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t535, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ30
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t532, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t553, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t554, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ30
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t529, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t556, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t553, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t557, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ30
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 28, t543, 29, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ30
+  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t540, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 26, t561, 30, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 28, t562, 27, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ30
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t537, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t497, 29, t564, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t495, 29, t565, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-894785748L), static_cast<int32_t>(894785748L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ30
+  const int32_t t568 = mpo_step::sub_q(t320, 29, t551, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t569 = mpo_step::neg_q(t548, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t570 = mpo_step::neg_q(t545, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t571 = mpo_step::neg_q(t559, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t572 = mpo_step::sub_q(t320, 29, t556, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t573 = mpo_step::neg_q(t553, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t574 = mpo_step::neg_q(t567, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t575 = mpo_step::neg_q(t564, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t576 = mpo_step::sub_q(t320, 29, t561, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t568, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t569, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t570, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t568, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t569, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t570, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t568, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t569, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t570, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t571, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t572, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t573, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t571, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t572, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t573, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t571, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t572, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t573, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t574, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t575, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t576, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t574, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t575, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t576, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t574, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t575, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t576, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t596 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 22, t551, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t548, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t545, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t602 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 22, t559, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ29
+  const int32_t t604 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t556, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ29
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t553, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
+  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 22, t567, 30, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t564, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ29
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t480, 19, t561, 30, 49, mpo_fixed::half_even_rounding), 49, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ29
+  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t568, 29, t586, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t570, 30, t588, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
+  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 30, t596, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t548, 30, t598, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t545, 30, t600, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t617 = mpo_step::add_q(t614, 29, t616, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t618 = mpo_step::clamp_q(t617, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
+  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 30, t586, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 29, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t573, 30, t588, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
+  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 30, t596, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t556, 30, t598, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 30, t600, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
+  const int32_t t623 = mpo_step::add_q(t620, 29, t622, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t624 = mpo_step::clamp_q(t623, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t586, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t587, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t576, 29, t588, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t596, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t598, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t600, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
+  const int32_t t629 = mpo_step::add_q(t626, 29, t628, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t630 = mpo_step::clamp_q(t629, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
+  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 30, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 29, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t573, 30, t591, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
+  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 30, t602, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t556, 30, t604, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 30, t606, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t635 = mpo_step::add_q(t632, 29, t634, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t636 = mpo_step::clamp_q(t635, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t590, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t576, 29, t591, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t602, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t604, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t606, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t641 = mpo_step::add_q(t638, 29, t640, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t642 = mpo_step::clamp_q(t641, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t574, 30, t592, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t576, 29, t594, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t567, 30, t608, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t610, 29, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t612, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
+  const int32_t t647 = mpo_step::add_q(t644, 29, t646, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t648 = mpo_step::clamp_q(t647, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
+  const int32_t t649 = mpo_step::sub_q(t450, 27, t320, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t650 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t651 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t652 = mpo_step::mul_q(t462, 32, t650, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t653 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t654 = mpo_step::mul_q(t464, 32, t653, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t655 = mpo_step::mul_q(t465, 35, t650, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t656 = mpo_step::mul_q(t467, 35, t653, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t657 = mpo_step::mul_q(t468, 32, t650, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t658 = mpo_step::mul_q(t469, 32, t653, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t659 = mpo_step::mul_q(t470, 18, t651, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t660 = mpo_step::mul_q(t470, 18, t652, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t661 = mpo_step::mul_q(t470, 18, t654, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t662 = mpo_step::mul_q(t470, 18, t655, 42, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t663 = mpo_step::mul_q(t470, 18, t656, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t664 = mpo_step::mul_q(t470, 18, t657, 38, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t665 = mpo_step::mul_q(t470, 18, t658, 35, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t666 = mpo_step::dot_finish(mpo_step::dot_term(t618, 29, t649, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t624, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t667 = mpo_step::dot_finish(mpo_step::dot_term(t624, 29, t649, 27, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t636, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t669 = mpo_step::mul_q(t455, 31, t618, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t670 = mpo_step::mul_q(t455, 31, t624, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t672 = mpo_step::dot_finish(mpo_step::dot_term(t456, 27, t618, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t624, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t673 = mpo_step::dot_finish(mpo_step::dot_term(t456, 27, t624, 29, 53, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t636, 29, 53, mpo_fixed::half_even_rounding), 53, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t675 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t618, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 29, t649, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 29, t649, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t649, 27, t666, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t624, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t624, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t667, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t651, 42, t659, 31, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t652, 38, t660, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t654, 35, t661, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t676 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t636, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 31, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 31, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 31, t669, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t655, 42, t662, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t656, 38, t663, 27, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t677 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t648, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 27, t630, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 27, t630, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 27, t672, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t642, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t642, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t673, 24, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t657, 38, t664, 27, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t658, 35, t665, 24, 48, mpo_fixed::half_even_rounding), 48, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t678 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t679 = (mpo_step::less_q(t675, 18, t678, 31) ? 1 : 0);  // IQ0
+  const int32_t t680 = (mpo_step::less_q(t676, 29, t678, 31) ? 1 : 0);  // IQ0
+  const int32_t t681 = (mpo_step::less_q(t677, 18, t678, 31) ? 1 : 0);  // IQ0
+  const int32_t t682 = ((t679 != 0 && t680 != 0) ? 1 : 0);  // IQ0
+  const int32_t t683 = ((t681 != 0 && t682 != 0) ? 1 : 0);  // IQ0
+  const int32_t t684 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t685 = (mpo_step::less_q(t470, 18, t684, 18) ? 1 : 0);  // IQ0
+  const int32_t t686 = ((t683 != 0 && t685 != 0) ? 1 : 0);  // IQ0
+  const int32_t t687 = mpo_step::select_q(t686 != 0, t71, 28, t320, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t688 = (mpo_step::less_q(t320, 29, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t689 = (mpo_step::less_q(t320, 29, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t690 = (mpo_step::less_q(t320, 29, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t691 = static_cast<int32_t>(536870912L);  // IQ26
+  const int32_t t692 = (mpo_step::less_q(t470, 18, t691, 26) ? 1 : 0);  // IQ0
+  const int32_t t693 = (t692 != 0 ? 0 : 1);  // IQ0
+  const int32_t t694 = ((t688 != 0 || t689 != 0) ? 1 : 0);  // IQ0
+  const int32_t t695 = ((t690 != 0 || t694 != 0) ? 1 : 0);  // IQ0
+  const int32_t t696 = ((t693 != 0 && t695 != 0) ? 1 : 0);  // IQ0
+  const int32_t t697 = mpo_step::select_q(t696 != 0, t41, 30, t687, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t698 = (mpo_step::less_q(t71, 28, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t699 = (mpo_step::less_q(t71, 28, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t700 = (mpo_step::less_q(t71, 28, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t701 = static_cast<int32_t>(536870912L);  // IQ25
+  const int32_t t702 = (mpo_step::less_q(t470, 18, t701, 25) ? 1 : 0);  // IQ0
+  const int32_t t703 = (t702 != 0 ? 0 : 1);  // IQ0
+  const int32_t t704 = ((t698 != 0 || t699 != 0) ? 1 : 0);  // IQ0
+  const int32_t t705 = ((t700 != 0 || t704 != 0) ? 1 : 0);  // IQ0
+  const int32_t t706 = ((t703 != 0 && t705 != 0) ? 1 : 0);  // IQ0
+  const int32_t t707 = mpo_step::select_q(t706 != 0, t678, 31, t697, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t708 = (mpo_step::less_q(t359, 27, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t709 = (mpo_step::less_q(t359, 27, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t710 = (mpo_step::less_q(t359, 27, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t711 = static_cast<int32_t>(536870912L);  // IQ24
+  const int32_t t712 = (mpo_step::less_q(t470, 18, t711, 24) ? 1 : 0);  // IQ0
+  const int32_t t713 = (t712 != 0 ? 0 : 1);  // IQ0
+  const int32_t t714 = static_cast<int32_t>(536870912L);  // IQ32
+  const int32_t t715 = ((t708 != 0 || t709 != 0) ? 1 : 0);  // IQ0
+  const int32_t t716 = ((t710 != 0 || t715 != 0) ? 1 : 0);  // IQ0
+  const int32_t t717 = ((t713 != 0 && t716 != 0) ? 1 : 0);  // IQ0
+  const int32_t t718 = mpo_step::select_q(t717 != 0, t714, 32, t707, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t719 = (mpo_step::less_q(t691, 26, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t720 = (mpo_step::less_q(t691, 26, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t721 = (mpo_step::less_q(t691, 26, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t722 = static_cast<int32_t>(536870912L);  // IQ23
+  const int32_t t723 = (mpo_step::less_q(t470, 18, t722, 23) ? 1 : 0);  // IQ0
+  const int32_t t724 = (t723 != 0 ? 0 : 1);  // IQ0
+  const int32_t t725 = static_cast<int32_t>(536870912L);  // IQ33
+  const int32_t t726 = ((t719 != 0 || t720 != 0) ? 1 : 0);  // IQ0
+  const int32_t t727 = ((t721 != 0 || t726 != 0) ? 1 : 0);  // IQ0
+  const int32_t t728 = ((t724 != 0 && t727 != 0) ? 1 : 0);  // IQ0
+  const int32_t t729 = mpo_step::select_q(t728 != 0, t725, 33, t718, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t730 = (mpo_step::less_q(t701, 25, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t731 = (mpo_step::less_q(t701, 25, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t732 = (mpo_step::less_q(t701, 25, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t733 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t734 = (mpo_step::less_q(t470, 18, t733, 22) ? 1 : 0);  // IQ0
+  const int32_t t735 = (t734 != 0 ? 0 : 1);  // IQ0
+  const int32_t t736 = static_cast<int32_t>(536870912L);  // IQ34
+  const int32_t t737 = ((t730 != 0 || t731 != 0) ? 1 : 0);  // IQ0
+  const int32_t t738 = ((t732 != 0 || t737 != 0) ? 1 : 0);  // IQ0
+  const int32_t t739 = ((t735 != 0 && t738 != 0) ? 1 : 0);  // IQ0
+  const int32_t t740 = mpo_step::select_q(t739 != 0, t736, 34, t729, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t741 = (mpo_step::less_q(t711, 24, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t742 = (mpo_step::less_q(t711, 24, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t743 = (mpo_step::less_q(t711, 24, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t744 = static_cast<int32_t>(536870912L);  // IQ21
+  const int32_t t745 = (mpo_step::less_q(t470, 18, t744, 21) ? 1 : 0);  // IQ0
+  const int32_t t746 = (t745 != 0 ? 0 : 1);  // IQ0
+  const int32_t t747 = static_cast<int32_t>(536870912L);  // IQ35
+  const int32_t t748 = ((t741 != 0 || t742 != 0) ? 1 : 0);  // IQ0
+  const int32_t t749 = ((t743 != 0 || t748 != 0) ? 1 : 0);  // IQ0
+  const int32_t t750 = ((t746 != 0 && t749 != 0) ? 1 : 0);  // IQ0
+  const int32_t t751 = mpo_step::select_q(t750 != 0, t747, 35, t740, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t752 = (mpo_step::less_q(t722, 23, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t753 = (mpo_step::less_q(t722, 23, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t754 = (mpo_step::less_q(t722, 23, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t755 = static_cast<int32_t>(536870912L);  // IQ20
+  const int32_t t756 = (mpo_step::less_q(t470, 18, t755, 20) ? 1 : 0);  // IQ0
+  const int32_t t757 = (t756 != 0 ? 0 : 1);  // IQ0
+  const int32_t t758 = static_cast<int32_t>(536870912L);  // IQ36
+  const int32_t t759 = ((t752 != 0 || t753 != 0) ? 1 : 0);  // IQ0
+  const int32_t t760 = ((t754 != 0 || t759 != 0) ? 1 : 0);  // IQ0
+  const int32_t t761 = ((t757 != 0 && t760 != 0) ? 1 : 0);  // IQ0
+  const int32_t t762 = mpo_step::select_q(t761 != 0, t758, 36, t751, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t763 = (mpo_step::less_q(t733, 22, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t764 = (mpo_step::less_q(t733, 22, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t765 = (mpo_step::less_q(t733, 22, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t766 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t767 = (mpo_step::less_q(t470, 18, t766, 19) ? 1 : 0);  // IQ0
+  const int32_t t768 = (t767 != 0 ? 0 : 1);  // IQ0
+  const int32_t t769 = static_cast<int32_t>(536870912L);  // IQ37
+  const int32_t t770 = ((t763 != 0 || t764 != 0) ? 1 : 0);  // IQ0
+  const int32_t t771 = ((t765 != 0 || t770 != 0) ? 1 : 0);  // IQ0
   const int32_t t772 = ((t768 != 0 && t771 != 0) ? 1 : 0);  // IQ0
-  const int32_t t773 = mpo_step::select_q(t772 != 0, t769, 38, t764, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t775 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 18, t773, 28, 46, mpo_fixed::half_even_rounding), 46, 18, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ18
-  const int32_t t776 = mpo_step::mul_q(t666, 18, t773, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t777 = (mpo_step::less_q(t311, 29, t776, 17) ? 1 : 0);  // IQ0
-  const int32_t t778 = static_cast<int32_t>(791495552L);  // IQ17
-  const int32_t t779 = (mpo_step::less_q(t778, 17, t776, 17) ? 1 : 0);  // IQ0
-  const int32_t t780 = mpo_step::select_q(t779 != 0, t778, 17, t776, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t781 = (mpo_step::less_q(t780, 17, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t782 = mpo_step::select_q(t781 != 0, t311, 29, t780, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t783 = mpo_step::div_q(t311, 29, t782, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t784 = mpo_step::sqrt_q(t783, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t785 = mpo_step::select_q(t777 != 0, t784, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t786 = mpo_step::mul_q(t773, 28, t785, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t787 = mpo_step::mul_q(t667, 29, t773, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t788 = (mpo_step::less_q(t311, 29, t787, 28) ? 1 : 0);  // IQ0
-  const int32_t t789 = static_cast<int32_t>(1022406419L);  // IQ28
-  const int32_t t790 = (mpo_step::less_q(t789, 28, t787, 28) ? 1 : 0);  // IQ0
-  const int32_t t791 = mpo_step::select_q(t790 != 0, t789, 28, t787, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t792 = (mpo_step::less_q(t791, 28, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t793 = mpo_step::select_q(t792 != 0, t311, 29, t791, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t794 = mpo_step::div_q(t311, 29, t793, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t795 = mpo_step::sqrt_q(t794, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t796 = mpo_step::select_q(t788 != 0, t795, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t797 = mpo_step::mul_q(t773, 28, t796, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t798 = mpo_step::mul_q(t668, 18, t773, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t799 = (mpo_step::less_q(t311, 29, t798, 17) ? 1 : 0);  // IQ0
-  const int32_t t800 = static_cast<int32_t>(786539893L);  // IQ17
-  const int32_t t801 = (mpo_step::less_q(t800, 17, t798, 17) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t800, 17, t798, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t803 = (mpo_step::less_q(t802, 17, t311, 29) ? 1 : 0);  // IQ0
-  const int32_t t804 = mpo_step::select_q(t803 != 0, t311, 29, t802, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t805 = mpo_step::div_q(t311, 29, t804, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t806 = mpo_step::sqrt_q(t805, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t807 = mpo_step::select_q(t799 != 0, t806, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t808 = mpo_step::mul_q(t773, 28, t807, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t809 = mpo_step::mul_q(t609, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t810 = mpo_step::mul_q(t615, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t811 = mpo_step::mul_q(t621, 29, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t812 = mpo_step::mul_q(t615, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t813 = mpo_step::mul_q(t627, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t814 = mpo_step::mul_q(t633, 29, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t815 = mpo_step::mul_q(t621, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t816 = mpo_step::mul_q(t633, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t817 = mpo_step::mul_q(t639, 29, t808, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t818 = mpo_step::mul_q(t640, 27, t786, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t819 = mpo_step::mul_q(t445, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t820 = mpo_step::mul_q(t446, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t821 = mpo_step::mul_q(t447, 27, t808, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t822 = mpo_step::mul_q(t451, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t823 = mpo_step::mul_q(t657, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t824 = mpo_step::mul_q(t658, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t826 = mpo_step::mul_q(t660, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t827 = mpo_step::mul_q(t661, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t829 = mpo_step::mul_q(t663, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t830 = mpo_step::mul_q(t664, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t832 = mpo_step::mul_q(t650, 31, t786, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t833 = mpo_step::mul_q(t651, 27, t786, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t834 = mpo_step::mul_q(t652, 24, t786, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t835 = mpo_step::mul_q(t653, 31, t797, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t836 = mpo_step::mul_q(t654, 27, t797, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t837 = mpo_step::mul_q(t655, 27, t808, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t838 = mpo_step::mul_q(t656, 24, t808, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t839 = mpo_step::mul_q(t609, 29, t785, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t840 = mpo_step::mul_q(t615, 29, t785, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t842 = mpo_step::mul_q(t615, 29, t796, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t843 = mpo_step::mul_q(t627, 29, t796, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t845 = mpo_step::mul_q(t621, 29, t807, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t846 = mpo_step::mul_q(t633, 29, t807, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t848 = mpo_step::mul_q(t640, 27, t785, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t849 = mpo_step::mul_q(t445, 24, t785, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t850 = mpo_step::mul_q(t446, 31, t796, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t851 = mpo_step::mul_q(t447, 27, t807, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t852 = mpo_step::mul_q(t451, 24, t807, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t853 = mpo_step::mul_q(t642, 42, t785, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t854 = mpo_step::mul_q(t643, 38, t785, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t855 = mpo_step::mul_q(t645, 35, t785, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t856 = mpo_step::mul_q(t646, 42, t796, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t857 = mpo_step::mul_q(t647, 38, t796, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t858 = mpo_step::mul_q(t648, 38, t807, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t859 = mpo_step::mul_q(t649, 35, t807, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t861 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t785, 29, t809, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t839, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t848, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t840, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t849, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 30, t853, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t854, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t855, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
-  const int32_t t862 = static_cast<int32_t>(810647933L);  // IQ53
-  const int32_t t863 = mpo_step::mul_q(t775, 18, t862, 53, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t864 = (mpo_step::less_q(t861, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t865 = mpo_step::select_q(t864 != 0, t863, 42, t861, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t867 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t810, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t842, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t850, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t843, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t856, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t857, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
-  const int32_t t869 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t811, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t809, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t823, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t810, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
-  const int32_t t871 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t796, 29, t813, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t842, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t850, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t856, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t857, 38, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
-  const int32_t t872 = (mpo_step::less_q(t871, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t873 = mpo_step::select_q(t872 != 0, t863, 42, t871, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t875 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t814, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t820, 30, t845, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t812, 28, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t826, 30, t851, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t813, 28, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 30, t852, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t858, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 26, t859, 35, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
-  const int32_t t877 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t807, 29, t817, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 26, t845, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t815, 28, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 23, t851, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 23, t846, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t816, 28, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 23, t852, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 26, t858, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t859, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
-  const int32_t t878 = (mpo_step::less_q(t877, 29, t863, 42) ? 1 : 0);  // IQ0
-  const int32_t t879 = mpo_step::select_q(t878 != 0, t863, 42, t877, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t880 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t550, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t881 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t547, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t882 = mpo_step::dot_finish(mpo_step::dot_term(t441, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t544, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t883 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t542, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t550, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t884 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t539, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t547, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t885 = mpo_step::dot_finish(mpo_step::dot_term(t446, 31, t536, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t544, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t886 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t542, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t550, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t558, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t887 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t539, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t547, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t555, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t888 = mpo_step::dot_finish(mpo_step::dot_term(t447, 27, t536, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t544, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t552, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t889 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t890 = mpo_step::sub_q(t889, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t891 = (mpo_step::less_q(t219, 28, t889, 27) ? 1 : 0);  // IQ0
-  const int32_t t892 = mpo_step::select_q(t891 != 0, t890, 26, t889, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t893 = mpo_step::add_q(t173, 27, t892, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t894 = (mpo_step::less_q(t224, 28, t892, 26) ? 1 : 0);  // IQ0
-  const int32_t t895 = (t894 != 0 ? 0 : 1);  // IQ0
-  const int32_t t896 = mpo_step::select_q(t895 != 0, t893, 26, t892, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t897 = mpo_step::clamp_q(t896, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
-  const int32_t t898 = mpo_step::select_q(t216 != 0, t897, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t899 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t900 = mpo_step::select_q(t148 != 0, t899, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t901 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t902 = mpo_step::sub_q(t901, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t903 = (mpo_step::less_q(t219, 28, t901, 27) ? 1 : 0);  // IQ0
-  const int32_t t904 = mpo_step::select_q(t903 != 0, t902, 26, t901, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t905 = mpo_step::add_q(t173, 27, t904, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t906 = (mpo_step::less_q(t224, 28, t904, 26) ? 1 : 0);  // IQ0
-  const int32_t t907 = (t906 != 0 ? 0 : 1);  // IQ0
-  const int32_t t908 = mpo_step::select_q(t907 != 0, t905, 26, t904, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t909 = mpo_step::clamp_q(t908, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
-  const int32_t t910 = mpo_step::select_q(t214 != 0, t909, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t911 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t912 = mpo_step::select_q(t911 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t913 = (mpo_step::less_q(t912, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t914 = mpo_step::select_q(t913 != 0, t149, 29, t912, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t916 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ26
-  const int32_t t918 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t914, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 29, t898, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 30, t900, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 30, t910, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ27
-  const int32_t t920 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 24, t898, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 25, t900, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 25, t910, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ26
-  const int32_t t921 = mpo_step::sub_q(t916, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t922 = (mpo_step::less_q(t219, 28, t916, 26) ? 1 : 0);  // IQ0
-  const int32_t t923 = mpo_step::select_q(t922 != 0, t921, 26, t916, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t924 = mpo_step::add_q(t173, 27, t923, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t925 = (mpo_step::less_q(t224, 28, t923, 26) ? 1 : 0);  // IQ0
-  const int32_t t926 = (t925 != 0 ? 0 : 1);  // IQ0
-  const int32_t t927 = mpo_step::select_q(t926 != 0, t924, 26, t923, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t928 = mpo_step::clamp_q(t927, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ28
-  const int32_t t929 = (mpo_step::less_q(t151, 29, t918, 27) ? 1 : 0);  // IQ0
-  const int32_t t930 = mpo_step::select_q(t929 != 0, t151, 29, t918, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t931 = (mpo_step::less_q(t930, 27, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t932 = mpo_step::select_q(t931 != 0, t149, 29, t930, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t933 = mpo_step::sub_q(t920, 26, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t934 = (mpo_step::less_q(t219, 28, t920, 26) ? 1 : 0);  // IQ0
-  const int32_t t935 = mpo_step::select_q(t934 != 0, t933, 26, t920, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t936 = mpo_step::add_q(t173, 27, t935, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t937 = (mpo_step::less_q(t224, 28, t935, 26) ? 1 : 0);  // IQ0
-  const int32_t t938 = (t937 != 0 ? 0 : 1);  // IQ0
-  const int32_t t939 = mpo_step::select_q(t938 != 0, t936, 26, t935, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t940 = mpo_step::clamp_q(t939, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ28
-  const int32_t t941 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t928;
-  out->attitude[1] = t932;
-  out->attitude[2] = t940;
-  flags[0] = t941;
-  flags[1] = t148;
-  flags[2] = t214;
-  flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t411, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t775, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t865, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t867, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t869, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t873, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t875, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t879, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t928, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t932, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t940, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t773 = mpo_step::select_q(t772 != 0, t769, 37, t762, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t774 = (mpo_step::less_q(t744, 21, t675, 18) ? 1 : 0);  // IQ0
+  const int32_t t775 = (mpo_step::less_q(t744, 21, t676, 29) ? 1 : 0);  // IQ0
+  const int32_t t776 = (mpo_step::less_q(t744, 21, t677, 18) ? 1 : 0);  // IQ0
+  const int32_t t777 = (t685 != 0 ? 0 : 1);  // IQ0
+  const int32_t t778 = static_cast<int32_t>(536870912L);  // IQ38
+  const int32_t t779 = ((t774 != 0 || t775 != 0) ? 1 : 0);  // IQ0
+  const int32_t t780 = ((t776 != 0 || t779 != 0) ? 1 : 0);  // IQ0
+  const int32_t t781 = ((t777 != 0 && t780 != 0) ? 1 : 0);  // IQ0
+  const int32_t t782 = mpo_step::select_q(t781 != 0, t778, 38, t773, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t784 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 18, t782, 28, 46, mpo_fixed::half_even_rounding), 46, 18, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ18
+  const int32_t t785 = mpo_step::mul_q(t675, 18, t782, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t786 = (mpo_step::less_q(t320, 29, t785, 17) ? 1 : 0);  // IQ0
+  const int32_t t787 = static_cast<int32_t>(791495552L);  // IQ17
+  const int32_t t788 = (mpo_step::less_q(t787, 17, t785, 17) ? 1 : 0);  // IQ0
+  const int32_t t789 = mpo_step::select_q(t788 != 0, t787, 17, t785, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t790 = (mpo_step::less_q(t789, 17, t320, 29) ? 1 : 0);  // IQ0
+  const int32_t t791 = mpo_step::select_q(t790 != 0, t320, 29, t789, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t792 = mpo_step::div_q(t320, 29, t791, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t793 = mpo_step::sqrt_q(t792, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t794 = mpo_step::select_q(t786 != 0, t793, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t795 = mpo_step::mul_q(t782, 28, t794, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t796 = mpo_step::mul_q(t676, 29, t782, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t797 = (mpo_step::less_q(t320, 29, t796, 28) ? 1 : 0);  // IQ0
+  const int32_t t798 = static_cast<int32_t>(1022406419L);  // IQ28
+  const int32_t t799 = (mpo_step::less_q(t798, 28, t796, 28) ? 1 : 0);  // IQ0
+  const int32_t t800 = mpo_step::select_q(t799 != 0, t798, 28, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t801 = (mpo_step::less_q(t800, 28, t320, 29) ? 1 : 0);  // IQ0
+  const int32_t t802 = mpo_step::select_q(t801 != 0, t320, 29, t800, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t803 = mpo_step::div_q(t320, 29, t802, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t804 = mpo_step::sqrt_q(t803, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t805 = mpo_step::select_q(t797 != 0, t804, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t806 = mpo_step::mul_q(t782, 28, t805, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t807 = mpo_step::mul_q(t677, 18, t782, 28, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t808 = (mpo_step::less_q(t320, 29, t807, 17) ? 1 : 0);  // IQ0
+  const int32_t t809 = static_cast<int32_t>(786539893L);  // IQ17
+  const int32_t t810 = (mpo_step::less_q(t809, 17, t807, 17) ? 1 : 0);  // IQ0
+  const int32_t t811 = mpo_step::select_q(t810 != 0, t809, 17, t807, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t812 = (mpo_step::less_q(t811, 17, t320, 29) ? 1 : 0);  // IQ0
+  const int32_t t813 = mpo_step::select_q(t812 != 0, t320, 29, t811, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t814 = mpo_step::div_q(t320, 29, t813, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t815 = mpo_step::sqrt_q(t814, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t816 = mpo_step::select_q(t808 != 0, t815, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t817 = mpo_step::mul_q(t782, 28, t816, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t818 = mpo_step::mul_q(t618, 29, t795, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t819 = mpo_step::mul_q(t624, 29, t795, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t820 = mpo_step::mul_q(t630, 29, t795, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t821 = mpo_step::mul_q(t624, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t822 = mpo_step::mul_q(t636, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t823 = mpo_step::mul_q(t642, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t824 = mpo_step::mul_q(t630, 29, t817, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t825 = mpo_step::mul_q(t642, 29, t817, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t826 = mpo_step::mul_q(t648, 29, t817, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t827 = mpo_step::mul_q(t649, 27, t795, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t828 = mpo_step::mul_q(t454, 24, t795, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t829 = mpo_step::mul_q(t455, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t830 = mpo_step::mul_q(t456, 27, t817, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t831 = mpo_step::mul_q(t460, 24, t817, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t832 = mpo_step::mul_q(t666, 24, t795, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t833 = mpo_step::mul_q(t667, 24, t795, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t835 = mpo_step::mul_q(t669, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t836 = mpo_step::mul_q(t670, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t838 = mpo_step::mul_q(t672, 24, t817, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t839 = mpo_step::mul_q(t673, 24, t817, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t841 = mpo_step::mul_q(t659, 31, t795, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t842 = mpo_step::mul_q(t660, 27, t795, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t843 = mpo_step::mul_q(t661, 24, t795, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t844 = mpo_step::mul_q(t662, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t845 = mpo_step::mul_q(t663, 27, t806, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t846 = mpo_step::mul_q(t664, 27, t817, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t847 = mpo_step::mul_q(t665, 24, t817, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t848 = mpo_step::mul_q(t618, 29, t794, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t849 = mpo_step::mul_q(t624, 29, t794, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t851 = mpo_step::mul_q(t624, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t852 = mpo_step::mul_q(t636, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t854 = mpo_step::mul_q(t630, 29, t816, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t855 = mpo_step::mul_q(t642, 29, t816, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t857 = mpo_step::mul_q(t649, 27, t794, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t858 = mpo_step::mul_q(t454, 24, t794, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t859 = mpo_step::mul_q(t455, 31, t805, 29, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t860 = mpo_step::mul_q(t456, 27, t816, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t861 = mpo_step::mul_q(t460, 24, t816, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t862 = mpo_step::mul_q(t651, 42, t794, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t863 = mpo_step::mul_q(t652, 38, t794, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t864 = mpo_step::mul_q(t654, 35, t794, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t865 = mpo_step::mul_q(t655, 42, t805, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t866 = mpo_step::mul_q(t656, 38, t805, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t867 = mpo_step::mul_q(t657, 38, t816, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t868 = mpo_step::mul_q(t658, 35, t816, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t870 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t794, 29, t818, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 26, t848, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t857, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t857, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 23, t849, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 28, t858, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 23, t858, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 30, t862, 42, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 26, t863, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 23, t864, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
+  const int32_t t871 = static_cast<int32_t>(810647933L);  // IQ53
+  const int32_t t872 = mpo_step::mul_q(t784, 18, t871, 53, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t873 = (mpo_step::less_q(t870, 29, t872, 42) ? 1 : 0);  // IQ0
+  const int32_t t874 = mpo_step::select_q(t873 != 0, t872, 42, t870, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t876 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t819, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 26, t851, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t859, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t859, 31, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 23, t852, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 26, t865, 42, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 23, t866, 38, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
+  const int32_t t878 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t816, 29, t820, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 26, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t818, 28, t860, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 23, t860, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 23, t855, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t819, 28, t861, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 23, t861, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 26, t867, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 23, t868, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
+  const int32_t t880 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t822, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 30, t851, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 28, t859, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t859, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 30, t865, 42, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 26, t866, 38, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
+  const int32_t t881 = (mpo_step::less_q(t880, 29, t872, 42) ? 1 : 0);  // IQ0
+  const int32_t t882 = mpo_step::select_q(t881 != 0, t872, 42, t880, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t884 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t816, 29, t823, 28, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 30, t854, 29, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t821, 28, t860, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 30, t860, 27, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t822, 28, t861, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 30, t861, 24, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 30, t867, 38, 52, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 26, t868, 35, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
+  const int32_t t886 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t816, 29, t826, 28, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 26, t854, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t824, 28, t860, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 23, t860, 27, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 23, t855, 29, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t825, 28, t861, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 23, t861, 24, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 26, t867, 38, 47, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 23, t868, 35, 47, mpo_fixed::half_even_rounding), 47, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
+  const int32_t t887 = (mpo_step::less_q(t886, 29, t872, 42) ? 1 : 0);  // IQ0
+  const int32_t t888 = mpo_step::select_q(t887 != 0, t872, 42, t886, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t889 = mpo_step::dot_finish(mpo_step::dot_term(t450, 27, t551, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t559, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t890 = mpo_step::dot_finish(mpo_step::dot_term(t450, 27, t548, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t556, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t891 = mpo_step::dot_finish(mpo_step::dot_term(t450, 27, t545, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t553, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t892 = mpo_step::dot_finish(mpo_step::dot_term(t455, 31, t551, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t559, 30, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t893 = mpo_step::dot_finish(mpo_step::dot_term(t455, 31, t548, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t556, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t894 = mpo_step::dot_finish(mpo_step::dot_term(t455, 31, t545, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t553, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t895 = mpo_step::dot_finish(mpo_step::dot_term(t456, 27, t551, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t559, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t567, 30, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t896 = mpo_step::dot_finish(mpo_step::dot_term(t456, 27, t548, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t556, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t564, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t897 = mpo_step::dot_finish(mpo_step::dot_term(t456, 27, t545, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t553, 30, 54, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t561, 30, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t898 = mpo_step::sub_q(t226, 28, t38, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t899 = mpo_step::sub_q(t898, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t900 = (mpo_step::less_q(t228, 28, t898, 27) ? 1 : 0);  // IQ0
+  const int32_t t901 = mpo_step::select_q(t900 != 0, t899, 26, t898, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t902 = mpo_step::add_q(t182, 27, t901, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t903 = (mpo_step::less_q(t233, 28, t901, 26) ? 1 : 0);  // IQ0
+  const int32_t t904 = (t903 != 0 ? 0 : 1);  // IQ0
+  const int32_t t905 = mpo_step::select_q(t904 != 0, t902, 26, t901, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t906 = mpo_step::clamp_q(t905, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ28
+  const int32_t t907 = mpo_step::select_q(t225 != 0, t906, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t908 = mpo_step::sub_q(t227, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t909 = mpo_step::select_q(t157 != 0, t908, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t910 = mpo_step::sub_q(t238, 28, t40, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t911 = mpo_step::sub_q(t910, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t912 = (mpo_step::less_q(t228, 28, t910, 27) ? 1 : 0);  // IQ0
+  const int32_t t913 = mpo_step::select_q(t912 != 0, t911, 26, t910, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t914 = mpo_step::add_q(t182, 27, t913, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t915 = (mpo_step::less_q(t233, 28, t913, 26) ? 1 : 0);  // IQ0
+  const int32_t t916 = (t915 != 0 ? 0 : 1);  // IQ0
+  const int32_t t917 = mpo_step::select_q(t916 != 0, t914, 26, t913, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t918 = mpo_step::clamp_q(t917, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ28
+  const int32_t t919 = mpo_step::select_q(t223 != 0, t918, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t920 = (mpo_step::less_q(t160, 29, t444, 29) ? 1 : 0);  // IQ0
+  const int32_t t921 = mpo_step::select_q(t920 != 0, t160, 29, t444, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t922 = (mpo_step::less_q(t921, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t923 = mpo_step::select_q(t922 != 0, t158, 29, t921, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t925 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t439, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 24, t907, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 25, t909, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 25, t919, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ26
+  const int32_t t927 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t923, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 29, t907, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t909, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t919, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ27
+  const int32_t t929 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t447, 27, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 24, t907, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 25, t909, 28, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 25, t919, 28, 51, mpo_fixed::half_even_rounding), 51, 26, static_cast<int32_t>(-630377855L), static_cast<int32_t>(630377855L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ26
+  const int32_t t930 = mpo_step::sub_q(t925, 26, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t931 = (mpo_step::less_q(t228, 28, t925, 26) ? 1 : 0);  // IQ0
+  const int32_t t932 = mpo_step::select_q(t931 != 0, t930, 26, t925, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t933 = mpo_step::add_q(t182, 27, t932, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t934 = (mpo_step::less_q(t233, 28, t932, 26) ? 1 : 0);  // IQ0
+  const int32_t t935 = (t934 != 0 ? 0 : 1);  // IQ0
+  const int32_t t936 = mpo_step::select_q(t935 != 0, t933, 26, t932, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t937 = mpo_step::clamp_q(t936, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ28
+  const int32_t t938 = (mpo_step::less_q(t160, 29, t927, 27) ? 1 : 0);  // IQ0
+  const int32_t t939 = mpo_step::select_q(t938 != 0, t160, 29, t927, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t940 = (mpo_step::less_q(t939, 27, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t941 = mpo_step::select_q(t940 != 0, t158, 29, t939, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t942 = mpo_step::sub_q(t929, 26, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t943 = (mpo_step::less_q(t228, 28, t929, 26) ? 1 : 0);  // IQ0
+  const int32_t t944 = mpo_step::select_q(t943 != 0, t942, 26, t929, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t945 = mpo_step::add_q(t182, 27, t944, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t946 = (mpo_step::less_q(t233, 28, t944, 26) ? 1 : 0);  // IQ0
+  const int32_t t947 = (t946 != 0 ? 0 : 1);  // IQ0
+  const int32_t t948 = mpo_step::select_q(t947 != 0, t945, 26, t944, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t949 = mpo_step::clamp_q(t948, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ28
+  const int32_t t950 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t937;
+  out->attitude[1] = t941;
+  out->attitude[2] = t949;
+  flags[0] = t950;
+  flags[1] = t157;
+  flags[2] = t223;
+  flags[3] = t127;
+  s->gps_engaged = mpo_step::to_format(t127, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t420, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t423, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t426, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t784, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t874, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t876, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t878, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t882, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t884, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t888, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t937, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t941, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t949, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 89; ++i) total += s->saturations[i];
+  for (int i = 0; i < 98; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

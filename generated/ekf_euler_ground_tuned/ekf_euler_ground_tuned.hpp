@@ -2,9 +2,9 @@
  *
  * configuration:        ekf_euler_ground_tuned (ekf, euler, 50 Hz)
  * configuration hash:   bff018e4aba5d430 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  583 (add 31, and 26, asin 2, atan2 3, clamp 24, cos 7, div 13, dot 94, less 85, mul 131, neg 12, norm 1, not 27, or 20, select 74, sin 7, sqrt 6, sub 20)
+ * operations per step:  592 (add 31, and 26, asin 2, atan2 3, clamp 33, cos 7, div 13, dot 94, less 85, mul 131, neg 12, norm 1, not 27, or 20, select 74, sin 7, sqrt 6, sub 20)
  * Q formats:            ekf_euler_ground_tuned/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -50,7 +50,7 @@ struct State {
   int32_t ekf_M_1_1;  /* IQ29 */
   int32_t ekf_M_1_2;  /* IQ29 */
   int32_t ekf_M_2_2;  /* IQ29 */
-  uint16_t saturations[89];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[98];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

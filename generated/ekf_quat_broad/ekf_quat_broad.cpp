@@ -20,185 +20,191 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[18];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 18; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[24];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 24; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
-  const int32_t t101 = (mpo_step::less_q(t16, 60, t73, 19) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = ((t100 != 0 && t102 != 0) ? 1 : 0);  // IQ0
-  const int32_t t104 = (mpo_step::less_q(t70, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = static_cast<int32_t>(904905569L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-904905569L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 20, t73, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 20, t75, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t77 = mpo_step::mul_q(t35, 20, t71, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t78 = mpo_step::add_q(t76, 20, t77, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t79 = mpo_step::add_q(t74, 20, t78, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t80 = mpo_step::mul_q(t37, 20, t70, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t81 = mpo_step::mul_q(t36, 20, t69, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t82 = mpo_step::sub_q(t81, 20, t80, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t83 = mpo_step::atan2_q(t82, 19, t79, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t100 = mpo_step::add_q(t85, 27, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t101 = (mpo_step::less_q(t93, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t102 = mpo_step::select_q(t101 != 0, t100, 26, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = mpo_step::sub_q(t102, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t104 = (mpo_step::less_q(t102, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t105 = (t104 != 0 ? 0 : 1);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t16, 60, t70, 18) ? 1 : 0);  // IQ0
-  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = ((t105 != 0 && t107 != 0) ? 1 : 0);  // IQ0
-  const int32_t t109 = ((t103 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
-  const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
-  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t103, 27, t102, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t107 = mpo_step::clamp_q(t106, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t108 = (mpo_step::less_q(t82, 19, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = (mpo_step::less_q(t25, 60, t82, 19) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = ((t109 != 0 && t111 != 0) ? 1 : 0);  // IQ0
+  const int32_t t113 = (mpo_step::less_q(t79, 18, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t25, 60, t79, 18) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = ((t114 != 0 && t116 != 0) ? 1 : 0);  // IQ0
+  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
-  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t123 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t127 = mpo_step::cos_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t128 = mpo_step::sin_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::cos_q(t125, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::sin_q(t125, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t131 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t149 = mpo_step::clamp_q(t137, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t150 = mpo_step::clamp_q(t142, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t151 = mpo_step::clamp_q(t145, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t152 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t153 = mpo_step::neg_q(t150, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t154 = mpo_step::neg_q(t151, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t155 = mpo_step::neg_q(t152, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t156 = mpo_step::mul_q(t123, 30, t153, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t157 = mpo_step::mul_q(t123, 30, t154, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t158 = mpo_step::mul_q(t123, 30, t155, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t159 = mpo_step::mul_q(t123, 30, t149, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t160 = mpo_step::mul_q(t123, 30, t151, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t123, 30, t152, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t123, 30, t150, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t163 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t164 = mpo_step::mul_q(t156, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t165 = mpo_step::mul_q(t157, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t166 = mpo_step::mul_q(t158, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t167 = mpo_step::mul_q(t159, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t168 = mpo_step::mul_q(t160, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t169 = mpo_step::mul_q(t161, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t170 = mpo_step::mul_q(t162, 30, t163, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t187 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t156, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t157, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
-  const int32_t t188 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
-  const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
-  const int32_t t190 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t164, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t166, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
-  const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
-  const int32_t t192 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
-  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t166, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t168, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
-  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t169, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t156, 30, t164, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
-  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t169, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t167, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t164, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
-  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t157, 30, t165, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t170, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ29
-  const int32_t t197 = static_cast<int32_t>(536870912L);  // IQ15
-  s->q1 = mpo_step::to_format(t149, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t187, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t188, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t189, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_3 = mpo_step::to_format(t190, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t191, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t192, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_3 = mpo_step::to_format(t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t194, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_3 = mpo_step::to_format(t195, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_3_3 = mpo_step::to_format(t196, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t197, 15, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 149; ++i) s->saturations[i] = 0;
+  const int32_t t120 = ((t20 != 0 && t119 != 0) ? 1 : 0);  // IQ0
+  const int32_t t121 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t122 = mpo_step::sub_q(t107, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t123 = (mpo_step::less_q(t121, 28, t107, 27) ? 1 : 0);  // IQ0
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 27, t107, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = mpo_step::add_q(t85, 27, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t126 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t127 = (mpo_step::less_q(t126, 28, t124, 27) ? 1 : 0);  // IQ0
+  const int32_t t128 = (t127 != 0 ? 0 : 1);  // IQ0
+  const int32_t t129 = mpo_step::select_q(t128 != 0, t125, 26, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t130 = mpo_step::clamp_q(t129, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t131 = mpo_step::select_q(t120 != 0, t130, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t132 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t133 = mpo_step::mul_q(t67, 28, t132, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t134 = mpo_step::mul_q(t68, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t131, 28, t132, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::cos_q(t133, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t137 = mpo_step::sin_q(t133, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::cos_q(t134, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::sin_q(t134, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t140 = mpo_step::cos_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::sin_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t142 = mpo_step::mul_q(t137, 29, t139, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t143 = mpo_step::mul_q(t141, 29, t142, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t144 = mpo_step::mul_q(t136, 29, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t140, 29, t144, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::add_q(t143, 30, t145, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t147 = mpo_step::mul_q(t136, 29, t139, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t148 = mpo_step::mul_q(t141, 29, t147, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t137, 29, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t150 = mpo_step::mul_q(t140, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t151 = mpo_step::sub_q(t150, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t152 = mpo_step::mul_q(t141, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t153 = mpo_step::mul_q(t140, 29, t147, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t154 = mpo_step::add_q(t152, 29, t153, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::mul_q(t140, 29, t142, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t156 = mpo_step::mul_q(t141, 29, t144, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::sub_q(t156, 29, t155, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t158 = mpo_step::clamp_q(t146, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t159 = mpo_step::clamp_q(t151, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
+  const int32_t t160 = mpo_step::clamp_q(t154, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
+  const int32_t t161 = mpo_step::clamp_q(t157, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
+  const int32_t t162 = mpo_step::neg_q(t159, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t163 = mpo_step::neg_q(t160, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t164 = mpo_step::neg_q(t161, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t165 = mpo_step::mul_q(t132, 30, t162, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t166 = mpo_step::mul_q(t132, 30, t163, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t167 = mpo_step::mul_q(t132, 30, t164, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t168 = mpo_step::mul_q(t132, 30, t158, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t169 = mpo_step::mul_q(t132, 30, t160, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t170 = mpo_step::mul_q(t132, 30, t161, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t171 = mpo_step::mul_q(t132, 30, t159, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t172 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t173 = mpo_step::mul_q(t165, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t174 = mpo_step::mul_q(t166, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t175 = mpo_step::mul_q(t167, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t176 = mpo_step::mul_q(t168, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t177 = mpo_step::mul_q(t169, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t178 = mpo_step::mul_q(t170, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t179 = mpo_step::mul_q(t171, 30, t172, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t165, 30, t173, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t166, 30, t174, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t175, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
+  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t173, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t174, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t169, 30, t175, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
+  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t170, 30, t173, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t174, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t165, 30, t175, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
+  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t166, 30, t173, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t174, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t175, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ29
+  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t176, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t175, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t169, 30, t177, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[18]);  // IQ29
+  const int32_t t201 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t170, 30, t176, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t175, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t165, 30, t177, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[19]);  // IQ29
+  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t166, 30, t176, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t175, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t177, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[20]);  // IQ29
+  const int32_t t203 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t170, 30, t178, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t176, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t165, 30, t173, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[21]);  // IQ29
+  const int32_t t204 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t166, 30, t178, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t176, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t173, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[22]);  // IQ29
+  const int32_t t205 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t166, 30, t174, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t179, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t176, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(9896L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[23]);  // IQ29
+  const int32_t t206 = static_cast<int32_t>(536870912L);  // IQ15
+  s->q1 = mpo_step::to_format(t158, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t159, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t161, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t196, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t197, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t198, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_3 = mpo_step::to_format(t199, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t200, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t201, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_3 = mpo_step::to_format(t202, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t203, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_3 = mpo_step::to_format(t204, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_3_3 = mpo_step::to_format(t205, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t206, 15, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 158; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -226,893 +232,902 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = s->q1;  // q1  // IQ29
-  const int32_t t30 = s->q2;  // q2  // IQ29
-  const int32_t t31 = s->q3;  // q3  // IQ29
-  const int32_t t32 = s->q4;  // q4  // IQ29
-  const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t80 = static_cast<int32_t>(598736896L);  // IQ20
-  const int32_t t81 = (mpo_step::less_q(t80, 20, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
-  const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
-  const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
-  const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
-  const int32_t t90 = static_cast<int32_t>(904905569L);  // IQ26
-  const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t93 = static_cast<int32_t>(-904905569L);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t112 = static_cast<int32_t>(723924455L);  // IQ26
-  const int32_t t113 = (mpo_step::less_q(t112, 26, t106, 25) ? 1 : 0);  // IQ0
-  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
-  const int32_t t115 = static_cast<int32_t>(592301827L);  // IQ26
-  const int32_t t116 = (mpo_step::less_q(t106, 25, t115, 26) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t114 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = ((t10 != 0 && t118 != 0) ? 1 : 0);  // IQ0
-  const int32_t t120 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t121 = (mpo_step::less_q(t111, 29, t120, 29) ? 1 : 0);  // IQ0
-  const int32_t t122 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
-  const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
-  const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 20, t132, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 20, t134, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t136 = mpo_step::mul_q(t26, 20, t130, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t137 = mpo_step::add_q(t135, 20, t136, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t138 = mpo_step::add_q(t133, 20, t137, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t139 = mpo_step::mul_q(t28, 20, t129, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t140 = mpo_step::mul_q(t27, 20, t128, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t141 = mpo_step::sub_q(t140, 20, t139, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t142 = mpo_step::atan2_q(t141, 19, t138, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t158 = mpo_step::add_q(t144, 27, t152, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t159 = (mpo_step::less_q(t152, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t160 = mpo_step::select_q(t159 != 0, t158, 26, t152, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t161 = mpo_step::sub_q(t160, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t162 = (mpo_step::less_q(t160, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t163 = (t162 != 0 ? 0 : 1);  // IQ0
-  const int32_t t164 = mpo_step::select_q(t163 != 0, t161, 27, t160, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t165 = mpo_step::clamp_q(t164, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
-  const int32_t t166 = (mpo_step::less_q(t141, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t167 = (t166 != 0 ? 0 : 1);  // IQ0
-  const int32_t t168 = (mpo_step::less_q(t16, 60, t141, 19) ? 1 : 0);  // IQ0
-  const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
-  const int32_t t170 = ((t167 != 0 && t169 != 0) ? 1 : 0);  // IQ0
-  const int32_t t171 = (mpo_step::less_q(t138, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ15
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ15
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ15
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(599690565L);  // IQ39
+  const int32_t t27 = mpo_step::mul_q(t1, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t28 = mpo_step::mul_q(t3, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t29 = mpo_step::mul_q(t5, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = s->q1;  // q1  // IQ29
+  const int32_t t39 = s->q2;  // q2  // IQ29
+  const int32_t t40 = s->q3;  // q3  // IQ29
+  const int32_t t41 = s->q4;  // q4  // IQ29
+  const int32_t t42 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t44 = mpo_step::mul_q(t40, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::add_q(t43, 29, t44, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t46 = mpo_step::mul_q(t39, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t38, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t48 = mpo_step::add_q(t46, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t49 = mpo_step::sub_q(t48, 28, t45, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t50 = mpo_step::mul_q(t38, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t39, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t38, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t39, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::add_q(t50, 29, t51, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t38, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t40, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t69 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t71 = mpo_step::add_q(t44, 29, t46, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t72 = mpo_step::add_q(t43, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t73 = mpo_step::sub_q(t72, 28, t71, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t74 = mpo_step::clamp_q(t49, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t77 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t80 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t67, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t81 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t69, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t82 = mpo_step::clamp_q(t73, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t83 = mpo_step::neg_q(t80, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::clamp_q(t83, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t85 = mpo_step::asin_q(t84, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t86 = mpo_step::atan2_q(t81, 29, t82, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t87 = mpo_step::atan2_q(t77, 29, t74, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t88 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t89 = static_cast<int32_t>(598736896L);  // IQ20
+  const int32_t t90 = (mpo_step::less_q(t89, 20, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = ((t21 != 0 && t91 != 0) ? 1 : 0);  // IQ0
+  const int32_t t93 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t94 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t95 = mpo_step::select_q(t88 != 0, t94, 22, t93, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t96 = (mpo_step::less_q(t22, 0, t95, 22) ? 1 : 0);  // IQ0
+  const int32_t t97 = (t96 != 0 ? 0 : 1);  // IQ0
+  const int32_t t98 = ((t92 != 0 && t97 != 0) ? 1 : 0);  // IQ0
+  const int32_t t99 = static_cast<int32_t>(904905569L);  // IQ26
+  const int32_t t100 = (mpo_step::less_q(t99, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t99, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t102 = static_cast<int32_t>(-904905569L);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t101, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = (mpo_step::less_q(t99, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t99, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t107 = (mpo_step::less_q(t106, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t102, 26, t106, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = (mpo_step::less_q(t99, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t110 = mpo_step::select_q(t109 != 0, t99, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t111 = (mpo_step::less_q(t110, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t112 = mpo_step::select_q(t111 != 0, t102, 26, t110, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t114 = mpo_step::sqrt_finish(mpo_step::dot_term(t104, 26, t104, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t112, 26, t112, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t115 = mpo_step::clamp_q(t114, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ25
+  const int32_t t116 = mpo_step::neg_q(t112, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t117 = mpo_step::neg_q(t108, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t118 = mpo_step::atan2_q(t117, 26, t116, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t119 = mpo_step::div_q(t104, 26, t115, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t120 = mpo_step::asin_q(t119, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t121 = static_cast<int32_t>(723924455L);  // IQ26
+  const int32_t t122 = (mpo_step::less_q(t121, 26, t115, 25) ? 1 : 0);  // IQ0
+  const int32_t t123 = (t122 != 0 ? 0 : 1);  // IQ0
+  const int32_t t124 = static_cast<int32_t>(592301827L);  // IQ26
+  const int32_t t125 = (mpo_step::less_q(t115, 25, t124, 26) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t123 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = ((t19 != 0 && t127 != 0) ? 1 : 0);  // IQ0
+  const int32_t t129 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t130 = (mpo_step::less_q(t120, 29, t129, 29) ? 1 : 0);  // IQ0
+  const int32_t t131 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t132 = (mpo_step::less_q(t131, 29, t120, 29) ? 1 : 0);  // IQ0
+  const int32_t t133 = ((t130 != 0 || t132 != 0) ? 1 : 0);  // IQ0
+  const int32_t t134 = ((t128 != 0 && t133 != 0) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t128 != 0, t118, 28, t86, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t136 = mpo_step::select_q(t128 != 0, t120, 29, t85, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t137 = mpo_step::cos_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::sin_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::cos_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::sin_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t137, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t142 = mpo_step::mul_q(t37, 20, t141, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t143 = mpo_step::mul_q(t138, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t36, 20, t143, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t145 = mpo_step::mul_q(t35, 20, t139, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t146 = mpo_step::add_q(t144, 20, t145, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t147 = mpo_step::add_q(t142, 20, t146, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t148 = mpo_step::mul_q(t37, 20, t138, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t149 = mpo_step::mul_q(t36, 20, t137, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t150 = mpo_step::sub_q(t149, 20, t148, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t151 = mpo_step::atan2_q(t150, 19, t147, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t152 = mpo_step::neg_q(t151, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t153 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t154 = mpo_step::add_q(t152, 28, t153, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t155 = (mpo_step::less_q(t152, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t156 = mpo_step::select_q(t155 != 0, t154, 26, t152, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t157 = mpo_step::sub_q(t156, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t158 = (mpo_step::less_q(t156, 26, t153, 27) ? 1 : 0);  // IQ0
+  const int32_t t159 = (t158 != 0 ? 0 : 1);  // IQ0
+  const int32_t t160 = mpo_step::select_q(t159 != 0, t157, 27, t156, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t161 = mpo_step::clamp_q(t160, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ27
+  const int32_t t167 = mpo_step::add_q(t153, 27, t161, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t168 = (mpo_step::less_q(t161, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t169 = mpo_step::select_q(t168 != 0, t167, 26, t161, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t170 = mpo_step::sub_q(t169, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t171 = (mpo_step::less_q(t169, 26, t153, 27) ? 1 : 0);  // IQ0
   const int32_t t172 = (t171 != 0 ? 0 : 1);  // IQ0
-  const int32_t t173 = (mpo_step::less_q(t16, 60, t138, 18) ? 1 : 0);  // IQ0
-  const int32_t t174 = (t173 != 0 ? 0 : 1);  // IQ0
-  const int32_t t175 = ((t172 != 0 && t174 != 0) ? 1 : 0);  // IQ0
-  const int32_t t176 = ((t170 != 0 && t175 != 0) ? 1 : 0);  // IQ0
-  const int32_t t177 = (t176 != 0 ? 0 : 1);  // IQ0
-  const int32_t t178 = (t125 != 0 ? 0 : 1);  // IQ0
-  const int32_t t179 = ((t11 != 0 && t178 != 0) ? 1 : 0);  // IQ0
-  const int32_t t180 = ((t177 != 0 && t179 != 0) ? 1 : 0);  // IQ0
-  const int32_t t181 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t182 = mpo_step::mul_q(t14, 0, t181, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t183 = ((t89 != 0 || t180 != 0) ? 1 : 0);  // IQ0
-  const int32_t t184 = mpo_step::select_q(t89 != 0, t182, 27, t165, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t199 = mpo_step::select_q(t183 != 0, t184, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t200 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t201 = mpo_step::mul_q(t126, 28, t200, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t202 = mpo_step::mul_q(t127, 29, t200, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t199, 27, t200, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t204 = mpo_step::cos_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t205 = mpo_step::sin_q(t201, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t206 = mpo_step::cos_q(t202, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t207 = mpo_step::sin_q(t202, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t208 = mpo_step::cos_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t209 = mpo_step::sin_q(t203, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t210 = mpo_step::mul_q(t205, 29, t207, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t211 = mpo_step::mul_q(t209, 29, t210, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t212 = mpo_step::mul_q(t204, 29, t206, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t213 = mpo_step::mul_q(t208, 29, t212, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t214 = mpo_step::add_q(t211, 30, t213, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t204, 29, t207, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t216 = mpo_step::mul_q(t209, 29, t215, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t217 = mpo_step::mul_q(t205, 29, t206, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t218 = mpo_step::mul_q(t208, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t219 = mpo_step::sub_q(t218, 29, t216, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t209, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t221 = mpo_step::mul_q(t208, 29, t215, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t222 = mpo_step::add_q(t220, 29, t221, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t208, 29, t210, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t224 = mpo_step::mul_q(t209, 29, t212, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t225 = mpo_step::sub_q(t224, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t226 = mpo_step::clamp_q(t214, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t227 = mpo_step::clamp_q(t219, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t228 = mpo_step::clamp_q(t222, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t229 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t230 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t232 = mpo_step::sqrt_finish(mpo_step::dot_term(t230, 26, t230, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t233 = mpo_step::clamp_q(t232, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
-  const int32_t t234 = mpo_step::div_q(t230, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t235 = mpo_step::div_q(t108, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t236 = mpo_step::div_q(t107, 26, t233, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t237 = mpo_step::mul_q(t27, 20, t236, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t238 = mpo_step::mul_q(t28, 20, t235, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t239 = mpo_step::sub_q(t238, 20, t237, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t240 = mpo_step::mul_q(t28, 20, t234, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t241 = mpo_step::mul_q(t26, 20, t236, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t242 = mpo_step::sub_q(t241, 20, t240, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t243 = mpo_step::mul_q(t26, 20, t235, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t244 = mpo_step::mul_q(t27, 20, t234, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t245 = mpo_step::sub_q(t244, 20, t243, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t247 = mpo_step::sqrt_finish(mpo_step::dot_term(t239, 19, t239, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t242, 19, t242, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 19, t245, 19, 37, mpo_fixed::half_even_rounding), 37, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
-  const int32_t t248 = mpo_step::clamp_q(t247, 18, 18, static_cast<int32_t>(1L), static_cast<int32_t>(726476215L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ18
-  const int32_t t249 = mpo_step::div_q(t239, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t250 = mpo_step::div_q(t242, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t251 = mpo_step::div_q(t245, 19, t248, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::mul_q(t235, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t253 = mpo_step::mul_q(t236, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t254 = mpo_step::sub_q(t253, 29, t252, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t255 = mpo_step::mul_q(t236, 29, t249, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t256 = mpo_step::mul_q(t234, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t257 = mpo_step::sub_q(t256, 29, t255, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t258 = mpo_step::mul_q(t234, 29, t250, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t259 = mpo_step::mul_q(t235, 29, t249, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t260 = mpo_step::sub_q(t259, 29, t258, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t261 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t262 = mpo_step::add_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t263 = mpo_step::add_q(t236, 29, t262, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t264 = mpo_step::add_q(t261, 29, t263, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t265 = mpo_step::sub_q(t254, 28, t250, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t266 = mpo_step::sub_q(t265, 28, t236, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t267 = mpo_step::add_q(t261, 29, t266, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t268 = mpo_step::sub_q(t250, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t269 = mpo_step::sub_q(t268, 28, t236, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t270 = mpo_step::add_q(t261, 29, t269, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t271 = mpo_step::sub_q(t236, 29, t254, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t272 = mpo_step::sub_q(t271, 28, t250, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t273 = mpo_step::add_q(t261, 29, t272, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t274 = (mpo_step::less_q(t264, 27, t273, 27) ? 1 : 0);  // IQ0
-  const int32_t t275 = (t274 != 0 ? 0 : 1);  // IQ0
-  const int32_t t276 = (mpo_step::less_q(t264, 27, t270, 27) ? 1 : 0);  // IQ0
-  const int32_t t277 = (t276 != 0 ? 0 : 1);  // IQ0
-  const int32_t t278 = (mpo_step::less_q(t264, 27, t267, 27) ? 1 : 0);  // IQ0
-  const int32_t t279 = (t278 != 0 ? 0 : 1);  // IQ0
-  const int32_t t280 = ((t277 != 0 && t279 != 0) ? 1 : 0);  // IQ0
-  const int32_t t281 = ((t275 != 0 && t280 != 0) ? 1 : 0);  // IQ0
-  const int32_t t282 = (mpo_step::less_q(t267, 27, t273, 27) ? 1 : 0);  // IQ0
-  const int32_t t283 = (t282 != 0 ? 0 : 1);  // IQ0
-  const int32_t t284 = (mpo_step::less_q(t267, 27, t270, 27) ? 1 : 0);  // IQ0
-  const int32_t t285 = (t284 != 0 ? 0 : 1);  // IQ0
-  const int32_t t286 = ((t283 != 0 && t285 != 0) ? 1 : 0);  // IQ0
-  const int32_t t287 = (t281 != 0 ? 0 : 1);  // IQ0
-  const int32_t t288 = ((t286 != 0 && t287 != 0) ? 1 : 0);  // IQ0
-  const int32_t t289 = (mpo_step::less_q(t270, 27, t273, 27) ? 1 : 0);  // IQ0
-  const int32_t t290 = (t289 != 0 ? 0 : 1);  // IQ0
-  const int32_t t291 = ((t281 != 0 || t288 != 0) ? 1 : 0);  // IQ0
+  const int32_t t173 = mpo_step::select_q(t172 != 0, t170, 27, t169, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t174 = mpo_step::clamp_q(t173, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ27
+  const int32_t t175 = (mpo_step::less_q(t150, 19, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
+  const int32_t t177 = (mpo_step::less_q(t25, 60, t150, 19) ? 1 : 0);  // IQ0
+  const int32_t t178 = (t177 != 0 ? 0 : 1);  // IQ0
+  const int32_t t179 = ((t176 != 0 && t178 != 0) ? 1 : 0);  // IQ0
+  const int32_t t180 = (mpo_step::less_q(t147, 18, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t181 = (t180 != 0 ? 0 : 1);  // IQ0
+  const int32_t t182 = (mpo_step::less_q(t25, 60, t147, 18) ? 1 : 0);  // IQ0
+  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
+  const int32_t t184 = ((t181 != 0 && t183 != 0) ? 1 : 0);  // IQ0
+  const int32_t t185 = ((t179 != 0 && t184 != 0) ? 1 : 0);  // IQ0
+  const int32_t t186 = (t185 != 0 ? 0 : 1);  // IQ0
+  const int32_t t187 = (t134 != 0 ? 0 : 1);  // IQ0
+  const int32_t t188 = ((t20 != 0 && t187 != 0) ? 1 : 0);  // IQ0
+  const int32_t t189 = ((t186 != 0 && t188 != 0) ? 1 : 0);  // IQ0
+  const int32_t t190 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t191 = mpo_step::mul_q(t23, 0, t190, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t192 = ((t98 != 0 || t189 != 0) ? 1 : 0);  // IQ0
+  const int32_t t193 = mpo_step::select_q(t98 != 0, t191, 27, t174, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t208 = mpo_step::select_q(t192 != 0, t193, 27, t87, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t209 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t210 = mpo_step::mul_q(t135, 28, t209, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t211 = mpo_step::mul_q(t136, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t212 = mpo_step::mul_q(t208, 27, t209, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t213 = mpo_step::cos_q(t210, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t214 = mpo_step::sin_q(t210, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t215 = mpo_step::cos_q(t211, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t216 = mpo_step::sin_q(t211, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t217 = mpo_step::cos_q(t212, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t218 = mpo_step::sin_q(t212, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t219 = mpo_step::mul_q(t214, 29, t216, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t220 = mpo_step::mul_q(t218, 29, t219, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t221 = mpo_step::mul_q(t213, 29, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t222 = mpo_step::mul_q(t217, 29, t221, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t223 = mpo_step::add_q(t220, 30, t222, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t224 = mpo_step::mul_q(t213, 29, t216, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t225 = mpo_step::mul_q(t218, 29, t224, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t226 = mpo_step::mul_q(t214, 29, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t227 = mpo_step::mul_q(t217, 29, t226, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t228 = mpo_step::sub_q(t227, 29, t225, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t229 = mpo_step::mul_q(t218, 29, t226, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t230 = mpo_step::mul_q(t217, 29, t224, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t231 = mpo_step::add_q(t229, 29, t230, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t232 = mpo_step::mul_q(t217, 29, t219, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t233 = mpo_step::mul_q(t218, 29, t221, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t234 = mpo_step::sub_q(t233, 29, t232, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t235 = mpo_step::clamp_q(t223, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t236 = mpo_step::clamp_q(t228, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t237 = mpo_step::clamp_q(t231, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t238 = mpo_step::clamp_q(t234, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t239 = mpo_step::neg_q(t104, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t241 = mpo_step::sqrt_finish(mpo_step::dot_term(t239, 26, t239, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t117, 26, t117, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t116, 26, t116, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t242 = mpo_step::clamp_q(t241, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ25
+  const int32_t t243 = mpo_step::div_q(t239, 26, t242, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t244 = mpo_step::div_q(t117, 26, t242, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t245 = mpo_step::div_q(t116, 26, t242, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t246 = mpo_step::mul_q(t36, 20, t245, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t247 = mpo_step::mul_q(t37, 20, t244, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t248 = mpo_step::sub_q(t247, 20, t246, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t249 = mpo_step::mul_q(t37, 20, t243, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t250 = mpo_step::mul_q(t35, 20, t245, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t251 = mpo_step::sub_q(t250, 20, t249, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t252 = mpo_step::mul_q(t35, 20, t244, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t253 = mpo_step::mul_q(t36, 20, t243, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t254 = mpo_step::sub_q(t253, 20, t252, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t256 = mpo_step::sqrt_finish(mpo_step::dot_term(t248, 19, t248, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t251, 19, t251, 19, 37, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t254, 19, t254, 19, 37, mpo_fixed::half_even_rounding), 37, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ18
+  const int32_t t257 = mpo_step::clamp_q(t256, 18, 18, static_cast<int32_t>(1L), static_cast<int32_t>(726476215L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ18
+  const int32_t t258 = mpo_step::div_q(t248, 19, t257, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t259 = mpo_step::div_q(t251, 19, t257, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t260 = mpo_step::div_q(t254, 19, t257, 18, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t261 = mpo_step::mul_q(t244, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t262 = mpo_step::mul_q(t245, 29, t259, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t263 = mpo_step::sub_q(t262, 29, t261, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t264 = mpo_step::mul_q(t245, 29, t258, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t265 = mpo_step::mul_q(t243, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t266 = mpo_step::sub_q(t265, 29, t264, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t267 = mpo_step::mul_q(t243, 29, t259, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t268 = mpo_step::mul_q(t244, 29, t258, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t269 = mpo_step::sub_q(t268, 29, t267, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t270 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t271 = mpo_step::add_q(t259, 29, t263, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t272 = mpo_step::add_q(t245, 29, t271, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t273 = mpo_step::add_q(t270, 29, t272, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t274 = mpo_step::sub_q(t263, 28, t259, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t275 = mpo_step::sub_q(t274, 28, t245, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t276 = mpo_step::add_q(t270, 29, t275, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t277 = mpo_step::sub_q(t259, 29, t263, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t278 = mpo_step::sub_q(t277, 28, t245, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t279 = mpo_step::add_q(t270, 29, t278, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t280 = mpo_step::sub_q(t245, 29, t263, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t281 = mpo_step::sub_q(t280, 28, t259, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t282 = mpo_step::add_q(t270, 29, t281, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t283 = (mpo_step::less_q(t273, 27, t282, 27) ? 1 : 0);  // IQ0
+  const int32_t t284 = (t283 != 0 ? 0 : 1);  // IQ0
+  const int32_t t285 = (mpo_step::less_q(t273, 27, t279, 27) ? 1 : 0);  // IQ0
+  const int32_t t286 = (t285 != 0 ? 0 : 1);  // IQ0
+  const int32_t t287 = (mpo_step::less_q(t273, 27, t276, 27) ? 1 : 0);  // IQ0
+  const int32_t t288 = (t287 != 0 ? 0 : 1);  // IQ0
+  const int32_t t289 = ((t286 != 0 && t288 != 0) ? 1 : 0);  // IQ0
+  const int32_t t290 = ((t284 != 0 && t289 != 0) ? 1 : 0);  // IQ0
+  const int32_t t291 = (mpo_step::less_q(t276, 27, t282, 27) ? 1 : 0);  // IQ0
   const int32_t t292 = (t291 != 0 ? 0 : 1);  // IQ0
-  const int32_t t293 = ((t290 != 0 && t292 != 0) ? 1 : 0);  // IQ0
-  const int32_t t294 = mpo_step::select_q(t293 != 0, t270, 27, t273, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t295 = mpo_step::select_q(t288 != 0, t267, 27, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t296 = mpo_step::select_q(t281 != 0, t264, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t297 = mpo_step::clamp_q(t296, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
-  const int32_t t298 = mpo_step::sqrt_q(t297, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t299 = mpo_step::mul_q(t200, 30, t298, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t300 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t301 = mpo_step::mul_q(t299, 29, t300, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t302 = mpo_step::div_q(t261, 29, t301, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t303 = mpo_step::sub_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t305 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t303, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t306 = mpo_step::sub_q(t260, 28, t234, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t308 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t306, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t309 = mpo_step::sub_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t311 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t309, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t312 = mpo_step::add_q(t249, 29, t257, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t314 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t312, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t315 = mpo_step::add_q(t234, 29, t260, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t317 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t315, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t318 = mpo_step::add_q(t235, 29, t251, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t320 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t302, 30, t318, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t321 = mpo_step::select_q(t293 != 0, t308, 29, t311, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t322 = mpo_step::select_q(t288 != 0, t305, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t323 = mpo_step::select_q(t281 != 0, t299, 29, t322, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t324 = mpo_step::select_q(t293 != 0, t314, 29, t317, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t325 = mpo_step::select_q(t288 != 0, t299, 29, t324, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t326 = mpo_step::select_q(t281 != 0, t305, 29, t325, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t327 = mpo_step::select_q(t293 != 0, t299, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t328 = mpo_step::select_q(t288 != 0, t314, 29, t327, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t329 = mpo_step::select_q(t281 != 0, t308, 29, t328, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t330 = mpo_step::select_q(t293 != 0, t320, 29, t299, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t331 = mpo_step::select_q(t288 != 0, t317, 29, t330, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t332 = mpo_step::select_q(t281 != 0, t311, 29, t331, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t333 = mpo_step::select_q(t125 != 0, t323, 29, t226, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t334 = mpo_step::select_q(t125 != 0, t326, 29, t227, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t335 = mpo_step::select_q(t125 != 0, t329, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t336 = mpo_step::select_q(t125 != 0, t332, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t337 = ((t119 != 0 || t183 != 0) ? 1 : 0);  // IQ0
-  const int32_t t338 = mpo_step::select_q(t125 != 0, t11, 0, t337, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t339 = mpo_step::mul_q(t29, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t340 = mpo_step::mul_q(t30, 29, t334, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t341 = mpo_step::add_q(t339, 29, t340, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t342 = mpo_step::mul_q(t31, 29, t335, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t343 = mpo_step::add_q(t341, 28, t342, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t344 = mpo_step::mul_q(t32, 29, t336, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t345 = mpo_step::add_q(t343, 28, t344, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t346 = (mpo_step::less_q(t345, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t347 = mpo_step::neg_q(t333, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t346 != 0, t347, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t338 != 0, t348, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t350 = mpo_step::neg_q(t334, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t346 != 0, t350, 29, t334, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t338 != 0, t351, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t353 = mpo_step::neg_q(t335, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t346 != 0, t353, 29, t335, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t338 != 0, t354, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t356 = mpo_step::neg_q(t336, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t346 != 0, t356, 29, t336, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t338 != 0, t357, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t359 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t360 = mpo_step::select_q(t9 != 0, t18, 24, t359, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t361 = mpo_step::clamp_q(t360, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
-  const int32_t t362 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t363 = mpo_step::select_q(t9 != 0, t19, 24, t362, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t364 = mpo_step::clamp_q(t363, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
-  const int32_t t365 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t366 = mpo_step::select_q(t9 != 0, t20, 24, t365, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t367 = mpo_step::clamp_q(t366, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ24
-  const int32_t t368 = static_cast<int32_t>(962073636L);  // IQ39
-  const int32_t t369 = static_cast<int32_t>(1029826204L);  // IQ60
-  const int32_t t370 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t371 = mpo_step::mul_q(t361, 24, t361, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t372 = mpo_step::mul_q(t364, 24, t364, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t373 = mpo_step::mul_q(t367, 24, t367, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t374 = mpo_step::add_q(t371, 18, t372, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t375 = mpo_step::add_q(t373, 18, t374, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t376 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t377 = mpo_step::mul_q(t375, 16, t376, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t378 = mpo_step::sub_q(t370, 60, t377, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t379 = mpo_step::mul_q(t375, 16, t378, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t380 = mpo_step::sub_q(t369, 60, t379, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t381 = mpo_step::mul_q(t375, 16, t380, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
-  const int32_t t382 = mpo_step::sub_q(t368, 39, t381, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t383 = mpo_step::mul_q(t30, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t384 = mpo_step::mul_q(t361, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t385 = mpo_step::mul_q(t31, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t386 = mpo_step::mul_q(t364, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t387 = mpo_step::mul_q(t32, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t388 = mpo_step::mul_q(t367, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t389 = static_cast<int32_t>(862018840L);  // IQ49
-  const int32_t t390 = static_cast<int32_t>(450549L);  // IQ60
-  const int32_t t391 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t392 = mpo_step::mul_q(t375, 16, t391, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t393 = mpo_step::sub_q(t390, 60, t392, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t394 = mpo_step::mul_q(t375, 16, t393, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
-  const int32_t t395 = mpo_step::sub_q(t389, 49, t394, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
-  const int32_t t396 = mpo_step::mul_q(t375, 16, t395, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t397 = mpo_step::sub_q(t261, 29, t396, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t398 = mpo_step::mul_q(t29, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t399 = mpo_step::add_q(t384, 33, t386, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t400 = mpo_step::add_q(t388, 33, t399, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t401 = mpo_step::sub_q(t400, 31, t398, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t402 = mpo_step::neg_q(t401, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t403 = mpo_step::mul_q(t29, 29, t382, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t404 = mpo_step::mul_q(t361, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t405 = mpo_step::mul_q(t367, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t406 = mpo_step::mul_q(t364, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t30, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t408 = mpo_step::add_q(t404, 33, t405, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t409 = mpo_step::sub_q(t408, 32, t406, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t410 = mpo_step::add_q(t407, 29, t409, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t411 = mpo_step::mul_q(t364, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t412 = mpo_step::mul_q(t367, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t413 = mpo_step::mul_q(t361, 24, t387, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t414 = mpo_step::mul_q(t31, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t415 = mpo_step::sub_q(t411, 33, t412, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t416 = mpo_step::add_q(t413, 33, t415, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t417 = mpo_step::add_q(t414, 29, t416, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t418 = mpo_step::mul_q(t367, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t419 = mpo_step::mul_q(t364, 24, t383, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t420 = mpo_step::mul_q(t361, 24, t385, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t421 = mpo_step::mul_q(t32, 29, t397, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t422 = mpo_step::add_q(t418, 33, t419, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t423 = mpo_step::sub_q(t422, 32, t420, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t424 = mpo_step::add_q(t421, 29, t423, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t361, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t426 = mpo_step::neg_q(t425, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t364, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t428 = mpo_step::neg_q(t427, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t367, 24, t382, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t430 = mpo_step::neg_q(t429, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t431 = mpo_step::mul_q(t30, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t432 = mpo_step::neg_q(t431, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t433 = mpo_step::mul_q(t31, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t434 = mpo_step::neg_q(t433, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t435 = mpo_step::mul_q(t32, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t436 = mpo_step::neg_q(t435, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t437 = mpo_step::mul_q(t29, 29, t368, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t438 = s->ekf_scale;  // ekf_scale  // IQ7
-  const int32_t t439 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
-  const int32_t t440 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
-  const int32_t t441 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
-  const int32_t t442 = s->ekf_M_0_3;  // ekf_M_0_3  // IQ29
-  const int32_t t443 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
-  const int32_t t444 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
-  const int32_t t445 = s->ekf_M_1_3;  // ekf_M_1_3  // IQ29
-  const int32_t t446 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
-  const int32_t t447 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
-  const int32_t t448 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
-  const int32_t t449 = static_cast<int32_t>(618475291L);  // IQ38
-  const int32_t t450 = mpo_step::mul_q(t438, 7, t449, 38, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t451 = mpo_step::add_q(t439, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t452 = mpo_step::select_q(t338 != 0, t451, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t453 = mpo_step::select_q(t338 != 0, t440, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t454 = mpo_step::select_q(t338 != 0, t441, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t455 = mpo_step::select_q(t338 != 0, t442, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t456 = mpo_step::add_q(t443, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t457 = mpo_step::select_q(t338 != 0, t456, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t458 = mpo_step::select_q(t338 != 0, t444, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t459 = mpo_step::select_q(t338 != 0, t445, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t460 = mpo_step::add_q(t446, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t461 = mpo_step::select_q(t338 != 0, t460, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t462 = mpo_step::select_q(t338 != 0, t447, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t463 = mpo_step::add_q(t448, 29, t450, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t464 = mpo_step::select_q(t338 != 0, t463, 16, t261, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t465 = mpo_step::clamp_q(t452, 16, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ16
-  const int32_t t466 = mpo_step::sqrt_q(t465, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t467 = mpo_step::div_q(t261, 29, t466, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t469 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t471 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t454, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t473 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t475 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t457, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t469, 29, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ16
-  const int32_t t476 = mpo_step::sqrt_q(t475, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t477 = mpo_step::div_q(t261, 29, t476, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t478 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t471, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t480 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t478, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
-  const int32_t t481 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t473, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t483 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t481, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ28
-  const int32_t t485 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t461, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t471, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t480, 28, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ16
-  const int32_t t486 = mpo_step::sqrt_q(t485, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t487 = mpo_step::div_q(t261, 29, t486, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t488 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t473, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t483, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t490 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t488, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
-  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t464, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t473, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t483, 28, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t490, 26, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ16
-  const int32_t t493 = mpo_step::sqrt_q(t492, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
-  const int32_t t494 = mpo_step::div_q(t261, 29, t493, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t495 = mpo_step::select_q(t338 != 0, t439, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t496 = mpo_step::select_q(t338 != 0, t443, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t497 = mpo_step::select_q(t338 != 0, t446, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t498 = mpo_step::select_q(t338 != 0, t448, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t453, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t500, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t501, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t454, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t500, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t503, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t504, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t455, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t500, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t503, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t506, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t507, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
-  const int32_t t510 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t453, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t496, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t511, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t514 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t510, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t513, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t516 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t514, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t517 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t510, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t513, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t516, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t517, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t520 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t454, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t521 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t458, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t520, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t521, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t497, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t520, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t524, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t520, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t523, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t526, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t527, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 29, t467, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t531 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t459, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t530, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t531, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t462, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t530, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t534, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t498, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t530, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t533, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t536, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t537, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
-  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t509, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ30
-  const int32_t t542 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t506, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t541, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t542, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ30
-  const int32_t t545 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t503, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t545, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ30
-  const int32_t t548 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t500, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t547, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t544, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t541, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t548, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ30
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t519, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ30
-  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t516, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t552, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t553, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ30
-  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t513, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t556, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ30
-  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t510, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t558, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t555, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t552, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t559, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ30
-  const int32_t t563 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t529, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ30
-  const int32_t t564 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t563, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t564, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
-  const int32_t t567 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t523, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t567, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t520, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t569, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t566, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t563, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t570, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ30
-  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t494, 29, t539, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t575 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t536, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t490, 26, t574, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t575, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
-  const int32_t t578 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t533, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 28, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t483, 28, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t578, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t581 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t530, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t469, 29, t580, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t471, 29, t577, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t473, 29, t574, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 29, t581, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ30
-  const int32_t t584 = mpo_step::sub_q(t261, 29, t550, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t585 = mpo_step::neg_q(t547, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t586 = mpo_step::neg_q(t544, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t587 = mpo_step::neg_q(t541, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t588 = mpo_step::neg_q(t561, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t589 = mpo_step::sub_q(t261, 29, t558, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t590 = mpo_step::neg_q(t555, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t591 = mpo_step::neg_q(t552, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t592 = mpo_step::neg_q(t572, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t593 = mpo_step::neg_q(t569, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t594 = mpo_step::sub_q(t261, 29, t566, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t595 = mpo_step::neg_q(t563, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t596 = mpo_step::neg_q(t583, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t597 = mpo_step::neg_q(t580, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t598 = mpo_step::neg_q(t577, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t599 = mpo_step::sub_q(t261, 29, t574, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
-  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
-  const int32_t t618 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t585, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t586, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 29, t587, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 29, t588, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 29, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t590, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t591, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
-  const int32_t t621 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t588, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t590, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t591, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
-  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t588, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 29, t590, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t591, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t588, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t589, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t590, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 29, t591, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 29, t592, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t592, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
-  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t592, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
-  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t592, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t593, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t594, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 29, t595, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
-  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t439, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t440, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t441, 29, t598, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t442, 29, t599, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t440, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t598, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t599, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
-  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t444, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t446, 29, t598, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t599, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
-  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t442, 29, t596, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 29, t598, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 29, t599, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
-  const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t550, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t547, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
-  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t544, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
-  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t541, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
-  const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t561, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
-  const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t558, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
-  const int32_t t645 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t555, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
-  const int32_t t647 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t552, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
-  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t572, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
-  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t569, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
-  const int32_t t653 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t566, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
-  const int32_t t655 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t563, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ29
-  const int32_t t657 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t583, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ29
-  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t580, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ29
-  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t577, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ29
-  const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 16, t574, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
-  const int32_t t665 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t585, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
-  const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t547, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t544, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t541, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
-  const int32_t t668 = mpo_step::add_q(t665, 29, t667, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t669 = mpo_step::clamp_q(t668, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
-  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t588, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 29, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
-  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t561, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t674 = mpo_step::add_q(t671, 29, t673, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t675 = mpo_step::clamp_q(t674, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
-  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
-  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
-  const int32_t t680 = mpo_step::add_q(t677, 29, t679, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t681 = mpo_step::clamp_q(t680, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
-  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t616, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t617, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t618, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t619, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
-  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t639, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
-  const int32_t t686 = mpo_step::add_q(t683, 29, t685, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t687 = mpo_step::clamp_q(t686, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
-  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t588, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 29, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t591, 30, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
-  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t561, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t558, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t555, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t552, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
-  const int32_t t692 = mpo_step::add_q(t689, 29, t691, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t693 = mpo_step::clamp_q(t692, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
-  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
-  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
-  const int32_t t698 = mpo_step::add_q(t695, 29, t697, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t699 = mpo_step::clamp_q(t698, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
-  const int32_t t701 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t620, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t621, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t622, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t623, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
-  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t641, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t643, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t645, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t647, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
-  const int32_t t704 = mpo_step::add_q(t701, 29, t703, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t705 = mpo_step::clamp_q(t704, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
-  const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 29, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t627, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
-  const int32_t t709 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 30, t649, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t569, 30, t651, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t566, 30, t653, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t563, 30, t655, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
-  const int32_t t710 = mpo_step::add_q(t707, 29, t709, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t711 = mpo_step::clamp_q(t710, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
-  const int32_t t713 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t624, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t627, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
-  const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t649, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t651, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t653, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t655, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
-  const int32_t t716 = mpo_step::add_q(t713, 29, t715, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t717 = mpo_step::clamp_q(t716, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
-  const int32_t t719 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 30, t628, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t629, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 29, t631, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
-  const int32_t t721 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t583, 30, t657, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t580, 30, t659, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t577, 30, t661, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t574, 30, t663, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
-  const int32_t t722 = mpo_step::add_q(t719, 29, t721, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t723 = mpo_step::clamp_q(t722, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t724 = mpo_step::sub_q(t397, 29, t261, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t725 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t726 = mpo_step::mul_q(t432, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t727 = mpo_step::mul_q(t434, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t728 = mpo_step::mul_q(t436, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t729 = mpo_step::mul_q(t437, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t730 = mpo_step::mul_q(t433, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t731 = mpo_step::mul_q(t435, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t732 = mpo_step::mul_q(t431, 39, t725, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t733 = mpo_step::mul_q(t438, 7, t726, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t734 = mpo_step::mul_q(t438, 7, t727, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t735 = mpo_step::mul_q(t438, 7, t728, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t736 = mpo_step::mul_q(t438, 7, t729, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t737 = mpo_step::mul_q(t438, 7, t730, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t738 = mpo_step::mul_q(t438, 7, t731, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t739 = mpo_step::mul_q(t438, 7, t732, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t740 = mpo_step::dot_finish(mpo_step::dot_term(t669, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t741 = mpo_step::dot_finish(mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t742 = mpo_step::dot_finish(mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t743 = mpo_step::dot_finish(mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t744 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t745 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t746 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t747 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t748 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t687, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t749 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t699, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t705, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t750 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t723, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t669, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t675, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t693, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t705, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t681, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t699, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t711, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t717, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t687, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t669, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t740, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t741, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t742, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t743, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t757 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t693, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t744, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t745, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t746, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t747, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 45, t735, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t730, 45, t737, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t758 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t711, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t748, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t699, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t749, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t711, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t750, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t751, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 45, t738, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 45, t733, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t759 = mpo_step::dot_finish(mpo_step::dot_term(t261, 29, t723, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t687, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t752, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t705, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t753, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t717, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t754, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t723, 29, t724, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t724, 35, t755, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t727, 45, t734, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 45, t739, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t729, 45, t736, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t760 = static_cast<int32_t>(536870912L);  // IQ31
-  const int32_t t761 = (mpo_step::less_q(t756, 29, t760, 31) ? 1 : 0);  // IQ0
-  const int32_t t762 = (mpo_step::less_q(t757, 29, t760, 31) ? 1 : 0);  // IQ0
-  const int32_t t763 = (mpo_step::less_q(t758, 29, t760, 31) ? 1 : 0);  // IQ0
-  const int32_t t764 = (mpo_step::less_q(t759, 29, t760, 31) ? 1 : 0);  // IQ0
-  const int32_t t765 = ((t761 != 0 && t762 != 0) ? 1 : 0);  // IQ0
-  const int32_t t766 = ((t763 != 0 && t765 != 0) ? 1 : 0);  // IQ0
-  const int32_t t767 = ((t764 != 0 && t766 != 0) ? 1 : 0);  // IQ0
-  const int32_t t768 = static_cast<int32_t>(536870912L);  // IQ7
-  const int32_t t769 = (mpo_step::less_q(t438, 7, t768, 7) ? 1 : 0);  // IQ0
-  const int32_t t770 = ((t767 != 0 && t769 != 0) ? 1 : 0);  // IQ0
-  const int32_t t771 = mpo_step::select_q(t770 != 0, t33, 28, t261, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t772 = (mpo_step::less_q(t261, 29, t756, 29) ? 1 : 0);  // IQ0
-  const int32_t t773 = (mpo_step::less_q(t261, 29, t757, 29) ? 1 : 0);  // IQ0
-  const int32_t t774 = (mpo_step::less_q(t261, 29, t758, 29) ? 1 : 0);  // IQ0
-  const int32_t t775 = (mpo_step::less_q(t261, 29, t759, 29) ? 1 : 0);  // IQ0
-  const int32_t t776 = static_cast<int32_t>(536870912L);  // IQ15
-  const int32_t t777 = (mpo_step::less_q(t438, 7, t776, 15) ? 1 : 0);  // IQ0
-  const int32_t t778 = (t777 != 0 ? 0 : 1);  // IQ0
-  const int32_t t779 = ((t772 != 0 || t773 != 0) ? 1 : 0);  // IQ0
-  const int32_t t780 = ((t774 != 0 || t779 != 0) ? 1 : 0);  // IQ0
-  const int32_t t781 = ((t775 != 0 || t780 != 0) ? 1 : 0);  // IQ0
-  const int32_t t782 = ((t778 != 0 && t781 != 0) ? 1 : 0);  // IQ0
-  const int32_t t783 = mpo_step::select_q(t782 != 0, t200, 30, t771, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t785 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t438, 7, t783, 28, 35, mpo_fixed::half_even_rounding), 35, 7, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ7
-  const int32_t t786 = mpo_step::mul_q(t756, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t787 = (mpo_step::less_q(t261, 29, t786, 28) ? 1 : 0);  // IQ0
-  const int32_t t788 = static_cast<int32_t>(958151660L);  // IQ28
-  const int32_t t789 = (mpo_step::less_q(t788, 28, t786, 28) ? 1 : 0);  // IQ0
-  const int32_t t790 = mpo_step::select_q(t789 != 0, t788, 28, t786, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t791 = (mpo_step::less_q(t790, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t792 = mpo_step::select_q(t791 != 0, t261, 29, t790, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t793 = mpo_step::div_q(t261, 29, t792, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t794 = mpo_step::sqrt_q(t793, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t795 = mpo_step::select_q(t787 != 0, t794, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t796 = mpo_step::mul_q(t783, 28, t795, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t797 = mpo_step::mul_q(t757, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t798 = (mpo_step::less_q(t261, 29, t797, 28) ? 1 : 0);  // IQ0
-  const int32_t t799 = (mpo_step::less_q(t788, 28, t797, 28) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t788, 28, t797, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t801 = (mpo_step::less_q(t800, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t802 = mpo_step::select_q(t801 != 0, t261, 29, t800, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t803 = mpo_step::div_q(t261, 29, t802, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t804 = mpo_step::sqrt_q(t803, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t805 = mpo_step::select_q(t798 != 0, t804, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t806 = mpo_step::mul_q(t783, 28, t805, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t807 = mpo_step::mul_q(t758, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t808 = (mpo_step::less_q(t261, 29, t807, 28) ? 1 : 0);  // IQ0
-  const int32_t t809 = (mpo_step::less_q(t788, 28, t807, 28) ? 1 : 0);  // IQ0
-  const int32_t t810 = mpo_step::select_q(t809 != 0, t788, 28, t807, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t811 = (mpo_step::less_q(t810, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t261, 29, t810, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t813 = mpo_step::div_q(t261, 29, t812, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t814 = mpo_step::sqrt_q(t813, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t815 = mpo_step::select_q(t808 != 0, t814, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t816 = mpo_step::mul_q(t783, 28, t815, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t817 = mpo_step::mul_q(t759, 29, t783, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t818 = (mpo_step::less_q(t261, 29, t817, 28) ? 1 : 0);  // IQ0
-  const int32_t t819 = (mpo_step::less_q(t788, 28, t817, 28) ? 1 : 0);  // IQ0
-  const int32_t t820 = mpo_step::select_q(t819 != 0, t788, 28, t817, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t821 = (mpo_step::less_q(t820, 28, t261, 29) ? 1 : 0);  // IQ0
-  const int32_t t822 = mpo_step::select_q(t821 != 0, t261, 29, t820, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t823 = mpo_step::div_q(t261, 29, t822, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t824 = mpo_step::sqrt_q(t823, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t825 = mpo_step::select_q(t818 != 0, t824, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t826 = mpo_step::mul_q(t783, 28, t825, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t827 = mpo_step::mul_q(t669, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t828 = mpo_step::mul_q(t675, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t829 = mpo_step::mul_q(t681, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t830 = mpo_step::mul_q(t687, 29, t796, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t831 = mpo_step::mul_q(t675, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t832 = mpo_step::mul_q(t693, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t833 = mpo_step::mul_q(t699, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t834 = mpo_step::mul_q(t705, 29, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t835 = mpo_step::mul_q(t681, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t836 = mpo_step::mul_q(t699, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t837 = mpo_step::mul_q(t711, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t838 = mpo_step::mul_q(t717, 29, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t839 = mpo_step::mul_q(t687, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t840 = mpo_step::mul_q(t705, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t841 = mpo_step::mul_q(t717, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t842 = mpo_step::mul_q(t723, 29, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t843 = mpo_step::mul_q(t724, 35, t796, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t844 = mpo_step::mul_q(t426, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t845 = mpo_step::mul_q(t428, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t846 = mpo_step::mul_q(t430, 33, t796, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t847 = mpo_step::mul_q(t425, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t848 = mpo_step::mul_q(t724, 35, t806, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t849 = mpo_step::mul_q(t429, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t850 = mpo_step::mul_q(t428, 33, t806, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t851 = mpo_step::mul_q(t427, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t852 = mpo_step::mul_q(t430, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t853 = mpo_step::mul_q(t724, 35, t816, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t854 = mpo_step::mul_q(t425, 33, t816, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t855 = mpo_step::mul_q(t429, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t856 = mpo_step::mul_q(t427, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t857 = mpo_step::mul_q(t426, 33, t826, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t858 = mpo_step::mul_q(t724, 35, t826, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t859 = mpo_step::mul_q(t740, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t860 = mpo_step::mul_q(t741, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t861 = mpo_step::mul_q(t742, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t862 = mpo_step::mul_q(t743, 31, t796, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t863 = mpo_step::mul_q(t744, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t864 = mpo_step::mul_q(t745, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t865 = mpo_step::mul_q(t746, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t866 = mpo_step::mul_q(t747, 31, t806, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t867 = mpo_step::mul_q(t748, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t868 = mpo_step::mul_q(t749, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t869 = mpo_step::mul_q(t750, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t870 = mpo_step::mul_q(t751, 31, t816, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t871 = mpo_step::mul_q(t752, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t872 = mpo_step::mul_q(t753, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t873 = mpo_step::mul_q(t754, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t874 = mpo_step::mul_q(t755, 31, t826, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t875 = mpo_step::mul_q(t733, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t876 = mpo_step::mul_q(t734, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t877 = mpo_step::mul_q(t735, 23, t796, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t878 = mpo_step::mul_q(t736, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t879 = mpo_step::mul_q(t735, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t880 = mpo_step::mul_q(t737, 23, t806, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t881 = mpo_step::mul_q(t738, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t882 = mpo_step::mul_q(t736, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t883 = mpo_step::mul_q(t733, 23, t816, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t884 = mpo_step::mul_q(t734, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t885 = mpo_step::mul_q(t739, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t886 = mpo_step::mul_q(t736, 23, t826, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t887 = mpo_step::mul_q(t669, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t888 = mpo_step::mul_q(t675, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t889 = mpo_step::mul_q(t681, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t890 = mpo_step::mul_q(t687, 29, t795, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t891 = mpo_step::mul_q(t675, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t892 = mpo_step::mul_q(t693, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t893 = mpo_step::mul_q(t699, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t894 = mpo_step::mul_q(t705, 29, t805, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t895 = mpo_step::mul_q(t681, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t896 = mpo_step::mul_q(t699, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t897 = mpo_step::mul_q(t711, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t898 = mpo_step::mul_q(t717, 29, t815, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t899 = mpo_step::mul_q(t687, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t900 = mpo_step::mul_q(t705, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t901 = mpo_step::mul_q(t717, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t902 = mpo_step::mul_q(t723, 29, t825, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t903 = mpo_step::mul_q(t724, 35, t795, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t904 = mpo_step::mul_q(t426, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t905 = mpo_step::mul_q(t428, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t906 = mpo_step::mul_q(t430, 33, t795, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t907 = mpo_step::mul_q(t425, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t908 = mpo_step::mul_q(t724, 35, t805, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t909 = mpo_step::mul_q(t429, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t910 = mpo_step::mul_q(t428, 33, t805, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t911 = mpo_step::mul_q(t427, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t912 = mpo_step::mul_q(t430, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t913 = mpo_step::mul_q(t724, 35, t815, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t914 = mpo_step::mul_q(t425, 33, t815, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t915 = mpo_step::mul_q(t429, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t916 = mpo_step::mul_q(t427, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t917 = mpo_step::mul_q(t426, 33, t825, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t918 = mpo_step::mul_q(t724, 35, t825, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t919 = mpo_step::mul_q(t726, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t920 = mpo_step::mul_q(t727, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t921 = mpo_step::mul_q(t728, 45, t795, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t922 = mpo_step::mul_q(t729, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t923 = mpo_step::mul_q(t728, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t924 = mpo_step::mul_q(t730, 45, t805, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t925 = mpo_step::mul_q(t731, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t926 = mpo_step::mul_q(t729, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t927 = mpo_step::mul_q(t726, 45, t815, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t928 = mpo_step::mul_q(t727, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t929 = mpo_step::mul_q(t732, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t930 = mpo_step::mul_q(t729, 45, t825, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t932 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t795, 29, t827, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t887, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t903, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t903, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t888, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t904, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t904, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t889, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t905, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t905, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t890, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t906, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t906, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t919, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t920, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t921, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
-  const int32_t t933 = static_cast<int32_t>(648518346L);  // IQ58
-  const int32_t t934 = mpo_step::mul_q(t785, 7, t933, 58, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t935 = (mpo_step::less_q(t932, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t936 = mpo_step::select_q(t935 != 0, t934, 36, t932, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t938 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t828, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t891, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t892, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t893, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t894, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t922, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t923, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t924, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
-  const int32_t t940 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t829, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
-  const int32_t t942 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t830, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 34, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t827, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t828, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t829, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t830, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
-  const int32_t t944 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t805, 29, t832, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t891, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t907, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t892, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t908, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t893, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t909, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t894, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t910, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t922, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t923, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t924, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
-  const int32_t t945 = (mpo_step::less_q(t944, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t946 = mpo_step::select_q(t945 != 0, t934, 36, t944, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t948 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t833, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
-  const int32_t t950 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t834, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t831, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 34, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t832, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t833, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t834, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
-  const int32_t t952 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t815, 29, t837, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 32, t895, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 28, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 30, t911, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 32, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t912, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 34, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t913, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 22, t925, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 22, t926, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 22, t927, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
-  const int32_t t953 = (mpo_step::less_q(t952, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t954 = mpo_step::select_q(t953 != 0, t934, 36, t952, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t956 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t838, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t835, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 34, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
-  const int32_t t958 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t825, 29, t842, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 28, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 30, t917, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 34, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 28, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 30, t918, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
-  const int32_t t959 = (mpo_step::less_q(t958, 29, t934, 36) ? 1 : 0);  // IQ0
-  const int32_t t960 = mpo_step::select_q(t959 != 0, t934, 36, t958, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t961 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t962 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t963 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t964 = mpo_step::dot_finish(mpo_step::dot_term(t397, 29, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t965 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t966 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t967 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t968 = mpo_step::dot_finish(mpo_step::dot_term(t425, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t969 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t970 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t971 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t972 = mpo_step::dot_finish(mpo_step::dot_term(t427, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t430, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t425, 33, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t973 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t974 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t547, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t558, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t569, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t580, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t975 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t544, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t555, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t566, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t577, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t976 = mpo_step::dot_finish(mpo_step::dot_term(t429, 33, t541, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t427, 33, t552, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t426, 33, t563, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t397, 29, t574, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t977 = mpo_step::sub_q(t349, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t978 = mpo_step::select_q(t338 != 0, t977, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t979 = mpo_step::sub_q(t352, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t980 = mpo_step::select_q(t338 != 0, t979, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t981 = mpo_step::sub_q(t355, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t982 = mpo_step::select_q(t338 != 0, t981, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t983 = mpo_step::sub_q(t358, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t984 = mpo_step::select_q(t338 != 0, t983, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t986 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t402, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t961, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t962, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t963, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t964, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ28
-  const int32_t t988 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t410, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t965, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t966, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t967, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t968, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ28
-  const int32_t t990 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t417, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t969, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t970, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t971, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t972, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ28
-  const int32_t t992 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t261, 29, t424, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t973, 30, t978, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t974, 30, t980, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t975, 30, t982, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t976, 30, t984, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ28
-  const int32_t t993 = mpo_step::mul_q(t986, 28, t986, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t994 = mpo_step::mul_q(t988, 28, t988, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t995 = mpo_step::add_q(t993, 27, t994, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t996 = mpo_step::mul_q(t990, 28, t990, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t997 = mpo_step::add_q(t995, 26, t996, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t998 = mpo_step::mul_q(t992, 28, t992, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t999 = mpo_step::add_q(t997, 26, t998, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t1000 = mpo_step::clamp_q(t999, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ27
-  const int32_t t1001 = mpo_step::sqrt_q(t1000, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1002 = mpo_step::div_q(t261, 29, t1001, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1004 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t986, 28, t1002, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[145]);  // IQ29
-  const int32_t t1006 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t988, 28, t1002, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[146]);  // IQ29
-  const int32_t t1008 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t990, 28, t1002, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[147]);  // IQ29
-  const int32_t t1010 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t992, 28, t1002, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[148]);  // IQ29
-  const int32_t t1011 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t1004;
-  out->attitude[1] = t1006;
-  out->attitude[2] = t1008;
-  out->attitude[3] = t1010;
-  flags[0] = t1011;
-  flags[1] = t119;
-  flags[2] = t183;
-  flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t361, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t364, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t367, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t785, 7, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t936, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t938, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t940, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_3 = mpo_step::to_format(t942, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t946, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t948, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_3 = mpo_step::to_format(t950, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t954, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_3 = mpo_step::to_format(t956, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_3_3 = mpo_step::to_format(t960, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t1004, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t1006, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t1008, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t1010, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t293 = (mpo_step::less_q(t276, 27, t279, 27) ? 1 : 0);  // IQ0
+  const int32_t t294 = (t293 != 0 ? 0 : 1);  // IQ0
+  const int32_t t295 = ((t292 != 0 && t294 != 0) ? 1 : 0);  // IQ0
+  const int32_t t296 = (t290 != 0 ? 0 : 1);  // IQ0
+  const int32_t t297 = ((t295 != 0 && t296 != 0) ? 1 : 0);  // IQ0
+  const int32_t t298 = (mpo_step::less_q(t279, 27, t282, 27) ? 1 : 0);  // IQ0
+  const int32_t t299 = (t298 != 0 ? 0 : 1);  // IQ0
+  const int32_t t300 = ((t290 != 0 || t297 != 0) ? 1 : 0);  // IQ0
+  const int32_t t301 = (t300 != 0 ? 0 : 1);  // IQ0
+  const int32_t t302 = ((t299 != 0 && t301 != 0) ? 1 : 0);  // IQ0
+  const int32_t t303 = mpo_step::select_q(t302 != 0, t279, 27, t282, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t304 = mpo_step::select_q(t297 != 0, t276, 27, t303, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t305 = mpo_step::select_q(t290 != 0, t273, 27, t304, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t306 = mpo_step::clamp_q(t305, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ27
+  const int32_t t307 = mpo_step::sqrt_q(t306, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t308 = mpo_step::mul_q(t209, 30, t307, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t309 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t310 = mpo_step::mul_q(t308, 29, t309, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t311 = mpo_step::div_q(t270, 29, t310, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t312 = mpo_step::sub_q(t244, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t314 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t312, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t315 = mpo_step::sub_q(t269, 28, t243, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t317 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t315, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t318 = mpo_step::sub_q(t258, 29, t266, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t320 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t318, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t321 = mpo_step::add_q(t258, 29, t266, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t323 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t321, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t324 = mpo_step::add_q(t243, 29, t269, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t326 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t324, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t327 = mpo_step::add_q(t244, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t329 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 30, t327, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t330 = mpo_step::select_q(t302 != 0, t317, 29, t320, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t331 = mpo_step::select_q(t297 != 0, t314, 29, t330, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t332 = mpo_step::select_q(t290 != 0, t308, 29, t331, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t333 = mpo_step::select_q(t302 != 0, t323, 29, t326, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t334 = mpo_step::select_q(t297 != 0, t308, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t335 = mpo_step::select_q(t290 != 0, t314, 29, t334, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t336 = mpo_step::select_q(t302 != 0, t308, 29, t329, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t337 = mpo_step::select_q(t297 != 0, t323, 29, t336, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t338 = mpo_step::select_q(t290 != 0, t317, 29, t337, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t339 = mpo_step::select_q(t302 != 0, t329, 29, t308, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t340 = mpo_step::select_q(t297 != 0, t326, 29, t339, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t341 = mpo_step::select_q(t290 != 0, t320, 29, t340, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t342 = mpo_step::select_q(t134 != 0, t332, 29, t235, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t343 = mpo_step::select_q(t134 != 0, t335, 29, t236, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t344 = mpo_step::select_q(t134 != 0, t338, 29, t237, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t345 = mpo_step::select_q(t134 != 0, t341, 29, t238, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t346 = ((t128 != 0 || t192 != 0) ? 1 : 0);  // IQ0
+  const int32_t t347 = mpo_step::select_q(t134 != 0, t20, 0, t346, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t348 = mpo_step::mul_q(t38, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t349 = mpo_step::mul_q(t39, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t350 = mpo_step::add_q(t348, 29, t349, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t351 = mpo_step::mul_q(t40, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t352 = mpo_step::add_q(t350, 28, t351, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t353 = mpo_step::mul_q(t41, 29, t345, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::add_q(t352, 28, t353, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t355 = (mpo_step::less_q(t354, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t356 = mpo_step::neg_q(t342, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t355 != 0, t356, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t347 != 0, t357, 29, t270, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t359 = mpo_step::neg_q(t343, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t360 = mpo_step::select_q(t355 != 0, t359, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t361 = mpo_step::select_q(t347 != 0, t360, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t362 = mpo_step::neg_q(t344, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t363 = mpo_step::select_q(t355 != 0, t362, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t364 = mpo_step::select_q(t347 != 0, t363, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t365 = mpo_step::neg_q(t345, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t366 = mpo_step::select_q(t355 != 0, t365, 29, t345, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::select_q(t347 != 0, t366, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t368 = s->gyro_held_x;  // gyro_held_x  // IQ24
+  const int32_t t369 = mpo_step::select_q(t18 != 0, t27, 24, t368, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t370 = mpo_step::clamp_q(t369, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ24
+  const int32_t t371 = s->gyro_held_y;  // gyro_held_y  // IQ24
+  const int32_t t372 = mpo_step::select_q(t18 != 0, t28, 24, t371, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t373 = mpo_step::clamp_q(t372, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ24
+  const int32_t t374 = s->gyro_held_z;  // gyro_held_z  // IQ24
+  const int32_t t375 = mpo_step::select_q(t18 != 0, t29, 24, t374, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t376 = mpo_step::clamp_q(t375, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ24
+  const int32_t t377 = static_cast<int32_t>(962073636L);  // IQ39
+  const int32_t t378 = static_cast<int32_t>(1029826204L);  // IQ60
+  const int32_t t379 = static_cast<int32_t>(158L);  // IQ60
+  const int32_t t380 = mpo_step::mul_q(t370, 24, t370, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t381 = mpo_step::mul_q(t373, 24, t373, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t382 = mpo_step::mul_q(t376, 24, t376, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t383 = mpo_step::add_q(t380, 18, t381, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t384 = mpo_step::add_q(t382, 18, t383, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t385 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t386 = mpo_step::mul_q(t384, 16, t385, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t387 = mpo_step::sub_q(t379, 60, t386, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t388 = mpo_step::mul_q(t384, 16, t387, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t389 = mpo_step::sub_q(t378, 60, t388, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t390 = mpo_step::mul_q(t384, 16, t389, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t391 = mpo_step::sub_q(t377, 39, t390, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t392 = mpo_step::mul_q(t39, 29, t391, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t393 = mpo_step::mul_q(t370, 24, t392, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t394 = mpo_step::mul_q(t40, 29, t391, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t395 = mpo_step::mul_q(t373, 24, t394, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t396 = mpo_step::mul_q(t41, 29, t391, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t397 = mpo_step::mul_q(t376, 24, t396, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t398 = static_cast<int32_t>(862018840L);  // IQ49
+  const int32_t t399 = static_cast<int32_t>(450549L);  // IQ60
+  const int32_t t400 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t401 = mpo_step::mul_q(t384, 16, t400, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t402 = mpo_step::sub_q(t399, 60, t401, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t403 = mpo_step::mul_q(t384, 16, t402, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t404 = mpo_step::sub_q(t398, 49, t403, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t405 = mpo_step::mul_q(t384, 16, t404, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t406 = mpo_step::sub_q(t270, 29, t405, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t407 = mpo_step::mul_q(t38, 29, t406, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t408 = mpo_step::add_q(t393, 33, t395, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t409 = mpo_step::add_q(t397, 33, t408, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t410 = mpo_step::sub_q(t409, 31, t407, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t411 = mpo_step::neg_q(t410, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t412 = mpo_step::mul_q(t38, 29, t391, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t413 = mpo_step::mul_q(t370, 24, t412, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t414 = mpo_step::mul_q(t376, 24, t394, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t415 = mpo_step::mul_q(t373, 24, t396, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t416 = mpo_step::mul_q(t39, 29, t406, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t417 = mpo_step::add_q(t413, 33, t414, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t418 = mpo_step::sub_q(t417, 32, t415, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t419 = mpo_step::add_q(t416, 29, t418, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t420 = mpo_step::mul_q(t373, 24, t412, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t421 = mpo_step::mul_q(t376, 24, t392, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t422 = mpo_step::mul_q(t370, 24, t396, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t423 = mpo_step::mul_q(t40, 29, t406, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t424 = mpo_step::sub_q(t420, 33, t421, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t425 = mpo_step::add_q(t422, 33, t424, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t426 = mpo_step::add_q(t423, 29, t425, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t427 = mpo_step::mul_q(t376, 24, t412, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t428 = mpo_step::mul_q(t373, 24, t392, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t429 = mpo_step::mul_q(t370, 24, t394, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t430 = mpo_step::mul_q(t41, 29, t406, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t431 = mpo_step::add_q(t427, 33, t428, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t432 = mpo_step::sub_q(t431, 32, t429, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t433 = mpo_step::add_q(t430, 29, t432, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t434 = mpo_step::mul_q(t370, 24, t391, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t435 = mpo_step::neg_q(t434, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t373, 24, t391, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t437 = mpo_step::neg_q(t436, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t376, 24, t391, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t439 = mpo_step::neg_q(t438, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t440 = mpo_step::mul_q(t39, 29, t377, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t441 = mpo_step::neg_q(t440, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t442 = mpo_step::mul_q(t40, 29, t377, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t443 = mpo_step::neg_q(t442, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t444 = mpo_step::mul_q(t41, 29, t377, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t445 = mpo_step::neg_q(t444, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t446 = mpo_step::mul_q(t38, 29, t377, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t447 = s->ekf_scale;  // ekf_scale  // IQ7
+  const int32_t t448 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t449 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t450 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t451 = s->ekf_M_0_3;  // ekf_M_0_3  // IQ29
+  const int32_t t452 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t453 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t454 = s->ekf_M_1_3;  // ekf_M_1_3  // IQ29
+  const int32_t t455 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t456 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
+  const int32_t t457 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
+  const int32_t t458 = static_cast<int32_t>(618475291L);  // IQ38
+  const int32_t t459 = mpo_step::mul_q(t447, 7, t458, 38, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t460 = mpo_step::add_q(t448, 29, t459, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t461 = mpo_step::select_q(t347 != 0, t460, 16, t270, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t462 = mpo_step::select_q(t347 != 0, t449, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t463 = mpo_step::select_q(t347 != 0, t450, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t464 = mpo_step::select_q(t347 != 0, t451, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t465 = mpo_step::add_q(t452, 29, t459, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t466 = mpo_step::select_q(t347 != 0, t465, 16, t270, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t467 = mpo_step::select_q(t347 != 0, t453, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t468 = mpo_step::select_q(t347 != 0, t454, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t469 = mpo_step::add_q(t455, 29, t459, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t470 = mpo_step::select_q(t347 != 0, t469, 16, t270, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t471 = mpo_step::select_q(t347 != 0, t456, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t472 = mpo_step::add_q(t457, 29, t459, 16, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t473 = mpo_step::select_q(t347 != 0, t472, 16, t270, 29, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t474 = mpo_step::clamp_q(t461, 16, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ16
+  const int32_t t475 = mpo_step::sqrt_q(t474, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t476 = mpo_step::div_q(t270, 29, t475, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t478 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t480 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t482 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t484 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t466, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t478, 29, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ16
+  const int32_t t485 = mpo_step::sqrt_q(t484, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t486 = mpo_step::div_q(t270, 29, t485, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t487 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t467, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t480, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t489 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t487, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ28
+  const int32_t t490 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t468, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t482, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ28
+  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t470, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t480, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t489, 28, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ16
+  const int32_t t495 = mpo_step::sqrt_q(t494, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t496 = mpo_step::div_q(t270, 29, t495, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t497 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t471, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t482, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t492, 28, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t499 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t497, 26, 55, mpo_fixed::half_even_rounding), 55, 26, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ26
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t473, 16, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t482, 29, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t492, 28, 45, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t499, 26, 45, mpo_fixed::half_even_rounding), 45, 16, static_cast<int32_t>(32768L), static_cast<int32_t>(618541445L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ16
+  const int32_t t502 = mpo_step::sqrt_q(t501, 16, 23, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ23
+  const int32_t t503 = mpo_step::div_q(t270, 29, t502, 23, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t504 = mpo_step::select_q(t347 != 0, t448, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t505 = mpo_step::select_q(t347 != 0, t452, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t506 = mpo_step::select_q(t347 != 0, t455, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t507 = mpo_step::select_q(t347 != 0, t457, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t462, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t509, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t510, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t463, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t509, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t512, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t513, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t516 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t464, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t509, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t512, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t515, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t518 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t516, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
+  const int32_t t519 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t520 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t505, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t519, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t520, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t523 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t467, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t519, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t522, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t523, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t526 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t468, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t519, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t522, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t525, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t526, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t467, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t529, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t530, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t533 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t506, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t529, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t532, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t533, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t536 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t471, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t529, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t532, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t535, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t536, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t476, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t468, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t539, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t540, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t471, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t539, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t542, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t543, 27, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t507, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t539, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t542, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t545, 29, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t546, 25, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t518, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
+  const int32_t t551 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t515, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t550, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t551, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
+  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t512, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t553, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t550, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t554, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ30
+  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t509, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t556, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t553, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t550, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t557, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t528, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
+  const int32_t t562 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t525, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t561, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t562, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
+  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t522, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t564, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t565, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ30
+  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t519, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t567, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t564, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t561, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t568, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ30
+  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t538, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ30
+  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t535, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t572, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t573, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ30
+  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t532, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t575, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t572, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t576, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ30
+  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t529, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t578, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t575, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t572, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t579, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ30
+  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t503, 29, t548, 29, 58, mpo_fixed::half_even_rounding), 58, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ30
+  const int32_t t584 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t545, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t499, 26, t583, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t496, 29, t584, 26, 55, mpo_fixed::half_even_rounding), 55, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ30
+  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t542, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t489, 28, t586, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t583, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t587, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ30
+  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t539, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t478, 29, t589, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t480, 29, t586, 30, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t482, 29, t583, 30, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t590, 28, 57, mpo_fixed::half_even_rounding), 57, 30, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ30
+  const int32_t t593 = mpo_step::sub_q(t270, 29, t559, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t594 = mpo_step::neg_q(t556, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t595 = mpo_step::neg_q(t553, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t596 = mpo_step::neg_q(t550, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t597 = mpo_step::neg_q(t570, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t598 = mpo_step::sub_q(t270, 29, t567, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t599 = mpo_step::neg_q(t564, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t600 = mpo_step::neg_q(t561, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t601 = mpo_step::neg_q(t581, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t602 = mpo_step::neg_q(t578, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t603 = mpo_step::sub_q(t270, 29, t575, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t604 = mpo_step::neg_q(t572, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t605 = mpo_step::neg_q(t592, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t606 = mpo_step::neg_q(t589, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t607 = mpo_step::neg_q(t586, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t608 = mpo_step::sub_q(t270, 29, t583, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t448, 29, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 29, t594, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t595, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t596, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t594, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t595, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t596, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t594, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 29, t595, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t596, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t594, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t595, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 29, t596, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t448, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 29, t598, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t599, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t600, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t598, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t599, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t600, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t598, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 29, t599, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t600, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
+  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t597, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t598, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t599, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 29, t600, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
+  const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t448, 29, t601, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 29, t602, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t603, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t604, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
+  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t601, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t602, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t603, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t604, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
+  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t601, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t602, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 29, t603, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t604, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t601, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t602, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t603, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 29, t604, 30, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
+  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t448, 29, t605, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 29, t606, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 29, t607, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 29, t608, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 29, t605, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 29, t606, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t607, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t608, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
+  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 29, t605, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t453, 29, t606, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t455, 29, t607, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t608, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
+  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 29, t605, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 29, t606, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 29, t607, 30, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 29, t608, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
+  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t559, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t556, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
+  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t553, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ29
+  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t550, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ29
+  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t570, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ29
+  const int32_t t652 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t567, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ29
+  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t564, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
+  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t561, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
+  const int32_t t658 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t581, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
+  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t578, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
+  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t575, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
+  const int32_t t664 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t572, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
+  const int32_t t666 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t592, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
+  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t589, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
+  const int32_t t670 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t586, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
+  const int32_t t672 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t459, 16, t583, 30, 46, mpo_fixed::half_even_rounding), 46, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
+  const int32_t t674 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 29, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t596, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
+  const int32_t t676 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 30, t642, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t556, 30, t644, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t553, 30, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t550, 30, t648, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
+  const int32_t t677 = mpo_step::add_q(t674, 29, t676, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t678 = mpo_step::clamp_q(t677, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
+  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t597, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 30, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
+  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 30, t642, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 30, t644, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t648, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
+  const int32_t t683 = mpo_step::add_q(t680, 29, t682, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t684 = mpo_step::clamp_q(t683, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
+  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t601, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t602, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 29, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t604, 30, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
+  const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t642, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t644, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 30, t648, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
+  const int32_t t689 = mpo_step::add_q(t686, 29, t688, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t690 = mpo_step::clamp_q(t689, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
+  const int32_t t692 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t625, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t626, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 30, t627, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 29, t628, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
+  const int32_t t694 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t642, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t644, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t646, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t648, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
+  const int32_t t695 = mpo_step::add_q(t692, 29, t694, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t696 = mpo_step::clamp_q(t695, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
+  const int32_t t698 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t597, 30, t629, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t599, 30, t631, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t632, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
+  const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 30, t650, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 30, t652, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 30, t654, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t561, 30, t656, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
+  const int32_t t701 = mpo_step::add_q(t698, 29, t700, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t702 = mpo_step::clamp_q(t701, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
+  const int32_t t704 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t601, 30, t629, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t602, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 29, t631, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t604, 30, t632, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
+  const int32_t t706 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t650, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t652, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t654, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 30, t656, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
+  const int32_t t707 = mpo_step::add_q(t704, 29, t706, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t708 = mpo_step::clamp_q(t707, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
+  const int32_t t710 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t629, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t630, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 30, t631, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 29, t632, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
+  const int32_t t712 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t650, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t652, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t654, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t656, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
+  const int32_t t713 = mpo_step::add_q(t710, 29, t712, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t714 = mpo_step::clamp_q(t713, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
+  const int32_t t716 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t601, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t602, 30, t634, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 29, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t604, 30, t636, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ29
+  const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t662, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t572, 30, t664, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
+  const int32_t t719 = mpo_step::add_q(t716, 29, t718, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t720 = mpo_step::clamp_q(t719, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
+  const int32_t t722 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t633, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t634, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 30, t635, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 29, t636, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
+  const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t662, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t664, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
+  const int32_t t725 = mpo_step::add_q(t722, 29, t724, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t726 = mpo_step::clamp_q(t725, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
+  const int32_t t728 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 30, t637, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t638, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 30, t639, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 29, t640, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
+  const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t592, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t670, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t583, 30, t672, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
+  const int32_t t731 = mpo_step::add_q(t728, 29, t730, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t732 = mpo_step::clamp_q(t731, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
+  const int32_t t733 = mpo_step::sub_q(t406, 29, t270, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t734 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t735 = mpo_step::mul_q(t441, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t736 = mpo_step::mul_q(t443, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t737 = mpo_step::mul_q(t445, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t738 = mpo_step::mul_q(t446, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t739 = mpo_step::mul_q(t442, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t740 = mpo_step::mul_q(t444, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t741 = mpo_step::mul_q(t440, 39, t734, 36, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t742 = mpo_step::mul_q(t447, 7, t735, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t743 = mpo_step::mul_q(t447, 7, t736, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t744 = mpo_step::mul_q(t447, 7, t737, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t745 = mpo_step::mul_q(t447, 7, t738, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t746 = mpo_step::mul_q(t447, 7, t739, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t747 = mpo_step::mul_q(t447, 7, t740, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t748 = mpo_step::mul_q(t447, 7, t741, 45, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t749 = mpo_step::dot_finish(mpo_step::dot_term(t678, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t696, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t750 = mpo_step::dot_finish(mpo_step::dot_term(t684, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t702, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t714, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t751 = mpo_step::dot_finish(mpo_step::dot_term(t690, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t720, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t726, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t752 = mpo_step::dot_finish(mpo_step::dot_term(t696, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t714, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t726, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t732, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t753 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t678, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t696, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t754 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t714, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t755 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t720, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t726, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t756 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t696, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t726, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t732, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t757 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t678, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t696, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t758 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t702, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t708, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t714, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t759 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t726, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t760 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t696, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t714, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 29, t733, 35, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t732, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t761 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t678, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t696, 29, t733, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t762 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t684, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t702, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t714, 29, t733, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t763 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t690, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t708, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t720, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t726, 29, t733, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t764 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t696, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t714, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t726, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 29, t733, 35, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t765 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t678, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 35, t749, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t750, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t751, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t752, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 45, t742, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 45, t743, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 45, t744, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t766 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t702, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t753, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t702, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 35, t754, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t708, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t708, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t755, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t714, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t714, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t756, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 45, t745, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 45, t744, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t739, 45, t746, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t767 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t720, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t690, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t757, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t708, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t708, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t758, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t720, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 35, t759, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t726, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t726, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t760, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 45, t747, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 45, t745, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t735, 45, t742, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t768 = mpo_step::dot_finish(mpo_step::dot_term(t270, 29, t732, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t696, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t761, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t714, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t714, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t762, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t726, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t726, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t763, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t732, 29, t733, 35, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t733, 35, t764, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t736, 45, t743, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t741, 45, t748, 23, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t738, 45, t745, 23, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t769 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t770 = (mpo_step::less_q(t765, 29, t769, 31) ? 1 : 0);  // IQ0
+  const int32_t t771 = (mpo_step::less_q(t766, 29, t769, 31) ? 1 : 0);  // IQ0
+  const int32_t t772 = (mpo_step::less_q(t767, 29, t769, 31) ? 1 : 0);  // IQ0
+  const int32_t t773 = (mpo_step::less_q(t768, 29, t769, 31) ? 1 : 0);  // IQ0
+  const int32_t t774 = ((t770 != 0 && t771 != 0) ? 1 : 0);  // IQ0
+  const int32_t t775 = ((t772 != 0 && t774 != 0) ? 1 : 0);  // IQ0
+  const int32_t t776 = ((t773 != 0 && t775 != 0) ? 1 : 0);  // IQ0
+  const int32_t t777 = static_cast<int32_t>(536870912L);  // IQ7
+  const int32_t t778 = (mpo_step::less_q(t447, 7, t777, 7) ? 1 : 0);  // IQ0
+  const int32_t t779 = ((t776 != 0 && t778 != 0) ? 1 : 0);  // IQ0
+  const int32_t t780 = mpo_step::select_q(t779 != 0, t42, 28, t270, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t781 = (mpo_step::less_q(t270, 29, t765, 29) ? 1 : 0);  // IQ0
+  const int32_t t782 = (mpo_step::less_q(t270, 29, t766, 29) ? 1 : 0);  // IQ0
+  const int32_t t783 = (mpo_step::less_q(t270, 29, t767, 29) ? 1 : 0);  // IQ0
+  const int32_t t784 = (mpo_step::less_q(t270, 29, t768, 29) ? 1 : 0);  // IQ0
+  const int32_t t785 = static_cast<int32_t>(536870912L);  // IQ15
+  const int32_t t786 = (mpo_step::less_q(t447, 7, t785, 15) ? 1 : 0);  // IQ0
+  const int32_t t787 = (t786 != 0 ? 0 : 1);  // IQ0
+  const int32_t t788 = ((t781 != 0 || t782 != 0) ? 1 : 0);  // IQ0
+  const int32_t t789 = ((t783 != 0 || t788 != 0) ? 1 : 0);  // IQ0
+  const int32_t t790 = ((t784 != 0 || t789 != 0) ? 1 : 0);  // IQ0
+  const int32_t t791 = ((t787 != 0 && t790 != 0) ? 1 : 0);  // IQ0
+  const int32_t t792 = mpo_step::select_q(t791 != 0, t209, 30, t780, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t794 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 7, t792, 28, 35, mpo_fixed::half_even_rounding), 35, 7, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ7
+  const int32_t t795 = mpo_step::mul_q(t765, 29, t792, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t796 = (mpo_step::less_q(t270, 29, t795, 28) ? 1 : 0);  // IQ0
+  const int32_t t797 = static_cast<int32_t>(958151660L);  // IQ28
+  const int32_t t798 = (mpo_step::less_q(t797, 28, t795, 28) ? 1 : 0);  // IQ0
+  const int32_t t799 = mpo_step::select_q(t798 != 0, t797, 28, t795, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t800 = (mpo_step::less_q(t799, 28, t270, 29) ? 1 : 0);  // IQ0
+  const int32_t t801 = mpo_step::select_q(t800 != 0, t270, 29, t799, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t802 = mpo_step::div_q(t270, 29, t801, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t803 = mpo_step::sqrt_q(t802, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t804 = mpo_step::select_q(t796 != 0, t803, 29, t270, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t805 = mpo_step::mul_q(t792, 28, t804, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t806 = mpo_step::mul_q(t766, 29, t792, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t807 = (mpo_step::less_q(t270, 29, t806, 28) ? 1 : 0);  // IQ0
+  const int32_t t808 = (mpo_step::less_q(t797, 28, t806, 28) ? 1 : 0);  // IQ0
+  const int32_t t809 = mpo_step::select_q(t808 != 0, t797, 28, t806, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t810 = (mpo_step::less_q(t809, 28, t270, 29) ? 1 : 0);  // IQ0
+  const int32_t t811 = mpo_step::select_q(t810 != 0, t270, 29, t809, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t812 = mpo_step::div_q(t270, 29, t811, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t813 = mpo_step::sqrt_q(t812, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t814 = mpo_step::select_q(t807 != 0, t813, 29, t270, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t815 = mpo_step::mul_q(t792, 28, t814, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t816 = mpo_step::mul_q(t767, 29, t792, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t817 = (mpo_step::less_q(t270, 29, t816, 28) ? 1 : 0);  // IQ0
+  const int32_t t818 = (mpo_step::less_q(t797, 28, t816, 28) ? 1 : 0);  // IQ0
+  const int32_t t819 = mpo_step::select_q(t818 != 0, t797, 28, t816, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t820 = (mpo_step::less_q(t819, 28, t270, 29) ? 1 : 0);  // IQ0
+  const int32_t t821 = mpo_step::select_q(t820 != 0, t270, 29, t819, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t822 = mpo_step::div_q(t270, 29, t821, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t823 = mpo_step::sqrt_q(t822, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t824 = mpo_step::select_q(t817 != 0, t823, 29, t270, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t825 = mpo_step::mul_q(t792, 28, t824, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t826 = mpo_step::mul_q(t768, 29, t792, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t827 = (mpo_step::less_q(t270, 29, t826, 28) ? 1 : 0);  // IQ0
+  const int32_t t828 = (mpo_step::less_q(t797, 28, t826, 28) ? 1 : 0);  // IQ0
+  const int32_t t829 = mpo_step::select_q(t828 != 0, t797, 28, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t830 = (mpo_step::less_q(t829, 28, t270, 29) ? 1 : 0);  // IQ0
+  const int32_t t831 = mpo_step::select_q(t830 != 0, t270, 29, t829, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t832 = mpo_step::div_q(t270, 29, t831, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t833 = mpo_step::sqrt_q(t832, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t834 = mpo_step::select_q(t827 != 0, t833, 29, t270, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t835 = mpo_step::mul_q(t792, 28, t834, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t836 = mpo_step::mul_q(t678, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t837 = mpo_step::mul_q(t684, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t838 = mpo_step::mul_q(t690, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t839 = mpo_step::mul_q(t696, 29, t805, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t840 = mpo_step::mul_q(t684, 29, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t841 = mpo_step::mul_q(t702, 29, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t842 = mpo_step::mul_q(t708, 29, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t843 = mpo_step::mul_q(t714, 29, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t844 = mpo_step::mul_q(t690, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t845 = mpo_step::mul_q(t708, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t846 = mpo_step::mul_q(t720, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t847 = mpo_step::mul_q(t726, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t848 = mpo_step::mul_q(t696, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t849 = mpo_step::mul_q(t714, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t850 = mpo_step::mul_q(t726, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t851 = mpo_step::mul_q(t732, 29, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t852 = mpo_step::mul_q(t733, 35, t805, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t853 = mpo_step::mul_q(t435, 33, t805, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t854 = mpo_step::mul_q(t437, 33, t805, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t855 = mpo_step::mul_q(t439, 33, t805, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t856 = mpo_step::mul_q(t434, 33, t815, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t857 = mpo_step::mul_q(t733, 35, t815, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t858 = mpo_step::mul_q(t438, 33, t815, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t859 = mpo_step::mul_q(t437, 33, t815, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t860 = mpo_step::mul_q(t436, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t861 = mpo_step::mul_q(t439, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t862 = mpo_step::mul_q(t733, 35, t825, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t863 = mpo_step::mul_q(t434, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t864 = mpo_step::mul_q(t438, 33, t835, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t865 = mpo_step::mul_q(t436, 33, t835, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t866 = mpo_step::mul_q(t435, 33, t835, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t867 = mpo_step::mul_q(t733, 35, t835, 28, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t868 = mpo_step::mul_q(t749, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t869 = mpo_step::mul_q(t750, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t870 = mpo_step::mul_q(t751, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t871 = mpo_step::mul_q(t752, 31, t805, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t872 = mpo_step::mul_q(t753, 31, t815, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t873 = mpo_step::mul_q(t754, 31, t815, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t874 = mpo_step::mul_q(t755, 31, t815, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t875 = mpo_step::mul_q(t756, 31, t815, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t876 = mpo_step::mul_q(t757, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t877 = mpo_step::mul_q(t758, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t878 = mpo_step::mul_q(t759, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t879 = mpo_step::mul_q(t760, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t880 = mpo_step::mul_q(t761, 31, t835, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t881 = mpo_step::mul_q(t762, 31, t835, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t882 = mpo_step::mul_q(t763, 31, t835, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t883 = mpo_step::mul_q(t764, 31, t835, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t884 = mpo_step::mul_q(t742, 23, t805, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t885 = mpo_step::mul_q(t743, 23, t805, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t886 = mpo_step::mul_q(t744, 23, t805, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t887 = mpo_step::mul_q(t745, 23, t815, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t888 = mpo_step::mul_q(t744, 23, t815, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t889 = mpo_step::mul_q(t746, 23, t815, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t890 = mpo_step::mul_q(t747, 23, t825, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t891 = mpo_step::mul_q(t745, 23, t825, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t892 = mpo_step::mul_q(t742, 23, t825, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t893 = mpo_step::mul_q(t743, 23, t835, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t894 = mpo_step::mul_q(t748, 23, t835, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t895 = mpo_step::mul_q(t745, 23, t835, 28, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t896 = mpo_step::mul_q(t678, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t897 = mpo_step::mul_q(t684, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t898 = mpo_step::mul_q(t690, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t899 = mpo_step::mul_q(t696, 29, t804, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t900 = mpo_step::mul_q(t684, 29, t814, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t901 = mpo_step::mul_q(t702, 29, t814, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t902 = mpo_step::mul_q(t708, 29, t814, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t903 = mpo_step::mul_q(t714, 29, t814, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t904 = mpo_step::mul_q(t690, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t905 = mpo_step::mul_q(t708, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t906 = mpo_step::mul_q(t720, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t907 = mpo_step::mul_q(t726, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t908 = mpo_step::mul_q(t696, 29, t834, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t909 = mpo_step::mul_q(t714, 29, t834, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t910 = mpo_step::mul_q(t726, 29, t834, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t911 = mpo_step::mul_q(t732, 29, t834, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t912 = mpo_step::mul_q(t733, 35, t804, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t913 = mpo_step::mul_q(t435, 33, t804, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t914 = mpo_step::mul_q(t437, 33, t804, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t915 = mpo_step::mul_q(t439, 33, t804, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t916 = mpo_step::mul_q(t434, 33, t814, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t917 = mpo_step::mul_q(t733, 35, t814, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t918 = mpo_step::mul_q(t438, 33, t814, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t919 = mpo_step::mul_q(t437, 33, t814, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t920 = mpo_step::mul_q(t436, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t921 = mpo_step::mul_q(t439, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t922 = mpo_step::mul_q(t733, 35, t824, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t923 = mpo_step::mul_q(t434, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t924 = mpo_step::mul_q(t438, 33, t834, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t925 = mpo_step::mul_q(t436, 33, t834, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t926 = mpo_step::mul_q(t435, 33, t834, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t927 = mpo_step::mul_q(t733, 35, t834, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t928 = mpo_step::mul_q(t735, 45, t804, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t929 = mpo_step::mul_q(t736, 45, t804, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t930 = mpo_step::mul_q(t737, 45, t804, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t931 = mpo_step::mul_q(t738, 45, t814, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t932 = mpo_step::mul_q(t737, 45, t814, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t933 = mpo_step::mul_q(t739, 45, t814, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t934 = mpo_step::mul_q(t740, 45, t824, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t935 = mpo_step::mul_q(t738, 45, t824, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t936 = mpo_step::mul_q(t735, 45, t824, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t937 = mpo_step::mul_q(t736, 45, t834, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t938 = mpo_step::mul_q(t741, 45, t834, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t939 = mpo_step::mul_q(t738, 45, t834, 29, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t941 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t804, 29, t836, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 34, t896, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t912, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t912, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 32, t897, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t913, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t913, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t898, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t914, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t899, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t915, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t928, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t929, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t930, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
+  const int32_t t942 = static_cast<int32_t>(648518346L);  // IQ58
+  const int32_t t943 = mpo_step::mul_q(t794, 7, t942, 58, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t944 = (mpo_step::less_q(t941, 29, t943, 36) ? 1 : 0);  // IQ0
+  const int32_t t945 = mpo_step::select_q(t944 != 0, t943, 36, t941, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t947 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t814, 29, t837, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 34, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 32, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t917, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t917, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t918, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t918, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t903, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t919, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t919, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t931, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t932, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t933, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ29
+  const int32_t t949 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t838, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 34, t904, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 32, t905, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t906, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t907, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t934, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t935, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t936, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ29
+  const int32_t t951 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t834, 29, t839, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t852, 34, t908, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t836, 28, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 30, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t853, 32, t909, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t837, 28, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 30, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t854, 32, t910, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t838, 28, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 30, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t855, 32, t911, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t839, 28, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 30, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 22, t937, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 22, t938, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 22, t939, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ29
+  const int32_t t953 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t814, 29, t841, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 32, t900, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 28, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 30, t916, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 34, t901, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 28, t917, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 30, t917, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 32, t902, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 28, t918, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 30, t918, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 32, t903, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 28, t919, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 30, t919, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 22, t931, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 22, t932, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 22, t933, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ29
+  const int32_t t954 = (mpo_step::less_q(t953, 29, t943, 36) ? 1 : 0);  // IQ0
+  const int32_t t955 = mpo_step::select_q(t954 != 0, t943, 36, t953, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t957 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t842, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 32, t904, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 28, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 30, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 34, t905, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 28, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 30, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 32, t906, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 28, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 30, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 32, t907, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 28, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 30, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 22, t934, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 22, t935, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 22, t936, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ29
+  const int32_t t959 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t834, 29, t843, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t856, 32, t908, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t840, 28, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 30, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t857, 34, t909, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t841, 28, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 30, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 32, t910, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t842, 28, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 30, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 32, t911, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t843, 28, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 30, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 22, t937, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 22, t938, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 22, t939, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[145]);  // IQ29
+  const int32_t t961 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t846, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 32, t904, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 30, t920, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 32, t905, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 30, t921, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 34, t906, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 28, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 30, t922, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 32, t907, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 30, t923, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 22, t934, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 22, t935, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 22, t936, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[146]);  // IQ29
+  const int32_t t962 = (mpo_step::less_q(t961, 29, t943, 36) ? 1 : 0);  // IQ0
+  const int32_t t963 = mpo_step::select_q(t962 != 0, t943, 36, t961, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t965 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t834, 29, t847, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 32, t908, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t844, 28, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 30, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 32, t909, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t845, 28, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 30, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 34, t910, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t846, 28, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 30, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 32, t911, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t847, 28, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 30, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 22, t937, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 22, t938, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 22, t939, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[147]);  // IQ29
+  const int32_t t967 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t834, 29, t851, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 32, t908, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t848, 28, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 30, t924, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 32, t909, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t849, 28, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 30, t925, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 32, t910, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t850, 28, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 30, t926, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 34, t911, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t851, 28, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 30, t927, 35, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 22, t937, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 22, t938, 45, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 22, t939, 45, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[148]);  // IQ29
+  const int32_t t968 = (mpo_step::less_q(t967, 29, t943, 36) ? 1 : 0);  // IQ0
+  const int32_t t969 = mpo_step::select_q(t968 != 0, t943, 36, t967, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t970 = mpo_step::dot_finish(mpo_step::dot_term(t406, 29, t559, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t592, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t971 = mpo_step::dot_finish(mpo_step::dot_term(t406, 29, t556, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t589, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t972 = mpo_step::dot_finish(mpo_step::dot_term(t406, 29, t553, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t564, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t586, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t973 = mpo_step::dot_finish(mpo_step::dot_term(t406, 29, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t974 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t559, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t592, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t975 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t556, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t589, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t976 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t553, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t564, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t586, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t977 = mpo_step::dot_finish(mpo_step::dot_term(t434, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t438, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t437, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t978 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t559, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t592, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t979 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t556, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t589, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t980 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t553, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t564, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t586, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t981 = mpo_step::dot_finish(mpo_step::dot_term(t436, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t439, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t434, 33, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t982 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t559, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t570, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t592, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t983 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t556, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t567, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t589, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t984 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t553, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t564, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t586, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t985 = mpo_step::dot_finish(mpo_step::dot_term(t438, 33, t550, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 33, t561, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t435, 33, t572, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t406, 29, t583, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t986 = mpo_step::sub_q(t358, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t987 = mpo_step::select_q(t347 != 0, t986, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t988 = mpo_step::sub_q(t361, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t989 = mpo_step::select_q(t347 != 0, t988, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t990 = mpo_step::sub_q(t364, 29, t40, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t991 = mpo_step::select_q(t347 != 0, t990, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t992 = mpo_step::sub_q(t367, 29, t41, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t993 = mpo_step::select_q(t347 != 0, t992, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t995 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t411, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t970, 30, t987, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t971, 30, t989, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t972, 30, t991, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t973, 30, t993, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[149]);  // IQ28
+  const int32_t t997 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t419, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t974, 30, t987, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t975, 30, t989, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t976, 30, t991, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t977, 30, t993, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[150]);  // IQ28
+  const int32_t t999 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t426, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t978, 30, t987, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t979, 30, t989, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t980, 30, t991, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t981, 30, t993, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[151]);  // IQ28
+  const int32_t t1001 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t270, 29, t433, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t982, 30, t987, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t983, 30, t989, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t984, 30, t991, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t985, 30, t993, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[152]);  // IQ28
+  const int32_t t1002 = mpo_step::mul_q(t995, 28, t995, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1003 = mpo_step::mul_q(t997, 28, t997, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1004 = mpo_step::add_q(t1002, 27, t1003, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1005 = mpo_step::mul_q(t999, 28, t999, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1006 = mpo_step::add_q(t1004, 26, t1005, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1007 = mpo_step::mul_q(t1001, 28, t1001, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1008 = mpo_step::add_q(t1006, 26, t1007, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t1009 = mpo_step::clamp_q(t1008, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[153]);  // IQ27
+  const int32_t t1010 = mpo_step::sqrt_q(t1009, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t1011 = mpo_step::div_q(t270, 29, t1010, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t1013 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t995, 28, t1011, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[154]);  // IQ29
+  const int32_t t1015 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t997, 28, t1011, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[155]);  // IQ29
+  const int32_t t1017 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t999, 28, t1011, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[156]);  // IQ29
+  const int32_t t1019 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1001, 28, t1011, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[157]);  // IQ29
+  const int32_t t1020 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t1013;
+  out->attitude[1] = t1015;
+  out->attitude[2] = t1017;
+  out->attitude[3] = t1019;
+  flags[0] = t1020;
+  flags[1] = t128;
+  flags[2] = t192;
+  flags[3] = t98;
+  s->gps_engaged = mpo_step::to_format(t98, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t370, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t373, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t376, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t794, 7, 7, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t945, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t947, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t949, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_3 = mpo_step::to_format(t951, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t955, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t957, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_3 = mpo_step::to_format(t959, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t963, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_3 = mpo_step::to_format(t965, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_3_3 = mpo_step::to_format(t969, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t1013, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t1015, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t1017, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t1019, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 149; ++i) total += s->saturations[i];
+  for (int i = 0; i < 158; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

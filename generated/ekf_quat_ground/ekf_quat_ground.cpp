@@ -20,191 +20,197 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[18];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 18; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[24];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 24; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 22, t73, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 22, t75, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t77 = mpo_step::mul_q(t35, 22, t71, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t78 = mpo_step::add_q(t76, 22, t77, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t79 = mpo_step::add_q(t74, 22, t78, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t80 = mpo_step::mul_q(t37, 22, t70, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t81 = mpo_step::mul_q(t36, 22, t69, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t82 = mpo_step::sub_q(t81, 22, t80, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t83 = mpo_step::atan2_q(t82, 21, t79, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t95 = mpo_step::add_q(t93, 27, t94, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t102 = mpo_step::add_q(t85, 27, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t95, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = mpo_step::sub_q(t104, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t106 = (mpo_step::less_q(t104, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
-  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t105, 27, t104, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = mpo_step::clamp_q(t108, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t110 = (mpo_step::less_q(t82, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = (mpo_step::less_q(t25, 60, t82, 21) ? 1 : 0);  // IQ0
+  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
+  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t79, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = (mpo_step::less_q(t25, 60, t79, 20) ? 1 : 0);  // IQ0
+  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
+  const int32_t t119 = ((t116 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = ((t114 != 0 && t119 != 0) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t155 = mpo_step::neg_q(t152, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t156 = mpo_step::neg_q(t153, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t157 = mpo_step::neg_q(t154, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t158 = mpo_step::mul_q(t125, 30, t155, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t159 = mpo_step::mul_q(t125, 30, t156, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t160 = mpo_step::mul_q(t125, 30, t157, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t161 = mpo_step::mul_q(t125, 30, t151, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t162 = mpo_step::mul_q(t125, 30, t153, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t163 = mpo_step::mul_q(t125, 30, t154, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t164 = mpo_step::mul_q(t125, 30, t152, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t165 = static_cast<int32_t>(1046657485L);  // IQ30
-  const int32_t t166 = mpo_step::mul_q(t158, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t167 = mpo_step::mul_q(t159, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t168 = static_cast<int32_t>(1046657485L);  // IQ28
-  const int32_t t169 = mpo_step::mul_q(t160, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t170 = mpo_step::mul_q(t161, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t171 = mpo_step::mul_q(t160, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t172 = mpo_step::mul_q(t162, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t173 = mpo_step::mul_q(t163, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t174 = mpo_step::mul_q(t158, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t175 = mpo_step::mul_q(t164, 30, t165, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t176 = mpo_step::mul_q(t161, 30, t168, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t193 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t158, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t159, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
-  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
-  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
-  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t166, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t169, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
-  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t161, 30, t170, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t160, 30, t171, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t162, 30, t172, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
-  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t170, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t171, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t172, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
-  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t170, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t171, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t172, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
-  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t163, 30, t173, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t170, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 30, t174, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
-  const int32_t t201 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t173, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t170, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t174, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
-  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t159, 30, t167, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t164, 30, t175, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t161, 30, t176, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ29
-  const int32_t t203 = static_cast<int32_t>(536870912L);  // IQ22
-  s->q1 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t153, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t154, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t193, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t194, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t195, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_3 = mpo_step::to_format(t196, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t197, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t198, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_3 = mpo_step::to_format(t199, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t200, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_3 = mpo_step::to_format(t201, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_3_3 = mpo_step::to_format(t202, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t203, 22, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 149; ++i) s->saturations[i] = 0;
+  const int32_t t122 = ((t20 != 0 && t121 != 0) ? 1 : 0);  // IQ0
+  const int32_t t123 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t124 = mpo_step::sub_q(t109, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = (mpo_step::less_q(t123, 28, t109, 27) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t124, 27, t109, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t127 = mpo_step::add_q(t85, 27, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t128 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t129 = (mpo_step::less_q(t128, 28, t126, 27) ? 1 : 0);  // IQ0
+  const int32_t t130 = (t129 != 0 ? 0 : 1);  // IQ0
+  const int32_t t131 = mpo_step::select_q(t130 != 0, t127, 26, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t132 = mpo_step::clamp_q(t131, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t133 = mpo_step::select_q(t122 != 0, t132, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t67, 28, t134, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::mul_q(t68, 29, t134, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t133, 28, t134, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::cos_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::sin_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::cos_q(t136, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::sin_q(t136, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t142 = mpo_step::cos_q(t137, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t143 = mpo_step::sin_q(t137, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t139, 29, t141, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t145 = mpo_step::mul_q(t143, 29, t144, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t146 = mpo_step::mul_q(t138, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t147 = mpo_step::mul_q(t142, 29, t146, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::add_q(t145, 30, t147, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t149 = mpo_step::mul_q(t138, 29, t141, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t150 = mpo_step::mul_q(t143, 29, t149, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t151 = mpo_step::mul_q(t139, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t152 = mpo_step::mul_q(t142, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t153 = mpo_step::sub_q(t152, 29, t150, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t154 = mpo_step::mul_q(t143, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::mul_q(t142, 29, t149, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t156 = mpo_step::add_q(t154, 29, t155, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::mul_q(t142, 29, t144, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t158 = mpo_step::mul_q(t143, 29, t146, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t159 = mpo_step::sub_q(t158, 29, t157, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t160 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t161 = mpo_step::clamp_q(t153, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
+  const int32_t t162 = mpo_step::clamp_q(t156, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
+  const int32_t t163 = mpo_step::clamp_q(t159, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
+  const int32_t t164 = mpo_step::neg_q(t161, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t165 = mpo_step::neg_q(t162, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::neg_q(t163, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t167 = mpo_step::mul_q(t134, 30, t164, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t168 = mpo_step::mul_q(t134, 30, t165, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t169 = mpo_step::mul_q(t134, 30, t166, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t170 = mpo_step::mul_q(t134, 30, t160, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t171 = mpo_step::mul_q(t134, 30, t162, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t172 = mpo_step::mul_q(t134, 30, t163, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t173 = mpo_step::mul_q(t134, 30, t161, 29, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t174 = static_cast<int32_t>(1046657485L);  // IQ30
+  const int32_t t175 = mpo_step::mul_q(t167, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t176 = mpo_step::mul_q(t168, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t177 = static_cast<int32_t>(1046657485L);  // IQ28
+  const int32_t t178 = mpo_step::mul_q(t169, 30, t177, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t179 = mpo_step::mul_q(t170, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t180 = mpo_step::mul_q(t169, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t181 = mpo_step::mul_q(t171, 30, t177, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t182 = mpo_step::mul_q(t172, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t183 = mpo_step::mul_q(t167, 30, t177, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t184 = mpo_step::mul_q(t173, 30, t174, 30, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t185 = mpo_step::mul_q(t170, 30, t177, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t202 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t167, 30, t175, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t168, 30, t176, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t169, 30, t178, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
+  const int32_t t203 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t170, 30, t175, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t169, 30, t176, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t178, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
+  const int32_t t204 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t172, 30, t175, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t176, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t178, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
+  const int32_t t205 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t175, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t173, 30, t176, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t178, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ29
+  const int32_t t206 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t170, 30, t179, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t169, 30, t180, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t171, 30, t181, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[18]);  // IQ29
+  const int32_t t207 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t172, 30, t179, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t180, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t181, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[19]);  // IQ29
+  const int32_t t208 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t179, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t173, 30, t180, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t181, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[20]);  // IQ29
+  const int32_t t209 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t172, 30, t182, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t179, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 30, t183, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[21]);  // IQ29
+  const int32_t t210 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t182, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t173, 30, t179, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t183, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[22]);  // IQ29
+  const int32_t t211 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t168, 30, t176, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t173, 30, t184, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t170, 30, t185, 29, 59, mpo_fixed::half_even_rounding), 59, 29, static_cast<int32_t>(35L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[23]);  // IQ29
+  const int32_t t212 = static_cast<int32_t>(536870912L);  // IQ22
+  s->q1 = mpo_step::to_format(t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t161, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t162, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t163, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t202, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t203, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t204, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_3 = mpo_step::to_format(t205, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t206, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t207, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_3 = mpo_step::to_format(t208, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t209, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_3 = mpo_step::to_format(t210, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_3_3 = mpo_step::to_format(t211, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t212, 22, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 158; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -232,924 +238,933 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = s->q1;  // q1  // IQ29
-  const int32_t t30 = s->q2;  // q2  // IQ29
-  const int32_t t31 = s->q3;  // q3  // IQ29
-  const int32_t t32 = s->q4;  // q4  // IQ29
-  const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t80 = static_cast<int32_t>(838860800L);  // IQ23
-  const int32_t t81 = (mpo_step::less_q(t80, 23, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
-  const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
-  const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
-  const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
-  const int32_t t90 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t93 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t112 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t113 = (mpo_step::less_q(t112, 26, t106, 25) ? 1 : 0);  // IQ0
-  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
-  const int32_t t115 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t116 = (mpo_step::less_q(t106, 25, t115, 26) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t114 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = ((t10 != 0 && t118 != 0) ? 1 : 0);  // IQ0
-  const int32_t t120 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t121 = (mpo_step::less_q(t111, 29, t120, 29) ? 1 : 0);  // IQ0
-  const int32_t t122 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
-  const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
-  const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t142 = mpo_step::atan2_q(t141, 21, t138, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t153 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t161 = (mpo_step::less_q(t154, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t164 = (mpo_step::less_q(t162, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t165 = (t164 != 0 ? 0 : 1);  // IQ0
-  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t167 = mpo_step::clamp_q(t166, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
-  const int32_t t168 = (mpo_step::less_q(t141, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
-  const int32_t t170 = (mpo_step::less_q(t16, 60, t141, 21) ? 1 : 0);  // IQ0
-  const int32_t t171 = (t170 != 0 ? 0 : 1);  // IQ0
-  const int32_t t172 = ((t169 != 0 && t171 != 0) ? 1 : 0);  // IQ0
-  const int32_t t173 = (mpo_step::less_q(t138, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ17
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ17
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ17
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(959504903L);  // IQ40
+  const int32_t t27 = mpo_step::mul_q(t1, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t28 = mpo_step::mul_q(t3, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t29 = mpo_step::mul_q(t5, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = s->q1;  // q1  // IQ29
+  const int32_t t39 = s->q2;  // q2  // IQ29
+  const int32_t t40 = s->q3;  // q3  // IQ29
+  const int32_t t41 = s->q4;  // q4  // IQ29
+  const int32_t t42 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t44 = mpo_step::mul_q(t40, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::add_q(t43, 29, t44, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t46 = mpo_step::mul_q(t39, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t38, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t48 = mpo_step::add_q(t46, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t49 = mpo_step::sub_q(t48, 28, t45, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t50 = mpo_step::mul_q(t38, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t39, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t38, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t39, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::add_q(t50, 29, t51, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t38, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t40, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t69 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t71 = mpo_step::add_q(t44, 29, t46, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t72 = mpo_step::add_q(t43, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t73 = mpo_step::sub_q(t72, 28, t71, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t74 = mpo_step::clamp_q(t49, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t77 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t80 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t67, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t81 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t69, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t82 = mpo_step::clamp_q(t73, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t83 = mpo_step::neg_q(t80, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::clamp_q(t83, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t85 = mpo_step::asin_q(t84, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t86 = mpo_step::atan2_q(t81, 29, t82, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t87 = mpo_step::atan2_q(t77, 29, t74, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t88 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t89 = static_cast<int32_t>(838860800L);  // IQ23
+  const int32_t t90 = (mpo_step::less_q(t89, 23, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = ((t21 != 0 && t91 != 0) ? 1 : 0);  // IQ0
+  const int32_t t93 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t94 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t95 = mpo_step::select_q(t88 != 0, t94, 22, t93, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t96 = (mpo_step::less_q(t22, 0, t95, 22) ? 1 : 0);  // IQ0
+  const int32_t t97 = (t96 != 0 ? 0 : 1);  // IQ0
+  const int32_t t98 = ((t92 != 0 && t97 != 0) ? 1 : 0);  // IQ0
+  const int32_t t99 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t100 = (mpo_step::less_q(t99, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t99, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t102 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t101, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = (mpo_step::less_q(t99, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t99, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t107 = (mpo_step::less_q(t106, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t102, 26, t106, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = (mpo_step::less_q(t99, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t110 = mpo_step::select_q(t109 != 0, t99, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t111 = (mpo_step::less_q(t110, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t112 = mpo_step::select_q(t111 != 0, t102, 26, t110, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t114 = mpo_step::sqrt_finish(mpo_step::dot_term(t104, 26, t104, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t112, 26, t112, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t115 = mpo_step::clamp_q(t114, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ25
+  const int32_t t116 = mpo_step::neg_q(t112, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t117 = mpo_step::neg_q(t108, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t118 = mpo_step::atan2_q(t117, 26, t116, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t119 = mpo_step::div_q(t104, 26, t115, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t120 = mpo_step::asin_q(t119, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t121 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t122 = (mpo_step::less_q(t121, 26, t115, 25) ? 1 : 0);  // IQ0
+  const int32_t t123 = (t122 != 0 ? 0 : 1);  // IQ0
+  const int32_t t124 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t125 = (mpo_step::less_q(t115, 25, t124, 26) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t123 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = ((t19 != 0 && t127 != 0) ? 1 : 0);  // IQ0
+  const int32_t t129 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t130 = (mpo_step::less_q(t120, 29, t129, 29) ? 1 : 0);  // IQ0
+  const int32_t t131 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t132 = (mpo_step::less_q(t131, 29, t120, 29) ? 1 : 0);  // IQ0
+  const int32_t t133 = ((t130 != 0 || t132 != 0) ? 1 : 0);  // IQ0
+  const int32_t t134 = ((t128 != 0 && t133 != 0) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t128 != 0, t118, 28, t86, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t136 = mpo_step::select_q(t128 != 0, t120, 29, t85, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t137 = mpo_step::cos_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::sin_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::cos_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::sin_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t137, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t142 = mpo_step::mul_q(t37, 22, t141, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t143 = mpo_step::mul_q(t138, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t36, 22, t143, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t145 = mpo_step::mul_q(t35, 22, t139, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t146 = mpo_step::add_q(t144, 22, t145, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t147 = mpo_step::add_q(t142, 22, t146, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t148 = mpo_step::mul_q(t37, 22, t138, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t149 = mpo_step::mul_q(t36, 22, t137, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t150 = mpo_step::sub_q(t149, 22, t148, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t151 = mpo_step::atan2_q(t150, 21, t147, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t152 = mpo_step::neg_q(t151, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t153 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t154 = mpo_step::add_q(t152, 28, t153, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t155 = (mpo_step::less_q(t152, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t156 = mpo_step::select_q(t155 != 0, t154, 26, t152, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t157 = mpo_step::sub_q(t156, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t158 = (mpo_step::less_q(t156, 26, t153, 27) ? 1 : 0);  // IQ0
+  const int32_t t159 = (t158 != 0 ? 0 : 1);  // IQ0
+  const int32_t t160 = mpo_step::select_q(t159 != 0, t157, 27, t156, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t161 = mpo_step::clamp_q(t160, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ27
+  const int32_t t162 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t163 = mpo_step::add_q(t161, 27, t162, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t169 = mpo_step::add_q(t153, 27, t163, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t170 = (mpo_step::less_q(t163, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t171 = mpo_step::select_q(t170 != 0, t169, 26, t163, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t172 = mpo_step::sub_q(t171, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t173 = (mpo_step::less_q(t171, 26, t153, 27) ? 1 : 0);  // IQ0
   const int32_t t174 = (t173 != 0 ? 0 : 1);  // IQ0
-  const int32_t t175 = (mpo_step::less_q(t16, 60, t138, 20) ? 1 : 0);  // IQ0
-  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
-  const int32_t t177 = ((t174 != 0 && t176 != 0) ? 1 : 0);  // IQ0
-  const int32_t t178 = ((t172 != 0 && t177 != 0) ? 1 : 0);  // IQ0
-  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = (t125 != 0 ? 0 : 1);  // IQ0
-  const int32_t t181 = ((t11 != 0 && t180 != 0) ? 1 : 0);  // IQ0
-  const int32_t t182 = ((t179 != 0 && t181 != 0) ? 1 : 0);  // IQ0
-  const int32_t t183 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t185 = ((t89 != 0 || t182 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t202 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t206 = mpo_step::cos_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t207 = mpo_step::sin_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t208 = mpo_step::cos_q(t204, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t209 = mpo_step::sin_q(t204, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t210 = mpo_step::cos_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t211 = mpo_step::sin_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t228 = mpo_step::clamp_q(t216, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t229 = mpo_step::clamp_q(t221, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t230 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t231 = mpo_step::clamp_q(t227, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t232 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t234 = mpo_step::sqrt_finish(mpo_step::dot_term(t232, 26, t232, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t235 = mpo_step::clamp_q(t234, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
-  const int32_t t236 = mpo_step::div_q(t232, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t237 = mpo_step::div_q(t108, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t238 = mpo_step::div_q(t107, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t249 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 21, t241, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t244, 21, t244, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t247, 21, t247, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t250 = mpo_step::clamp_q(t249, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
-  const int32_t t251 = mpo_step::div_q(t241, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::div_q(t244, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t253 = mpo_step::div_q(t247, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t263 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t265 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t296 = (mpo_step::less_q(t286, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
-  const int32_t t298 = (mpo_step::less_q(t286, 27, t292, 27) ? 1 : 0);  // IQ0
-  const int32_t t299 = (t298 != 0 ? 0 : 1);  // IQ0
-  const int32_t t300 = (mpo_step::less_q(t286, 27, t289, 27) ? 1 : 0);  // IQ0
-  const int32_t t301 = (t300 != 0 ? 0 : 1);  // IQ0
-  const int32_t t302 = ((t299 != 0 && t301 != 0) ? 1 : 0);  // IQ0
-  const int32_t t303 = ((t297 != 0 && t302 != 0) ? 1 : 0);  // IQ0
-  const int32_t t304 = (mpo_step::less_q(t289, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t305 = (t304 != 0 ? 0 : 1);  // IQ0
-  const int32_t t306 = (mpo_step::less_q(t289, 27, t292, 27) ? 1 : 0);  // IQ0
-  const int32_t t307 = (t306 != 0 ? 0 : 1);  // IQ0
-  const int32_t t308 = ((t305 != 0 && t307 != 0) ? 1 : 0);  // IQ0
-  const int32_t t309 = (t303 != 0 ? 0 : 1);  // IQ0
-  const int32_t t310 = ((t308 != 0 && t309 != 0) ? 1 : 0);  // IQ0
-  const int32_t t311 = (mpo_step::less_q(t292, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t312 = (t311 != 0 ? 0 : 1);  // IQ0
-  const int32_t t313 = ((t303 != 0 || t310 != 0) ? 1 : 0);  // IQ0
+  const int32_t t175 = mpo_step::select_q(t174 != 0, t172, 27, t171, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t176 = mpo_step::clamp_q(t175, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ27
+  const int32_t t177 = (mpo_step::less_q(t150, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t178 = (t177 != 0 ? 0 : 1);  // IQ0
+  const int32_t t179 = (mpo_step::less_q(t25, 60, t150, 21) ? 1 : 0);  // IQ0
+  const int32_t t180 = (t179 != 0 ? 0 : 1);  // IQ0
+  const int32_t t181 = ((t178 != 0 && t180 != 0) ? 1 : 0);  // IQ0
+  const int32_t t182 = (mpo_step::less_q(t147, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
+  const int32_t t184 = (mpo_step::less_q(t25, 60, t147, 20) ? 1 : 0);  // IQ0
+  const int32_t t185 = (t184 != 0 ? 0 : 1);  // IQ0
+  const int32_t t186 = ((t183 != 0 && t185 != 0) ? 1 : 0);  // IQ0
+  const int32_t t187 = ((t181 != 0 && t186 != 0) ? 1 : 0);  // IQ0
+  const int32_t t188 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t189 = (t134 != 0 ? 0 : 1);  // IQ0
+  const int32_t t190 = ((t20 != 0 && t189 != 0) ? 1 : 0);  // IQ0
+  const int32_t t191 = ((t188 != 0 && t190 != 0) ? 1 : 0);  // IQ0
+  const int32_t t192 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t193 = mpo_step::mul_q(t23, 0, t192, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t194 = ((t98 != 0 || t191 != 0) ? 1 : 0);  // IQ0
+  const int32_t t195 = mpo_step::select_q(t98 != 0, t193, 27, t176, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t210 = mpo_step::select_q(t194 != 0, t195, 27, t87, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t211 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t212 = mpo_step::mul_q(t135, 28, t211, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t213 = mpo_step::mul_q(t136, 29, t211, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t214 = mpo_step::mul_q(t210, 27, t211, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t215 = mpo_step::cos_q(t212, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t216 = mpo_step::sin_q(t212, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::cos_q(t213, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t218 = mpo_step::sin_q(t213, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t219 = mpo_step::cos_q(t214, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t220 = mpo_step::sin_q(t214, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t221 = mpo_step::mul_q(t216, 29, t218, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t222 = mpo_step::mul_q(t220, 29, t221, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t223 = mpo_step::mul_q(t215, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t224 = mpo_step::mul_q(t219, 29, t223, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::add_q(t222, 30, t224, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t226 = mpo_step::mul_q(t215, 29, t218, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t227 = mpo_step::mul_q(t220, 29, t226, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t228 = mpo_step::mul_q(t216, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t229 = mpo_step::mul_q(t219, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t230 = mpo_step::sub_q(t229, 29, t227, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t231 = mpo_step::mul_q(t220, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t232 = mpo_step::mul_q(t219, 29, t226, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t233 = mpo_step::add_q(t231, 29, t232, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t234 = mpo_step::mul_q(t219, 29, t221, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t235 = mpo_step::mul_q(t220, 29, t223, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t236 = mpo_step::sub_q(t235, 29, t234, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t237 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t238 = mpo_step::clamp_q(t230, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t239 = mpo_step::clamp_q(t233, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t240 = mpo_step::clamp_q(t236, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t241 = mpo_step::neg_q(t104, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t243 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 26, t241, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t117, 26, t117, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t116, 26, t116, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t244 = mpo_step::clamp_q(t243, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ25
+  const int32_t t245 = mpo_step::div_q(t241, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t246 = mpo_step::div_q(t117, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t247 = mpo_step::div_q(t116, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t248 = mpo_step::mul_q(t36, 22, t247, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t249 = mpo_step::mul_q(t37, 22, t246, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t250 = mpo_step::sub_q(t249, 22, t248, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t251 = mpo_step::mul_q(t37, 22, t245, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t252 = mpo_step::mul_q(t35, 22, t247, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t253 = mpo_step::sub_q(t252, 22, t251, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t254 = mpo_step::mul_q(t35, 22, t246, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t255 = mpo_step::mul_q(t36, 22, t245, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t256 = mpo_step::sub_q(t255, 22, t254, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t258 = mpo_step::sqrt_finish(mpo_step::dot_term(t250, 21, t250, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t253, 21, t253, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t256, 21, t256, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t259 = mpo_step::clamp_q(t258, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ20
+  const int32_t t260 = mpo_step::div_q(t250, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t261 = mpo_step::div_q(t253, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t262 = mpo_step::div_q(t256, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t263 = mpo_step::mul_q(t246, 29, t262, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t264 = mpo_step::mul_q(t247, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t265 = mpo_step::sub_q(t264, 29, t263, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t266 = mpo_step::mul_q(t247, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t267 = mpo_step::mul_q(t245, 29, t262, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t268 = mpo_step::sub_q(t267, 29, t266, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t269 = mpo_step::mul_q(t245, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t270 = mpo_step::mul_q(t246, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t271 = mpo_step::sub_q(t270, 29, t269, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t272 = static_cast<int32_t>(748662130L);  // IQ33
+  const int32_t t273 = mpo_step::mul_q(t260, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t274 = static_cast<int32_t>(1069655912L);  // IQ30
+  const int32_t t275 = mpo_step::mul_q(t265, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t276 = mpo_step::sub_q(t275, 29, t273, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t277 = mpo_step::mul_q(t260, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t278 = mpo_step::mul_q(t265, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t279 = mpo_step::add_q(t277, 30, t278, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t280 = mpo_step::mul_q(t261, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t281 = mpo_step::mul_q(t268, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t282 = mpo_step::sub_q(t281, 29, t280, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t283 = mpo_step::mul_q(t261, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t284 = mpo_step::mul_q(t268, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t285 = mpo_step::add_q(t283, 30, t284, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t286 = mpo_step::mul_q(t262, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t287 = mpo_step::mul_q(t271, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t288 = mpo_step::sub_q(t287, 29, t286, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t289 = mpo_step::mul_q(t262, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t290 = mpo_step::mul_q(t271, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t291 = mpo_step::add_q(t289, 30, t290, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t292 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t293 = mpo_step::add_q(t276, 28, t285, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t294 = mpo_step::add_q(t247, 29, t293, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t295 = mpo_step::add_q(t292, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t296 = mpo_step::sub_q(t276, 28, t285, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t297 = mpo_step::sub_q(t296, 28, t247, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t298 = mpo_step::add_q(t292, 29, t297, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t299 = mpo_step::sub_q(t285, 29, t276, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t300 = mpo_step::sub_q(t299, 28, t247, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t301 = mpo_step::add_q(t292, 29, t300, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t302 = mpo_step::sub_q(t247, 29, t276, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t303 = mpo_step::sub_q(t302, 28, t285, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t304 = mpo_step::add_q(t292, 29, t303, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t305 = (mpo_step::less_q(t295, 27, t304, 27) ? 1 : 0);  // IQ0
+  const int32_t t306 = (t305 != 0 ? 0 : 1);  // IQ0
+  const int32_t t307 = (mpo_step::less_q(t295, 27, t301, 27) ? 1 : 0);  // IQ0
+  const int32_t t308 = (t307 != 0 ? 0 : 1);  // IQ0
+  const int32_t t309 = (mpo_step::less_q(t295, 27, t298, 27) ? 1 : 0);  // IQ0
+  const int32_t t310 = (t309 != 0 ? 0 : 1);  // IQ0
+  const int32_t t311 = ((t308 != 0 && t310 != 0) ? 1 : 0);  // IQ0
+  const int32_t t312 = ((t306 != 0 && t311 != 0) ? 1 : 0);  // IQ0
+  const int32_t t313 = (mpo_step::less_q(t298, 27, t304, 27) ? 1 : 0);  // IQ0
   const int32_t t314 = (t313 != 0 ? 0 : 1);  // IQ0
-  const int32_t t315 = ((t312 != 0 && t314 != 0) ? 1 : 0);  // IQ0
-  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t319 = mpo_step::clamp_q(t318, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
-  const int32_t t320 = mpo_step::sqrt_q(t319, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t322 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t324 = mpo_step::div_q(t283, 29, t323, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t327 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t325, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t330 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t328, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t333 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t331, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t359 = ((t119 != 0 || t185 != 0) ? 1 : 0);  // IQ0
-  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t368 = (mpo_step::less_q(t367, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t369 = mpo_step::neg_q(t355, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t372 = mpo_step::neg_q(t356, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t375 = mpo_step::neg_q(t357, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t378 = mpo_step::neg_q(t358, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t381 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t383 = mpo_step::clamp_q(t382, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
-  const int32_t t384 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t386 = mpo_step::clamp_q(t385, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
-  const int32_t t387 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t389 = mpo_step::clamp_q(t388, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
-  const int32_t t390 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t391 = static_cast<int32_t>(750599938L);  // IQ52
-  const int32_t t392 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t398 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
-  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t411 = static_cast<int32_t>(879609302L);  // IQ44
-  const int32_t t412 = static_cast<int32_t>(480383960L);  // IQ60
-  const int32_t t413 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
-  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t424 = mpo_step::neg_q(t423, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t448 = mpo_step::neg_q(t447, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t450 = mpo_step::neg_q(t449, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t452 = mpo_step::neg_q(t451, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t454 = mpo_step::neg_q(t453, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t456 = mpo_step::neg_q(t455, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t460 = s->ekf_scale;  // ekf_scale  // IQ14
-  const int32_t t461 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
-  const int32_t t462 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
-  const int32_t t463 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
-  const int32_t t464 = s->ekf_M_0_3;  // ekf_M_0_3  // IQ29
-  const int32_t t465 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
-  const int32_t t466 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
-  const int32_t t467 = s->ekf_M_1_3;  // ekf_M_1_3  // IQ29
-  const int32_t t468 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
-  const int32_t t469 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
-  const int32_t t470 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
-  const int32_t t471 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t472 = mpo_step::mul_q(t460, 14, t471, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t473 = mpo_step::mul_q(t390, 36, t460, 14, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t474 = mpo_step::add_q(t461, 29, t472, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t475 = mpo_step::select_q(t360 != 0, t474, 24, t283, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t476 = mpo_step::select_q(t360 != 0, t462, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t477 = mpo_step::select_q(t360 != 0, t463, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t478 = mpo_step::select_q(t360 != 0, t464, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t479 = mpo_step::add_q(t465, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t480 = mpo_step::select_q(t360 != 0, t479, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t481 = mpo_step::select_q(t360 != 0, t466, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t482 = mpo_step::select_q(t360 != 0, t467, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t483 = mpo_step::add_q(t468, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t484 = mpo_step::select_q(t360 != 0, t483, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t485 = mpo_step::select_q(t360 != 0, t469, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t486 = mpo_step::add_q(t470, 29, t473, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t487 = mpo_step::select_q(t360 != 0, t486, 21, t283, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t488 = mpo_step::clamp_q(t475, 24, 24, static_cast<int32_t>(536871L), static_cast<int32_t>(566533596L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ24
-  const int32_t t489 = mpo_step::sqrt_q(t488, 24, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t490 = mpo_step::div_q(t283, 29, t489, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ28
-  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ28
-  const int32_t t496 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ28
-  const int32_t t498 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t480, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t492, 28, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ21
-  const int32_t t499 = mpo_step::sqrt_q(t498, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t500 = mpo_step::div_q(t283, 29, t499, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t494, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t501, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ25
-  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t496, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t504, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ25
-  const int32_t t508 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t484, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t494, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t503, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ21
-  const int32_t t509 = mpo_step::sqrt_q(t508, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t510 = mpo_step::div_q(t283, 29, t509, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t496, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t506, 25, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t513 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t511, 21, 48, mpo_fixed::half_even_rounding), 48, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ25
-  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t487, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t496, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t506, 25, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t513, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ21
-  const int32_t t516 = mpo_step::sqrt_q(t515, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t517 = mpo_step::div_q(t283, 29, t516, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t518 = mpo_step::select_q(t360 != 0, t461, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t519 = mpo_step::select_q(t360 != 0, t465, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t520 = mpo_step::select_q(t360 != 0, t468, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t521 = mpo_step::select_q(t360 != 0, t470, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t523 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t518, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t524 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t476, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t523, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t524, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
-  const int32_t t527 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t477, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t526, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t527, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t530 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t478, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t523, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t526, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t529, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t530, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t534 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t519, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t533, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t534, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t537 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t536, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t537, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t540 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t533, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t536, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t539, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t540, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t544 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t481, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t543, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t544, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t547 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t520, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t546, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t547, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t543, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t546, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t549, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t550, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 29, t490, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
-  const int32_t t554 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t482, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t553, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t556 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t554, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t557 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t485, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t556, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t557, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
-  const int32_t t560 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t521, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t553, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t556, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t559, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t560, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t532, 29, 56, mpo_fixed::half_even_rounding), 56, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ31
-  const int32_t t565 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t529, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t565, 27, 54, mpo_fixed::half_even_rounding), 54, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ31
-  const int32_t t568 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t526, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t567, 31, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t564, 31, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t568, 26, 53, mpo_fixed::half_even_rounding), 53, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ31
-  const int32_t t571 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t523, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t570, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t567, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t564, 31, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t571, 27, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t542, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ30
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t539, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t576, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ30
-  const int32_t t579 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t536, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t578, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t575, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t579, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ30
-  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t533, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t581, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t578, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t575, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t582, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t552, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ30
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t549, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t587, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
-  const int32_t t590 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t546, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t589, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t586, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t590, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ30
-  const int32_t t593 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t592, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t589, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t586, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t593, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t517, 27, t562, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ30
-  const int32_t t598 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t559, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t513, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t510, 27, t598, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
-  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t556, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 25, t600, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t506, 25, t597, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 27, t601, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
-  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t553, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t492, 28, t603, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t494, 28, t600, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t496, 28, t597, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t490, 28, t604, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ29
-  const int32_t t607 = mpo_step::sub_q(t283, 29, t573, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t608 = mpo_step::neg_q(t570, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t609 = mpo_step::neg_q(t567, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t610 = mpo_step::neg_q(t564, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t611 = mpo_step::neg_q(t584, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t612 = mpo_step::sub_q(t283, 29, t581, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t613 = mpo_step::neg_q(t578, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t614 = mpo_step::neg_q(t575, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t615 = mpo_step::neg_q(t595, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t616 = mpo_step::neg_q(t592, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t617 = mpo_step::sub_q(t283, 29, t589, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t618 = mpo_step::neg_q(t586, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t619 = mpo_step::neg_q(t606, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t620 = mpo_step::neg_q(t603, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t621 = mpo_step::neg_q(t600, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t622 = mpo_step::sub_q(t283, 29, t597, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
-  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ29
-  const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ29
-  const int32_t t642 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t607, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t608, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t609, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 29, t610, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ29
-  const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 29, t611, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 29, t612, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t613, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t614, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
-  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t611, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t612, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t613, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t614, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ29
-  const int32_t t645 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t611, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t612, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 29, t613, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t614, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ29
-  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t611, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t612, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t613, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 29, t614, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ29
-  const int32_t t647 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 29, t615, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 29, t616, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t617, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t618, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
-  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t615, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t616, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t617, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t618, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
-  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t615, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t616, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 29, t617, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t618, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
-  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t615, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t616, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t617, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 29, t618, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
-  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 29, t619, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t462, 29, t620, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t463, 29, t621, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 29, t622, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
-  const int32_t t652 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 29, t619, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 29, t620, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t621, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t622, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
-  const int32_t t653 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 29, t619, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 29, t620, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 29, t621, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t622, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
-  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 29, t619, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 29, t620, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 29, t621, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 29, t622, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
-  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 24, t573, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
-  const int32_t t658 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t570, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
-  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t567, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
-  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t564, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
-  const int32_t t664 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 24, t584, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
-  const int32_t t666 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t581, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
-  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t578, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
-  const int32_t t670 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t575, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
-  const int32_t t672 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 24, t595, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
-  const int32_t t674 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t592, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
-  const int32_t t676 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t589, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
-  const int32_t t678 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t586, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ29
-  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 24, t606, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ29
-  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t603, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ29
-  const int32_t t684 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t600, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ29
-  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 21, t597, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
-  const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t607, 28, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t608, 31, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 31, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t610, 31, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
-  const int32_t t690 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t573, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t570, 31, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t567, 31, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t564, 31, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
-  const int32_t t691 = mpo_step::add_q(t688, 29, t690, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t692 = mpo_step::clamp_q(t691, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
-  const int32_t t694 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t611, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 29, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 30, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
-  const int32_t t696 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t581, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t697 = mpo_step::add_q(t694, 29, t696, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t698 = mpo_step::clamp_q(t697, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
-  const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
-  const int32_t t702 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
-  const int32_t t703 = mpo_step::add_q(t700, 29, t702, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t704 = mpo_step::clamp_q(t703, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
-  const int32_t t706 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t639, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t640, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t641, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t642, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
-  const int32_t t708 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t656, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t658, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t660, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t662, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
-  const int32_t t709 = mpo_step::add_q(t706, 29, t708, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t710 = mpo_step::clamp_q(t709, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
-  const int32_t t712 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t611, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 29, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t613, 30, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 30, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
-  const int32_t t714 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t584, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t581, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t578, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
-  const int32_t t715 = mpo_step::add_q(t712, 29, t714, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t716 = mpo_step::clamp_q(t715, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
-  const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
-  const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
-  const int32_t t721 = mpo_step::add_q(t718, 29, t720, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t722 = mpo_step::clamp_q(t721, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
-  const int32_t t724 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t643, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t644, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t645, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t646, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
-  const int32_t t726 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t664, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t668, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t670, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
-  const int32_t t727 = mpo_step::add_q(t724, 29, t726, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t728 = mpo_step::clamp_q(t727, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
-  const int32_t t730 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t647, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t616, 30, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 29, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 30, t650, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
-  const int32_t t732 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t672, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t592, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 30, t676, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t586, 30, t678, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
-  const int32_t t733 = mpo_step::add_q(t730, 29, t732, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t734 = mpo_step::clamp_q(t733, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
-  const int32_t t736 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t647, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t650, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
-  const int32_t t738 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t672, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t674, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t676, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t678, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
-  const int32_t t739 = mpo_step::add_q(t736, 29, t738, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t740 = mpo_step::clamp_q(t739, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
-  const int32_t t742 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t619, 29, t651, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 30, t652, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 30, t653, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 29, t654, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
-  const int32_t t744 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t606, 29, t680, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 30, t682, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t600, 30, t684, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t597, 30, t686, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
-  const int32_t t745 = mpo_step::add_q(t742, 29, t744, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t746 = mpo_step::clamp_q(t745, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
-  const int32_t t747 = mpo_step::sub_q(t419, 29, t283, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t748 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t749 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t750 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t751 = mpo_step::mul_q(t458, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t752 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t753 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t754 = mpo_step::mul_q(t455, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t755 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t756 = mpo_step::mul_q(t454, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t757 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t758 = mpo_step::mul_q(t459, 36, t750, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t759 = mpo_step::mul_q(t460, 14, t748, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t760 = mpo_step::mul_q(t460, 14, t749, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t761 = mpo_step::mul_q(t460, 14, t751, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t762 = mpo_step::mul_q(t460, 14, t752, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t763 = mpo_step::mul_q(t460, 14, t753, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t764 = mpo_step::mul_q(t460, 14, t754, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t765 = mpo_step::mul_q(t460, 14, t755, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t766 = mpo_step::mul_q(t460, 14, t756, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t767 = mpo_step::mul_q(t460, 14, t757, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t768 = mpo_step::mul_q(t460, 14, t758, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t769 = mpo_step::dot_finish(mpo_step::dot_term(t692, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t770 = mpo_step::dot_finish(mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t771 = mpo_step::dot_finish(mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t772 = mpo_step::dot_finish(mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t773 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t698, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t774 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t775 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t776 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t777 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t704, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t710, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t778 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t722, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t728, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t746, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t692, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t710, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t698, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t716, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t728, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t704, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t722, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t734, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t740, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t784 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t710, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t692, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t769, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t770, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t771, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t772, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t748, 43, t759, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t751, 39, t761, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t786 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t716, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t698, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t773, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t716, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t774, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t775, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t776, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t753, 43, t763, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t754, 39, t764, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t787 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t734, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t704, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t777, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t722, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t778, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t734, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t779, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t780, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 43, t765, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t752, 43, t762, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 39, t766, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t746, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t710, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t781, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t728, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t782, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t740, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t783, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t746, 29, t747, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t747, 36, t784, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 43, t760, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t757, 43, t767, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 39, t768, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t789 = static_cast<int32_t>(536870912L);  // IQ31
-  const int32_t t790 = (mpo_step::less_q(t785, 29, t789, 31) ? 1 : 0);  // IQ0
-  const int32_t t791 = (mpo_step::less_q(t786, 29, t789, 31) ? 1 : 0);  // IQ0
-  const int32_t t792 = (mpo_step::less_q(t787, 29, t789, 31) ? 1 : 0);  // IQ0
-  const int32_t t793 = (mpo_step::less_q(t788, 29, t789, 31) ? 1 : 0);  // IQ0
-  const int32_t t794 = ((t790 != 0 && t791 != 0) ? 1 : 0);  // IQ0
-  const int32_t t795 = ((t792 != 0 && t794 != 0) ? 1 : 0);  // IQ0
-  const int32_t t796 = ((t793 != 0 && t795 != 0) ? 1 : 0);  // IQ0
-  const int32_t t797 = static_cast<int32_t>(536870912L);  // IQ14
-  const int32_t t798 = (mpo_step::less_q(t460, 14, t797, 14) ? 1 : 0);  // IQ0
-  const int32_t t799 = ((t796 != 0 && t798 != 0) ? 1 : 0);  // IQ0
-  const int32_t t800 = mpo_step::select_q(t799 != 0, t33, 28, t283, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t801 = (mpo_step::less_q(t283, 29, t785, 29) ? 1 : 0);  // IQ0
-  const int32_t t802 = (mpo_step::less_q(t283, 29, t786, 29) ? 1 : 0);  // IQ0
-  const int32_t t803 = (mpo_step::less_q(t283, 29, t787, 29) ? 1 : 0);  // IQ0
-  const int32_t t804 = (mpo_step::less_q(t283, 29, t788, 29) ? 1 : 0);  // IQ0
-  const int32_t t805 = static_cast<int32_t>(536870912L);  // IQ22
-  const int32_t t806 = (mpo_step::less_q(t460, 14, t805, 22) ? 1 : 0);  // IQ0
-  const int32_t t807 = (t806 != 0 ? 0 : 1);  // IQ0
-  const int32_t t808 = ((t801 != 0 || t802 != 0) ? 1 : 0);  // IQ0
-  const int32_t t809 = ((t803 != 0 || t808 != 0) ? 1 : 0);  // IQ0
-  const int32_t t810 = ((t804 != 0 || t809 != 0) ? 1 : 0);  // IQ0
-  const int32_t t811 = ((t807 != 0 && t810 != 0) ? 1 : 0);  // IQ0
-  const int32_t t812 = mpo_step::select_q(t811 != 0, t202, 30, t800, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t814 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 14, t812, 28, 42, mpo_fixed::half_even_rounding), 42, 14, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ14
-  const int32_t t815 = mpo_step::mul_q(t785, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t816 = (mpo_step::less_q(t283, 29, t815, 28) ? 1 : 0);  // IQ0
-  const int32_t t817 = static_cast<int32_t>(905469068L);  // IQ28
-  const int32_t t818 = (mpo_step::less_q(t817, 28, t815, 28) ? 1 : 0);  // IQ0
-  const int32_t t819 = mpo_step::select_q(t818 != 0, t817, 28, t815, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t820 = (mpo_step::less_q(t819, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t821 = mpo_step::select_q(t820 != 0, t283, 29, t819, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t822 = mpo_step::div_q(t283, 29, t821, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t823 = mpo_step::sqrt_q(t822, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t824 = mpo_step::select_q(t816 != 0, t823, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t825 = mpo_step::mul_q(t812, 28, t824, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t826 = mpo_step::mul_q(t786, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t827 = (mpo_step::less_q(t283, 29, t826, 28) ? 1 : 0);  // IQ0
-  const int32_t t828 = static_cast<int32_t>(905469068L);  // IQ28
-  const int32_t t829 = (mpo_step::less_q(t828, 28, t826, 28) ? 1 : 0);  // IQ0
-  const int32_t t830 = mpo_step::select_q(t829 != 0, t828, 28, t826, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t831 = (mpo_step::less_q(t830, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t832 = mpo_step::select_q(t831 != 0, t283, 29, t830, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t833 = mpo_step::div_q(t283, 29, t832, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t834 = mpo_step::sqrt_q(t833, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t835 = mpo_step::select_q(t827 != 0, t834, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t836 = mpo_step::mul_q(t812, 28, t835, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t837 = mpo_step::mul_q(t787, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t838 = (mpo_step::less_q(t283, 29, t837, 28) ? 1 : 0);  // IQ0
-  const int32_t t839 = (mpo_step::less_q(t828, 28, t837, 28) ? 1 : 0);  // IQ0
-  const int32_t t840 = mpo_step::select_q(t839 != 0, t828, 28, t837, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t841 = (mpo_step::less_q(t840, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t842 = mpo_step::select_q(t841 != 0, t283, 29, t840, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t843 = mpo_step::div_q(t283, 29, t842, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t844 = mpo_step::sqrt_q(t843, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t845 = mpo_step::select_q(t838 != 0, t844, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t846 = mpo_step::mul_q(t812, 28, t845, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t847 = mpo_step::mul_q(t788, 29, t812, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t848 = (mpo_step::less_q(t283, 29, t847, 28) ? 1 : 0);  // IQ0
-  const int32_t t849 = static_cast<int32_t>(905469068L);  // IQ28
-  const int32_t t850 = (mpo_step::less_q(t849, 28, t847, 28) ? 1 : 0);  // IQ0
-  const int32_t t851 = mpo_step::select_q(t850 != 0, t849, 28, t847, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t852 = (mpo_step::less_q(t851, 28, t283, 29) ? 1 : 0);  // IQ0
-  const int32_t t853 = mpo_step::select_q(t852 != 0, t283, 29, t851, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t854 = mpo_step::div_q(t283, 29, t853, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t855 = mpo_step::sqrt_q(t854, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t856 = mpo_step::select_q(t848 != 0, t855, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t857 = mpo_step::mul_q(t812, 28, t856, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t858 = mpo_step::mul_q(t692, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t859 = mpo_step::mul_q(t698, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t860 = mpo_step::mul_q(t704, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t861 = mpo_step::mul_q(t710, 29, t825, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t862 = mpo_step::mul_q(t698, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t863 = mpo_step::mul_q(t716, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t864 = mpo_step::mul_q(t722, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t865 = mpo_step::mul_q(t728, 29, t836, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t866 = mpo_step::mul_q(t704, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t867 = mpo_step::mul_q(t722, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t868 = mpo_step::mul_q(t734, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t869 = mpo_step::mul_q(t740, 29, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t870 = mpo_step::mul_q(t710, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t871 = mpo_step::mul_q(t728, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t872 = mpo_step::mul_q(t740, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t873 = mpo_step::mul_q(t746, 29, t857, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t874 = mpo_step::mul_q(t747, 36, t825, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t875 = mpo_step::mul_q(t448, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t876 = mpo_step::mul_q(t450, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t877 = mpo_step::mul_q(t452, 33, t825, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t878 = mpo_step::mul_q(t447, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t879 = mpo_step::mul_q(t747, 36, t836, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t880 = mpo_step::mul_q(t451, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t881 = mpo_step::mul_q(t450, 33, t836, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t882 = mpo_step::mul_q(t449, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t883 = mpo_step::mul_q(t452, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t884 = mpo_step::mul_q(t747, 36, t846, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t885 = mpo_step::mul_q(t447, 33, t846, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t886 = mpo_step::mul_q(t451, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t887 = mpo_step::mul_q(t449, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t888 = mpo_step::mul_q(t448, 33, t857, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t889 = mpo_step::mul_q(t747, 36, t857, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t890 = mpo_step::mul_q(t769, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t891 = mpo_step::mul_q(t770, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t892 = mpo_step::mul_q(t771, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t893 = mpo_step::mul_q(t772, 31, t825, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t894 = mpo_step::mul_q(t773, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t895 = mpo_step::mul_q(t774, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t896 = mpo_step::mul_q(t775, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t897 = mpo_step::mul_q(t776, 31, t836, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t898 = mpo_step::mul_q(t777, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t899 = mpo_step::mul_q(t778, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t900 = mpo_step::mul_q(t779, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t901 = mpo_step::mul_q(t780, 31, t846, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t902 = mpo_step::mul_q(t781, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t903 = mpo_step::mul_q(t782, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t904 = mpo_step::mul_q(t783, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t905 = mpo_step::mul_q(t784, 31, t857, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t906 = mpo_step::mul_q(t759, 28, t825, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t907 = mpo_step::mul_q(t760, 28, t825, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t908 = mpo_step::mul_q(t761, 24, t825, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t909 = mpo_step::mul_q(t762, 28, t836, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t910 = mpo_step::mul_q(t763, 28, t836, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t911 = mpo_step::mul_q(t764, 24, t836, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t912 = mpo_step::mul_q(t765, 28, t846, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t913 = mpo_step::mul_q(t762, 28, t846, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t914 = mpo_step::mul_q(t766, 24, t846, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t915 = mpo_step::mul_q(t760, 28, t857, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t916 = mpo_step::mul_q(t767, 28, t857, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t917 = mpo_step::mul_q(t768, 24, t857, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t918 = mpo_step::mul_q(t692, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t919 = mpo_step::mul_q(t698, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t920 = mpo_step::mul_q(t704, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t921 = mpo_step::mul_q(t710, 29, t824, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t922 = mpo_step::mul_q(t698, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t923 = mpo_step::mul_q(t716, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t924 = mpo_step::mul_q(t722, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t925 = mpo_step::mul_q(t728, 29, t835, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t926 = mpo_step::mul_q(t704, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t927 = mpo_step::mul_q(t722, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t928 = mpo_step::mul_q(t734, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t929 = mpo_step::mul_q(t740, 29, t845, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t930 = mpo_step::mul_q(t710, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t931 = mpo_step::mul_q(t728, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t932 = mpo_step::mul_q(t740, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t933 = mpo_step::mul_q(t746, 29, t856, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t934 = mpo_step::mul_q(t747, 36, t824, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t935 = mpo_step::mul_q(t448, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t936 = mpo_step::mul_q(t450, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t937 = mpo_step::mul_q(t452, 33, t824, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t938 = mpo_step::mul_q(t447, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t939 = mpo_step::mul_q(t747, 36, t835, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t940 = mpo_step::mul_q(t451, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t941 = mpo_step::mul_q(t450, 33, t835, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t942 = mpo_step::mul_q(t449, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t943 = mpo_step::mul_q(t452, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t944 = mpo_step::mul_q(t747, 36, t845, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t945 = mpo_step::mul_q(t447, 33, t845, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t946 = mpo_step::mul_q(t451, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t947 = mpo_step::mul_q(t449, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t948 = mpo_step::mul_q(t448, 33, t856, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t949 = mpo_step::mul_q(t747, 36, t856, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t950 = mpo_step::mul_q(t748, 43, t824, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t951 = mpo_step::mul_q(t749, 43, t824, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t952 = mpo_step::mul_q(t751, 39, t824, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t953 = mpo_step::mul_q(t752, 43, t835, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t954 = mpo_step::mul_q(t753, 43, t835, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t955 = mpo_step::mul_q(t754, 39, t835, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t956 = mpo_step::mul_q(t755, 43, t845, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t957 = mpo_step::mul_q(t752, 43, t845, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t958 = mpo_step::mul_q(t756, 39, t845, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t959 = mpo_step::mul_q(t749, 43, t856, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t960 = mpo_step::mul_q(t757, 43, t856, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t961 = mpo_step::mul_q(t758, 39, t856, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t963 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t824, 29, t858, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t918, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t934, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t934, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t919, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t935, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t935, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t920, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t936, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t936, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t921, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t937, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t937, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t950, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t951, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t952, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
-  const int32_t t964 = static_cast<int32_t>(576460752L);  // IQ59
-  const int32_t t965 = mpo_step::mul_q(t814, 14, t964, 59, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t966 = (mpo_step::less_q(t963, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t967 = mpo_step::select_q(t966 != 0, t965, 44, t963, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t969 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t835, 29, t859, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t922, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t923, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t924, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t925, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t953, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t954, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t955, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
-  const int32_t t971 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t860, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
-  const int32_t t973 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t861, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 35, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t858, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t859, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t860, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t861, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
-  const int32_t t975 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t835, 29, t863, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t922, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t938, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t923, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t939, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t924, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t940, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t925, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t941, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t953, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t954, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t955, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
-  const int32_t t976 = (mpo_step::less_q(t975, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t977 = mpo_step::select_q(t976 != 0, t965, 44, t975, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t979 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t864, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
-  const int32_t t981 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t865, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t862, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 35, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t863, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t864, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t865, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
-  const int32_t t983 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t845, 29, t868, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 32, t926, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 28, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 30, t942, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 32, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t943, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 35, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t944, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 27, t956, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 27, t957, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 23, t958, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
-  const int32_t t984 = (mpo_step::less_q(t983, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t985 = mpo_step::select_q(t984 != 0, t965, 44, t983, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t987 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t869, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t866, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 35, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ29
-  const int32_t t989 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t856, 29, t873, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 28, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t948, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 35, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 28, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t949, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
-  const int32_t t990 = (mpo_step::less_q(t989, 29, t965, 44) ? 1 : 0);  // IQ0
-  const int32_t t991 = mpo_step::select_q(t990 != 0, t965, 44, t989, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t992 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t993 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t570, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t581, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t592, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t603, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t994 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t567, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t578, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t589, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t600, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t995 = mpo_step::dot_finish(mpo_step::dot_term(t419, 29, t564, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t575, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t586, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t597, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t996 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t997 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t998 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t999 = mpo_step::dot_finish(mpo_step::dot_term(t447, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1000 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1001 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1002 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1003 = mpo_step::dot_finish(mpo_step::dot_term(t449, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1004 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t573, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t584, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t595, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t606, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1005 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t570, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t581, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t592, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t603, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1006 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t567, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t578, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t589, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t600, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1007 = mpo_step::dot_finish(mpo_step::dot_term(t451, 33, t564, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t575, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t586, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t597, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t1008 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1009 = mpo_step::select_q(t360 != 0, t1008, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1010 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1011 = mpo_step::select_q(t360 != 0, t1010, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1012 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1013 = mpo_step::select_q(t360 != 0, t1012, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1014 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1015 = mpo_step::select_q(t360 != 0, t1014, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t1017 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t424, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t992, 29, t1009, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t993, 31, t1011, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t994, 31, t1013, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t995, 31, t1015, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ28
-  const int32_t t1019 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t432, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t996, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t997, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t998, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t999, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ28
-  const int32_t t1021 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t439, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1000, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1001, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1002, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1003, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ28
-  const int32_t t1023 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t446, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1004, 28, t1009, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1005, 30, t1011, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1006, 30, t1013, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1007, 30, t1015, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ28
-  const int32_t t1024 = mpo_step::mul_q(t1017, 28, t1017, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t1025 = mpo_step::mul_q(t1019, 28, t1019, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t1026 = mpo_step::add_q(t1024, 27, t1025, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t1027 = mpo_step::mul_q(t1021, 28, t1021, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t1028 = mpo_step::add_q(t1026, 26, t1027, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t1029 = mpo_step::mul_q(t1023, 28, t1023, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t1030 = mpo_step::add_q(t1028, 26, t1029, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t1031 = mpo_step::clamp_q(t1030, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ27
-  const int32_t t1032 = mpo_step::sqrt_q(t1031, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1033 = mpo_step::div_q(t283, 29, t1032, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t1035 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1017, 28, t1033, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[145]);  // IQ29
-  const int32_t t1037 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1019, 28, t1033, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[146]);  // IQ29
-  const int32_t t1039 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1021, 28, t1033, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[147]);  // IQ29
-  const int32_t t1041 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1023, 28, t1033, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[148]);  // IQ29
-  const int32_t t1042 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t1035;
-  out->attitude[1] = t1037;
-  out->attitude[2] = t1039;
-  out->attitude[3] = t1041;
-  flags[0] = t1042;
-  flags[1] = t119;
-  flags[2] = t185;
-  flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t383, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t386, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t389, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_scale = mpo_step::to_format(t814, 14, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_0 = mpo_step::to_format(t967, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_1 = mpo_step::to_format(t969, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_2 = mpo_step::to_format(t971, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_0_3 = mpo_step::to_format(t973, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_1 = mpo_step::to_format(t977, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_2 = mpo_step::to_format(t979, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_1_3 = mpo_step::to_format(t981, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_2 = mpo_step::to_format(t985, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_2_3 = mpo_step::to_format(t987, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->ekf_M_3_3 = mpo_step::to_format(t991, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t1035, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t1037, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t1039, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t1041, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t315 = (mpo_step::less_q(t298, 27, t301, 27) ? 1 : 0);  // IQ0
+  const int32_t t316 = (t315 != 0 ? 0 : 1);  // IQ0
+  const int32_t t317 = ((t314 != 0 && t316 != 0) ? 1 : 0);  // IQ0
+  const int32_t t318 = (t312 != 0 ? 0 : 1);  // IQ0
+  const int32_t t319 = ((t317 != 0 && t318 != 0) ? 1 : 0);  // IQ0
+  const int32_t t320 = (mpo_step::less_q(t301, 27, t304, 27) ? 1 : 0);  // IQ0
+  const int32_t t321 = (t320 != 0 ? 0 : 1);  // IQ0
+  const int32_t t322 = ((t312 != 0 || t319 != 0) ? 1 : 0);  // IQ0
+  const int32_t t323 = (t322 != 0 ? 0 : 1);  // IQ0
+  const int32_t t324 = ((t321 != 0 && t323 != 0) ? 1 : 0);  // IQ0
+  const int32_t t325 = mpo_step::select_q(t324 != 0, t301, 27, t304, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t326 = mpo_step::select_q(t319 != 0, t298, 27, t325, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t327 = mpo_step::select_q(t312 != 0, t295, 27, t326, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t328 = mpo_step::clamp_q(t327, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ27
+  const int32_t t329 = mpo_step::sqrt_q(t328, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t330 = mpo_step::mul_q(t211, 30, t329, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t331 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t332 = mpo_step::mul_q(t330, 29, t331, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t333 = mpo_step::div_q(t292, 29, t332, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t334 = mpo_step::sub_q(t246, 29, t291, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t337 = mpo_step::sub_q(t288, 28, t245, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t340 = mpo_step::sub_q(t279, 29, t282, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t343 = mpo_step::add_q(t279, 29, t282, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t345 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t343, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t346 = mpo_step::add_q(t245, 29, t288, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t348 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t346, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t349 = mpo_step::add_q(t246, 29, t291, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t351 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t349, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t324 != 0, t339, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t353 = mpo_step::select_q(t319 != 0, t336, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t312 != 0, t330, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t324 != 0, t345, 29, t348, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = mpo_step::select_q(t319 != 0, t330, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t312 != 0, t336, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t324 != 0, t330, 29, t351, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t359 = mpo_step::select_q(t319 != 0, t345, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t360 = mpo_step::select_q(t312 != 0, t339, 29, t359, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t361 = mpo_step::select_q(t324 != 0, t351, 29, t330, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t362 = mpo_step::select_q(t319 != 0, t348, 29, t361, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t363 = mpo_step::select_q(t312 != 0, t342, 29, t362, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t364 = mpo_step::select_q(t134 != 0, t354, 29, t237, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t365 = mpo_step::select_q(t134 != 0, t357, 29, t238, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t366 = mpo_step::select_q(t134 != 0, t360, 29, t239, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::select_q(t134 != 0, t363, 29, t240, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t368 = ((t128 != 0 || t194 != 0) ? 1 : 0);  // IQ0
+  const int32_t t369 = mpo_step::select_q(t134 != 0, t20, 0, t368, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t370 = mpo_step::mul_q(t38, 29, t364, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t371 = mpo_step::mul_q(t39, 29, t365, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t372 = mpo_step::add_q(t370, 29, t371, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t373 = mpo_step::mul_q(t40, 29, t366, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t374 = mpo_step::add_q(t372, 28, t373, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t375 = mpo_step::mul_q(t41, 29, t367, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t376 = mpo_step::add_q(t374, 28, t375, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t377 = (mpo_step::less_q(t376, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t378 = mpo_step::neg_q(t364, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t377 != 0, t378, 29, t364, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t369 != 0, t379, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t381 = mpo_step::neg_q(t365, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t382 = mpo_step::select_q(t377 != 0, t381, 29, t365, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t383 = mpo_step::select_q(t369 != 0, t382, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t384 = mpo_step::neg_q(t366, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t385 = mpo_step::select_q(t377 != 0, t384, 29, t366, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t386 = mpo_step::select_q(t369 != 0, t385, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t387 = mpo_step::neg_q(t367, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t388 = mpo_step::select_q(t377 != 0, t387, 29, t367, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t389 = mpo_step::select_q(t369 != 0, t388, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t390 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t391 = mpo_step::select_q(t18 != 0, t27, 27, t390, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t392 = mpo_step::clamp_q(t391, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ26
+  const int32_t t393 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t394 = mpo_step::select_q(t18 != 0, t28, 27, t393, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t395 = mpo_step::clamp_q(t394, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ26
+  const int32_t t396 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t397 = mpo_step::select_q(t18 != 0, t29, 27, t396, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t398 = mpo_step::clamp_q(t397, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
+  const int32_t t399 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t400 = static_cast<int32_t>(750599938L);  // IQ52
+  const int32_t t401 = static_cast<int32_t>(960768L);  // IQ60
+  const int32_t t402 = mpo_step::mul_q(t392, 26, t392, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t403 = mpo_step::mul_q(t395, 26, t395, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t404 = mpo_step::mul_q(t398, 26, t398, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t405 = mpo_step::add_q(t402, 23, t403, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t406 = mpo_step::add_q(t404, 23, t405, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t407 = static_cast<int32_t>(2L);  // IQ60
+  const int32_t t408 = mpo_step::mul_q(t406, 21, t407, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t409 = mpo_step::sub_q(t401, 60, t408, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t410 = mpo_step::mul_q(t406, 21, t409, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t411 = mpo_step::sub_q(t400, 52, t410, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t412 = mpo_step::mul_q(t406, 21, t411, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t413 = mpo_step::sub_q(t399, 36, t412, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t414 = mpo_step::mul_q(t39, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t415 = mpo_step::mul_q(t392, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t416 = mpo_step::mul_q(t40, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t417 = mpo_step::mul_q(t395, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t418 = mpo_step::mul_q(t41, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t419 = mpo_step::mul_q(t398, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t420 = static_cast<int32_t>(879609302L);  // IQ44
+  const int32_t t421 = static_cast<int32_t>(480383960L);  // IQ60
+  const int32_t t422 = static_cast<int32_t>(1601L);  // IQ60
+  const int32_t t423 = mpo_step::mul_q(t406, 21, t422, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t424 = mpo_step::sub_q(t421, 60, t423, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t425 = mpo_step::mul_q(t406, 21, t424, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t426 = mpo_step::sub_q(t420, 44, t425, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t427 = mpo_step::mul_q(t406, 21, t426, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t428 = mpo_step::sub_q(t292, 29, t427, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t429 = mpo_step::mul_q(t38, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t430 = mpo_step::add_q(t415, 33, t417, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t431 = mpo_step::add_q(t419, 33, t430, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t432 = mpo_step::sub_q(t431, 31, t429, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t433 = mpo_step::neg_q(t432, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t434 = mpo_step::mul_q(t38, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t435 = mpo_step::mul_q(t392, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t398, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t437 = mpo_step::mul_q(t395, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t39, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t439 = mpo_step::add_q(t435, 33, t436, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t440 = mpo_step::sub_q(t439, 32, t437, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t441 = mpo_step::add_q(t438, 29, t440, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t442 = mpo_step::mul_q(t395, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t443 = mpo_step::mul_q(t398, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t444 = mpo_step::mul_q(t392, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t445 = mpo_step::mul_q(t40, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t446 = mpo_step::sub_q(t442, 33, t443, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t447 = mpo_step::add_q(t444, 33, t446, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t448 = mpo_step::add_q(t445, 29, t447, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t449 = mpo_step::mul_q(t398, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t450 = mpo_step::mul_q(t395, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t451 = mpo_step::mul_q(t392, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t452 = mpo_step::mul_q(t41, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t453 = mpo_step::add_q(t449, 33, t450, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t454 = mpo_step::sub_q(t453, 32, t451, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t455 = mpo_step::add_q(t452, 29, t454, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t456 = mpo_step::mul_q(t392, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t457 = mpo_step::neg_q(t456, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t458 = mpo_step::mul_q(t395, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t459 = mpo_step::neg_q(t458, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t460 = mpo_step::mul_q(t398, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t461 = mpo_step::neg_q(t460, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t462 = mpo_step::mul_q(t39, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t463 = mpo_step::neg_q(t462, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t464 = mpo_step::mul_q(t40, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t465 = mpo_step::neg_q(t464, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t466 = mpo_step::mul_q(t41, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t467 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t468 = mpo_step::mul_q(t38, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t469 = s->ekf_scale;  // ekf_scale  // IQ14
+  const int32_t t470 = s->ekf_M_0_0;  // ekf_M_0_0  // IQ29
+  const int32_t t471 = s->ekf_M_0_1;  // ekf_M_0_1  // IQ29
+  const int32_t t472 = s->ekf_M_0_2;  // ekf_M_0_2  // IQ29
+  const int32_t t473 = s->ekf_M_0_3;  // ekf_M_0_3  // IQ29
+  const int32_t t474 = s->ekf_M_1_1;  // ekf_M_1_1  // IQ29
+  const int32_t t475 = s->ekf_M_1_2;  // ekf_M_1_2  // IQ29
+  const int32_t t476 = s->ekf_M_1_3;  // ekf_M_1_3  // IQ29
+  const int32_t t477 = s->ekf_M_2_2;  // ekf_M_2_2  // IQ29
+  const int32_t t478 = s->ekf_M_2_3;  // ekf_M_2_3  // IQ29
+  const int32_t t479 = s->ekf_M_3_3;  // ekf_M_3_3  // IQ29
+  const int32_t t480 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t481 = mpo_step::mul_q(t469, 14, t480, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t482 = mpo_step::mul_q(t399, 36, t469, 14, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t483 = mpo_step::add_q(t470, 29, t481, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t484 = mpo_step::select_q(t369 != 0, t483, 24, t292, 29, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t485 = mpo_step::select_q(t369 != 0, t471, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t486 = mpo_step::select_q(t369 != 0, t472, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t487 = mpo_step::select_q(t369 != 0, t473, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t488 = mpo_step::add_q(t474, 29, t482, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t489 = mpo_step::select_q(t369 != 0, t488, 21, t292, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t490 = mpo_step::select_q(t369 != 0, t475, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t491 = mpo_step::select_q(t369 != 0, t476, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t492 = mpo_step::add_q(t477, 29, t482, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t493 = mpo_step::select_q(t369 != 0, t492, 21, t292, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t494 = mpo_step::select_q(t369 != 0, t478, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t495 = mpo_step::add_q(t479, 29, t482, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t496 = mpo_step::select_q(t369 != 0, t495, 21, t292, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t497 = mpo_step::clamp_q(t484, 24, 24, static_cast<int32_t>(536871L), static_cast<int32_t>(566533596L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ24
+  const int32_t t498 = mpo_step::sqrt_q(t497, 24, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t499 = mpo_step::div_q(t292, 29, t498, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ28
+  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ28
+  const int32_t t505 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 28, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ28
+  const int32_t t507 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t489, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t501, 28, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ21
+  const int32_t t508 = mpo_step::sqrt_q(t507, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t509 = mpo_step::div_q(t292, 29, t508, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t490, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t503, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t510, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ25
+  const int32_t t513 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t491, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t505, 28, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t515 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t513, 25, 52, mpo_fixed::half_even_rounding), 52, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ25
+  const int32_t t517 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t493, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t503, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t512, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ21
+  const int32_t t518 = mpo_step::sqrt_q(t517, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t519 = mpo_step::div_q(t292, 29, t518, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t520 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t494, 29, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t505, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t515, 25, 50, mpo_fixed::half_even_rounding), 50, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t522 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t520, 21, 48, mpo_fixed::half_even_rounding), 48, 25, static_cast<int32_t>(-608326821L), static_cast<int32_t>(608326821L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ25
+  const int32_t t524 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t496, 21, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t505, 28, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t515, 25, 50, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t522, 25, 50, mpo_fixed::half_even_rounding), 50, 21, static_cast<int32_t>(67109L), static_cast<int32_t>(689292608L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ21
+  const int32_t t525 = mpo_step::sqrt_q(t524, 21, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t526 = mpo_step::div_q(t292, 29, t525, 25, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t527 = mpo_step::select_q(t369 != 0, t470, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t528 = mpo_step::select_q(t369 != 0, t474, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t529 = mpo_step::select_q(t369 != 0, t477, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t530 = mpo_step::select_q(t369 != 0, t479, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 28, t527, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t533 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t485, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t532, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t533, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ29
+  const int32_t t536 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t486, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t532, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t535, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t536, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t539 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t487, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t532, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t535, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t538, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t539, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ29
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t485, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t543 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t528, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t542, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t543, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ29
+  const int32_t t546 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t490, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t542, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t545, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t546, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ29
+  const int32_t t549 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t491, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t542, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t545, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t548, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t549, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t486, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t553 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t490, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t552, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t553, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ29
+  const int32_t t556 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t529, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t552, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t555, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t556, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ29
+  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t494, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t552, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t555, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t558, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t561 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t559, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t487, 29, t499, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ29
+  const int32_t t563 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t491, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t562, 29, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t563, 27, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t566 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t494, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t562, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t565, 29, 54, mpo_fixed::half_even_rounding), 54, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t566, 25, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ29
+  const int32_t t569 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t530, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t562, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t565, 29, 54, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t568, 29, 54, mpo_fixed::half_even_rounding), 54, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t571 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t569, 24, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ29
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t541, 29, 56, mpo_fixed::half_even_rounding), 56, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ31
+  const int32_t t574 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t538, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t573, 31, 56, mpo_fixed::half_even_rounding), 56, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t574, 27, 54, mpo_fixed::half_even_rounding), 54, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ31
+  const int32_t t577 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t535, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t576, 31, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t573, 31, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t577, 26, 53, mpo_fixed::half_even_rounding), 53, 31, static_cast<int32_t>(-679094635L), static_cast<int32_t>(679094635L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ31
+  const int32_t t580 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t532, 29, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t579, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t576, 31, 57, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t573, 31, 57, mpo_fixed::half_even_rounding), 57, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 28, t580, 27, 55, mpo_fixed::half_even_rounding), 55, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ29
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t551, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ30
+  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t548, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t584, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t585, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ30
+  const int32_t t588 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t545, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t587, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t584, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t588, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ30
+  const int32_t t591 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t542, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t590, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t587, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t584, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 28, t591, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ29
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t561, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ30
+  const int32_t t596 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t558, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t595, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t596, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ30
+  const int32_t t599 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t555, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t598, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t595, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t601 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t599, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ30
+  const int32_t t602 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t552, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t601, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t598, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t595, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t604 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 28, t602, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 27, t571, 29, 56, mpo_fixed::half_even_rounding), 56, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ30
+  const int32_t t607 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t568, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t522, 25, t606, 30, 55, mpo_fixed::half_even_rounding), 55, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t519, 27, t607, 26, 53, mpo_fixed::half_even_rounding), 53, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ30
+  const int32_t t610 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t565, 29, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t512, 25, t609, 30, 55, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t515, 25, t606, 30, 55, mpo_fixed::half_even_rounding), 55, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t509, 27, t610, 25, 52, mpo_fixed::half_even_rounding), 52, 30, static_cast<int32_t>(-671089311L), static_cast<int32_t>(671089311L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ30
+  const int32_t t613 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t562, 29, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t501, 28, t612, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t503, 28, t609, 30, 56, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t505, 28, t606, 30, 56, mpo_fixed::half_even_rounding), 56, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t499, 28, t613, 26, 54, mpo_fixed::half_even_rounding), 54, 29, static_cast<int32_t>(-1061085368L), static_cast<int32_t>(1061085368L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ29
+  const int32_t t616 = mpo_step::sub_q(t292, 29, t582, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t617 = mpo_step::neg_q(t579, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t618 = mpo_step::neg_q(t576, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t619 = mpo_step::neg_q(t573, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t620 = mpo_step::neg_q(t593, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t621 = mpo_step::sub_q(t292, 29, t590, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t622 = mpo_step::neg_q(t587, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t623 = mpo_step::neg_q(t584, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t624 = mpo_step::neg_q(t604, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t625 = mpo_step::neg_q(t601, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t626 = mpo_step::sub_q(t292, 29, t598, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t627 = mpo_step::neg_q(t595, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t628 = mpo_step::neg_q(t615, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t629 = mpo_step::neg_q(t612, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t630 = mpo_step::neg_q(t609, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t631 = mpo_step::sub_q(t292, 29, t606, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 29, t616, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t471, 29, t617, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t618, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t619, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ29
+  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t616, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t617, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t618, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t619, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ29
+  const int32_t t650 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t616, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t617, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 29, t618, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t619, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ29
+  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t616, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t617, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t618, 31, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 29, t619, 31, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ29
+  const int32_t t652 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 29, t620, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t471, 29, t621, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t622, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t623, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t653 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t620, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t621, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t622, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t623, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ29
+  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t620, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t621, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 29, t622, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t623, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ29
+  const int32_t t655 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t620, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t621, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t622, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 29, t623, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ29
+  const int32_t t656 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 29, t624, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t471, 29, t625, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t626, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t627, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ29
+  const int32_t t657 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t624, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t625, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t626, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t627, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ29
+  const int32_t t658 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t624, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t625, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 29, t626, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t627, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ29
+  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t624, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t625, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t626, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 29, t627, 30, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ29
+  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 29, t628, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t471, 29, t629, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t472, 29, t630, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 29, t631, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ29
+  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 29, t628, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 29, t629, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t630, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t631, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ29
+  const int32_t t662 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 29, t628, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 29, t629, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 29, t630, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t631, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ29
+  const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 29, t628, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 29, t629, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 29, t630, 30, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 29, t631, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ29
+  const int32_t t665 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 24, t582, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ29
+  const int32_t t667 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t579, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ29
+  const int32_t t669 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t576, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ29
+  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t573, 31, 52, mpo_fixed::half_even_rounding), 52, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ29
+  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 24, t593, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ29
+  const int32_t t675 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t590, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ29
+  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t587, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ29
+  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t584, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ29
+  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 24, t604, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
+  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t601, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
+  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t598, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
+  const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t595, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
+  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t481, 24, t615, 29, 53, mpo_fixed::half_even_rounding), 53, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ29
+  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t612, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
+  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t609, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
+  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t482, 21, t606, 30, 51, mpo_fixed::half_even_rounding), 51, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
+  const int32_t t697 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 28, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t617, 31, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t618, 31, t650, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 31, t651, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
+  const int32_t t699 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t582, 29, t665, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 31, t667, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t576, 31, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t573, 31, t671, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
+  const int32_t t700 = mpo_step::add_q(t697, 29, t699, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t701 = mpo_step::clamp_q(t700, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
+  const int32_t t703 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t620, 29, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 29, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 30, t650, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 30, t651, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
+  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 29, t665, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t667, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 30, t671, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
+  const int32_t t706 = mpo_step::add_q(t703, 29, t705, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t707 = mpo_step::clamp_q(t706, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ29
+  const int32_t t709 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 30, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t626, 29, t650, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t651, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
+  const int32_t t711 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t665, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t601, 30, t667, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t671, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
+  const int32_t t712 = mpo_step::add_q(t709, 29, t711, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t713 = mpo_step::clamp_q(t712, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
+  const int32_t t715 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t648, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 30, t649, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t650, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 29, t651, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
+  const int32_t t717 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t665, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 30, t667, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 30, t669, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t671, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[118]);  // IQ29
+  const int32_t t718 = mpo_step::add_q(t715, 29, t717, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t719 = mpo_step::clamp_q(t718, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[119]);  // IQ29
+  const int32_t t721 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t620, 29, t652, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t621, 29, t653, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 30, t654, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 30, t655, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[120]);  // IQ29
+  const int32_t t723 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t593, 29, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t590, 30, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t587, 30, t677, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 30, t679, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[121]);  // IQ29
+  const int32_t t724 = mpo_step::add_q(t721, 29, t723, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t725 = mpo_step::clamp_q(t724, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[122]);  // IQ29
+  const int32_t t727 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t652, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 30, t653, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t626, 29, t654, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t655, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[123]);  // IQ29
+  const int32_t t729 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t601, 30, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t677, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t679, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[124]);  // IQ29
+  const int32_t t730 = mpo_step::add_q(t727, 29, t729, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t731 = mpo_step::clamp_q(t730, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[125]);  // IQ29
+  const int32_t t733 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t652, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 30, t653, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t654, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 29, t655, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[126]);  // IQ29
+  const int32_t t735 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t673, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 30, t675, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 30, t677, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t679, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[127]);  // IQ29
+  const int32_t t736 = mpo_step::add_q(t733, 29, t735, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t737 = mpo_step::clamp_q(t736, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[128]);  // IQ29
+  const int32_t t739 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t624, 29, t656, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 30, t657, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t626, 29, t658, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 30, t659, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[129]);  // IQ29
+  const int32_t t741 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t601, 30, t683, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 30, t685, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t595, 30, t687, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[130]);  // IQ29
+  const int32_t t742 = mpo_step::add_q(t739, 29, t741, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t743 = mpo_step::clamp_q(t742, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[131]);  // IQ29
+  const int32_t t745 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t656, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 30, t657, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t658, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 29, t659, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[132]);  // IQ29
+  const int32_t t747 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t681, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 30, t683, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 30, t685, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t687, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[133]);  // IQ29
+  const int32_t t748 = mpo_step::add_q(t745, 29, t747, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t749 = mpo_step::clamp_q(t748, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[134]);  // IQ29
+  const int32_t t751 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t628, 29, t660, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 30, t661, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 30, t662, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 29, t663, 29, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[135]);  // IQ29
+  const int32_t t753 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t615, 29, t689, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 30, t691, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t609, 30, t693, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 30, t695, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[136]);  // IQ29
+  const int32_t t754 = mpo_step::add_q(t751, 29, t753, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t755 = mpo_step::clamp_q(t754, 28, 29, static_cast<int32_t>(-536L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[137]);  // IQ29
+  const int32_t t756 = mpo_step::sub_q(t428, 29, t292, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t757 = mpo_step::mul_q(t399, 36, t463, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t758 = mpo_step::mul_q(t399, 36, t465, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t759 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t760 = mpo_step::mul_q(t467, 36, t759, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t761 = mpo_step::mul_q(t399, 36, t468, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t762 = mpo_step::mul_q(t399, 36, t467, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t763 = mpo_step::mul_q(t464, 36, t759, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t764 = mpo_step::mul_q(t399, 36, t466, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t765 = mpo_step::mul_q(t463, 36, t759, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t766 = mpo_step::mul_q(t399, 36, t462, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t767 = mpo_step::mul_q(t468, 36, t759, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t768 = mpo_step::mul_q(t469, 14, t757, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t769 = mpo_step::mul_q(t469, 14, t758, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t770 = mpo_step::mul_q(t469, 14, t760, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t771 = mpo_step::mul_q(t469, 14, t761, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t772 = mpo_step::mul_q(t469, 14, t762, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t773 = mpo_step::mul_q(t469, 14, t763, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t774 = mpo_step::mul_q(t469, 14, t764, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t775 = mpo_step::mul_q(t469, 14, t765, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t776 = mpo_step::mul_q(t469, 14, t766, 43, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t777 = mpo_step::mul_q(t469, 14, t767, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t778 = mpo_step::dot_finish(mpo_step::dot_term(t701, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t719, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t779 = mpo_step::dot_finish(mpo_step::dot_term(t707, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t725, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t737, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t780 = mpo_step::dot_finish(mpo_step::dot_term(t713, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t743, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t749, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t781 = mpo_step::dot_finish(mpo_step::dot_term(t719, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t737, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t749, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t755, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t782 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t701, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t707, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t719, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t783 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t725, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t737, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t784 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t743, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t749, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t785 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t719, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t749, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t755, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t786 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t701, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t713, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t719, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t787 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t725, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t731, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t737, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t788 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t743, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t749, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t789 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t719, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t737, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 29, t756, 36, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t755, 29, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t790 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t701, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t719, 29, t756, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t791 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t707, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t725, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t737, 29, t756, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t792 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t713, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t731, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t743, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t749, 29, t756, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t793 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t719, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t737, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t749, 29, 61, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 29, t756, 36, 61, mpo_fixed::half_even_rounding), 61, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t794 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t701, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t701, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 36, t778, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t707, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t707, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t779, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t713, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t713, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t780, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t719, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t719, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t781, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t757, 43, t768, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 43, t769, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t760, 39, t770, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t795 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t725, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t707, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t707, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t782, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t725, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t725, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 36, t783, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t731, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t731, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t784, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t737, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t737, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t785, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t761, 43, t771, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t762, 43, t772, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t763, 39, t773, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t796 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t743, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t713, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t713, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t786, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t731, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t731, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t787, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t743, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t743, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 36, t788, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t749, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t749, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t789, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t764, 43, t774, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t761, 43, t771, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t765, 39, t775, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t797 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t755, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t719, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t719, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t790, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t737, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t737, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t791, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t749, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t749, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t792, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t755, 29, t756, 36, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t756, 36, t793, 31, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t758, 43, t769, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t766, 43, t776, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t767, 39, t777, 24, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t798 = static_cast<int32_t>(536870912L);  // IQ31
+  const int32_t t799 = (mpo_step::less_q(t794, 29, t798, 31) ? 1 : 0);  // IQ0
+  const int32_t t800 = (mpo_step::less_q(t795, 29, t798, 31) ? 1 : 0);  // IQ0
+  const int32_t t801 = (mpo_step::less_q(t796, 29, t798, 31) ? 1 : 0);  // IQ0
+  const int32_t t802 = (mpo_step::less_q(t797, 29, t798, 31) ? 1 : 0);  // IQ0
+  const int32_t t803 = ((t799 != 0 && t800 != 0) ? 1 : 0);  // IQ0
+  const int32_t t804 = ((t801 != 0 && t803 != 0) ? 1 : 0);  // IQ0
+  const int32_t t805 = ((t802 != 0 && t804 != 0) ? 1 : 0);  // IQ0
+  const int32_t t806 = static_cast<int32_t>(536870912L);  // IQ14
+  const int32_t t807 = (mpo_step::less_q(t469, 14, t806, 14) ? 1 : 0);  // IQ0
+  const int32_t t808 = ((t805 != 0 && t807 != 0) ? 1 : 0);  // IQ0
+  const int32_t t809 = mpo_step::select_q(t808 != 0, t42, 28, t292, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t810 = (mpo_step::less_q(t292, 29, t794, 29) ? 1 : 0);  // IQ0
+  const int32_t t811 = (mpo_step::less_q(t292, 29, t795, 29) ? 1 : 0);  // IQ0
+  const int32_t t812 = (mpo_step::less_q(t292, 29, t796, 29) ? 1 : 0);  // IQ0
+  const int32_t t813 = (mpo_step::less_q(t292, 29, t797, 29) ? 1 : 0);  // IQ0
+  const int32_t t814 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t815 = (mpo_step::less_q(t469, 14, t814, 22) ? 1 : 0);  // IQ0
+  const int32_t t816 = (t815 != 0 ? 0 : 1);  // IQ0
+  const int32_t t817 = ((t810 != 0 || t811 != 0) ? 1 : 0);  // IQ0
+  const int32_t t818 = ((t812 != 0 || t817 != 0) ? 1 : 0);  // IQ0
+  const int32_t t819 = ((t813 != 0 || t818 != 0) ? 1 : 0);  // IQ0
+  const int32_t t820 = ((t816 != 0 && t819 != 0) ? 1 : 0);  // IQ0
+  const int32_t t821 = mpo_step::select_q(t820 != 0, t211, 30, t809, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t823 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 14, t821, 28, 42, mpo_fixed::half_even_rounding), 42, 14, static_cast<int32_t>(1048576L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[138]);  // IQ14
+  const int32_t t824 = mpo_step::mul_q(t794, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t825 = (mpo_step::less_q(t292, 29, t824, 28) ? 1 : 0);  // IQ0
+  const int32_t t826 = static_cast<int32_t>(905469068L);  // IQ28
+  const int32_t t827 = (mpo_step::less_q(t826, 28, t824, 28) ? 1 : 0);  // IQ0
+  const int32_t t828 = mpo_step::select_q(t827 != 0, t826, 28, t824, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t829 = (mpo_step::less_q(t828, 28, t292, 29) ? 1 : 0);  // IQ0
+  const int32_t t830 = mpo_step::select_q(t829 != 0, t292, 29, t828, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t831 = mpo_step::div_q(t292, 29, t830, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t832 = mpo_step::sqrt_q(t831, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t833 = mpo_step::select_q(t825 != 0, t832, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t834 = mpo_step::mul_q(t821, 28, t833, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t835 = mpo_step::mul_q(t795, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t836 = (mpo_step::less_q(t292, 29, t835, 28) ? 1 : 0);  // IQ0
+  const int32_t t837 = static_cast<int32_t>(905469068L);  // IQ28
+  const int32_t t838 = (mpo_step::less_q(t837, 28, t835, 28) ? 1 : 0);  // IQ0
+  const int32_t t839 = mpo_step::select_q(t838 != 0, t837, 28, t835, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t840 = (mpo_step::less_q(t839, 28, t292, 29) ? 1 : 0);  // IQ0
+  const int32_t t841 = mpo_step::select_q(t840 != 0, t292, 29, t839, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t842 = mpo_step::div_q(t292, 29, t841, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t843 = mpo_step::sqrt_q(t842, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t844 = mpo_step::select_q(t836 != 0, t843, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t845 = mpo_step::mul_q(t821, 28, t844, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t846 = mpo_step::mul_q(t796, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t847 = (mpo_step::less_q(t292, 29, t846, 28) ? 1 : 0);  // IQ0
+  const int32_t t848 = (mpo_step::less_q(t837, 28, t846, 28) ? 1 : 0);  // IQ0
+  const int32_t t849 = mpo_step::select_q(t848 != 0, t837, 28, t846, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t850 = (mpo_step::less_q(t849, 28, t292, 29) ? 1 : 0);  // IQ0
+  const int32_t t851 = mpo_step::select_q(t850 != 0, t292, 29, t849, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t852 = mpo_step::div_q(t292, 29, t851, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t853 = mpo_step::sqrt_q(t852, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t854 = mpo_step::select_q(t847 != 0, t853, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t855 = mpo_step::mul_q(t821, 28, t854, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t856 = mpo_step::mul_q(t797, 29, t821, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t857 = (mpo_step::less_q(t292, 29, t856, 28) ? 1 : 0);  // IQ0
+  const int32_t t858 = static_cast<int32_t>(905469068L);  // IQ28
+  const int32_t t859 = (mpo_step::less_q(t858, 28, t856, 28) ? 1 : 0);  // IQ0
+  const int32_t t860 = mpo_step::select_q(t859 != 0, t858, 28, t856, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t861 = (mpo_step::less_q(t860, 28, t292, 29) ? 1 : 0);  // IQ0
+  const int32_t t862 = mpo_step::select_q(t861 != 0, t292, 29, t860, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t863 = mpo_step::div_q(t292, 29, t862, 28, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t864 = mpo_step::sqrt_q(t863, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t865 = mpo_step::select_q(t857 != 0, t864, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t866 = mpo_step::mul_q(t821, 28, t865, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t867 = mpo_step::mul_q(t701, 29, t834, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t868 = mpo_step::mul_q(t707, 29, t834, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t869 = mpo_step::mul_q(t713, 29, t834, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t870 = mpo_step::mul_q(t719, 29, t834, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t871 = mpo_step::mul_q(t707, 29, t845, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t872 = mpo_step::mul_q(t725, 29, t845, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t873 = mpo_step::mul_q(t731, 29, t845, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t874 = mpo_step::mul_q(t737, 29, t845, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t875 = mpo_step::mul_q(t713, 29, t855, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t876 = mpo_step::mul_q(t731, 29, t855, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t877 = mpo_step::mul_q(t743, 29, t855, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t878 = mpo_step::mul_q(t749, 29, t855, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t879 = mpo_step::mul_q(t719, 29, t866, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t880 = mpo_step::mul_q(t737, 29, t866, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t881 = mpo_step::mul_q(t749, 29, t866, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t882 = mpo_step::mul_q(t755, 29, t866, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t883 = mpo_step::mul_q(t756, 36, t834, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t884 = mpo_step::mul_q(t457, 33, t834, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t885 = mpo_step::mul_q(t459, 33, t834, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t886 = mpo_step::mul_q(t461, 33, t834, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t887 = mpo_step::mul_q(t456, 33, t845, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t888 = mpo_step::mul_q(t756, 36, t845, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t889 = mpo_step::mul_q(t460, 33, t845, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t890 = mpo_step::mul_q(t459, 33, t845, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t891 = mpo_step::mul_q(t458, 33, t855, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t892 = mpo_step::mul_q(t461, 33, t855, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t893 = mpo_step::mul_q(t756, 36, t855, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t894 = mpo_step::mul_q(t456, 33, t855, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t895 = mpo_step::mul_q(t460, 33, t866, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t896 = mpo_step::mul_q(t458, 33, t866, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t897 = mpo_step::mul_q(t457, 33, t866, 28, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t898 = mpo_step::mul_q(t756, 36, t866, 28, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t899 = mpo_step::mul_q(t778, 31, t834, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t900 = mpo_step::mul_q(t779, 31, t834, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t901 = mpo_step::mul_q(t780, 31, t834, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t902 = mpo_step::mul_q(t781, 31, t834, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t903 = mpo_step::mul_q(t782, 31, t845, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t904 = mpo_step::mul_q(t783, 31, t845, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t905 = mpo_step::mul_q(t784, 31, t845, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t906 = mpo_step::mul_q(t785, 31, t845, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t907 = mpo_step::mul_q(t786, 31, t855, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t908 = mpo_step::mul_q(t787, 31, t855, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t909 = mpo_step::mul_q(t788, 31, t855, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t910 = mpo_step::mul_q(t789, 31, t855, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t911 = mpo_step::mul_q(t790, 31, t866, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t912 = mpo_step::mul_q(t791, 31, t866, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t913 = mpo_step::mul_q(t792, 31, t866, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t914 = mpo_step::mul_q(t793, 31, t866, 28, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t915 = mpo_step::mul_q(t768, 28, t834, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t916 = mpo_step::mul_q(t769, 28, t834, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t917 = mpo_step::mul_q(t770, 24, t834, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t918 = mpo_step::mul_q(t771, 28, t845, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t919 = mpo_step::mul_q(t772, 28, t845, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t920 = mpo_step::mul_q(t773, 24, t845, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t921 = mpo_step::mul_q(t774, 28, t855, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t922 = mpo_step::mul_q(t771, 28, t855, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t923 = mpo_step::mul_q(t775, 24, t855, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t924 = mpo_step::mul_q(t769, 28, t866, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t925 = mpo_step::mul_q(t776, 28, t866, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t926 = mpo_step::mul_q(t777, 24, t866, 28, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t927 = mpo_step::mul_q(t701, 29, t833, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t928 = mpo_step::mul_q(t707, 29, t833, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t929 = mpo_step::mul_q(t713, 29, t833, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t930 = mpo_step::mul_q(t719, 29, t833, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t931 = mpo_step::mul_q(t707, 29, t844, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t932 = mpo_step::mul_q(t725, 29, t844, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t933 = mpo_step::mul_q(t731, 29, t844, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t934 = mpo_step::mul_q(t737, 29, t844, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t935 = mpo_step::mul_q(t713, 29, t854, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t936 = mpo_step::mul_q(t731, 29, t854, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t937 = mpo_step::mul_q(t743, 29, t854, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t938 = mpo_step::mul_q(t749, 29, t854, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t939 = mpo_step::mul_q(t719, 29, t865, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t940 = mpo_step::mul_q(t737, 29, t865, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t941 = mpo_step::mul_q(t749, 29, t865, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t942 = mpo_step::mul_q(t755, 29, t865, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t943 = mpo_step::mul_q(t756, 36, t833, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t944 = mpo_step::mul_q(t457, 33, t833, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t945 = mpo_step::mul_q(t459, 33, t833, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t946 = mpo_step::mul_q(t461, 33, t833, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t947 = mpo_step::mul_q(t456, 33, t844, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t948 = mpo_step::mul_q(t756, 36, t844, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t949 = mpo_step::mul_q(t460, 33, t844, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t950 = mpo_step::mul_q(t459, 33, t844, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t951 = mpo_step::mul_q(t458, 33, t854, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t952 = mpo_step::mul_q(t461, 33, t854, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t953 = mpo_step::mul_q(t756, 36, t854, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t954 = mpo_step::mul_q(t456, 33, t854, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t955 = mpo_step::mul_q(t460, 33, t865, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t956 = mpo_step::mul_q(t458, 33, t865, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t957 = mpo_step::mul_q(t457, 33, t865, 29, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t958 = mpo_step::mul_q(t756, 36, t865, 29, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t959 = mpo_step::mul_q(t757, 43, t833, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t960 = mpo_step::mul_q(t758, 43, t833, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t961 = mpo_step::mul_q(t760, 39, t833, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t962 = mpo_step::mul_q(t761, 43, t844, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t963 = mpo_step::mul_q(t762, 43, t844, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t964 = mpo_step::mul_q(t763, 39, t844, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t965 = mpo_step::mul_q(t764, 43, t854, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t966 = mpo_step::mul_q(t761, 43, t854, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t967 = mpo_step::mul_q(t765, 39, t854, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t968 = mpo_step::mul_q(t758, 43, t865, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t969 = mpo_step::mul_q(t766, 43, t865, 29, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t970 = mpo_step::mul_q(t767, 39, t865, 29, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t972 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t833, 29, t867, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 35, t927, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t943, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t943, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 32, t928, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t944, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t944, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t929, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t945, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t930, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t946, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t959, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t960, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t961, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[139]);  // IQ29
+  const int32_t t973 = static_cast<int32_t>(576460752L);  // IQ59
+  const int32_t t974 = mpo_step::mul_q(t823, 14, t973, 59, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t975 = (mpo_step::less_q(t972, 29, t974, 44) ? 1 : 0);  // IQ0
+  const int32_t t976 = mpo_step::select_q(t975 != 0, t974, 44, t972, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t978 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t844, 29, t868, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 35, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 32, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t948, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t948, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t949, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t949, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t934, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t950, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t950, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t962, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t963, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t964, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[140]);  // IQ29
+  const int32_t t980 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t854, 29, t869, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 35, t935, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 32, t936, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t937, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t938, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t965, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t966, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t967, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[141]);  // IQ29
+  const int32_t t982 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t865, 29, t870, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t883, 35, t939, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t867, 28, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t899, 30, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t884, 32, t940, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t868, 28, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t900, 30, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t885, 32, t941, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t869, 28, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t901, 30, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t886, 32, t942, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t870, 28, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t902, 30, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t915, 27, t968, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t916, 27, t969, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t917, 23, t970, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[142]);  // IQ29
+  const int32_t t984 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t844, 29, t872, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 32, t931, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 28, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 30, t947, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 35, t932, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 28, t948, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t948, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 32, t933, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 28, t949, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t949, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 32, t934, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 28, t950, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 30, t950, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 27, t962, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 27, t963, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 23, t964, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[143]);  // IQ29
+  const int32_t t985 = (mpo_step::less_q(t984, 29, t974, 44) ? 1 : 0);  // IQ0
+  const int32_t t986 = mpo_step::select_q(t985 != 0, t974, 44, t984, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t988 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t854, 29, t873, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 32, t935, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 28, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 30, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 35, t936, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 28, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 32, t937, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 28, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 32, t938, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 28, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 30, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 27, t965, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 27, t966, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 23, t967, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[144]);  // IQ29
+  const int32_t t990 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t865, 29, t874, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t887, 32, t939, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t871, 28, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t903, 30, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t888, 35, t940, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t872, 28, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t904, 30, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t889, 32, t941, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t873, 28, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t905, 30, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t890, 32, t942, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t874, 28, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t906, 30, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t918, 27, t968, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t919, 27, t969, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t920, 23, t970, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[145]);  // IQ29
+  const int32_t t992 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t854, 29, t877, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 32, t935, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 28, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 30, t951, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 32, t936, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 28, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 30, t952, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 35, t937, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 28, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 30, t953, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 32, t938, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 28, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 30, t954, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 27, t965, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 27, t966, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 23, t967, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[146]);  // IQ29
+  const int32_t t993 = (mpo_step::less_q(t992, 29, t974, 44) ? 1 : 0);  // IQ0
+  const int32_t t994 = mpo_step::select_q(t993 != 0, t974, 44, t992, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t996 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t865, 29, t878, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t891, 32, t939, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t875, 28, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t907, 30, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t892, 32, t940, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t876, 28, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t908, 30, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t893, 35, t941, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t877, 28, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t909, 30, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t894, 32, t942, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t878, 28, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t910, 30, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t921, 27, t968, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t922, 27, t969, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t923, 23, t970, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[147]);  // IQ29
+  const int32_t t998 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t865, 29, t882, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t895, 32, t939, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t879, 28, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t911, 30, t955, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t896, 32, t940, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t880, 28, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t912, 30, t956, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t897, 32, t941, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t881, 28, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t913, 30, t957, 33, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t898, 35, t942, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t882, 28, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t914, 30, t958, 36, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t924, 27, t968, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t925, 27, t969, 43, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t926, 23, t970, 39, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[148]);  // IQ29
+  const int32_t t999 = (mpo_step::less_q(t998, 29, t974, 44) ? 1 : 0);  // IQ0
+  const int32_t t1000 = mpo_step::select_q(t999 != 0, t974, 44, t998, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t1001 = mpo_step::dot_finish(mpo_step::dot_term(t428, 29, t582, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t604, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t615, 29, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t1002 = mpo_step::dot_finish(mpo_step::dot_term(t428, 29, t579, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t590, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t601, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t612, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t1003 = mpo_step::dot_finish(mpo_step::dot_term(t428, 29, t576, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t587, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t598, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t609, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t1004 = mpo_step::dot_finish(mpo_step::dot_term(t428, 29, t573, 31, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t584, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t595, 30, 60, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t606, 30, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t1005 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t582, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t604, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t615, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1006 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t579, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t590, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t601, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t612, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1007 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t576, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t587, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t598, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t609, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1008 = mpo_step::dot_finish(mpo_step::dot_term(t456, 33, t573, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t584, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t595, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t606, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1009 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t582, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t604, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t615, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1010 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t579, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t590, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t601, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t612, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1011 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t576, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t587, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t598, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t609, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1012 = mpo_step::dot_finish(mpo_step::dot_term(t458, 33, t573, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t584, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t595, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t606, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1013 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t582, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t593, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t604, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t615, 29, 58, mpo_fixed::half_even_rounding), 58, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1014 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t579, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t590, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t601, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t612, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1015 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t576, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t587, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t598, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t609, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1016 = mpo_step::dot_finish(mpo_step::dot_term(t460, 33, t573, 31, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t584, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t595, 30, 59, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t606, 30, 59, mpo_fixed::half_even_rounding), 59, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t1017 = mpo_step::sub_q(t380, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1018 = mpo_step::select_q(t369 != 0, t1017, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1019 = mpo_step::sub_q(t383, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1020 = mpo_step::select_q(t369 != 0, t1019, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1021 = mpo_step::sub_q(t386, 29, t40, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1022 = mpo_step::select_q(t369 != 0, t1021, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1023 = mpo_step::sub_q(t389, 29, t41, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1024 = mpo_step::select_q(t369 != 0, t1023, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t1026 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t433, 29, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1001, 29, t1018, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1002, 31, t1020, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1003, 31, t1022, 28, 57, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1004, 31, t1024, 28, 57, mpo_fixed::half_even_rounding), 57, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[149]);  // IQ28
+  const int32_t t1028 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t441, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1005, 28, t1018, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1006, 30, t1020, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1007, 30, t1022, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1008, 30, t1024, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[150]);  // IQ28
+  const int32_t t1030 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t448, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1009, 28, t1018, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1010, 30, t1020, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1011, 30, t1022, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1012, 30, t1024, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[151]);  // IQ28
+  const int32_t t1032 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t455, 29, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1013, 28, t1018, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1014, 30, t1020, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1015, 30, t1022, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t1016, 30, t1024, 28, 56, mpo_fixed::half_even_rounding), 56, 28, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[152]);  // IQ28
+  const int32_t t1033 = mpo_step::mul_q(t1026, 28, t1026, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1034 = mpo_step::mul_q(t1028, 28, t1028, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1035 = mpo_step::add_q(t1033, 27, t1034, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1036 = mpo_step::mul_q(t1030, 28, t1030, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1037 = mpo_step::add_q(t1035, 26, t1036, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t1038 = mpo_step::mul_q(t1032, 28, t1032, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t1039 = mpo_step::add_q(t1037, 26, t1038, 27, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t1040 = mpo_step::clamp_q(t1039, 25, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[153]);  // IQ27
+  const int32_t t1041 = mpo_step::sqrt_q(t1040, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t1042 = mpo_step::div_q(t292, 29, t1041, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t1044 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1026, 28, t1042, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[154]);  // IQ29
+  const int32_t t1046 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1028, 28, t1042, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[155]);  // IQ29
+  const int32_t t1048 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1030, 28, t1042, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[156]);  // IQ29
+  const int32_t t1050 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t1032, 28, t1042, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[157]);  // IQ29
+  const int32_t t1051 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t1044;
+  out->attitude[1] = t1046;
+  out->attitude[2] = t1048;
+  out->attitude[3] = t1050;
+  flags[0] = t1051;
+  flags[1] = t128;
+  flags[2] = t194;
+  flags[3] = t98;
+  s->gps_engaged = mpo_step::to_format(t98, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t392, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t395, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t398, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_scale = mpo_step::to_format(t823, 14, 14, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_0 = mpo_step::to_format(t976, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_1 = mpo_step::to_format(t978, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_2 = mpo_step::to_format(t980, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_0_3 = mpo_step::to_format(t982, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_1 = mpo_step::to_format(t986, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_2 = mpo_step::to_format(t988, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_1_3 = mpo_step::to_format(t990, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_2 = mpo_step::to_format(t994, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_2_3 = mpo_step::to_format(t996, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->ekf_M_3_3 = mpo_step::to_format(t1000, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t1044, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t1046, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t1048, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t1050, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 149; ++i) total += s->saturations[i];
+  for (int i = 0; i < 158; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

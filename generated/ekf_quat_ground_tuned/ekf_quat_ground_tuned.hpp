@@ -2,9 +2,9 @@
  *
  * configuration:        ekf_quat_ground_tuned (ekf, quat, 50 Hz)
  * configuration hash:   1a9ef2f0e141dcc8 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  810 (add 55, and 20, asin 2, atan2 4, clamp 28, cos 5, div 17, dot 184, less 53, mul 240, neg 28, norm 3, not 22, or 7, select 82, sin 5, sqrt 10, sub 45)
+ * operations per step:  819 (add 55, and 20, asin 2, atan2 4, clamp 37, cos 5, div 17, dot 184, less 53, mul 240, neg 28, norm 3, not 22, or 7, select 82, sin 5, sqrt 10, sub 45)
  * Q formats:            ekf_quat_ground_tuned/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -55,7 +55,7 @@ struct State {
   int32_t ekf_M_2_2;  /* IQ29 */
   int32_t ekf_M_2_3;  /* IQ29 */
   int32_t ekf_M_3_3;  /* IQ29 */
-  uint16_t saturations[149];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[158];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

@@ -2,9 +2,9 @@
  *
  * configuration:        ekf_quat_uav_tuned (ekf, quat, 50 Hz)
  * configuration hash:   ab3d2731af014152 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  847 (add 58, and 21, asin 2, atan2 4, clamp 32, cos 6, div 17, dot 190, less 53, mul 249, neg 28, norm 3, not 22, or 7, select 85, sin 6, sqrt 10, sub 54)
+ * operations per step:  856 (add 58, and 21, asin 2, atan2 4, clamp 41, cos 6, div 17, dot 190, less 53, mul 249, neg 28, norm 3, not 22, or 7, select 85, sin 6, sqrt 10, sub 54)
  * Q formats:            ekf_quat_uav_tuned/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -55,7 +55,7 @@ struct State {
   int32_t ekf_M_2_2;  /* IQ29 */
   int32_t ekf_M_2_3;  /* IQ29 */
   int32_t ekf_M_3_3;  /* IQ29 */
-  uint16_t saturations[159];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[168];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

@@ -20,117 +20,123 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[5];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 5; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[11];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 11; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 22, t73, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 22, t75, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t77 = mpo_step::mul_q(t35, 22, t71, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t78 = mpo_step::add_q(t76, 22, t77, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t79 = mpo_step::add_q(t74, 22, t78, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t80 = mpo_step::mul_q(t37, 22, t70, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t81 = mpo_step::mul_q(t36, 22, t69, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t82 = mpo_step::sub_q(t81, 22, t80, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t83 = mpo_step::atan2_q(t82, 21, t79, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t95 = mpo_step::add_q(t93, 27, t94, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t102 = mpo_step::add_q(t85, 27, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t95, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = mpo_step::sub_q(t104, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t106 = (mpo_step::less_q(t104, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
-  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t105, 27, t104, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = mpo_step::clamp_q(t108, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t110 = (mpo_step::less_q(t82, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = (mpo_step::less_q(t25, 60, t82, 21) ? 1 : 0);  // IQ0
+  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
+  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t79, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = (mpo_step::less_q(t25, 60, t79, 20) ? 1 : 0);  // IQ0
+  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
+  const int32_t t119 = ((t116 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = ((t114 != 0 && t119 != 0) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t125 = mpo_step::clamp_q(t59, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  s->phi = mpo_step::to_format(t58, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t125, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t124, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 75; ++i) s->saturations[i] = 0;
+  const int32_t t122 = ((t20 != 0 && t121 != 0) ? 1 : 0);  // IQ0
+  const int32_t t123 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t124 = mpo_step::sub_q(t109, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = (mpo_step::less_q(t123, 28, t109, 27) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t124, 27, t109, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t127 = mpo_step::add_q(t85, 27, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t128 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t129 = (mpo_step::less_q(t128, 28, t126, 27) ? 1 : 0);  // IQ0
+  const int32_t t130 = (t129 != 0 ? 0 : 1);  // IQ0
+  const int32_t t131 = mpo_step::select_q(t130 != 0, t127, 26, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t132 = mpo_step::clamp_q(t131, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t133 = mpo_step::select_q(t122 != 0, t132, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = mpo_step::clamp_q(t68, 29, 29, static_cast<int32_t>(-796464031L), static_cast<int32_t>(796464031L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  s->phi = mpo_step::to_format(t67, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t134, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t133, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 84; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -146,427 +152,436 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = s->phi;  // phi  // IQ28
-  const int32_t t30 = s->theta;  // theta  // IQ29
-  const int32_t t31 = s->psi;  // psi  // IQ28
-  const int32_t t32 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t33 = mpo_step::mul_q(t29, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t34 = mpo_step::mul_q(t30, 29, t32, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t35 = mpo_step::mul_q(t31, 28, t32, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::cos_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t37 = mpo_step::sin_q(t33, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t38 = mpo_step::cos_q(t34, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t39 = mpo_step::sin_q(t34, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t40 = mpo_step::cos_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t41 = mpo_step::sin_q(t35, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t37, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t43 = mpo_step::mul_q(t41, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t44 = mpo_step::mul_q(t36, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t40, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::add_q(t43, 30, t45, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t47 = mpo_step::mul_q(t36, 29, t39, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t48 = mpo_step::mul_q(t41, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t49 = mpo_step::mul_q(t37, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t50 = mpo_step::mul_q(t40, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t51 = mpo_step::sub_q(t50, 29, t48, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t52 = mpo_step::mul_q(t41, 29, t49, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t53 = mpo_step::mul_q(t40, 29, t47, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t54 = mpo_step::add_q(t52, 29, t53, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t40, 29, t42, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t56 = mpo_step::mul_q(t41, 29, t44, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t57 = mpo_step::sub_q(t56, 29, t55, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::clamp_q(t46, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t59 = mpo_step::clamp_q(t51, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t60 = mpo_step::clamp_q(t54, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t61 = mpo_step::clamp_q(t57, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t62 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t63 = mpo_step::mul_q(t61, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t66 = mpo_step::mul_q(t59, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t58, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t74 = mpo_step::mul_q(t58, 29, t60, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::mul_q(t59, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t83 = mpo_step::mul_q(t58, 29, t59, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t84 = mpo_step::mul_q(t60, 29, t61, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t87 = mpo_step::sub_q(t75, 29, t74, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t89 = mpo_step::add_q(t83, 29, t84, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t64, 29, t66, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t92 = mpo_step::add_q(t63, 29, t67, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t93 = mpo_step::sub_q(t92, 28, t91, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t100 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t87, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t101 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t62, 28, t89, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t102 = mpo_step::clamp_q(t93, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t103 = mpo_step::neg_q(t100, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t104 = mpo_step::clamp_q(t103, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t105 = mpo_step::asin_q(t104, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t106 = mpo_step::atan2_q(t101, 29, t102, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t108 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t109 = static_cast<int32_t>(838860800L);  // IQ23
-  const int32_t t110 = (mpo_step::less_q(t109, 23, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
-  const int32_t t112 = ((t12 != 0 && t111 != 0) ? 1 : 0);  // IQ0
-  const int32_t t113 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t114 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t115 = mpo_step::select_q(t108 != 0, t114, 22, t113, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t116 = (mpo_step::less_q(t13, 0, t115, 22) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t120 = (mpo_step::less_q(t119, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t121 = mpo_step::select_q(t120 != 0, t119, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t122 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t123 = (mpo_step::less_q(t121, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 26, t121, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t125 = (mpo_step::less_q(t119, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t125 != 0, t119, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t127 = (mpo_step::less_q(t126, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t128 = mpo_step::select_q(t127 != 0, t122, 26, t126, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t129 = (mpo_step::less_q(t119, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t130 = mpo_step::select_q(t129 != 0, t119, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t131 = (mpo_step::less_q(t130, 22, t122, 26) ? 1 : 0);  // IQ0
-  const int32_t t132 = mpo_step::select_q(t131 != 0, t122, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t134 = mpo_step::sqrt_finish(mpo_step::dot_term(t124, 26, t124, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t128, 26, t128, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t132, 26, t132, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t135 = mpo_step::clamp_q(t134, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ25
-  const int32_t t136 = mpo_step::neg_q(t132, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t137 = mpo_step::neg_q(t128, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t138 = mpo_step::atan2_q(t137, 26, t136, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t139 = mpo_step::div_q(t124, 26, t135, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t140 = mpo_step::asin_q(t139, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t141 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t142 = (mpo_step::less_q(t141, 26, t135, 25) ? 1 : 0);  // IQ0
-  const int32_t t143 = (t142 != 0 ? 0 : 1);  // IQ0
-  const int32_t t144 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t145 = (mpo_step::less_q(t135, 25, t144, 26) ? 1 : 0);  // IQ0
-  const int32_t t146 = (t145 != 0 ? 0 : 1);  // IQ0
-  const int32_t t147 = ((t143 != 0 && t146 != 0) ? 1 : 0);  // IQ0
-  const int32_t t148 = ((t10 != 0 && t147 != 0) ? 1 : 0);  // IQ0
-  const int32_t t149 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t150 = (mpo_step::less_q(t140, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t151 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t152 = (mpo_step::less_q(t151, 29, t140, 29) ? 1 : 0);  // IQ0
-  const int32_t t153 = ((t150 != 0 || t152 != 0) ? 1 : 0);  // IQ0
-  const int32_t t154 = ((t148 != 0 && t153 != 0) ? 1 : 0);  // IQ0
-  const int32_t t155 = mpo_step::select_q(t148 != 0, t138, 28, t106, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t156 = mpo_step::select_q(t148 != 0, t140, 29, t105, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t157 = mpo_step::cos_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t158 = mpo_step::sin_q(t155, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t159 = mpo_step::cos_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t160 = mpo_step::sin_q(t156, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t157, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t162 = mpo_step::mul_q(t28, 22, t161, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t163 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t164 = mpo_step::mul_q(t27, 22, t163, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t165 = mpo_step::mul_q(t26, 22, t159, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t166 = mpo_step::add_q(t164, 22, t165, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t167 = mpo_step::add_q(t162, 22, t166, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t168 = mpo_step::mul_q(t28, 22, t158, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t169 = mpo_step::mul_q(t27, 22, t157, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t170 = mpo_step::sub_q(t169, 22, t168, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t171 = mpo_step::atan2_q(t170, 21, t167, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t172 = mpo_step::neg_q(t171, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t173 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t174 = mpo_step::add_q(t172, 28, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t175 = (mpo_step::less_q(t172, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t176 = mpo_step::select_q(t175 != 0, t174, 26, t172, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t177 = mpo_step::sub_q(t176, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t178 = (mpo_step::less_q(t176, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = mpo_step::select_q(t179 != 0, t177, 27, t176, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t181 = mpo_step::clamp_q(t180, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ27
-  const int32_t t182 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t183 = mpo_step::add_q(t181, 27, t182, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t189 = mpo_step::add_q(t173, 27, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t190 = (mpo_step::less_q(t183, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t191 = mpo_step::select_q(t190 != 0, t189, 26, t183, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t192 = mpo_step::sub_q(t191, 26, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t193 = (mpo_step::less_q(t191, 26, t173, 27) ? 1 : 0);  // IQ0
-  const int32_t t194 = (t193 != 0 ? 0 : 1);  // IQ0
-  const int32_t t195 = mpo_step::select_q(t194 != 0, t192, 27, t191, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t196 = mpo_step::clamp_q(t195, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ27
-  const int32_t t197 = (mpo_step::less_q(t170, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t198 = (t197 != 0 ? 0 : 1);  // IQ0
-  const int32_t t199 = (mpo_step::less_q(t16, 60, t170, 21) ? 1 : 0);  // IQ0
-  const int32_t t200 = (t199 != 0 ? 0 : 1);  // IQ0
-  const int32_t t201 = ((t198 != 0 && t200 != 0) ? 1 : 0);  // IQ0
-  const int32_t t202 = (mpo_step::less_q(t167, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ17
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ17
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ17
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(959504903L);  // IQ40
+  const int32_t t27 = mpo_step::mul_q(t1, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t28 = mpo_step::mul_q(t3, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t29 = mpo_step::mul_q(t5, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = s->phi;  // phi  // IQ28
+  const int32_t t39 = s->theta;  // theta  // IQ29
+  const int32_t t40 = s->psi;  // psi  // IQ28
+  const int32_t t41 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t42 = mpo_step::mul_q(t38, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t43 = mpo_step::mul_q(t39, 29, t41, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t44 = mpo_step::mul_q(t40, 28, t41, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::cos_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t46 = mpo_step::sin_q(t42, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t47 = mpo_step::cos_q(t43, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t48 = mpo_step::sin_q(t43, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t49 = mpo_step::cos_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t50 = mpo_step::sin_q(t44, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t46, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t52 = mpo_step::mul_q(t50, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t53 = mpo_step::mul_q(t45, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t49, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::add_q(t52, 30, t54, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t56 = mpo_step::mul_q(t45, 29, t48, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t57 = mpo_step::mul_q(t50, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t58 = mpo_step::mul_q(t46, 29, t47, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t59 = mpo_step::mul_q(t49, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t60 = mpo_step::sub_q(t59, 29, t57, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t61 = mpo_step::mul_q(t50, 29, t58, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t62 = mpo_step::mul_q(t49, 29, t56, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t63 = mpo_step::add_q(t61, 29, t62, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t49, 29, t51, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t65 = mpo_step::mul_q(t50, 29, t53, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t66 = mpo_step::sub_q(t65, 29, t64, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::clamp_q(t55, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t68 = mpo_step::clamp_q(t60, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t69 = mpo_step::clamp_q(t63, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t70 = mpo_step::clamp_q(t66, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t71 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t72 = mpo_step::mul_q(t70, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t75 = mpo_step::mul_q(t68, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t67, 29, t67, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t83 = mpo_step::mul_q(t67, 29, t69, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::mul_q(t68, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t92 = mpo_step::mul_q(t67, 29, t68, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t93 = mpo_step::mul_q(t69, 29, t70, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t96 = mpo_step::sub_q(t84, 29, t83, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t98 = mpo_step::add_q(t92, 29, t93, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t100 = mpo_step::add_q(t73, 29, t75, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t101 = mpo_step::add_q(t72, 29, t76, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t102 = mpo_step::sub_q(t101, 28, t100, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t109 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t96, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t110 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t71, 28, t98, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t111 = mpo_step::clamp_q(t102, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t112 = mpo_step::neg_q(t109, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t113 = mpo_step::clamp_q(t112, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t114 = mpo_step::asin_q(t113, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t115 = mpo_step::atan2_q(t110, 29, t111, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t117 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t118 = static_cast<int32_t>(838860800L);  // IQ23
+  const int32_t t119 = (mpo_step::less_q(t118, 23, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = (t119 != 0 ? 0 : 1);  // IQ0
+  const int32_t t121 = ((t21 != 0 && t120 != 0) ? 1 : 0);  // IQ0
+  const int32_t t122 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t123 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t124 = mpo_step::select_q(t117 != 0, t123, 22, t122, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t125 = (mpo_step::less_q(t22, 0, t124, 22) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t121 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t129 = (mpo_step::less_q(t128, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t130 = mpo_step::select_q(t129 != 0, t128, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t131 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t132 = (mpo_step::less_q(t130, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t133 = mpo_step::select_q(t132 != 0, t131, 26, t130, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t134 = (mpo_step::less_q(t128, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t134 != 0, t128, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t136 = (mpo_step::less_q(t135, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t137 = mpo_step::select_q(t136 != 0, t131, 26, t135, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t138 = (mpo_step::less_q(t128, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t139 = mpo_step::select_q(t138 != 0, t128, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t140 = (mpo_step::less_q(t139, 22, t131, 26) ? 1 : 0);  // IQ0
+  const int32_t t141 = mpo_step::select_q(t140 != 0, t131, 26, t139, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t143 = mpo_step::sqrt_finish(mpo_step::dot_term(t133, 26, t133, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t137, 26, t137, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 26, t141, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t144 = mpo_step::clamp_q(t143, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ25
+  const int32_t t145 = mpo_step::neg_q(t141, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t146 = mpo_step::neg_q(t137, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t147 = mpo_step::atan2_q(t146, 26, t145, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t148 = mpo_step::div_q(t133, 26, t144, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t149 = mpo_step::asin_q(t148, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t150 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t151 = (mpo_step::less_q(t150, 26, t144, 25) ? 1 : 0);  // IQ0
+  const int32_t t152 = (t151 != 0 ? 0 : 1);  // IQ0
+  const int32_t t153 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t154 = (mpo_step::less_q(t144, 25, t153, 26) ? 1 : 0);  // IQ0
+  const int32_t t155 = (t154 != 0 ? 0 : 1);  // IQ0
+  const int32_t t156 = ((t152 != 0 && t155 != 0) ? 1 : 0);  // IQ0
+  const int32_t t157 = ((t19 != 0 && t156 != 0) ? 1 : 0);  // IQ0
+  const int32_t t158 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t159 = (mpo_step::less_q(t149, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t160 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t161 = (mpo_step::less_q(t160, 29, t149, 29) ? 1 : 0);  // IQ0
+  const int32_t t162 = ((t159 != 0 || t161 != 0) ? 1 : 0);  // IQ0
+  const int32_t t163 = ((t157 != 0 && t162 != 0) ? 1 : 0);  // IQ0
+  const int32_t t164 = mpo_step::select_q(t157 != 0, t147, 28, t115, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t165 = mpo_step::select_q(t157 != 0, t149, 29, t114, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::cos_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t167 = mpo_step::sin_q(t164, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t168 = mpo_step::cos_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t169 = mpo_step::sin_q(t165, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t170 = mpo_step::mul_q(t166, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t171 = mpo_step::mul_q(t37, 22, t170, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t172 = mpo_step::mul_q(t167, 29, t169, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t173 = mpo_step::mul_q(t36, 22, t172, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t174 = mpo_step::mul_q(t35, 22, t168, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t175 = mpo_step::add_q(t173, 22, t174, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t176 = mpo_step::add_q(t171, 22, t175, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t177 = mpo_step::mul_q(t37, 22, t167, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t178 = mpo_step::mul_q(t36, 22, t166, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t179 = mpo_step::sub_q(t178, 22, t177, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t180 = mpo_step::atan2_q(t179, 21, t176, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t181 = mpo_step::neg_q(t180, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t183 = mpo_step::add_q(t181, 28, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t184 = (mpo_step::less_q(t181, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t185 = mpo_step::select_q(t184 != 0, t183, 26, t181, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t186 = mpo_step::sub_q(t185, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t187 = (mpo_step::less_q(t185, 26, t182, 27) ? 1 : 0);  // IQ0
+  const int32_t t188 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t189 = mpo_step::select_q(t188 != 0, t186, 27, t185, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t190 = mpo_step::clamp_q(t189, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ27
+  const int32_t t191 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t192 = mpo_step::add_q(t190, 27, t191, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t198 = mpo_step::add_q(t182, 27, t192, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t199 = (mpo_step::less_q(t192, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t200 = mpo_step::select_q(t199 != 0, t198, 26, t192, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t201 = mpo_step::sub_q(t200, 26, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t202 = (mpo_step::less_q(t200, 26, t182, 27) ? 1 : 0);  // IQ0
   const int32_t t203 = (t202 != 0 ? 0 : 1);  // IQ0
-  const int32_t t204 = (mpo_step::less_q(t16, 60, t167, 20) ? 1 : 0);  // IQ0
-  const int32_t t205 = (t204 != 0 ? 0 : 1);  // IQ0
-  const int32_t t206 = ((t203 != 0 && t205 != 0) ? 1 : 0);  // IQ0
-  const int32_t t207 = ((t201 != 0 && t206 != 0) ? 1 : 0);  // IQ0
-  const int32_t t208 = (t207 != 0 ? 0 : 1);  // IQ0
-  const int32_t t209 = (t154 != 0 ? 0 : 1);  // IQ0
-  const int32_t t210 = ((t11 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
-  const int32_t t212 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t213 = mpo_step::mul_q(t14, 0, t212, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t214 = ((t118 != 0 || t211 != 0) ? 1 : 0);  // IQ0
-  const int32_t t215 = mpo_step::select_q(t118 != 0, t213, 27, t196, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t216 = ((t148 != 0 && t209 != 0) ? 1 : 0);  // IQ0
-  const int32_t t217 = mpo_step::select_q(t216 != 0, t138, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t218 = mpo_step::select_q(t148 != 0, t140, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t219 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t220 = mpo_step::sub_q(t215, 27, t173, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t221 = (mpo_step::less_q(t219, 28, t215, 27) ? 1 : 0);  // IQ0
-  const int32_t t222 = mpo_step::select_q(t221 != 0, t220, 27, t215, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t223 = mpo_step::add_q(t173, 27, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t224 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t225 = (mpo_step::less_q(t224, 28, t222, 27) ? 1 : 0);  // IQ0
-  const int32_t t226 = (t225 != 0 ? 0 : 1);  // IQ0
-  const int32_t t227 = mpo_step::select_q(t226 != 0, t223, 26, t222, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t228 = mpo_step::clamp_q(t227, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ28
-  const int32_t t229 = mpo_step::select_q(t214 != 0, t228, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t311 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t409 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t410 = mpo_step::select_q(t9 != 0, t18, 27, t409, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t411 = mpo_step::clamp_q(t410, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ26
-  const int32_t t412 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t413 = mpo_step::select_q(t9 != 0, t19, 27, t412, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t414 = mpo_step::clamp_q(t413, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ26
-  const int32_t t415 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t416 = mpo_step::select_q(t9 != 0, t20, 27, t415, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t417 = mpo_step::clamp_q(t416, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ26
-  const int32_t t418 = mpo_step::cos_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t419 = mpo_step::mul_q(t417, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t420 = mpo_step::sin_q(t29, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t421 = mpo_step::mul_q(t414, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t422 = mpo_step::add_q(t419, 26, t421, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t423 = mpo_step::cos_q(t30, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t424 = mpo_step::sin_q(t30, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t425 = mpo_step::div_q(t424, 30, t423, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
-  const int32_t t426 = mpo_step::mul_q(t422, 25, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t427 = mpo_step::add_q(t411, 26, t426, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t428 = static_cast<int32_t>(687194767L);  // IQ35
-  const int32_t t429 = mpo_step::mul_q(t427, 22, t428, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t430 = mpo_step::add_q(t29, 28, t429, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t431 = mpo_step::mul_q(t414, 26, t418, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t432 = mpo_step::mul_q(t417, 26, t420, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t433 = mpo_step::sub_q(t431, 26, t432, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t434 = mpo_step::mul_q(t428, 35, t433, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t435 = mpo_step::add_q(t30, 29, t434, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t436 = mpo_step::mul_q(t422, 25, t428, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t437 = mpo_step::div_q(t436, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t438 = mpo_step::add_q(t31, 28, t437, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t439 = mpo_step::mul_q(t425, 26, t433, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t440 = mpo_step::mul_q(t428, 35, t439, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t441 = mpo_step::add_q(t311, 29, t440, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t442 = mpo_step::mul_q(t425, 26, t425, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t443 = mpo_step::add_q(t311, 29, t442, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t444 = mpo_step::mul_q(t422, 25, t443, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t445 = mpo_step::mul_q(t428, 35, t444, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t446 = mpo_step::neg_q(t436, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t447 = mpo_step::div_q(t434, 31, t423, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
-  const int32_t t448 = mpo_step::mul_q(t423, 29, t423, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t449 = mpo_step::mul_q(t422, 25, t424, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t450 = mpo_step::mul_q(t428, 35, t449, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t451 = mpo_step::div_q(t450, 31, t448, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
-  const int32_t t452 = mpo_step::mul_q(t420, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t453 = mpo_step::mul_q(t428, 35, t452, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t454 = mpo_step::mul_q(t418, 29, t425, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t455 = mpo_step::mul_q(t428, 35, t454, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t456 = mpo_step::mul_q(t418, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t457 = mpo_step::mul_q(t420, 29, t428, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t459 = mpo_step::div_q(t457, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t460 = mpo_step::div_q(t456, 35, t423, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
-  const int32_t t461 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t462 = static_cast<int32_t>(879609302L);  // IQ42
-  const int32_t t463 = mpo_step::mul_q(t453, 32, t461, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t464 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t465 = mpo_step::mul_q(t455, 32, t464, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t466 = mpo_step::mul_q(t456, 35, t461, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t467 = mpo_step::mul_q(t458, 35, t464, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t468 = mpo_step::mul_q(t459, 32, t461, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t469 = mpo_step::mul_q(t460, 32, t464, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t470 = mpo_step::select_q(t216 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t471 = mpo_step::select_q(t148 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t472 = mpo_step::select_q(t214 != 0, t311, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t473 = static_cast<int32_t>(745654044L);  // IQ26
-  const int32_t t474 = mpo_step::mul_q(t470, 29, t473, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t475 = static_cast<int32_t>(542293851L);  // IQ29
-  const int32_t t476 = mpo_step::mul_q(t471, 29, t475, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t477 = static_cast<int32_t>(542293851L);  // IQ29
-  const int32_t t478 = mpo_step::mul_q(t472, 29, t477, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t479 = mpo_step::mul_q(t470, 29, t474, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t480 = mpo_step::mul_q(t471, 29, t476, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t481 = mpo_step::mul_q(t472, 29, t478, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t491 = mpo_step::mul_q(t462, 42, t479, 26, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t492 = mpo_step::mul_q(t463, 38, t479, 26, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t493 = mpo_step::mul_q(t466, 42, t480, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t494 = mpo_step::mul_q(t468, 38, t481, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t495 = mpo_step::mul_q(t465, 35, t479, 26, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t496 = mpo_step::mul_q(t467, 38, t480, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t497 = mpo_step::mul_q(t469, 35, t481, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t498 = mpo_step::mul_q(t462, 42, t491, 38, 51, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ51
-  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t463, 38, t492, 35, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 42, t493, 42, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 38, t494, 38, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t506 = mpo_step::dot_finish(mpo_step::dot_term(t465, 35, t495, 31, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 38, t496, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 35, t497, 35, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ37
-  const int32_t t507 = mpo_step::add_q(t311, 29, t498, 51, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t508 = mpo_step::add_q(t311, 29, t502, 43, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t509 = mpo_step::add_q(t311, 29, t506, 37, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t525 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 27, t462, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-589528561L), static_cast<int32_t>(1029333652L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ40
-  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t446, 31, t462, 42, 73, mpo_fixed::half_even_rounding), 73, 43, static_cast<int32_t>(-566536392L), static_cast<int32_t>(566536392L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ43
-  const int32_t t527 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 27, t462, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-812522998L), static_cast<int32_t>(812522998L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ40
-  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 27, t463, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t466, 42, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-852923245L), static_cast<int32_t>(852923245L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ36
-  const int32_t t529 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t446, 31, t463, 38, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t466, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-860862970L), static_cast<int32_t>(910394434L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ40
-  const int32_t t530 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 27, t463, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t466, 42, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t468, 38, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-854865429L), static_cast<int32_t>(854865429L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ36
-  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t441, 27, t465, 35, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t445, 24, t467, 38, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-539571248L), static_cast<int32_t>(539571248L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ32
-  const int32_t t532 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t446, 31, t465, 35, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t467, 38, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-561056896L), static_cast<int32_t>(561056896L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ36
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 27, t465, 35, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 24, t467, 38, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t311, 29, t469, 35, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-508268327L), static_cast<int32_t>(540804088L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ32
-  const int32_t t534 = mpo_step::clamp_q(t507, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871688L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ29
-  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 42, t492, 35, 77, mpo_fixed::half_even_rounding), 77, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ47
-  const int32_t t536 = mpo_step::clamp_q(t508, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536905481L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
-  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 42, t495, 31, 73, mpo_fixed::half_even_rounding), 73, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ44
-  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 38, t495, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 42, t496, 38, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 38, t497, 35, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ40
-  const int32_t t539 = mpo_step::clamp_q(t509, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(540274822L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t540 = mpo_step::clamp_q(t534, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871688L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t541 = mpo_step::sqrt_q(t540, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t542 = mpo_step::div_q(t311, 29, t541, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t535, 47, t542, 29, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ47
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t537, 44, t542, 29, 73, mpo_fixed::half_even_rounding), 73, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ44
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t536, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t544, 47, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536905500L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
-  const int32_t t549 = mpo_step::sqrt_q(t548, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t550 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t538, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t546, 44, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ40
-  const int32_t t551 = mpo_step::div_q(t311, 29, t549, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t550, 40, t551, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ40
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t539, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 44, t546, 44, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t553, 40, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(540275362L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t556 = mpo_step::sqrt_q(t555, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t462, 42, t474, 26, 68, mpo_fixed::half_even_rounding), 68, 38, static_cast<int32_t>(-610840678L), static_cast<int32_t>(610840678L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ38
-  const int32_t t565 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 38, t474, 26, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-912130806L), static_cast<int32_t>(912130806L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ35
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 35, t474, 26, 61, mpo_fixed::half_even_rounding), 61, 31, static_cast<int32_t>(-569984630L), static_cast<int32_t>(569984630L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ31
-  const int32_t t567 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t466, 42, t476, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ42
-  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 38, t476, 29, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ38
-  const int32_t t569 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t468, 38, t478, 29, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ38
-  const int32_t t570 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 35, t478, 29, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ35
-  const int32_t t572 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 29, t564, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ38
-  const int32_t t573 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t565, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t572, 38, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t573, 35, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ35
-  const int32_t t576 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t566, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 44, t572, 38, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t575, 35, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t577 = mpo_step::div_q(t311, 29, t556, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t576, 31, t577, 29, 60, mpo_fixed::half_even_rounding), 60, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ31
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t567, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ42
-  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t568, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t581, 42, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t582, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ38
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t569, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ38
-  const int32_t t587 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t570, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t586, 38, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t587, 35, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ35
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ40
-  const int32_t t592 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t528, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t591, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t592, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ36
-  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t531, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 44, t591, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t594, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t595, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-540421260L), static_cast<int32_t>(540421260L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ32
-  const int32_t t599 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t526, 43, t542, 29, 72, mpo_fixed::half_even_rounding), 72, 43, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ43
-  const int32_t t600 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t529, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t599, 43, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ40
-  const int32_t t602 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t600, 40, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ40
-  const int32_t t603 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t532, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 44, t599, 43, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t602, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t605 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t603, 36, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-562093127L), static_cast<int32_t>(562093127L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ36
-  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t527, 40, t542, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ40
-  const int32_t t608 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t530, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t544, 47, t607, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t610 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t608, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ36
-  const int32_t t611 = mpo_step::dot_finish(mpo_step::dot_term(t311, 29, t533, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t546, 44, t607, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 40, t610, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t613 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t577, 29, t611, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-541652871L), static_cast<int32_t>(541652871L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ32
-  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 38, t591, 40, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 35, t594, 36, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 31, t597, 32, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ34
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 38, t599, 43, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 35, t602, 40, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 31, t605, 36, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ38
-  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t572, 38, t607, 40, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t575, 35, t610, 36, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t579, 31, t613, 32, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ34
-  const int32_t t626 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 42, t594, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 38, t597, 32, 70, mpo_fixed::half_even_rounding), 70, 41, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ41
-  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 42, t602, 40, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 38, t605, 36, 74, mpo_fixed::half_even_rounding), 74, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ45
-  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 42, t610, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 38, t613, 32, 70, mpo_fixed::half_even_rounding), 70, 41, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ41
-  const int32_t t629 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 38, t594, 36, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 35, t597, 32, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ38
-  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 38, t602, 40, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 35, t605, 36, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ42
-  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 38, t610, 36, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t589, 35, t613, 32, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ38
-  const int32_t t632 = mpo_step::sub_q(t217, 28, t29, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t633 = mpo_step::sub_q(t632, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t634 = (mpo_step::less_q(t219, 28, t632, 27) ? 1 : 0);  // IQ0
-  const int32_t t635 = mpo_step::select_q(t634 != 0, t633, 26, t632, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t636 = mpo_step::add_q(t173, 27, t635, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t637 = (mpo_step::less_q(t224, 28, t635, 26) ? 1 : 0);  // IQ0
-  const int32_t t638 = (t637 != 0 ? 0 : 1);  // IQ0
-  const int32_t t639 = mpo_step::select_q(t638 != 0, t636, 26, t635, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t640 = mpo_step::clamp_q(t639, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ28
-  const int32_t t641 = mpo_step::select_q(t216 != 0, t640, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t642 = mpo_step::sub_q(t218, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t643 = mpo_step::select_q(t148 != 0, t642, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t644 = mpo_step::sub_q(t229, 28, t31, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t645 = mpo_step::sub_q(t644, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t646 = (mpo_step::less_q(t219, 28, t644, 27) ? 1 : 0);  // IQ0
-  const int32_t t647 = mpo_step::select_q(t646 != 0, t645, 26, t644, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t648 = mpo_step::add_q(t173, 27, t647, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t649 = (mpo_step::less_q(t224, 28, t647, 26) ? 1 : 0);  // IQ0
-  const int32_t t650 = (t649 != 0 ? 0 : 1);  // IQ0
-  const int32_t t651 = mpo_step::select_q(t650 != 0, t648, 26, t647, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t652 = mpo_step::clamp_q(t651, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ28
-  const int32_t t653 = mpo_step::select_q(t214 != 0, t652, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t654 = (mpo_step::less_q(t151, 29, t435, 29) ? 1 : 0);  // IQ0
-  const int32_t t655 = mpo_step::select_q(t654 != 0, t151, 29, t435, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t656 = (mpo_step::less_q(t655, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t657 = mpo_step::select_q(t656 != 0, t149, 29, t655, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t659 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t430, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 34, t641, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t626, 41, t643, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t629, 38, t653, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ27
-  const int32_t t661 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t657, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t624, 38, t641, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t627, 45, t643, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t630, 42, t653, 28, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
-  const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t311, 29, t438, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t625, 34, t641, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 41, t643, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 38, t653, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ27
-  const int32_t t664 = mpo_step::sub_q(t659, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t665 = (mpo_step::less_q(t219, 28, t659, 27) ? 1 : 0);  // IQ0
-  const int32_t t666 = mpo_step::select_q(t665 != 0, t664, 26, t659, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t667 = mpo_step::add_q(t173, 27, t666, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t668 = (mpo_step::less_q(t224, 28, t666, 26) ? 1 : 0);  // IQ0
-  const int32_t t669 = (t668 != 0 ? 0 : 1);  // IQ0
-  const int32_t t670 = mpo_step::select_q(t669 != 0, t667, 26, t666, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t671 = mpo_step::clamp_q(t670, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ28
-  const int32_t t672 = (mpo_step::less_q(t151, 29, t661, 29) ? 1 : 0);  // IQ0
-  const int32_t t673 = mpo_step::select_q(t672 != 0, t151, 29, t661, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t674 = (mpo_step::less_q(t673, 29, t149, 29) ? 1 : 0);  // IQ0
-  const int32_t t675 = mpo_step::select_q(t674 != 0, t149, 29, t673, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t676 = mpo_step::sub_q(t663, 27, t173, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t677 = (mpo_step::less_q(t219, 28, t663, 27) ? 1 : 0);  // IQ0
-  const int32_t t678 = mpo_step::select_q(t677 != 0, t676, 26, t663, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t679 = mpo_step::add_q(t173, 27, t678, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t680 = (mpo_step::less_q(t224, 28, t678, 26) ? 1 : 0);  // IQ0
-  const int32_t t681 = (t680 != 0 ? 0 : 1);  // IQ0
-  const int32_t t682 = mpo_step::select_q(t681 != 0, t679, 26, t678, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t683 = mpo_step::clamp_q(t682, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ28
-  const int32_t t684 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t671;
-  out->attitude[1] = t675;
-  out->attitude[2] = t683;
-  flags[0] = t684;
-  flags[1] = t148;
-  flags[2] = t214;
-  flags[3] = t118;
-  s->gps_engaged = mpo_step::to_format(t118, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t411, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t414, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t417, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->phi = mpo_step::to_format(t671, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->theta = mpo_step::to_format(t675, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->psi = mpo_step::to_format(t683, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t204 = mpo_step::select_q(t203 != 0, t201, 27, t200, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t205 = mpo_step::clamp_q(t204, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ27
+  const int32_t t206 = (mpo_step::less_q(t179, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t207 = (t206 != 0 ? 0 : 1);  // IQ0
+  const int32_t t208 = (mpo_step::less_q(t25, 60, t179, 21) ? 1 : 0);  // IQ0
+  const int32_t t209 = (t208 != 0 ? 0 : 1);  // IQ0
+  const int32_t t210 = ((t207 != 0 && t209 != 0) ? 1 : 0);  // IQ0
+  const int32_t t211 = (mpo_step::less_q(t176, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t212 = (t211 != 0 ? 0 : 1);  // IQ0
+  const int32_t t213 = (mpo_step::less_q(t25, 60, t176, 20) ? 1 : 0);  // IQ0
+  const int32_t t214 = (t213 != 0 ? 0 : 1);  // IQ0
+  const int32_t t215 = ((t212 != 0 && t214 != 0) ? 1 : 0);  // IQ0
+  const int32_t t216 = ((t210 != 0 && t215 != 0) ? 1 : 0);  // IQ0
+  const int32_t t217 = (t216 != 0 ? 0 : 1);  // IQ0
+  const int32_t t218 = (t163 != 0 ? 0 : 1);  // IQ0
+  const int32_t t219 = ((t20 != 0 && t218 != 0) ? 1 : 0);  // IQ0
+  const int32_t t220 = ((t217 != 0 && t219 != 0) ? 1 : 0);  // IQ0
+  const int32_t t221 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t222 = mpo_step::mul_q(t23, 0, t221, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t223 = ((t127 != 0 || t220 != 0) ? 1 : 0);  // IQ0
+  const int32_t t224 = mpo_step::select_q(t127 != 0, t222, 27, t205, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t225 = ((t157 != 0 && t218 != 0) ? 1 : 0);  // IQ0
+  const int32_t t226 = mpo_step::select_q(t225 != 0, t147, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t227 = mpo_step::select_q(t157 != 0, t149, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t228 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t229 = mpo_step::sub_q(t224, 27, t182, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t230 = (mpo_step::less_q(t228, 28, t224, 27) ? 1 : 0);  // IQ0
+  const int32_t t231 = mpo_step::select_q(t230 != 0, t229, 27, t224, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t232 = mpo_step::add_q(t182, 27, t231, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t233 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t234 = (mpo_step::less_q(t233, 28, t231, 27) ? 1 : 0);  // IQ0
+  const int32_t t235 = (t234 != 0 ? 0 : 1);  // IQ0
+  const int32_t t236 = mpo_step::select_q(t235 != 0, t232, 26, t231, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t237 = mpo_step::clamp_q(t236, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ28
+  const int32_t t238 = mpo_step::select_q(t223 != 0, t237, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t320 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t418 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t419 = mpo_step::select_q(t18 != 0, t27, 27, t418, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t420 = mpo_step::clamp_q(t419, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ26
+  const int32_t t421 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t422 = mpo_step::select_q(t18 != 0, t28, 27, t421, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t423 = mpo_step::clamp_q(t422, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
+  const int32_t t424 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t425 = mpo_step::select_q(t18 != 0, t29, 27, t424, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t426 = mpo_step::clamp_q(t425, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
+  const int32_t t427 = mpo_step::cos_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t428 = mpo_step::mul_q(t426, 26, t427, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t429 = mpo_step::sin_q(t38, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t430 = mpo_step::mul_q(t423, 26, t429, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t431 = mpo_step::add_q(t428, 26, t430, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t432 = mpo_step::cos_q(t39, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t433 = mpo_step::sin_q(t39, 29, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t434 = mpo_step::div_q(t433, 30, t432, 29, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ26
+  const int32_t t435 = mpo_step::mul_q(t431, 25, t434, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t436 = mpo_step::add_q(t420, 26, t435, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t437 = static_cast<int32_t>(687194767L);  // IQ35
+  const int32_t t438 = mpo_step::mul_q(t436, 22, t437, 35, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t439 = mpo_step::add_q(t38, 28, t438, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t440 = mpo_step::mul_q(t423, 26, t427, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t441 = mpo_step::mul_q(t426, 26, t429, 29, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t442 = mpo_step::sub_q(t440, 26, t441, 26, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t443 = mpo_step::mul_q(t437, 35, t442, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t444 = mpo_step::add_q(t39, 29, t443, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t445 = mpo_step::mul_q(t431, 25, t437, 35, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t446 = mpo_step::div_q(t445, 31, t432, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t447 = mpo_step::add_q(t40, 28, t446, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t448 = mpo_step::mul_q(t434, 26, t442, 25, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t449 = mpo_step::mul_q(t437, 35, t448, 22, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t450 = mpo_step::add_q(t320, 29, t449, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t451 = mpo_step::mul_q(t434, 26, t434, 26, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t452 = mpo_step::add_q(t320, 29, t451, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t453 = mpo_step::mul_q(t431, 25, t452, 22, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t454 = mpo_step::mul_q(t437, 35, t453, 18, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t455 = mpo_step::neg_q(t445, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t456 = mpo_step::div_q(t443, 31, t432, 29, 27, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ27
+  const int32_t t457 = mpo_step::mul_q(t432, 29, t432, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t458 = mpo_step::mul_q(t431, 25, t433, 30, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t459 = mpo_step::mul_q(t437, 35, t458, 25, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t460 = mpo_step::div_q(t459, 31, t457, 29, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ24
+  const int32_t t461 = mpo_step::mul_q(t429, 29, t434, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t462 = mpo_step::mul_q(t437, 35, t461, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t463 = mpo_step::mul_q(t427, 29, t434, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t464 = mpo_step::mul_q(t437, 35, t463, 26, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t465 = mpo_step::mul_q(t427, 29, t437, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t466 = mpo_step::mul_q(t429, 29, t437, 35, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t467 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t468 = mpo_step::div_q(t466, 35, t432, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t469 = mpo_step::div_q(t465, 35, t432, 29, 32, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ32
+  const int32_t t470 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t471 = static_cast<int32_t>(879609302L);  // IQ42
+  const int32_t t472 = mpo_step::mul_q(t462, 32, t470, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t473 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t474 = mpo_step::mul_q(t464, 32, t473, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t475 = mpo_step::mul_q(t465, 35, t470, 36, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t476 = mpo_step::mul_q(t467, 35, t473, 33, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t477 = mpo_step::mul_q(t468, 32, t470, 36, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t478 = mpo_step::mul_q(t469, 32, t473, 33, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t479 = mpo_step::select_q(t225 != 0, t320, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t480 = mpo_step::select_q(t157 != 0, t320, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t481 = mpo_step::select_q(t223 != 0, t320, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t482 = static_cast<int32_t>(745654044L);  // IQ26
+  const int32_t t483 = mpo_step::mul_q(t479, 29, t482, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t484 = static_cast<int32_t>(542293851L);  // IQ29
+  const int32_t t485 = mpo_step::mul_q(t480, 29, t484, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t486 = static_cast<int32_t>(542293851L);  // IQ29
+  const int32_t t487 = mpo_step::mul_q(t481, 29, t486, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t488 = mpo_step::mul_q(t479, 29, t483, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t489 = mpo_step::mul_q(t480, 29, t485, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t490 = mpo_step::mul_q(t481, 29, t487, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t500 = mpo_step::mul_q(t471, 42, t488, 26, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t501 = mpo_step::mul_q(t472, 38, t488, 26, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t502 = mpo_step::mul_q(t475, 42, t489, 29, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t503 = mpo_step::mul_q(t477, 38, t490, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t504 = mpo_step::mul_q(t474, 35, t488, 26, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t505 = mpo_step::mul_q(t476, 38, t489, 29, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t506 = mpo_step::mul_q(t478, 35, t490, 29, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t507 = mpo_step::mul_q(t471, 42, t500, 38, 51, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ51
+  const int32_t t511 = mpo_step::dot_finish(mpo_step::dot_term(t472, 38, t501, 35, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 42, t502, 42, 73, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 38, t503, 38, 73, mpo_fixed::half_even_rounding), 73, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t515 = mpo_step::dot_finish(mpo_step::dot_term(t474, 35, t504, 31, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 38, t505, 38, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 35, t506, 35, 66, mpo_fixed::half_even_rounding), 66, 37, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ37
+  const int32_t t516 = mpo_step::add_q(t320, 29, t507, 51, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t517 = mpo_step::add_q(t320, 29, t511, 43, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t518 = mpo_step::add_q(t320, 29, t515, 37, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 27, t471, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-589528561L), static_cast<int32_t>(1029333652L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ40
+  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 31, t471, 42, 73, mpo_fixed::half_even_rounding), 73, 43, static_cast<int32_t>(-566536392L), static_cast<int32_t>(566536392L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ43
+  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 27, t471, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-812522998L), static_cast<int32_t>(812522998L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ40
+  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 27, t472, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t475, 42, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-852923245L), static_cast<int32_t>(852923245L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ36
+  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 31, t472, 38, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t475, 42, 69, mpo_fixed::half_even_rounding), 69, 40, static_cast<int32_t>(-860862970L), static_cast<int32_t>(910394434L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ40
+  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 27, t472, 38, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t475, 42, 65, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t477, 38, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-854865429L), static_cast<int32_t>(854865429L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ36
+  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t450, 27, t474, 35, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t454, 24, t476, 38, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-539571248L), static_cast<int32_t>(539571248L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ32
+  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t455, 31, t474, 35, 66, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t476, 38, 66, mpo_fixed::half_even_rounding), 66, 36, static_cast<int32_t>(-561056896L), static_cast<int32_t>(561056896L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ36
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 27, t474, 35, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 24, t476, 38, 62, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t320, 29, t478, 35, 62, mpo_fixed::half_even_rounding), 62, 32, static_cast<int32_t>(-508268327L), static_cast<int32_t>(540804088L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ32
+  const int32_t t543 = mpo_step::clamp_q(t516, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871688L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
+  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 42, t501, 35, 77, mpo_fixed::half_even_rounding), 77, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ47
+  const int32_t t545 = mpo_step::clamp_q(t517, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536905481L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
+  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 42, t504, 31, 73, mpo_fixed::half_even_rounding), 73, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ44
+  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 38, t504, 31, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 42, t505, 38, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 38, t506, 35, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ40
+  const int32_t t548 = mpo_step::clamp_q(t518, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(540274822L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t549 = mpo_step::clamp_q(t543, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536871688L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t550 = mpo_step::sqrt_q(t549, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t551 = mpo_step::div_q(t320, 29, t550, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t544, 47, t551, 29, 76, mpo_fixed::half_even_rounding), 76, 47, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ47
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t546, 44, t551, 29, 73, mpo_fixed::half_even_rounding), 73, 44, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ44
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t545, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t553, 47, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536905500L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t558 = mpo_step::sqrt_q(t557, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t559 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t547, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t555, 44, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ40
+  const int32_t t560 = mpo_step::div_q(t320, 29, t558, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t562 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t559, 40, t560, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ40
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t548, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 44, t555, 44, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t562, 40, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(540275362L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t565 = mpo_step::sqrt_q(t564, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t471, 42, t483, 26, 68, mpo_fixed::half_even_rounding), 68, 38, static_cast<int32_t>(-610840678L), static_cast<int32_t>(610840678L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ38
+  const int32_t t574 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 38, t483, 26, 64, mpo_fixed::half_even_rounding), 64, 35, static_cast<int32_t>(-912130806L), static_cast<int32_t>(912130806L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ35
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 35, t483, 26, 61, mpo_fixed::half_even_rounding), 61, 31, static_cast<int32_t>(-569984630L), static_cast<int32_t>(569984630L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ31
+  const int32_t t576 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 42, t485, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ42
+  const int32_t t577 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 38, t485, 29, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ38
+  const int32_t t578 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 38, t487, 29, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ38
+  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 35, t487, 29, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ35
+  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t551, 29, t573, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ38
+  const int32_t t582 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t574, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t581, 38, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t582, 35, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ35
+  const int32_t t585 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t575, 31, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 44, t581, 38, 60, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t584, 35, 60, mpo_fixed::half_even_rounding), 60, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t586 = mpo_step::div_q(t320, 29, t565, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t585, 31, t586, 29, 60, mpo_fixed::half_even_rounding), 60, 31, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ31
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t576, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ42
+  const int32_t t591 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t577, 38, 67, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t590, 42, 67, mpo_fixed::half_even_rounding), 67, 38, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ38
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 29, t591, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ38
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t578, 38, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ38
+  const int32_t t596 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t579, 35, 64, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t595, 38, 64, mpo_fixed::half_even_rounding), 64, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 29, t596, 35, 64, mpo_fixed::half_even_rounding), 64, 35, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ35
+  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 40, t551, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ40
+  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t537, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t600, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t601, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ36
+  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t540, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 44, t600, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t603, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 29, t604, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-540421260L), static_cast<int32_t>(540421260L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ32
+  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t535, 43, t551, 29, 72, mpo_fixed::half_even_rounding), 72, 43, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ43
+  const int32_t t609 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t538, 40, 69, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t608, 43, 69, mpo_fixed::half_even_rounding), 69, 40, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ40
+  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t609, 40, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ40
+  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t541, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 44, t608, 43, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t611, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 29, t612, 36, 65, mpo_fixed::half_even_rounding), 65, 36, static_cast<int32_t>(-562093127L), static_cast<int32_t>(562093127L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ36
+  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 40, t551, 29, 69, mpo_fixed::half_even_rounding), 69, 40, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ40
+  const int32_t t617 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t539, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t553, 47, t616, 40, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t560, 29, t617, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ36
+  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t320, 29, t542, 32, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 44, t616, 40, 61, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t562, 40, t619, 36, 61, mpo_fixed::half_even_rounding), 61, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t586, 29, t620, 32, 61, mpo_fixed::half_even_rounding), 61, 32, static_cast<int32_t>(-541652871L), static_cast<int32_t>(541652871L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ32
+  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 38, t600, 40, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 35, t603, 36, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 31, t606, 32, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ34
+  const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 38, t608, 43, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 35, t611, 40, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 31, t614, 36, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ38
+  const int32_t t634 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t581, 38, t616, 40, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t584, 35, t619, 36, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t588, 31, t622, 32, 63, mpo_fixed::half_even_rounding), 63, 34, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ34
+  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 42, t603, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 38, t606, 32, 70, mpo_fixed::half_even_rounding), 70, 41, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ41
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 42, t611, 40, 74, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 38, t614, 36, 74, mpo_fixed::half_even_rounding), 74, 45, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ45
+  const int32_t t637 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t590, 42, t619, 36, 70, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t593, 38, t622, 32, 70, mpo_fixed::half_even_rounding), 70, 41, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ41
+  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 38, t603, 36, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 35, t606, 32, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ38
+  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 38, t611, 40, 71, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 35, t614, 36, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ42
+  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 38, t619, 36, 67, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 35, t622, 32, 67, mpo_fixed::half_even_rounding), 67, 38, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ38
+  const int32_t t641 = mpo_step::sub_q(t226, 28, t38, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t642 = mpo_step::sub_q(t641, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t643 = (mpo_step::less_q(t228, 28, t641, 27) ? 1 : 0);  // IQ0
+  const int32_t t644 = mpo_step::select_q(t643 != 0, t642, 26, t641, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t645 = mpo_step::add_q(t182, 27, t644, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t646 = (mpo_step::less_q(t233, 28, t644, 26) ? 1 : 0);  // IQ0
+  const int32_t t647 = (t646 != 0 ? 0 : 1);  // IQ0
+  const int32_t t648 = mpo_step::select_q(t647 != 0, t645, 26, t644, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t649 = mpo_step::clamp_q(t648, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ28
+  const int32_t t650 = mpo_step::select_q(t225 != 0, t649, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t651 = mpo_step::sub_q(t227, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t652 = mpo_step::select_q(t157 != 0, t651, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t653 = mpo_step::sub_q(t238, 28, t40, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t654 = mpo_step::sub_q(t653, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t655 = (mpo_step::less_q(t228, 28, t653, 27) ? 1 : 0);  // IQ0
+  const int32_t t656 = mpo_step::select_q(t655 != 0, t654, 26, t653, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t657 = mpo_step::add_q(t182, 27, t656, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t658 = (mpo_step::less_q(t233, 28, t656, 26) ? 1 : 0);  // IQ0
+  const int32_t t659 = (t658 != 0 ? 0 : 1);  // IQ0
+  const int32_t t660 = mpo_step::select_q(t659 != 0, t657, 26, t656, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t661 = mpo_step::clamp_q(t660, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ28
+  const int32_t t662 = mpo_step::select_q(t223 != 0, t661, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t663 = (mpo_step::less_q(t160, 29, t444, 29) ? 1 : 0);  // IQ0
+  const int32_t t664 = mpo_step::select_q(t663 != 0, t160, 29, t444, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t665 = (mpo_step::less_q(t664, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t666 = mpo_step::select_q(t665 != 0, t158, 29, t664, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t668 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t439, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t632, 34, t650, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t635, 41, t652, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t638, 38, t662, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ27
+  const int32_t t670 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t666, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t633, 38, t650, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t636, 45, t652, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t639, 42, t662, 28, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ29
+  const int32_t t672 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t320, 29, t447, 27, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t634, 34, t650, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t637, 41, t652, 28, 56, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t640, 38, t662, 28, 56, mpo_fixed::half_even_rounding), 56, 27, static_cast<int32_t>(-1260755710L), static_cast<int32_t>(1260755710L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ27
+  const int32_t t673 = mpo_step::sub_q(t668, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t674 = (mpo_step::less_q(t228, 28, t668, 27) ? 1 : 0);  // IQ0
+  const int32_t t675 = mpo_step::select_q(t674 != 0, t673, 26, t668, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t676 = mpo_step::add_q(t182, 27, t675, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t677 = (mpo_step::less_q(t233, 28, t675, 26) ? 1 : 0);  // IQ0
+  const int32_t t678 = (t677 != 0 ? 0 : 1);  // IQ0
+  const int32_t t679 = mpo_step::select_q(t678 != 0, t676, 26, t675, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t680 = mpo_step::clamp_q(t679, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ28
+  const int32_t t681 = (mpo_step::less_q(t160, 29, t670, 29) ? 1 : 0);  // IQ0
+  const int32_t t682 = mpo_step::select_q(t681 != 0, t160, 29, t670, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t683 = (mpo_step::less_q(t682, 29, t158, 29) ? 1 : 0);  // IQ0
+  const int32_t t684 = mpo_step::select_q(t683 != 0, t158, 29, t682, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t685 = mpo_step::sub_q(t672, 27, t182, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t686 = (mpo_step::less_q(t228, 28, t672, 27) ? 1 : 0);  // IQ0
+  const int32_t t687 = mpo_step::select_q(t686 != 0, t685, 26, t672, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t688 = mpo_step::add_q(t182, 27, t687, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t689 = (mpo_step::less_q(t233, 28, t687, 26) ? 1 : 0);  // IQ0
+  const int32_t t690 = (t689 != 0 ? 0 : 1);  // IQ0
+  const int32_t t691 = mpo_step::select_q(t690 != 0, t688, 26, t687, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t692 = mpo_step::clamp_q(t691, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ28
+  const int32_t t693 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t680;
+  out->attitude[1] = t684;
+  out->attitude[2] = t692;
+  flags[0] = t693;
+  flags[1] = t157;
+  flags[2] = t223;
+  flags[3] = t127;
+  s->gps_engaged = mpo_step::to_format(t127, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t420, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t423, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t426, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->phi = mpo_step::to_format(t680, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->theta = mpo_step::to_format(t684, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->psi = mpo_step::to_format(t692, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 75; ++i) total += s->saturations[i];
+  for (int i = 0; i < 84; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

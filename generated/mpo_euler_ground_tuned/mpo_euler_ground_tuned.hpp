@@ -2,9 +2,9 @@
  *
  * configuration:        mpo_euler_ground_tuned (mpo, euler, 50 Hz)
  * configuration hash:   bca5ed8f4f651580 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  828 (add 83, and 11, asin 2, atan2 3, clamp 27, cos 7, div 16, dot 364, less 34, mul 182, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 9, sub 16)
+ * operations per step:  837 (add 83, and 11, asin 2, atan2 3, clamp 36, cos 7, div 16, dot 364, less 34, mul 182, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 9, sub 16)
  * Q formats:            mpo_euler_ground_tuned/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -43,7 +43,7 @@ struct State {
   int32_t gyro_held_x;  /* IQ26 */
   int32_t gyro_held_y;  /* IQ26 */
   int32_t gyro_held_z;  /* IQ26 */
-  uint16_t saturations[225];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[234];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

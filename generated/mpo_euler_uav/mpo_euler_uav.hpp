@@ -2,9 +2,9 @@
  *
  * configuration:        mpo_euler_uav (mpo, euler, 50 Hz)
  * configuration hash:   d229bbf0cf899057 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  355 (add 25, and 11, asin 2, atan2 3, clamp 21, cos 7, div 10, dot 67, less 34, mul 82, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 3, sub 16)
+ * operations per step:  364 (add 25, and 11, asin 2, atan2 3, clamp 30, cos 7, div 10, dot 67, less 34, mul 82, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 3, sub 16)
  * Q formats:            mpo_euler_uav/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -43,7 +43,7 @@ struct State {
   int32_t gyro_held_x;  /* IQ26 */
   int32_t gyro_held_y;  /* IQ26 */
   int32_t gyro_held_z;  /* IQ26 */
-  uint16_t saturations[75];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[84];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

@@ -2,9 +2,9 @@
  *
  * configuration:        mpo_euler_uav_tuned (mpo, euler, 50 Hz)
  * configuration hash:   5ca28f9507772af8 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  873 (add 89, and 12, asin 2, atan2 3, clamp 32, cos 8, div 16, dot 371, less 34, mul 193, neg 6, norm 1, not 18, or 2, select 43, sin 8, sqrt 9, sub 26)
+ * operations per step:  882 (add 89, and 12, asin 2, atan2 3, clamp 41, cos 8, div 16, dot 371, less 34, mul 193, neg 6, norm 1, not 18, or 2, select 43, sin 8, sqrt 9, sub 26)
  * Q formats:            mpo_euler_uav_tuned/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -43,7 +43,7 @@ struct State {
   int32_t gyro_held_x;  /* IQ26 */
   int32_t gyro_held_y;  /* IQ26 */
   int32_t gyro_held_z;  /* IQ26 */
-  uint16_t saturations[237];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[246];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

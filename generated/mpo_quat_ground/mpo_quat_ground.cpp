@@ -20,147 +20,153 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[8];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 8; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[14];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 14; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 22, t64, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 22, t66, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t68 = mpo_step::mul_q(t26, 22, t62, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t69 = mpo_step::add_q(t67, 22, t68, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t70 = mpo_step::add_q(t65, 22, t69, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t71 = mpo_step::mul_q(t28, 22, t61, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t72 = mpo_step::mul_q(t27, 22, t60, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t73 = mpo_step::sub_q(t72, 22, t71, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t74 = mpo_step::atan2_q(t73, 21, t70, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t86 = mpo_step::add_q(t84, 27, t85, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t93 = mpo_step::add_q(t76, 27, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t86, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t86, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = mpo_step::sub_q(t95, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t97 = (mpo_step::less_q(t95, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t96, 27, t95, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = mpo_step::clamp_q(t99, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t101 = (mpo_step::less_q(t73, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = (mpo_step::less_q(t16, 60, t73, 21) ? 1 : 0);  // IQ0
-  const int32_t t104 = (t103 != 0 ? 0 : 1);  // IQ0
-  const int32_t t105 = ((t102 != 0 && t104 != 0) ? 1 : 0);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t70, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 22, t73, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 22, t75, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t77 = mpo_step::mul_q(t35, 22, t71, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t78 = mpo_step::add_q(t76, 22, t77, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t79 = mpo_step::add_q(t74, 22, t78, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t80 = mpo_step::mul_q(t37, 22, t70, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t81 = mpo_step::mul_q(t36, 22, t69, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t82 = mpo_step::sub_q(t81, 22, t80, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t83 = mpo_step::atan2_q(t82, 21, t79, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t95 = mpo_step::add_q(t93, 27, t94, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t102 = mpo_step::add_q(t85, 27, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t95, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t95, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = mpo_step::sub_q(t104, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t106 = (mpo_step::less_q(t104, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = (mpo_step::less_q(t16, 60, t70, 20) ? 1 : 0);  // IQ0
-  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
-  const int32_t t110 = ((t107 != 0 && t109 != 0) ? 1 : 0);  // IQ0
-  const int32_t t111 = ((t105 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
-  const int32_t t113 = ((t11 != 0 && t112 != 0) ? 1 : 0);  // IQ0
-  const int32_t t114 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t115 = mpo_step::sub_q(t100, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = (mpo_step::less_q(t114, 28, t100, 27) ? 1 : 0);  // IQ0
-  const int32_t t117 = mpo_step::select_q(t116 != 0, t115, 27, t100, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t118 = mpo_step::add_q(t76, 27, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t119 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t120 = (mpo_step::less_q(t119, 28, t117, 27) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t105, 27, t104, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = mpo_step::clamp_q(t108, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t110 = (mpo_step::less_q(t82, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = (mpo_step::less_q(t25, 60, t82, 21) ? 1 : 0);  // IQ0
+  const int32_t t113 = (t112 != 0 ? 0 : 1);  // IQ0
+  const int32_t t114 = ((t111 != 0 && t113 != 0) ? 1 : 0);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t79, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = (mpo_step::less_q(t25, 60, t79, 20) ? 1 : 0);  // IQ0
+  const int32_t t118 = (t117 != 0 ? 0 : 1);  // IQ0
+  const int32_t t119 = ((t116 != 0 && t118 != 0) ? 1 : 0);  // IQ0
+  const int32_t t120 = ((t114 != 0 && t119 != 0) ? 1 : 0);  // IQ0
   const int32_t t121 = (t120 != 0 ? 0 : 1);  // IQ0
-  const int32_t t122 = mpo_step::select_q(t121 != 0, t118, 26, t117, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t123 = mpo_step::clamp_q(t122, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t124 = mpo_step::select_q(t113 != 0, t123, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t125 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t58, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t127 = mpo_step::mul_q(t59, 29, t125, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t128 = mpo_step::mul_q(t124, 28, t125, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t129 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::cos_q(t127, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::sin_q(t127, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t133 = mpo_step::cos_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t134 = mpo_step::sin_q(t128, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t130, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t136 = mpo_step::mul_q(t134, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t137 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t133, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t139 = mpo_step::add_q(t136, 30, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t140 = mpo_step::mul_q(t129, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t141 = mpo_step::mul_q(t134, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t142 = mpo_step::mul_q(t130, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t133, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t144 = mpo_step::sub_q(t143, 29, t141, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t145 = mpo_step::mul_q(t134, 29, t142, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t133, 29, t140, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t147 = mpo_step::add_q(t145, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t148 = mpo_step::mul_q(t133, 29, t135, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t149 = mpo_step::mul_q(t134, 29, t137, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t150 = mpo_step::sub_q(t149, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t151 = mpo_step::clamp_q(t139, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t152 = mpo_step::clamp_q(t144, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t153 = mpo_step::clamp_q(t147, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t154 = mpo_step::clamp_q(t150, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  s->q1 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t153, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t154, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 109; ++i) s->saturations[i] = 0;
+  const int32_t t122 = ((t20 != 0 && t121 != 0) ? 1 : 0);  // IQ0
+  const int32_t t123 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t124 = mpo_step::sub_q(t109, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = (mpo_step::less_q(t123, 28, t109, 27) ? 1 : 0);  // IQ0
+  const int32_t t126 = mpo_step::select_q(t125 != 0, t124, 27, t109, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t127 = mpo_step::add_q(t85, 27, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t128 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t129 = (mpo_step::less_q(t128, 28, t126, 27) ? 1 : 0);  // IQ0
+  const int32_t t130 = (t129 != 0 ? 0 : 1);  // IQ0
+  const int32_t t131 = mpo_step::select_q(t130 != 0, t127, 26, t126, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t132 = mpo_step::clamp_q(t131, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t133 = mpo_step::select_q(t122 != 0, t132, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t67, 28, t134, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::mul_q(t68, 29, t134, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t137 = mpo_step::mul_q(t133, 28, t134, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t138 = mpo_step::cos_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::sin_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::cos_q(t136, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::sin_q(t136, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t142 = mpo_step::cos_q(t137, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t143 = mpo_step::sin_q(t137, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t139, 29, t141, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t145 = mpo_step::mul_q(t143, 29, t144, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t146 = mpo_step::mul_q(t138, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t147 = mpo_step::mul_q(t142, 29, t146, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t148 = mpo_step::add_q(t145, 30, t147, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t149 = mpo_step::mul_q(t138, 29, t141, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t150 = mpo_step::mul_q(t143, 29, t149, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t151 = mpo_step::mul_q(t139, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t152 = mpo_step::mul_q(t142, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t153 = mpo_step::sub_q(t152, 29, t150, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t154 = mpo_step::mul_q(t143, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::mul_q(t142, 29, t149, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t156 = mpo_step::add_q(t154, 29, t155, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::mul_q(t142, 29, t144, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t158 = mpo_step::mul_q(t143, 29, t146, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t159 = mpo_step::sub_q(t158, 29, t157, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t160 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t161 = mpo_step::clamp_q(t153, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
+  const int32_t t162 = mpo_step::clamp_q(t156, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
+  const int32_t t163 = mpo_step::clamp_q(t159, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
+  s->q1 = mpo_step::to_format(t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t161, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t162, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t163, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 118; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -177,599 +183,608 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(959504903L);  // IQ40
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t21 = static_cast<int32_t>(561533721L);  // IQ34
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ34
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t29 = s->q1;  // q1  // IQ29
-  const int32_t t30 = s->q2;  // q2  // IQ29
-  const int32_t t31 = s->q3;  // q3  // IQ29
-  const int32_t t32 = s->q4;  // q4  // IQ29
-  const int32_t t33 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t34 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t35 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t36 = mpo_step::add_q(t34, 29, t35, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t37 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t38 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t39 = mpo_step::add_q(t37, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t40 = mpo_step::sub_q(t39, 28, t36, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t41 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t42 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t45 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t46 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t49 = mpo_step::add_q(t41, 29, t42, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t54 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t55 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t58 = mpo_step::sub_q(t46, 29, t45, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t60 = mpo_step::add_q(t54, 29, t55, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t62 = mpo_step::add_q(t35, 29, t37, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t63 = mpo_step::add_q(t34, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t64 = mpo_step::sub_q(t63, 28, t62, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t65 = mpo_step::clamp_q(t40, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ29
-  const int32_t t68 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t49, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ29
-  const int32_t t71 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ29
-  const int32_t t72 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t33, 28, t60, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t73 = mpo_step::clamp_q(t64, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t74 = mpo_step::neg_q(t71, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t75 = mpo_step::clamp_q(t74, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t76 = mpo_step::asin_q(t75, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t77 = mpo_step::atan2_q(t72, 29, t73, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t78 = mpo_step::atan2_q(t68, 29, t65, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t79 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t80 = static_cast<int32_t>(838860800L);  // IQ23
-  const int32_t t81 = (mpo_step::less_q(t80, 23, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = ((t12 != 0 && t82 != 0) ? 1 : 0);  // IQ0
-  const int32_t t84 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t85 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t86 = mpo_step::select_q(t79 != 0, t85, 22, t84, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t87 = (mpo_step::less_q(t13, 0, t86, 22) ? 1 : 0);  // IQ0
-  const int32_t t88 = (t87 != 0 ? 0 : 1);  // IQ0
-  const int32_t t89 = ((t83 != 0 && t88 != 0) ? 1 : 0);  // IQ0
-  const int32_t t90 = static_cast<int32_t>(946037640L);  // IQ26
-  const int32_t t91 = (mpo_step::less_q(t90, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t92 = mpo_step::select_q(t91 != 0, t90, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t93 = static_cast<int32_t>(-946037640L);  // IQ26
-  const int32_t t94 = (mpo_step::less_q(t92, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t95 = mpo_step::select_q(t94 != 0, t93, 26, t92, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t96 = (mpo_step::less_q(t90, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t90, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t98 = (mpo_step::less_q(t97, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t93, 26, t97, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t100 = (mpo_step::less_q(t90, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t90, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t102 = (mpo_step::less_q(t101, 22, t93, 26) ? 1 : 0);  // IQ0
-  const int32_t t103 = mpo_step::select_q(t102 != 0, t93, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t105 = mpo_step::sqrt_finish(mpo_step::dot_term(t95, 26, t95, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t99, 26, t99, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t103, 26, t103, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t106 = mpo_step::clamp_q(t105, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ25
-  const int32_t t107 = mpo_step::neg_q(t103, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t108 = mpo_step::neg_q(t99, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t109 = mpo_step::atan2_q(t108, 26, t107, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t110 = mpo_step::div_q(t95, 26, t106, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t111 = mpo_step::asin_q(t110, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t112 = static_cast<int32_t>(756830112L);  // IQ26
-  const int32_t t113 = (mpo_step::less_q(t112, 26, t106, 25) ? 1 : 0);  // IQ0
-  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
-  const int32_t t115 = static_cast<int32_t>(559396170L);  // IQ26
-  const int32_t t116 = (mpo_step::less_q(t106, 25, t115, 26) ? 1 : 0);  // IQ0
-  const int32_t t117 = (t116 != 0 ? 0 : 1);  // IQ0
-  const int32_t t118 = ((t114 != 0 && t117 != 0) ? 1 : 0);  // IQ0
-  const int32_t t119 = ((t10 != 0 && t118 != 0) ? 1 : 0);  // IQ0
-  const int32_t t120 = static_cast<int32_t>(-796464031L);  // IQ29
-  const int32_t t121 = (mpo_step::less_q(t111, 29, t120, 29) ? 1 : 0);  // IQ0
-  const int32_t t122 = static_cast<int32_t>(796464031L);  // IQ29
-  const int32_t t123 = (mpo_step::less_q(t122, 29, t111, 29) ? 1 : 0);  // IQ0
-  const int32_t t124 = ((t121 != 0 || t123 != 0) ? 1 : 0);  // IQ0
-  const int32_t t125 = ((t119 != 0 && t124 != 0) ? 1 : 0);  // IQ0
-  const int32_t t126 = mpo_step::select_q(t119 != 0, t109, 28, t77, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t127 = mpo_step::select_q(t119 != 0, t111, 29, t76, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t128 = mpo_step::cos_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::sin_q(t126, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::cos_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t131 = mpo_step::sin_q(t127, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::mul_q(t128, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t28, 22, t132, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t134 = mpo_step::mul_q(t129, 29, t131, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t135 = mpo_step::mul_q(t27, 22, t134, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t136 = mpo_step::mul_q(t26, 22, t130, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t137 = mpo_step::add_q(t135, 22, t136, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t138 = mpo_step::add_q(t133, 22, t137, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t139 = mpo_step::mul_q(t28, 22, t129, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t140 = mpo_step::mul_q(t27, 22, t128, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t141 = mpo_step::sub_q(t140, 22, t139, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t142 = mpo_step::atan2_q(t141, 21, t138, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t143 = mpo_step::neg_q(t142, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t144 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t145 = mpo_step::add_q(t143, 28, t144, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t146 = (mpo_step::less_q(t143, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 26, t143, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t148 = mpo_step::sub_q(t147, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t149 = (mpo_step::less_q(t147, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t150 = (t149 != 0 ? 0 : 1);  // IQ0
-  const int32_t t151 = mpo_step::select_q(t150 != 0, t148, 27, t147, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t152 = mpo_step::clamp_q(t151, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ27
-  const int32_t t153 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t154 = mpo_step::add_q(t152, 27, t153, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t160 = mpo_step::add_q(t144, 27, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t161 = (mpo_step::less_q(t154, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t162 = mpo_step::select_q(t161 != 0, t160, 26, t154, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t163 = mpo_step::sub_q(t162, 26, t144, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t164 = (mpo_step::less_q(t162, 26, t144, 27) ? 1 : 0);  // IQ0
-  const int32_t t165 = (t164 != 0 ? 0 : 1);  // IQ0
-  const int32_t t166 = mpo_step::select_q(t165 != 0, t163, 27, t162, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t167 = mpo_step::clamp_q(t166, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ27
-  const int32_t t168 = (mpo_step::less_q(t141, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t169 = (t168 != 0 ? 0 : 1);  // IQ0
-  const int32_t t170 = (mpo_step::less_q(t16, 60, t141, 21) ? 1 : 0);  // IQ0
-  const int32_t t171 = (t170 != 0 ? 0 : 1);  // IQ0
-  const int32_t t172 = ((t169 != 0 && t171 != 0) ? 1 : 0);  // IQ0
-  const int32_t t173 = (mpo_step::less_q(t138, 20, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ17
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ17
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 17, static_cast<int32_t>(-786432000L), static_cast<int32_t>(786432000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ17
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ17
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ17
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 17, static_cast<int32_t>(-707919872L), static_cast<int32_t>(707919872L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ17
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-655360000L), static_cast<int32_t>(655360000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(959504903L);  // IQ40
+  const int32_t t27 = mpo_step::mul_q(t1, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t28 = mpo_step::mul_q(t3, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t29 = mpo_step::mul_q(t5, 17, t26, 40, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t30 = static_cast<int32_t>(561533721L);  // IQ34
+  const int32_t t31 = mpo_step::mul_q(t7, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 17, t30, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ34
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t38 = s->q1;  // q1  // IQ29
+  const int32_t t39 = s->q2;  // q2  // IQ29
+  const int32_t t40 = s->q3;  // q3  // IQ29
+  const int32_t t41 = s->q4;  // q4  // IQ29
+  const int32_t t42 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t43 = mpo_step::mul_q(t41, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t44 = mpo_step::mul_q(t40, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t45 = mpo_step::add_q(t43, 29, t44, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t46 = mpo_step::mul_q(t39, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t47 = mpo_step::mul_q(t38, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t48 = mpo_step::add_q(t46, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t49 = mpo_step::sub_q(t48, 28, t45, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t50 = mpo_step::mul_q(t38, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t51 = mpo_step::mul_q(t39, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t54 = mpo_step::mul_q(t38, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t55 = mpo_step::mul_q(t39, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t58 = mpo_step::add_q(t50, 29, t51, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t63 = mpo_step::mul_q(t38, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t64 = mpo_step::mul_q(t40, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t67 = mpo_step::sub_q(t55, 29, t54, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t69 = mpo_step::add_q(t63, 29, t64, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t71 = mpo_step::add_q(t44, 29, t46, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t72 = mpo_step::add_q(t43, 29, t47, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t73 = mpo_step::sub_q(t72, 28, t71, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t74 = mpo_step::clamp_q(t49, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
+  const int32_t t77 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t58, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
+  const int32_t t80 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t67, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
+  const int32_t t81 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t42, 28, t69, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t82 = mpo_step::clamp_q(t73, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t83 = mpo_step::neg_q(t80, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t84 = mpo_step::clamp_q(t83, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t85 = mpo_step::asin_q(t84, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t86 = mpo_step::atan2_q(t81, 29, t82, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t87 = mpo_step::atan2_q(t77, 29, t74, 29, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t88 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t89 = static_cast<int32_t>(838860800L);  // IQ23
+  const int32_t t90 = (mpo_step::less_q(t89, 23, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = ((t21 != 0 && t91 != 0) ? 1 : 0);  // IQ0
+  const int32_t t93 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t94 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t95 = mpo_step::select_q(t88 != 0, t94, 22, t93, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t96 = (mpo_step::less_q(t22, 0, t95, 22) ? 1 : 0);  // IQ0
+  const int32_t t97 = (t96 != 0 ? 0 : 1);  // IQ0
+  const int32_t t98 = ((t92 != 0 && t97 != 0) ? 1 : 0);  // IQ0
+  const int32_t t99 = static_cast<int32_t>(946037640L);  // IQ26
+  const int32_t t100 = (mpo_step::less_q(t99, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t101 = mpo_step::select_q(t100 != 0, t99, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t102 = static_cast<int32_t>(-946037640L);  // IQ26
+  const int32_t t103 = (mpo_step::less_q(t101, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t104 = mpo_step::select_q(t103 != 0, t102, 26, t101, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t105 = (mpo_step::less_q(t99, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t99, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t107 = (mpo_step::less_q(t106, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t102, 26, t106, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t109 = (mpo_step::less_q(t99, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t110 = mpo_step::select_q(t109 != 0, t99, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t111 = (mpo_step::less_q(t110, 22, t102, 26) ? 1 : 0);  // IQ0
+  const int32_t t112 = mpo_step::select_q(t111 != 0, t102, 26, t110, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t114 = mpo_step::sqrt_finish(mpo_step::dot_term(t104, 26, t104, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t112, 26, t112, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t115 = mpo_step::clamp_q(t114, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(827485555L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ25
+  const int32_t t116 = mpo_step::neg_q(t112, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t117 = mpo_step::neg_q(t108, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t118 = mpo_step::atan2_q(t117, 26, t116, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t119 = mpo_step::div_q(t104, 26, t115, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t120 = mpo_step::asin_q(t119, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t121 = static_cast<int32_t>(756830112L);  // IQ26
+  const int32_t t122 = (mpo_step::less_q(t121, 26, t115, 25) ? 1 : 0);  // IQ0
+  const int32_t t123 = (t122 != 0 ? 0 : 1);  // IQ0
+  const int32_t t124 = static_cast<int32_t>(559396170L);  // IQ26
+  const int32_t t125 = (mpo_step::less_q(t115, 25, t124, 26) ? 1 : 0);  // IQ0
+  const int32_t t126 = (t125 != 0 ? 0 : 1);  // IQ0
+  const int32_t t127 = ((t123 != 0 && t126 != 0) ? 1 : 0);  // IQ0
+  const int32_t t128 = ((t19 != 0 && t127 != 0) ? 1 : 0);  // IQ0
+  const int32_t t129 = static_cast<int32_t>(-796464031L);  // IQ29
+  const int32_t t130 = (mpo_step::less_q(t120, 29, t129, 29) ? 1 : 0);  // IQ0
+  const int32_t t131 = static_cast<int32_t>(796464031L);  // IQ29
+  const int32_t t132 = (mpo_step::less_q(t131, 29, t120, 29) ? 1 : 0);  // IQ0
+  const int32_t t133 = ((t130 != 0 || t132 != 0) ? 1 : 0);  // IQ0
+  const int32_t t134 = ((t128 != 0 && t133 != 0) ? 1 : 0);  // IQ0
+  const int32_t t135 = mpo_step::select_q(t128 != 0, t118, 28, t86, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t136 = mpo_step::select_q(t128 != 0, t120, 29, t85, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t137 = mpo_step::cos_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::sin_q(t135, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::cos_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t140 = mpo_step::sin_q(t136, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::mul_q(t137, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t142 = mpo_step::mul_q(t37, 22, t141, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t143 = mpo_step::mul_q(t138, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t144 = mpo_step::mul_q(t36, 22, t143, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t145 = mpo_step::mul_q(t35, 22, t139, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t146 = mpo_step::add_q(t144, 22, t145, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t147 = mpo_step::add_q(t142, 22, t146, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t148 = mpo_step::mul_q(t37, 22, t138, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t149 = mpo_step::mul_q(t36, 22, t137, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t150 = mpo_step::sub_q(t149, 22, t148, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t151 = mpo_step::atan2_q(t150, 21, t147, 20, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t152 = mpo_step::neg_q(t151, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t153 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t154 = mpo_step::add_q(t152, 28, t153, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t155 = (mpo_step::less_q(t152, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t156 = mpo_step::select_q(t155 != 0, t154, 26, t152, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t157 = mpo_step::sub_q(t156, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t158 = (mpo_step::less_q(t156, 26, t153, 27) ? 1 : 0);  // IQ0
+  const int32_t t159 = (t158 != 0 ? 0 : 1);  // IQ0
+  const int32_t t160 = mpo_step::select_q(t159 != 0, t157, 27, t156, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t161 = mpo_step::clamp_q(t160, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ27
+  const int32_t t162 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t163 = mpo_step::add_q(t161, 27, t162, 33, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t169 = mpo_step::add_q(t153, 27, t163, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t170 = (mpo_step::less_q(t163, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t171 = mpo_step::select_q(t170 != 0, t169, 26, t163, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t172 = mpo_step::sub_q(t171, 26, t153, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t173 = (mpo_step::less_q(t171, 26, t153, 27) ? 1 : 0);  // IQ0
   const int32_t t174 = (t173 != 0 ? 0 : 1);  // IQ0
-  const int32_t t175 = (mpo_step::less_q(t16, 60, t138, 20) ? 1 : 0);  // IQ0
-  const int32_t t176 = (t175 != 0 ? 0 : 1);  // IQ0
-  const int32_t t177 = ((t174 != 0 && t176 != 0) ? 1 : 0);  // IQ0
-  const int32_t t178 = ((t172 != 0 && t177 != 0) ? 1 : 0);  // IQ0
-  const int32_t t179 = (t178 != 0 ? 0 : 1);  // IQ0
-  const int32_t t180 = (t125 != 0 ? 0 : 1);  // IQ0
-  const int32_t t181 = ((t11 != 0 && t180 != 0) ? 1 : 0);  // IQ0
-  const int32_t t182 = ((t179 != 0 && t181 != 0) ? 1 : 0);  // IQ0
-  const int32_t t183 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t184 = mpo_step::mul_q(t14, 0, t183, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t185 = ((t89 != 0 || t182 != 0) ? 1 : 0);  // IQ0
-  const int32_t t186 = mpo_step::select_q(t89 != 0, t184, 27, t167, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t201 = mpo_step::select_q(t185 != 0, t186, 27, t78, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t202 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t203 = mpo_step::mul_q(t126, 28, t202, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t204 = mpo_step::mul_q(t127, 29, t202, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t205 = mpo_step::mul_q(t201, 27, t202, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t206 = mpo_step::cos_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t207 = mpo_step::sin_q(t203, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t208 = mpo_step::cos_q(t204, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t209 = mpo_step::sin_q(t204, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t210 = mpo_step::cos_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t211 = mpo_step::sin_q(t205, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t212 = mpo_step::mul_q(t207, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t213 = mpo_step::mul_q(t211, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t214 = mpo_step::mul_q(t206, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t215 = mpo_step::mul_q(t210, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t216 = mpo_step::add_q(t213, 30, t215, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t217 = mpo_step::mul_q(t206, 29, t209, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t218 = mpo_step::mul_q(t211, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t219 = mpo_step::mul_q(t207, 29, t208, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t220 = mpo_step::mul_q(t210, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t221 = mpo_step::sub_q(t220, 29, t218, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t222 = mpo_step::mul_q(t211, 29, t219, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t223 = mpo_step::mul_q(t210, 29, t217, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t224 = mpo_step::add_q(t222, 29, t223, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t225 = mpo_step::mul_q(t210, 29, t212, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t226 = mpo_step::mul_q(t211, 29, t214, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t227 = mpo_step::sub_q(t226, 29, t225, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t228 = mpo_step::clamp_q(t216, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t229 = mpo_step::clamp_q(t221, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t230 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t231 = mpo_step::clamp_q(t227, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
-  const int32_t t232 = mpo_step::neg_q(t95, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t234 = mpo_step::sqrt_finish(mpo_step::dot_term(t232, 26, t232, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t108, 26, t108, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t107, 26, t107, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t235 = mpo_step::clamp_q(t234, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ25
-  const int32_t t236 = mpo_step::div_q(t232, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t237 = mpo_step::div_q(t108, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t238 = mpo_step::div_q(t107, 26, t235, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t239 = mpo_step::mul_q(t27, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t240 = mpo_step::mul_q(t28, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t241 = mpo_step::sub_q(t240, 22, t239, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t242 = mpo_step::mul_q(t28, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t243 = mpo_step::mul_q(t26, 22, t238, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t244 = mpo_step::sub_q(t243, 22, t242, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t245 = mpo_step::mul_q(t26, 22, t237, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t246 = mpo_step::mul_q(t27, 22, t236, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t247 = mpo_step::sub_q(t246, 22, t245, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t249 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 21, t241, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t244, 21, t244, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t247, 21, t247, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
-  const int32_t t250 = mpo_step::clamp_q(t249, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ20
-  const int32_t t251 = mpo_step::div_q(t241, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t252 = mpo_step::div_q(t244, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t253 = mpo_step::div_q(t247, 21, t250, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t254 = mpo_step::mul_q(t237, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t255 = mpo_step::mul_q(t238, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t256 = mpo_step::sub_q(t255, 29, t254, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t257 = mpo_step::mul_q(t238, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t258 = mpo_step::mul_q(t236, 29, t253, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t259 = mpo_step::sub_q(t258, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t260 = mpo_step::mul_q(t236, 29, t252, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t261 = mpo_step::mul_q(t237, 29, t251, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t262 = mpo_step::sub_q(t261, 29, t260, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t263 = static_cast<int32_t>(748662130L);  // IQ33
-  const int32_t t264 = mpo_step::mul_q(t251, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t265 = static_cast<int32_t>(1069655912L);  // IQ30
-  const int32_t t266 = mpo_step::mul_q(t256, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t267 = mpo_step::sub_q(t266, 29, t264, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t268 = mpo_step::mul_q(t251, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t269 = mpo_step::mul_q(t256, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t270 = mpo_step::add_q(t268, 30, t269, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t271 = mpo_step::mul_q(t252, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t272 = mpo_step::mul_q(t259, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t273 = mpo_step::sub_q(t272, 29, t271, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t274 = mpo_step::mul_q(t252, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t275 = mpo_step::mul_q(t259, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t276 = mpo_step::add_q(t274, 30, t275, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t277 = mpo_step::mul_q(t253, 29, t263, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t278 = mpo_step::mul_q(t262, 28, t265, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t279 = mpo_step::sub_q(t278, 29, t277, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t280 = mpo_step::mul_q(t253, 29, t265, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t281 = mpo_step::mul_q(t262, 28, t263, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t282 = mpo_step::add_q(t280, 30, t281, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t284 = mpo_step::add_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t285 = mpo_step::add_q(t238, 29, t284, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t286 = mpo_step::add_q(t283, 29, t285, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t287 = mpo_step::sub_q(t267, 28, t276, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t288 = mpo_step::sub_q(t287, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t289 = mpo_step::add_q(t283, 29, t288, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t290 = mpo_step::sub_q(t276, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t291 = mpo_step::sub_q(t290, 28, t238, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t292 = mpo_step::add_q(t283, 29, t291, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t293 = mpo_step::sub_q(t238, 29, t267, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t294 = mpo_step::sub_q(t293, 28, t276, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t295 = mpo_step::add_q(t283, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t296 = (mpo_step::less_q(t286, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t297 = (t296 != 0 ? 0 : 1);  // IQ0
-  const int32_t t298 = (mpo_step::less_q(t286, 27, t292, 27) ? 1 : 0);  // IQ0
-  const int32_t t299 = (t298 != 0 ? 0 : 1);  // IQ0
-  const int32_t t300 = (mpo_step::less_q(t286, 27, t289, 27) ? 1 : 0);  // IQ0
-  const int32_t t301 = (t300 != 0 ? 0 : 1);  // IQ0
-  const int32_t t302 = ((t299 != 0 && t301 != 0) ? 1 : 0);  // IQ0
-  const int32_t t303 = ((t297 != 0 && t302 != 0) ? 1 : 0);  // IQ0
-  const int32_t t304 = (mpo_step::less_q(t289, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t305 = (t304 != 0 ? 0 : 1);  // IQ0
-  const int32_t t306 = (mpo_step::less_q(t289, 27, t292, 27) ? 1 : 0);  // IQ0
-  const int32_t t307 = (t306 != 0 ? 0 : 1);  // IQ0
-  const int32_t t308 = ((t305 != 0 && t307 != 0) ? 1 : 0);  // IQ0
-  const int32_t t309 = (t303 != 0 ? 0 : 1);  // IQ0
-  const int32_t t310 = ((t308 != 0 && t309 != 0) ? 1 : 0);  // IQ0
-  const int32_t t311 = (mpo_step::less_q(t292, 27, t295, 27) ? 1 : 0);  // IQ0
-  const int32_t t312 = (t311 != 0 ? 0 : 1);  // IQ0
-  const int32_t t313 = ((t303 != 0 || t310 != 0) ? 1 : 0);  // IQ0
+  const int32_t t175 = mpo_step::select_q(t174 != 0, t172, 27, t171, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t176 = mpo_step::clamp_q(t175, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ27
+  const int32_t t177 = (mpo_step::less_q(t150, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t178 = (t177 != 0 ? 0 : 1);  // IQ0
+  const int32_t t179 = (mpo_step::less_q(t25, 60, t150, 21) ? 1 : 0);  // IQ0
+  const int32_t t180 = (t179 != 0 ? 0 : 1);  // IQ0
+  const int32_t t181 = ((t178 != 0 && t180 != 0) ? 1 : 0);  // IQ0
+  const int32_t t182 = (mpo_step::less_q(t147, 20, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t183 = (t182 != 0 ? 0 : 1);  // IQ0
+  const int32_t t184 = (mpo_step::less_q(t25, 60, t147, 20) ? 1 : 0);  // IQ0
+  const int32_t t185 = (t184 != 0 ? 0 : 1);  // IQ0
+  const int32_t t186 = ((t183 != 0 && t185 != 0) ? 1 : 0);  // IQ0
+  const int32_t t187 = ((t181 != 0 && t186 != 0) ? 1 : 0);  // IQ0
+  const int32_t t188 = (t187 != 0 ? 0 : 1);  // IQ0
+  const int32_t t189 = (t134 != 0 ? 0 : 1);  // IQ0
+  const int32_t t190 = ((t20 != 0 && t189 != 0) ? 1 : 0);  // IQ0
+  const int32_t t191 = ((t188 != 0 && t190 != 0) ? 1 : 0);  // IQ0
+  const int32_t t192 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t193 = mpo_step::mul_q(t23, 0, t192, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t194 = ((t98 != 0 || t191 != 0) ? 1 : 0);  // IQ0
+  const int32_t t195 = mpo_step::select_q(t98 != 0, t193, 27, t176, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t210 = mpo_step::select_q(t194 != 0, t195, 27, t87, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t211 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t212 = mpo_step::mul_q(t135, 28, t211, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t213 = mpo_step::mul_q(t136, 29, t211, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t214 = mpo_step::mul_q(t210, 27, t211, 30, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t215 = mpo_step::cos_q(t212, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t216 = mpo_step::sin_q(t212, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t217 = mpo_step::cos_q(t213, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t218 = mpo_step::sin_q(t213, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t219 = mpo_step::cos_q(t214, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t220 = mpo_step::sin_q(t214, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t221 = mpo_step::mul_q(t216, 29, t218, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t222 = mpo_step::mul_q(t220, 29, t221, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t223 = mpo_step::mul_q(t215, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t224 = mpo_step::mul_q(t219, 29, t223, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::add_q(t222, 30, t224, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t226 = mpo_step::mul_q(t215, 29, t218, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t227 = mpo_step::mul_q(t220, 29, t226, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t228 = mpo_step::mul_q(t216, 29, t217, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t229 = mpo_step::mul_q(t219, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t230 = mpo_step::sub_q(t229, 29, t227, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t231 = mpo_step::mul_q(t220, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t232 = mpo_step::mul_q(t219, 29, t226, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t233 = mpo_step::add_q(t231, 29, t232, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t234 = mpo_step::mul_q(t219, 29, t221, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t235 = mpo_step::mul_q(t220, 29, t223, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t236 = mpo_step::sub_q(t235, 29, t234, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t237 = mpo_step::clamp_q(t225, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t238 = mpo_step::clamp_q(t230, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t239 = mpo_step::clamp_q(t233, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t240 = mpo_step::clamp_q(t236, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
+  const int32_t t241 = mpo_step::neg_q(t104, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t243 = mpo_step::sqrt_finish(mpo_step::dot_term(t241, 26, t241, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t117, 26, t117, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t116, 26, t116, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t244 = mpo_step::clamp_q(t243, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ25
+  const int32_t t245 = mpo_step::div_q(t241, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t246 = mpo_step::div_q(t117, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t247 = mpo_step::div_q(t116, 26, t244, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t248 = mpo_step::mul_q(t36, 22, t247, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t249 = mpo_step::mul_q(t37, 22, t246, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t250 = mpo_step::sub_q(t249, 22, t248, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t251 = mpo_step::mul_q(t37, 22, t245, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t252 = mpo_step::mul_q(t35, 22, t247, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t253 = mpo_step::sub_q(t252, 22, t251, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t254 = mpo_step::mul_q(t35, 22, t246, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t255 = mpo_step::mul_q(t36, 22, t245, 29, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t256 = mpo_step::sub_q(t255, 22, t254, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t258 = mpo_step::sqrt_finish(mpo_step::dot_term(t250, 21, t250, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t253, 21, t253, 21, 40, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t256, 21, t256, 21, 40, mpo_fixed::half_even_rounding), 40, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ20
+  const int32_t t259 = mpo_step::clamp_q(t258, 20, 20, static_cast<int32_t>(2L), static_cast<int32_t>(908095269L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ20
+  const int32_t t260 = mpo_step::div_q(t250, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t261 = mpo_step::div_q(t253, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t262 = mpo_step::div_q(t256, 21, t259, 20, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t263 = mpo_step::mul_q(t246, 29, t262, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t264 = mpo_step::mul_q(t247, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t265 = mpo_step::sub_q(t264, 29, t263, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t266 = mpo_step::mul_q(t247, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t267 = mpo_step::mul_q(t245, 29, t262, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t268 = mpo_step::sub_q(t267, 29, t266, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t269 = mpo_step::mul_q(t245, 29, t261, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t270 = mpo_step::mul_q(t246, 29, t260, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t271 = mpo_step::sub_q(t270, 29, t269, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t272 = static_cast<int32_t>(748662130L);  // IQ33
+  const int32_t t273 = mpo_step::mul_q(t260, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t274 = static_cast<int32_t>(1069655912L);  // IQ30
+  const int32_t t275 = mpo_step::mul_q(t265, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t276 = mpo_step::sub_q(t275, 29, t273, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t277 = mpo_step::mul_q(t260, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t278 = mpo_step::mul_q(t265, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t279 = mpo_step::add_q(t277, 30, t278, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t280 = mpo_step::mul_q(t261, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t281 = mpo_step::mul_q(t268, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t282 = mpo_step::sub_q(t281, 29, t280, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t283 = mpo_step::mul_q(t261, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t284 = mpo_step::mul_q(t268, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t285 = mpo_step::add_q(t283, 30, t284, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t286 = mpo_step::mul_q(t262, 29, t272, 33, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t287 = mpo_step::mul_q(t271, 28, t274, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t288 = mpo_step::sub_q(t287, 29, t286, 33, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t289 = mpo_step::mul_q(t262, 29, t274, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t290 = mpo_step::mul_q(t271, 28, t272, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t291 = mpo_step::add_q(t289, 30, t290, 32, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t292 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t293 = mpo_step::add_q(t276, 28, t285, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t294 = mpo_step::add_q(t247, 29, t293, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t295 = mpo_step::add_q(t292, 29, t294, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t296 = mpo_step::sub_q(t276, 28, t285, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t297 = mpo_step::sub_q(t296, 28, t247, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t298 = mpo_step::add_q(t292, 29, t297, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t299 = mpo_step::sub_q(t285, 29, t276, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t300 = mpo_step::sub_q(t299, 28, t247, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t301 = mpo_step::add_q(t292, 29, t300, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t302 = mpo_step::sub_q(t247, 29, t276, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t303 = mpo_step::sub_q(t302, 28, t285, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t304 = mpo_step::add_q(t292, 29, t303, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t305 = (mpo_step::less_q(t295, 27, t304, 27) ? 1 : 0);  // IQ0
+  const int32_t t306 = (t305 != 0 ? 0 : 1);  // IQ0
+  const int32_t t307 = (mpo_step::less_q(t295, 27, t301, 27) ? 1 : 0);  // IQ0
+  const int32_t t308 = (t307 != 0 ? 0 : 1);  // IQ0
+  const int32_t t309 = (mpo_step::less_q(t295, 27, t298, 27) ? 1 : 0);  // IQ0
+  const int32_t t310 = (t309 != 0 ? 0 : 1);  // IQ0
+  const int32_t t311 = ((t308 != 0 && t310 != 0) ? 1 : 0);  // IQ0
+  const int32_t t312 = ((t306 != 0 && t311 != 0) ? 1 : 0);  // IQ0
+  const int32_t t313 = (mpo_step::less_q(t298, 27, t304, 27) ? 1 : 0);  // IQ0
   const int32_t t314 = (t313 != 0 ? 0 : 1);  // IQ0
-  const int32_t t315 = ((t312 != 0 && t314 != 0) ? 1 : 0);  // IQ0
-  const int32_t t316 = mpo_step::select_q(t315 != 0, t292, 27, t295, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t317 = mpo_step::select_q(t310 != 0, t289, 27, t316, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t318 = mpo_step::select_q(t303 != 0, t286, 27, t317, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t319 = mpo_step::clamp_q(t318, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ27
-  const int32_t t320 = mpo_step::sqrt_q(t319, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t321 = mpo_step::mul_q(t202, 30, t320, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t322 = static_cast<int32_t>(536870912L);  // IQ27
-  const int32_t t323 = mpo_step::mul_q(t321, 29, t322, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t324 = mpo_step::div_q(t283, 29, t323, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t325 = mpo_step::sub_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t327 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t325, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
-  const int32_t t328 = mpo_step::sub_q(t279, 28, t236, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t330 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t328, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
-  const int32_t t331 = mpo_step::sub_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t333 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t331, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t334 = mpo_step::add_q(t270, 29, t273, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
-  const int32_t t337 = mpo_step::add_q(t236, 29, t279, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t340 = mpo_step::add_q(t237, 29, t282, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t324, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ29
-  const int32_t t343 = mpo_step::select_q(t315 != 0, t330, 29, t333, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t344 = mpo_step::select_q(t310 != 0, t327, 29, t343, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t345 = mpo_step::select_q(t303 != 0, t321, 29, t344, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t346 = mpo_step::select_q(t315 != 0, t336, 29, t339, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t347 = mpo_step::select_q(t310 != 0, t321, 29, t346, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t348 = mpo_step::select_q(t303 != 0, t327, 29, t347, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t349 = mpo_step::select_q(t315 != 0, t321, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t350 = mpo_step::select_q(t310 != 0, t336, 29, t349, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t351 = mpo_step::select_q(t303 != 0, t330, 29, t350, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t352 = mpo_step::select_q(t315 != 0, t342, 29, t321, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t353 = mpo_step::select_q(t310 != 0, t339, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t354 = mpo_step::select_q(t303 != 0, t333, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t355 = mpo_step::select_q(t125 != 0, t345, 29, t228, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t356 = mpo_step::select_q(t125 != 0, t348, 29, t229, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t357 = mpo_step::select_q(t125 != 0, t351, 29, t230, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t358 = mpo_step::select_q(t125 != 0, t354, 29, t231, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t359 = ((t119 != 0 || t185 != 0) ? 1 : 0);  // IQ0
-  const int32_t t360 = mpo_step::select_q(t125 != 0, t11, 0, t359, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t361 = mpo_step::mul_q(t29, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t362 = mpo_step::mul_q(t30, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t363 = mpo_step::add_q(t361, 29, t362, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t364 = mpo_step::mul_q(t31, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t365 = mpo_step::add_q(t363, 28, t364, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t366 = mpo_step::mul_q(t32, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t367 = mpo_step::add_q(t365, 28, t366, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t368 = (mpo_step::less_q(t367, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t369 = mpo_step::neg_q(t355, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t370 = mpo_step::select_q(t368 != 0, t369, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t371 = mpo_step::select_q(t360 != 0, t370, 29, t283, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t372 = mpo_step::neg_q(t356, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t373 = mpo_step::select_q(t368 != 0, t372, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t374 = mpo_step::select_q(t360 != 0, t373, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t375 = mpo_step::neg_q(t357, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t376 = mpo_step::select_q(t368 != 0, t375, 29, t357, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t377 = mpo_step::select_q(t360 != 0, t376, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t378 = mpo_step::neg_q(t358, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t379 = mpo_step::select_q(t368 != 0, t378, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t380 = mpo_step::select_q(t360 != 0, t379, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t381 = s->gyro_held_x;  // gyro_held_x  // IQ26
-  const int32_t t382 = mpo_step::select_q(t9 != 0, t18, 27, t381, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t383 = mpo_step::clamp_q(t382, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ26
-  const int32_t t384 = s->gyro_held_y;  // gyro_held_y  // IQ26
-  const int32_t t385 = mpo_step::select_q(t9 != 0, t19, 27, t384, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t386 = mpo_step::clamp_q(t385, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ26
-  const int32_t t387 = s->gyro_held_z;  // gyro_held_z  // IQ26
-  const int32_t t388 = mpo_step::select_q(t9 != 0, t20, 27, t387, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t389 = mpo_step::clamp_q(t388, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ26
-  const int32_t t390 = static_cast<int32_t>(687194767L);  // IQ36
-  const int32_t t391 = static_cast<int32_t>(750599938L);  // IQ52
-  const int32_t t392 = static_cast<int32_t>(960768L);  // IQ60
-  const int32_t t393 = mpo_step::mul_q(t383, 26, t383, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t394 = mpo_step::mul_q(t386, 26, t386, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t395 = mpo_step::mul_q(t389, 26, t389, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t396 = mpo_step::add_q(t393, 23, t394, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t397 = mpo_step::add_q(t395, 23, t396, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t398 = static_cast<int32_t>(2L);  // IQ60
-  const int32_t t399 = mpo_step::mul_q(t397, 21, t398, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t400 = mpo_step::sub_q(t392, 60, t399, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t401 = mpo_step::mul_q(t397, 21, t400, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t402 = mpo_step::sub_q(t391, 52, t401, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
-  const int32_t t403 = mpo_step::mul_q(t397, 21, t402, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t404 = mpo_step::sub_q(t390, 36, t403, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t405 = mpo_step::mul_q(t30, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t406 = mpo_step::mul_q(t383, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t31, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t408 = mpo_step::mul_q(t386, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t409 = mpo_step::mul_q(t32, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t410 = mpo_step::mul_q(t389, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t411 = static_cast<int32_t>(879609302L);  // IQ44
-  const int32_t t412 = static_cast<int32_t>(480383960L);  // IQ60
-  const int32_t t413 = static_cast<int32_t>(1601L);  // IQ60
-  const int32_t t414 = mpo_step::mul_q(t397, 21, t413, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t415 = mpo_step::sub_q(t412, 60, t414, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t416 = mpo_step::mul_q(t397, 21, t415, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
-  const int32_t t417 = mpo_step::sub_q(t411, 44, t416, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t418 = mpo_step::mul_q(t397, 21, t417, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t419 = mpo_step::sub_q(t283, 29, t418, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t420 = mpo_step::mul_q(t29, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t421 = mpo_step::add_q(t406, 33, t408, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t422 = mpo_step::add_q(t410, 33, t421, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t423 = mpo_step::sub_q(t422, 31, t420, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t424 = mpo_step::neg_q(t423, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t425 = mpo_step::mul_q(t29, 29, t404, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t426 = mpo_step::mul_q(t383, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t427 = mpo_step::mul_q(t389, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t428 = mpo_step::mul_q(t386, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t429 = mpo_step::mul_q(t30, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t430 = mpo_step::add_q(t426, 33, t427, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t431 = mpo_step::sub_q(t430, 32, t428, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t432 = mpo_step::add_q(t429, 29, t431, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t433 = mpo_step::mul_q(t386, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t434 = mpo_step::mul_q(t389, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t435 = mpo_step::mul_q(t383, 26, t409, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t436 = mpo_step::mul_q(t31, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t437 = mpo_step::sub_q(t433, 33, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t438 = mpo_step::add_q(t435, 33, t437, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t439 = mpo_step::add_q(t436, 29, t438, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t440 = mpo_step::mul_q(t389, 26, t425, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t441 = mpo_step::mul_q(t386, 26, t405, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t442 = mpo_step::mul_q(t383, 26, t407, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t443 = mpo_step::mul_q(t32, 29, t419, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t444 = mpo_step::add_q(t440, 33, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t445 = mpo_step::sub_q(t444, 32, t442, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t446 = mpo_step::add_q(t443, 29, t445, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t447 = mpo_step::mul_q(t383, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t448 = mpo_step::neg_q(t447, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t449 = mpo_step::mul_q(t386, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t450 = mpo_step::neg_q(t449, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t451 = mpo_step::mul_q(t389, 26, t404, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t452 = mpo_step::neg_q(t451, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t453 = mpo_step::mul_q(t30, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t454 = mpo_step::neg_q(t453, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t455 = mpo_step::mul_q(t31, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t456 = mpo_step::neg_q(t455, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t457 = mpo_step::mul_q(t32, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t458 = mpo_step::neg_q(t457, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t459 = mpo_step::mul_q(t29, 29, t390, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t460 = mpo_step::mul_q(t390, 36, t454, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t461 = mpo_step::mul_q(t390, 36, t456, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t462 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t463 = mpo_step::mul_q(t458, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t464 = mpo_step::mul_q(t390, 36, t459, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t465 = mpo_step::mul_q(t390, 36, t458, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t466 = mpo_step::mul_q(t455, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t467 = mpo_step::mul_q(t390, 36, t457, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t468 = mpo_step::mul_q(t454, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t469 = mpo_step::mul_q(t390, 36, t453, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
-  const int32_t t470 = mpo_step::mul_q(t459, 36, t462, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t471 = mpo_step::select_q(t360 != 0, t283, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t472 = static_cast<int32_t>(1048576000L);  // IQ20
-  const int32_t t473 = mpo_step::mul_q(t471, 29, t472, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t474 = static_cast<int32_t>(838860800L);  // IQ23
-  const int32_t t475 = mpo_step::mul_q(t471, 29, t474, 23, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t476 = mpo_step::mul_q(t471, 29, t473, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t477 = mpo_step::mul_q(t471, 29, t475, 23, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
-  const int32_t t490 = mpo_step::mul_q(t460, 43, t476, 20, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t491 = mpo_step::mul_q(t464, 43, t477, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t492 = mpo_step::mul_q(t467, 43, t477, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t493 = mpo_step::mul_q(t461, 43, t477, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t494 = mpo_step::mul_q(t461, 43, t476, 20, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t495 = mpo_step::mul_q(t465, 43, t477, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t496 = mpo_step::mul_q(t469, 43, t477, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t497 = mpo_step::mul_q(t463, 39, t476, 20, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t498 = mpo_step::mul_q(t466, 39, t477, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t499 = mpo_step::mul_q(t468, 39, t477, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t500 = mpo_step::mul_q(t470, 39, t477, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t501 = mpo_step::dot_finish(mpo_step::dot_term(t460, 43, t490, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t491, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 43, t492, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 43, t493, 36, 76, mpo_fixed::half_even_rounding), 76, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
-  const int32_t t505 = mpo_step::dot_finish(mpo_step::dot_term(t461, 43, t494, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 43, t495, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t491, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 43, t496, 36, 76, mpo_fixed::half_even_rounding), 76, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
-  const int32_t t509 = mpo_step::dot_finish(mpo_step::dot_term(t463, 39, t497, 30, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t466, 39, t498, 33, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t468, 39, t499, 33, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 39, t500, 33, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t510 = mpo_step::add_q(t283, 29, t501, 46, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t511 = mpo_step::add_q(t283, 29, t505, 46, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t512 = mpo_step::add_q(t283, 29, t509, 39, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t533 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t419, 29, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ42
-  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 33, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ42
-  const int32_t t535 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 33, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ42
-  const int32_t t536 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 33, t460, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t467, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t461, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ42
-  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t419, 29, t461, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t465, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t469, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ42
-  const int32_t t538 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 33, t461, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t465, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t469, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ42
-  const int32_t t539 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 33, t461, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t465, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t469, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ42
-  const int32_t t540 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 33, t461, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t465, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t464, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t469, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ42
-  const int32_t t541 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t419, 29, t463, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t466, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t468, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t470, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ39
-  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t447, 33, t463, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t466, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t451, 33, t468, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t450, 33, t470, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ39
-  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t449, 33, t463, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t452, 33, t466, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t468, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t447, 33, t470, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ39
-  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t451, 33, t463, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t449, 33, t466, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t448, 33, t468, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t419, 29, t470, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ39
-  const int32_t t545 = mpo_step::clamp_q(t510, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 43, t494, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t495, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 43, t491, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 43, t496, 36, 76, mpo_fixed::half_even_rounding), 76, 46, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ46
-  const int32_t t547 = mpo_step::clamp_q(t511, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 43, t497, 30, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t498, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t467, 43, t499, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 43, t500, 33, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ42
-  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 43, t497, 30, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t465, 43, t498, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t464, 43, t499, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t469, 43, t500, 33, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ42
-  const int32_t t550 = mpo_step::clamp_q(t512, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(537569382L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t551 = mpo_step::clamp_q(t545, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t552 = mpo_step::sqrt_q(t551, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t553 = mpo_step::div_q(t283, 29, t552, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t546, 46, t553, 29, 75, mpo_fixed::half_even_rounding), 75, 46, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ46
-  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t548, 42, t553, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ42
-  const int32_t t559 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t547, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t555, 46, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
-  const int32_t t560 = mpo_step::sqrt_q(t559, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t561 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t549, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t557, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t562 = mpo_step::div_q(t283, 29, t560, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t561, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ42
-  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t550, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t557, 42, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t564, 42, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(537569382L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
-  const int32_t t567 = mpo_step::sqrt_q(t566, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t579 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 43, t473, 20, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-979404220L), static_cast<int32_t>(979404220L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ33
-  const int32_t t580 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 43, t473, 20, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-979404220L), static_cast<int32_t>(979404220L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ33
-  const int32_t t581 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t463, 39, t473, 20, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-1224255265L), static_cast<int32_t>(1224255265L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ30
-  const int32_t t582 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t464, 43, t475, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ36
-  const int32_t t583 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t465, 43, t475, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ36
-  const int32_t t584 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t466, 39, t475, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ33
-  const int32_t t585 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t467, 43, t475, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ36
-  const int32_t t586 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t468, 39, t475, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ33
-  const int32_t t587 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t461, 43, t475, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ36
-  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 43, t475, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ36
-  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 39, t475, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ33
-  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t553, 29, t579, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ33
-  const int32_t t592 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t580, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t591, 33, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t592, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ33
-  const int32_t t595 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t581, 30, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t591, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t594, 33, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t596 = mpo_step::div_q(t283, 29, t567, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t595, 29, t596, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ29
-  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t553, 29, t582, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ36
-  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t583, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t600, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t601, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ36
-  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t584, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t600, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t603, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t606 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t604, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ33
-  const int32_t t608 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t553, 29, t585, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ36
-  const int32_t t609 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t582, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t608, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t611 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t609, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ36
-  const int32_t t612 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t586, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t608, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t611, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t614 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t612, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ33
-  const int32_t t616 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t553, 29, t587, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ36
-  const int32_t t617 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t588, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t616, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
-  const int32_t t619 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t617, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ36
-  const int32_t t620 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t589, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t616, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t619, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t622 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t620, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ33
-  const int32_t t624 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t533, 42, t553, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ42
-  const int32_t t625 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t537, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t624, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t627 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t625, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ42
-  const int32_t t628 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t541, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t624, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t627, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t630 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t628, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ39
-  const int32_t t632 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t534, 42, t553, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ42
-  const int32_t t633 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t538, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t632, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t635 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t633, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ42
-  const int32_t t636 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t542, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t632, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t635, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t638 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t636, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ39
-  const int32_t t640 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t535, 42, t553, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ42
-  const int32_t t641 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t539, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t640, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t643 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t641, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ42
-  const int32_t t644 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t543, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t640, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t643, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t646 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t644, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ39
-  const int32_t t648 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t536, 42, t553, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ42
-  const int32_t t649 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t540, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t555, 46, t648, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t651 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t649, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ42
-  const int32_t t652 = mpo_step::dot_finish(mpo_step::dot_term(t283, 29, t544, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t557, 42, t648, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 42, t651, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t654 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t596, 29, t652, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ39
-  const int32_t t671 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t591, 33, t624, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 33, t627, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t630, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ39
-  const int32_t t672 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t591, 33, t632, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 33, t635, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t638, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ39
-  const int32_t t673 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t591, 33, t640, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 33, t643, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t646, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ39
-  const int32_t t674 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t591, 33, t648, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t594, 33, t651, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t598, 29, t654, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ39
-  const int32_t t675 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 36, t624, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 36, t627, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 33, t630, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ42
-  const int32_t t676 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 36, t632, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 36, t635, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 33, t638, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ42
-  const int32_t t677 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 36, t640, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 36, t643, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 33, t646, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ42
-  const int32_t t678 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 36, t648, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 36, t651, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t606, 33, t654, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ42
-  const int32_t t679 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 36, t624, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 36, t627, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 33, t630, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ42
-  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 36, t632, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 36, t635, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 33, t638, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ42
-  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 36, t640, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 36, t643, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 33, t646, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ42
-  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t608, 36, t648, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t611, 36, t651, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t614, 33, t654, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ42
-  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 36, t624, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 36, t627, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 33, t630, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ42
-  const int32_t t684 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 36, t632, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 36, t635, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 33, t638, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ42
-  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 36, t640, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 36, t643, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 33, t646, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ42
-  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t616, 36, t648, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t619, 36, t651, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t622, 33, t654, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ42
-  const int32_t t687 = mpo_step::sub_q(t371, 29, t29, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t688 = mpo_step::select_q(t360 != 0, t687, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t689 = mpo_step::sub_q(t374, 29, t30, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t690 = mpo_step::select_q(t360 != 0, t689, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t691 = mpo_step::sub_q(t377, 29, t31, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t692 = mpo_step::select_q(t360 != 0, t691, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t693 = mpo_step::sub_q(t380, 29, t32, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t694 = mpo_step::select_q(t360 != 0, t693, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t696 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t424, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t671, 39, t688, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t675, 42, t690, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t679, 42, t692, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 42, t694, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ29
-  const int32_t t698 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t432, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t672, 39, t688, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t676, 42, t690, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 42, t692, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 42, t694, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ29
-  const int32_t t700 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t439, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t673, 39, t688, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t677, 42, t690, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 42, t692, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 42, t694, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ29
-  const int32_t t702 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t283, 29, t446, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t674, 39, t688, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t678, 42, t690, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 42, t692, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 42, t694, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ29
-  const int32_t t703 = mpo_step::mul_q(t696, 29, t696, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t704 = mpo_step::mul_q(t698, 29, t698, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t705 = mpo_step::add_q(t703, 29, t704, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t706 = mpo_step::mul_q(t700, 29, t700, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t707 = mpo_step::add_q(t705, 28, t706, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t708 = mpo_step::mul_q(t702, 29, t702, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t709 = mpo_step::add_q(t707, 27, t708, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t710 = mpo_step::clamp_q(t709, 27, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ27
-  const int32_t t711 = mpo_step::sqrt_q(t710, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t712 = mpo_step::div_q(t283, 29, t711, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t714 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t696, 29, t712, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ29
-  const int32_t t716 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t698, 29, t712, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ29
-  const int32_t t718 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t700, 29, t712, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ29
-  const int32_t t720 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t702, 29, t712, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ29
-  const int32_t t721 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t714;
-  out->attitude[1] = t716;
-  out->attitude[2] = t718;
-  out->attitude[3] = t720;
-  flags[0] = t721;
-  flags[1] = t119;
-  flags[2] = t185;
-  flags[3] = t89;
-  s->gps_engaged = mpo_step::to_format(t89, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t383, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t386, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t389, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t714, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t716, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t718, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t720, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t315 = (mpo_step::less_q(t298, 27, t301, 27) ? 1 : 0);  // IQ0
+  const int32_t t316 = (t315 != 0 ? 0 : 1);  // IQ0
+  const int32_t t317 = ((t314 != 0 && t316 != 0) ? 1 : 0);  // IQ0
+  const int32_t t318 = (t312 != 0 ? 0 : 1);  // IQ0
+  const int32_t t319 = ((t317 != 0 && t318 != 0) ? 1 : 0);  // IQ0
+  const int32_t t320 = (mpo_step::less_q(t301, 27, t304, 27) ? 1 : 0);  // IQ0
+  const int32_t t321 = (t320 != 0 ? 0 : 1);  // IQ0
+  const int32_t t322 = ((t312 != 0 || t319 != 0) ? 1 : 0);  // IQ0
+  const int32_t t323 = (t322 != 0 ? 0 : 1);  // IQ0
+  const int32_t t324 = ((t321 != 0 && t323 != 0) ? 1 : 0);  // IQ0
+  const int32_t t325 = mpo_step::select_q(t324 != 0, t301, 27, t304, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t326 = mpo_step::select_q(t319 != 0, t298, 27, t325, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t327 = mpo_step::select_q(t312 != 0, t295, 27, t326, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t328 = mpo_step::clamp_q(t327, 27, 27, static_cast<int32_t>(67108864L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ27
+  const int32_t t329 = mpo_step::sqrt_q(t328, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t330 = mpo_step::mul_q(t211, 30, t329, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t331 = static_cast<int32_t>(536870912L);  // IQ27
+  const int32_t t332 = mpo_step::mul_q(t330, 29, t331, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t333 = mpo_step::div_q(t292, 29, t332, 27, 30, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t334 = mpo_step::sub_q(t246, 29, t291, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t336 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t334, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ29
+  const int32_t t337 = mpo_step::sub_q(t288, 28, t245, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t339 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t337, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ29
+  const int32_t t340 = mpo_step::sub_q(t279, 29, t282, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t342 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t340, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t343 = mpo_step::add_q(t279, 29, t282, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t345 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t343, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t346 = mpo_step::add_q(t245, 29, t288, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t348 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t346, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t349 = mpo_step::add_q(t246, 29, t291, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t351 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t333, 30, t349, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
+  const int32_t t352 = mpo_step::select_q(t324 != 0, t339, 29, t342, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t353 = mpo_step::select_q(t319 != 0, t336, 29, t352, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t354 = mpo_step::select_q(t312 != 0, t330, 29, t353, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t355 = mpo_step::select_q(t324 != 0, t345, 29, t348, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = mpo_step::select_q(t319 != 0, t330, 29, t355, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t357 = mpo_step::select_q(t312 != 0, t336, 29, t356, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t358 = mpo_step::select_q(t324 != 0, t330, 29, t351, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t359 = mpo_step::select_q(t319 != 0, t345, 29, t358, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t360 = mpo_step::select_q(t312 != 0, t339, 29, t359, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t361 = mpo_step::select_q(t324 != 0, t351, 29, t330, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t362 = mpo_step::select_q(t319 != 0, t348, 29, t361, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t363 = mpo_step::select_q(t312 != 0, t342, 29, t362, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t364 = mpo_step::select_q(t134 != 0, t354, 29, t237, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t365 = mpo_step::select_q(t134 != 0, t357, 29, t238, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t366 = mpo_step::select_q(t134 != 0, t360, 29, t239, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::select_q(t134 != 0, t363, 29, t240, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t368 = ((t128 != 0 || t194 != 0) ? 1 : 0);  // IQ0
+  const int32_t t369 = mpo_step::select_q(t134 != 0, t20, 0, t368, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t370 = mpo_step::mul_q(t38, 29, t364, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t371 = mpo_step::mul_q(t39, 29, t365, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t372 = mpo_step::add_q(t370, 29, t371, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t373 = mpo_step::mul_q(t40, 29, t366, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t374 = mpo_step::add_q(t372, 28, t373, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t375 = mpo_step::mul_q(t41, 29, t367, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t376 = mpo_step::add_q(t374, 28, t375, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t377 = (mpo_step::less_q(t376, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t378 = mpo_step::neg_q(t364, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t379 = mpo_step::select_q(t377 != 0, t378, 29, t364, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t380 = mpo_step::select_q(t369 != 0, t379, 29, t292, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t381 = mpo_step::neg_q(t365, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t382 = mpo_step::select_q(t377 != 0, t381, 29, t365, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t383 = mpo_step::select_q(t369 != 0, t382, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t384 = mpo_step::neg_q(t366, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t385 = mpo_step::select_q(t377 != 0, t384, 29, t366, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t386 = mpo_step::select_q(t369 != 0, t385, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t387 = mpo_step::neg_q(t367, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t388 = mpo_step::select_q(t377 != 0, t387, 29, t367, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t389 = mpo_step::select_q(t369 != 0, t388, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t390 = s->gyro_held_x;  // gyro_held_x  // IQ26
+  const int32_t t391 = mpo_step::select_q(t18 != 0, t27, 27, t390, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t392 = mpo_step::clamp_q(t391, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ26
+  const int32_t t393 = s->gyro_held_y;  // gyro_held_y  // IQ26
+  const int32_t t394 = mpo_step::select_q(t18 != 0, t28, 27, t393, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t395 = mpo_step::clamp_q(t394, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ26
+  const int32_t t396 = s->gyro_held_z;  // gyro_held_z  // IQ26
+  const int32_t t397 = mpo_step::select_q(t18 != 0, t29, 27, t396, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t398 = mpo_step::clamp_q(t397, 26, 26, static_cast<int32_t>(-632486142L), static_cast<int32_t>(632486142L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ26
+  const int32_t t399 = static_cast<int32_t>(687194767L);  // IQ36
+  const int32_t t400 = static_cast<int32_t>(750599938L);  // IQ52
+  const int32_t t401 = static_cast<int32_t>(960768L);  // IQ60
+  const int32_t t402 = mpo_step::mul_q(t392, 26, t392, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t403 = mpo_step::mul_q(t395, 26, t395, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t404 = mpo_step::mul_q(t398, 26, t398, 26, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t405 = mpo_step::add_q(t402, 23, t403, 23, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t406 = mpo_step::add_q(t404, 23, t405, 22, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t407 = static_cast<int32_t>(2L);  // IQ60
+  const int32_t t408 = mpo_step::mul_q(t406, 21, t407, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t409 = mpo_step::sub_q(t401, 60, t408, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t410 = mpo_step::mul_q(t406, 21, t409, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t411 = mpo_step::sub_q(t400, 52, t410, 60, 52, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ52
+  const int32_t t412 = mpo_step::mul_q(t406, 21, t411, 52, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t413 = mpo_step::sub_q(t399, 36, t412, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t414 = mpo_step::mul_q(t39, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t415 = mpo_step::mul_q(t392, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t416 = mpo_step::mul_q(t40, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t417 = mpo_step::mul_q(t395, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t418 = mpo_step::mul_q(t41, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t419 = mpo_step::mul_q(t398, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t420 = static_cast<int32_t>(879609302L);  // IQ44
+  const int32_t t421 = static_cast<int32_t>(480383960L);  // IQ60
+  const int32_t t422 = static_cast<int32_t>(1601L);  // IQ60
+  const int32_t t423 = mpo_step::mul_q(t406, 21, t422, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t424 = mpo_step::sub_q(t421, 60, t423, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t425 = mpo_step::mul_q(t406, 21, t424, 60, 53, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ53
+  const int32_t t426 = mpo_step::sub_q(t420, 44, t425, 53, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t427 = mpo_step::mul_q(t406, 21, t426, 44, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t428 = mpo_step::sub_q(t292, 29, t427, 36, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t429 = mpo_step::mul_q(t38, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t430 = mpo_step::add_q(t415, 33, t417, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t431 = mpo_step::add_q(t419, 33, t430, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t432 = mpo_step::sub_q(t431, 31, t429, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t433 = mpo_step::neg_q(t432, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t434 = mpo_step::mul_q(t38, 29, t413, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t435 = mpo_step::mul_q(t392, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t436 = mpo_step::mul_q(t398, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t437 = mpo_step::mul_q(t395, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t39, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t439 = mpo_step::add_q(t435, 33, t436, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t440 = mpo_step::sub_q(t439, 32, t437, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t441 = mpo_step::add_q(t438, 29, t440, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t442 = mpo_step::mul_q(t395, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t443 = mpo_step::mul_q(t398, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t444 = mpo_step::mul_q(t392, 26, t418, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t445 = mpo_step::mul_q(t40, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t446 = mpo_step::sub_q(t442, 33, t443, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t447 = mpo_step::add_q(t444, 33, t446, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t448 = mpo_step::add_q(t445, 29, t447, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t449 = mpo_step::mul_q(t398, 26, t434, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t450 = mpo_step::mul_q(t395, 26, t414, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t451 = mpo_step::mul_q(t392, 26, t416, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t452 = mpo_step::mul_q(t41, 29, t428, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t453 = mpo_step::add_q(t449, 33, t450, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t454 = mpo_step::sub_q(t453, 32, t451, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t455 = mpo_step::add_q(t452, 29, t454, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t456 = mpo_step::mul_q(t392, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t457 = mpo_step::neg_q(t456, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t458 = mpo_step::mul_q(t395, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t459 = mpo_step::neg_q(t458, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t460 = mpo_step::mul_q(t398, 26, t413, 36, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t461 = mpo_step::neg_q(t460, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t462 = mpo_step::mul_q(t39, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t463 = mpo_step::neg_q(t462, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t464 = mpo_step::mul_q(t40, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t465 = mpo_step::neg_q(t464, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t466 = mpo_step::mul_q(t41, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t467 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t468 = mpo_step::mul_q(t38, 29, t399, 36, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t469 = mpo_step::mul_q(t399, 36, t463, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t470 = mpo_step::mul_q(t399, 36, t465, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t471 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t472 = mpo_step::mul_q(t467, 36, t471, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t473 = mpo_step::mul_q(t399, 36, t468, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t474 = mpo_step::mul_q(t399, 36, t467, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t475 = mpo_step::mul_q(t464, 36, t471, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t476 = mpo_step::mul_q(t399, 36, t466, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t477 = mpo_step::mul_q(t463, 36, t471, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t478 = mpo_step::mul_q(t399, 36, t462, 36, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t479 = mpo_step::mul_q(t468, 36, t471, 33, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t480 = mpo_step::select_q(t369 != 0, t292, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t481 = static_cast<int32_t>(1048576000L);  // IQ20
+  const int32_t t482 = mpo_step::mul_q(t480, 29, t481, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t483 = static_cast<int32_t>(838860800L);  // IQ23
+  const int32_t t484 = mpo_step::mul_q(t480, 29, t483, 23, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t485 = mpo_step::mul_q(t480, 29, t482, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t486 = mpo_step::mul_q(t480, 29, t484, 23, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t499 = mpo_step::mul_q(t469, 43, t485, 20, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t500 = mpo_step::mul_q(t473, 43, t486, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t501 = mpo_step::mul_q(t476, 43, t486, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t502 = mpo_step::mul_q(t470, 43, t486, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t503 = mpo_step::mul_q(t470, 43, t485, 20, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t504 = mpo_step::mul_q(t474, 43, t486, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t505 = mpo_step::mul_q(t478, 43, t486, 23, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t506 = mpo_step::mul_q(t472, 39, t485, 20, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t507 = mpo_step::mul_q(t475, 39, t486, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t508 = mpo_step::mul_q(t477, 39, t486, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t509 = mpo_step::mul_q(t479, 39, t486, 23, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t469, 43, t499, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 43, t500, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 43, t501, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 43, t502, 36, 76, mpo_fixed::half_even_rounding), 76, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t514 = mpo_step::dot_finish(mpo_step::dot_term(t470, 43, t503, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 43, t504, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 43, t500, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 43, t505, 36, 76, mpo_fixed::half_even_rounding), 76, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t518 = mpo_step::dot_finish(mpo_step::dot_term(t472, 39, t506, 30, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t475, 39, t507, 33, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t477, 39, t508, 33, 69, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t479, 39, t509, 33, 69, mpo_fixed::half_even_rounding), 69, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t519 = mpo_step::add_q(t292, 29, t510, 46, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t520 = mpo_step::add_q(t292, 29, t514, 46, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t521 = mpo_step::add_q(t292, 29, t518, 39, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t542 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t428, 29, t469, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t476, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t470, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ42
+  const int32_t t543 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 33, t469, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t476, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t470, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ42
+  const int32_t t544 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 33, t469, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t476, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t470, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ42
+  const int32_t t545 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 33, t469, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t476, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t470, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ42
+  const int32_t t546 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t428, 29, t470, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t474, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t478, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ42
+  const int32_t t547 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 33, t470, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t474, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t478, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ42
+  const int32_t t548 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 33, t470, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t474, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t478, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ42
+  const int32_t t549 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 33, t470, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t474, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t473, 43, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t478, 43, 72, mpo_fixed::half_even_rounding), 72, 42, static_cast<int32_t>(-562561826L), static_cast<int32_t>(562561826L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ42
+  const int32_t t550 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t428, 29, t472, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t475, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t477, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t479, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ39
+  const int32_t t551 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t456, 33, t472, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t475, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t460, 33, t477, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t459, 33, t479, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ39
+  const int32_t t552 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t458, 33, t472, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t461, 33, t475, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t477, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t456, 33, t479, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ39
+  const int32_t t553 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t460, 33, t472, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t458, 33, t475, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t457, 33, t477, 39, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t428, 29, t479, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-703197335L), static_cast<int32_t>(703197335L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ39
+  const int32_t t554 = mpo_step::clamp_q(t519, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ29
+  const int32_t t555 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 43, t503, 33, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 43, t504, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 43, t500, 36, 76, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 43, t505, 36, 76, mpo_fixed::half_even_rounding), 76, 46, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ46
+  const int32_t t556 = mpo_step::clamp_q(t520, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[48]);  // IQ29
+  const int32_t t557 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 43, t506, 30, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 43, t507, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t476, 43, t508, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t470, 43, t509, 33, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[49]);  // IQ42
+  const int32_t t558 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 43, t506, 30, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t474, 43, t507, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t473, 43, t508, 33, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t478, 43, t509, 33, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[50]);  // IQ42
+  const int32_t t559 = mpo_step::clamp_q(t521, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(537569382L), mpo_fixed::half_even_rounding, &s->saturations[51]);  // IQ29
+  const int32_t t560 = mpo_step::clamp_q(t554, 29, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[52]);  // IQ29
+  const int32_t t561 = mpo_step::sqrt_q(t560, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t562 = mpo_step::div_q(t292, 29, t561, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t564 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t555, 46, t562, 29, 75, mpo_fixed::half_even_rounding), 75, 46, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[53]);  // IQ46
+  const int32_t t566 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t557, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[54]);  // IQ42
+  const int32_t t568 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t556, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t564, 46, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(536878428L), mpo_fixed::half_even_rounding, &s->saturations[55]);  // IQ29
+  const int32_t t569 = mpo_step::sqrt_q(t568, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t570 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t558, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t566, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t571 = mpo_step::div_q(t292, 29, t569, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t573 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t570, 42, t571, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[56]);  // IQ42
+  const int32_t t575 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t559, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t566, 42, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t573, 42, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(268435456L), static_cast<int32_t>(537569382L), mpo_fixed::half_even_rounding, &s->saturations[57]);  // IQ29
+  const int32_t t576 = mpo_step::sqrt_q(t575, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t588 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t469, 43, t482, 20, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-979404220L), static_cast<int32_t>(979404220L), mpo_fixed::half_even_rounding, &s->saturations[58]);  // IQ33
+  const int32_t t589 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 43, t482, 20, 63, mpo_fixed::half_even_rounding), 63, 33, static_cast<int32_t>(-979404220L), static_cast<int32_t>(979404220L), mpo_fixed::half_even_rounding, &s->saturations[59]);  // IQ33
+  const int32_t t590 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t472, 39, t482, 20, 59, mpo_fixed::half_even_rounding), 59, 30, static_cast<int32_t>(-1224255265L), static_cast<int32_t>(1224255265L), mpo_fixed::half_even_rounding, &s->saturations[60]);  // IQ30
+  const int32_t t591 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t473, 43, t484, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[61]);  // IQ36
+  const int32_t t592 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t474, 43, t484, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[62]);  // IQ36
+  const int32_t t593 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t475, 39, t484, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[63]);  // IQ33
+  const int32_t t594 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t476, 43, t484, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[64]);  // IQ36
+  const int32_t t595 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t477, 39, t484, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[65]);  // IQ33
+  const int32_t t596 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t470, 43, t484, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[66]);  // IQ36
+  const int32_t t597 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t478, 43, t484, 23, 66, mpo_fixed::half_even_rounding), 66, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[67]);  // IQ36
+  const int32_t t598 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t479, 39, t484, 23, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[68]);  // IQ33
+  const int32_t t600 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t588, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[69]);  // IQ33
+  const int32_t t601 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t589, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t600, 33, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t603 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t601, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[70]);  // IQ33
+  const int32_t t604 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t590, 30, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t600, 33, 59, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t603, 33, 59, mpo_fixed::half_even_rounding), 59, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t605 = mpo_step::div_q(t292, 29, t576, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t607 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t604, 29, t605, 29, 58, mpo_fixed::half_even_rounding), 58, 29, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[71]);  // IQ29
+  const int32_t t609 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t591, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[72]);  // IQ36
+  const int32_t t610 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t592, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t609, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t612 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t610, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[73]);  // IQ36
+  const int32_t t613 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t593, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t609, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t612, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t615 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t613, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[74]);  // IQ33
+  const int32_t t617 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t594, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[75]);  // IQ36
+  const int32_t t618 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t591, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t617, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t620 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t618, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[76]);  // IQ36
+  const int32_t t621 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t595, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t617, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t620, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t623 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t621, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[77]);  // IQ33
+  const int32_t t625 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t562, 29, t596, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[78]);  // IQ36
+  const int32_t t626 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t597, 36, 65, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t625, 36, 65, mpo_fixed::half_even_rounding), 65, 36, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ36
+  const int32_t t628 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t626, 36, 65, mpo_fixed::half_even_rounding), 65, 36, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[79]);  // IQ36
+  const int32_t t629 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t598, 33, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t625, 36, 62, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t628, 36, 62, mpo_fixed::half_even_rounding), 62, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t631 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t629, 33, 62, mpo_fixed::half_even_rounding), 62, 33, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[80]);  // IQ33
+  const int32_t t633 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t542, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[81]);  // IQ42
+  const int32_t t634 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t546, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t633, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t636 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t634, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[82]);  // IQ42
+  const int32_t t637 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t550, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t633, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t636, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t639 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t637, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[83]);  // IQ39
+  const int32_t t641 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t543, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[84]);  // IQ42
+  const int32_t t642 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t547, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t641, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t644 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t642, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[85]);  // IQ42
+  const int32_t t645 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t551, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t641, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t644, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t647 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t645, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[86]);  // IQ39
+  const int32_t t649 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t544, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[87]);  // IQ42
+  const int32_t t650 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t548, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t649, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t652 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t650, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[88]);  // IQ42
+  const int32_t t653 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t552, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t649, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t652, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t655 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t653, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[89]);  // IQ39
+  const int32_t t657 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t545, 42, t562, 29, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[90]);  // IQ42
+  const int32_t t658 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t549, 42, 71, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t564, 46, t657, 42, 71, mpo_fixed::half_even_rounding), 71, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t660 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t571, 29, t658, 42, 71, mpo_fixed::half_even_rounding), 71, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[91]);  // IQ42
+  const int32_t t661 = mpo_step::dot_finish(mpo_step::dot_term(t292, 29, t553, 39, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t566, 42, t657, 42, 68, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t573, 42, t660, 42, 68, mpo_fixed::half_even_rounding), 68, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t663 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t605, 29, t661, 39, 68, mpo_fixed::half_even_rounding), 68, 39, static_cast<int32_t>(-707865503L), static_cast<int32_t>(707865503L), mpo_fixed::half_even_rounding, &s->saturations[92]);  // IQ39
+  const int32_t t680 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 33, t633, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 33, t636, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 29, t639, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[93]);  // IQ39
+  const int32_t t681 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 33, t641, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 33, t644, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 29, t647, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[94]);  // IQ39
+  const int32_t t682 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 33, t649, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 33, t652, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 29, t655, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[95]);  // IQ39
+  const int32_t t683 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t600, 33, t657, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t603, 33, t660, 42, 68, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t607, 29, t663, 39, 68, mpo_fixed::half_even_rounding), 68, 39, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[96]);  // IQ39
+  const int32_t t684 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t609, 36, t633, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 36, t636, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 33, t639, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[97]);  // IQ42
+  const int32_t t685 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t609, 36, t641, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 36, t644, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 33, t647, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[98]);  // IQ42
+  const int32_t t686 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t609, 36, t649, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 36, t652, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 33, t655, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[99]);  // IQ42
+  const int32_t t687 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t609, 36, t657, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t612, 36, t660, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t615, 33, t663, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[100]);  // IQ42
+  const int32_t t688 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t617, 36, t633, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 36, t636, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 33, t639, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[101]);  // IQ42
+  const int32_t t689 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t617, 36, t641, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 36, t644, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 33, t647, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[102]);  // IQ42
+  const int32_t t690 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t617, 36, t649, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 36, t652, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 33, t655, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[103]);  // IQ42
+  const int32_t t691 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t617, 36, t657, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t620, 36, t660, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t623, 33, t663, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[104]);  // IQ42
+  const int32_t t692 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 36, t633, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 36, t636, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 33, t639, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[105]);  // IQ42
+  const int32_t t693 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 36, t641, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 36, t644, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 33, t647, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[106]);  // IQ42
+  const int32_t t694 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 36, t649, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 36, t652, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 33, t655, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[107]);  // IQ42
+  const int32_t t695 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t625, 36, t657, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t628, 36, t660, 42, 72, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t631, 33, t663, 39, 72, mpo_fixed::half_even_rounding), 72, 42, (-2147483647 - 1), static_cast<int32_t>(2147483647L), mpo_fixed::half_even_rounding, &s->saturations[108]);  // IQ42
+  const int32_t t696 = mpo_step::sub_q(t380, 29, t38, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t697 = mpo_step::select_q(t369 != 0, t696, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t698 = mpo_step::sub_q(t383, 29, t39, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t699 = mpo_step::select_q(t369 != 0, t698, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t700 = mpo_step::sub_q(t386, 29, t40, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t701 = mpo_step::select_q(t369 != 0, t700, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t702 = mpo_step::sub_q(t389, 29, t41, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t703 = mpo_step::select_q(t369 != 0, t702, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t705 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t433, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t680, 39, t697, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t684, 42, t699, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t688, 42, t701, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t692, 42, t703, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[109]);  // IQ29
+  const int32_t t707 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t441, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t681, 39, t697, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t685, 42, t699, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t689, 42, t701, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t693, 42, t703, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[110]);  // IQ29
+  const int32_t t709 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t448, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t682, 39, t697, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t686, 42, t699, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t690, 42, t701, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t694, 42, t703, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[111]);  // IQ29
+  const int32_t t711 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t292, 29, t455, 29, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t683, 39, t697, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t687, 42, t699, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t691, 42, t701, 28, 58, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t695, 42, t703, 28, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[112]);  // IQ29
+  const int32_t t712 = mpo_step::mul_q(t705, 29, t705, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t713 = mpo_step::mul_q(t707, 29, t707, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t714 = mpo_step::add_q(t712, 29, t713, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t715 = mpo_step::mul_q(t709, 29, t709, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t716 = mpo_step::add_q(t714, 28, t715, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t717 = mpo_step::mul_q(t711, 29, t711, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t718 = mpo_step::add_q(t716, 27, t717, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t719 = mpo_step::clamp_q(t718, 27, 27, static_cast<int32_t>(33554432L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[113]);  // IQ27
+  const int32_t t720 = mpo_step::sqrt_q(t719, 27, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t721 = mpo_step::div_q(t292, 29, t720, 28, 28, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t723 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t705, 29, t721, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[114]);  // IQ29
+  const int32_t t725 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t707, 29, t721, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[115]);  // IQ29
+  const int32_t t727 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t709, 29, t721, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[116]);  // IQ29
+  const int32_t t729 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t711, 29, t721, 28, 57, mpo_fixed::half_even_rounding), 57, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[117]);  // IQ29
+  const int32_t t730 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t723;
+  out->attitude[1] = t725;
+  out->attitude[2] = t727;
+  out->attitude[3] = t729;
+  flags[0] = t730;
+  flags[1] = t128;
+  flags[2] = t194;
+  flags[3] = t98;
+  s->gps_engaged = mpo_step::to_format(t98, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t392, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t395, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t398, 26, 26, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t723, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t725, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t727, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t729, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 109; ++i) total += s->saturations[i];
+  for (int i = 0; i < 118; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

@@ -2,9 +2,9 @@
  *
  * configuration:        mpo_quat_uav (mpo, quat, 50 Hz)
  * configuration hash:   aeda5bf74f2f9807 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  522 (add 44, and 15, asin 2, atan2 4, clamp 21, cos 5, div 12, dot 108, less 27, mul 139, neg 16, norm 3, not 21, or 4, select 51, sin 5, sqrt 5, sub 40)
+ * operations per step:  531 (add 44, and 15, asin 2, atan2 4, clamp 30, cos 5, div 12, dot 108, less 27, mul 139, neg 16, norm 3, not 21, or 4, select 51, sin 5, sqrt 5, sub 40)
  * Q formats:            mpo_quat_uav/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -44,7 +44,7 @@ struct State {
   int32_t gyro_held_x;  /* IQ26 */
   int32_t gyro_held_y;  /* IQ26 */
   int32_t gyro_held_z;  /* IQ26 */
-  uint16_t saturations[109];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[118];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

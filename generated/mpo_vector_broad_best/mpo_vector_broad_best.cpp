@@ -20,213 +20,219 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[25];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 25; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[31];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 31; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = static_cast<int32_t>(904905569L);  // IQ26
-  const int32_t t30 = (mpo_step::less_q(t29, 26, t22, 22) ? 1 : 0);  // IQ0
-  const int32_t t31 = mpo_step::select_q(t30 != 0, t29, 26, t22, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t32 = static_cast<int32_t>(-904905569L);  // IQ26
-  const int32_t t33 = (mpo_step::less_q(t31, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t34 = mpo_step::select_q(t33 != 0, t32, 26, t31, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t35 = (mpo_step::less_q(t29, 26, t23, 22) ? 1 : 0);  // IQ0
-  const int32_t t36 = mpo_step::select_q(t35 != 0, t29, 26, t23, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t37 = (mpo_step::less_q(t36, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t38 = mpo_step::select_q(t37 != 0, t32, 26, t36, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t39 = (mpo_step::less_q(t29, 26, t24, 22) ? 1 : 0);  // IQ0
-  const int32_t t40 = mpo_step::select_q(t39 != 0, t29, 26, t24, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t41 = (mpo_step::less_q(t40, 22, t32, 26) ? 1 : 0);  // IQ0
-  const int32_t t42 = mpo_step::select_q(t41 != 0, t32, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t44 = mpo_step::sqrt_finish(mpo_step::dot_term(t34, 26, t34, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t38, 26, t38, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t42, 26, t42, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
-  const int32_t t45 = mpo_step::clamp_q(t44, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ25
-  const int32_t t46 = mpo_step::neg_q(t42, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t47 = mpo_step::neg_q(t38, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t48 = mpo_step::atan2_q(t47, 26, t46, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t49 = mpo_step::div_q(t34, 26, t45, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t50 = mpo_step::asin_q(t49, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t58 = mpo_step::select_q(t10 != 0, t48, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t59 = mpo_step::select_q(t10 != 0, t50, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t60 = mpo_step::cos_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t61 = mpo_step::sin_q(t58, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t62 = mpo_step::cos_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t63 = mpo_step::sin_q(t59, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t64 = mpo_step::mul_q(t60, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t65 = mpo_step::mul_q(t28, 20, t64, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t66 = mpo_step::mul_q(t61, 29, t63, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t67 = mpo_step::mul_q(t27, 20, t66, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t68 = mpo_step::mul_q(t26, 20, t62, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t69 = mpo_step::add_q(t67, 20, t68, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t70 = mpo_step::add_q(t65, 20, t69, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t71 = mpo_step::mul_q(t28, 20, t61, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t72 = mpo_step::mul_q(t27, 20, t60, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t73 = mpo_step::sub_q(t72, 20, t71, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t74 = mpo_step::atan2_q(t73, 19, t70, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t75 = mpo_step::neg_q(t74, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t76 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t77 = mpo_step::add_q(t75, 28, t76, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t78 = (mpo_step::less_q(t75, 28, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t77, 26, t75, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t80 = mpo_step::sub_q(t79, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t81 = (mpo_step::less_q(t79, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t82 = (t81 != 0 ? 0 : 1);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t80, 27, t79, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t84 = mpo_step::clamp_q(t83, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ27
-  const int32_t t85 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t91 = mpo_step::add_q(t76, 27, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t92 = (mpo_step::less_q(t84, 27, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t93 = mpo_step::select_q(t92 != 0, t91, 26, t84, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t94 = mpo_step::sub_q(t93, 26, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t95 = (mpo_step::less_q(t93, 26, t76, 27) ? 1 : 0);  // IQ0
-  const int32_t t96 = (t95 != 0 ? 0 : 1);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t94, 27, t93, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t98 = mpo_step::clamp_q(t97, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ27
-  const int32_t t99 = (mpo_step::less_q(t73, 19, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t100 = (t99 != 0 ? 0 : 1);  // IQ0
-  const int32_t t101 = (mpo_step::less_q(t16, 60, t73, 19) ? 1 : 0);  // IQ0
-  const int32_t t102 = (t101 != 0 ? 0 : 1);  // IQ0
-  const int32_t t103 = ((t100 != 0 && t102 != 0) ? 1 : 0);  // IQ0
-  const int32_t t104 = (mpo_step::less_q(t70, 18, t16, 60) ? 1 : 0);  // IQ0
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[1]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[2]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ17
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = static_cast<int32_t>(904905569L);  // IQ26
+  const int32_t t39 = (mpo_step::less_q(t38, 26, t31, 22) ? 1 : 0);  // IQ0
+  const int32_t t40 = mpo_step::select_q(t39 != 0, t38, 26, t31, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t41 = static_cast<int32_t>(-904905569L);  // IQ26
+  const int32_t t42 = (mpo_step::less_q(t40, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t43 = mpo_step::select_q(t42 != 0, t41, 26, t40, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t44 = (mpo_step::less_q(t38, 26, t32, 22) ? 1 : 0);  // IQ0
+  const int32_t t45 = mpo_step::select_q(t44 != 0, t38, 26, t32, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t46 = (mpo_step::less_q(t45, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t47 = mpo_step::select_q(t46 != 0, t41, 26, t45, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t48 = (mpo_step::less_q(t38, 26, t33, 22) ? 1 : 0);  // IQ0
+  const int32_t t49 = mpo_step::select_q(t48 != 0, t38, 26, t33, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t50 = (mpo_step::less_q(t49, 22, t41, 26) ? 1 : 0);  // IQ0
+  const int32_t t51 = mpo_step::select_q(t50 != 0, t41, 26, t49, 22, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t53 = mpo_step::sqrt_finish(mpo_step::dot_term(t43, 26, t43, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t47, 26, t47, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t51, 26, t51, 26, 50, mpo_fixed::half_even_rounding), 50, 25, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ25
+  const int32_t t54 = mpo_step::clamp_q(t53, 25, 25, static_cast<int32_t>(33555L), static_cast<int32_t>(791507922L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ25
+  const int32_t t55 = mpo_step::neg_q(t51, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t56 = mpo_step::neg_q(t47, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t57 = mpo_step::atan2_q(t56, 26, t55, 26, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t58 = mpo_step::div_q(t43, 26, t54, 25, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t59 = mpo_step::asin_q(t58, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t67 = mpo_step::select_q(t19 != 0, t57, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t68 = mpo_step::select_q(t19 != 0, t59, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t69 = mpo_step::cos_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t70 = mpo_step::sin_q(t67, 28, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t71 = mpo_step::cos_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t72 = mpo_step::sin_q(t68, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t73 = mpo_step::mul_q(t69, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t74 = mpo_step::mul_q(t37, 20, t73, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t75 = mpo_step::mul_q(t70, 29, t72, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t76 = mpo_step::mul_q(t36, 20, t75, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t77 = mpo_step::mul_q(t35, 20, t71, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t78 = mpo_step::add_q(t76, 20, t77, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t79 = mpo_step::add_q(t74, 20, t78, 19, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t80 = mpo_step::mul_q(t37, 20, t70, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t81 = mpo_step::mul_q(t36, 20, t69, 29, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t82 = mpo_step::sub_q(t81, 20, t80, 20, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t83 = mpo_step::atan2_q(t82, 19, t79, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t84 = mpo_step::neg_q(t83, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t85 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t86 = mpo_step::add_q(t84, 28, t85, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t87 = (mpo_step::less_q(t84, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t86, 26, t84, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t89 = mpo_step::sub_q(t88, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t90 = (mpo_step::less_q(t88, 26, t85, 27) ? 1 : 0);  // IQ0
+  const int32_t t91 = (t90 != 0 ? 0 : 1);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t89, 27, t88, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t93 = mpo_step::clamp_q(t92, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ27
+  const int32_t t94 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t100 = mpo_step::add_q(t85, 27, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t101 = (mpo_step::less_q(t93, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t102 = mpo_step::select_q(t101 != 0, t100, 26, t93, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t103 = mpo_step::sub_q(t102, 26, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t104 = (mpo_step::less_q(t102, 26, t85, 27) ? 1 : 0);  // IQ0
   const int32_t t105 = (t104 != 0 ? 0 : 1);  // IQ0
-  const int32_t t106 = (mpo_step::less_q(t16, 60, t70, 18) ? 1 : 0);  // IQ0
-  const int32_t t107 = (t106 != 0 ? 0 : 1);  // IQ0
-  const int32_t t108 = ((t105 != 0 && t107 != 0) ? 1 : 0);  // IQ0
-  const int32_t t109 = ((t103 != 0 && t108 != 0) ? 1 : 0);  // IQ0
-  const int32_t t110 = (t109 != 0 ? 0 : 1);  // IQ0
-  const int32_t t111 = ((t11 != 0 && t110 != 0) ? 1 : 0);  // IQ0
-  const int32_t t112 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t113 = mpo_step::sub_q(t98, 27, t76, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t114 = (mpo_step::less_q(t112, 28, t98, 27) ? 1 : 0);  // IQ0
-  const int32_t t115 = mpo_step::select_q(t114 != 0, t113, 27, t98, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t116 = mpo_step::add_q(t76, 27, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t117 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t118 = (mpo_step::less_q(t117, 28, t115, 27) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t103, 27, t102, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t107 = mpo_step::clamp_q(t106, 26, 27, static_cast<int32_t>(0L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ27
+  const int32_t t108 = (mpo_step::less_q(t82, 19, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t109 = (t108 != 0 ? 0 : 1);  // IQ0
+  const int32_t t110 = (mpo_step::less_q(t25, 60, t82, 19) ? 1 : 0);  // IQ0
+  const int32_t t111 = (t110 != 0 ? 0 : 1);  // IQ0
+  const int32_t t112 = ((t109 != 0 && t111 != 0) ? 1 : 0);  // IQ0
+  const int32_t t113 = (mpo_step::less_q(t79, 18, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t114 = (t113 != 0 ? 0 : 1);  // IQ0
+  const int32_t t115 = (mpo_step::less_q(t25, 60, t79, 18) ? 1 : 0);  // IQ0
+  const int32_t t116 = (t115 != 0 ? 0 : 1);  // IQ0
+  const int32_t t117 = ((t114 != 0 && t116 != 0) ? 1 : 0);  // IQ0
+  const int32_t t118 = ((t112 != 0 && t117 != 0) ? 1 : 0);  // IQ0
   const int32_t t119 = (t118 != 0 ? 0 : 1);  // IQ0
-  const int32_t t120 = mpo_step::select_q(t119 != 0, t116, 26, t115, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t121 = mpo_step::clamp_q(t120, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[3]);  // IQ28
-  const int32_t t122 = mpo_step::select_q(t111 != 0, t121, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t123 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t124 = mpo_step::mul_q(t58, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t125 = mpo_step::mul_q(t59, 29, t123, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t126 = mpo_step::mul_q(t122, 28, t123, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t127 = mpo_step::cos_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t128 = mpo_step::sin_q(t124, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t129 = mpo_step::cos_q(t125, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t130 = mpo_step::sin_q(t125, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
-  const int32_t t131 = mpo_step::cos_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t132 = mpo_step::sin_q(t126, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t133 = mpo_step::mul_q(t128, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t134 = mpo_step::mul_q(t132, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t135 = mpo_step::mul_q(t127, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t136 = mpo_step::mul_q(t131, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t137 = mpo_step::add_q(t134, 30, t136, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t138 = mpo_step::mul_q(t127, 29, t130, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t139 = mpo_step::mul_q(t132, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t140 = mpo_step::mul_q(t128, 29, t129, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t141 = mpo_step::mul_q(t131, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t142 = mpo_step::sub_q(t141, 29, t139, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t143 = mpo_step::mul_q(t132, 29, t140, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t144 = mpo_step::mul_q(t131, 29, t138, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t145 = mpo_step::add_q(t143, 29, t144, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t146 = mpo_step::mul_q(t131, 29, t133, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
-  const int32_t t147 = mpo_step::mul_q(t132, 29, t135, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t148 = mpo_step::sub_q(t147, 29, t146, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t149 = mpo_step::clamp_q(t137, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[4]);  // IQ29
-  const int32_t t150 = mpo_step::clamp_q(t142, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[5]);  // IQ29
-  const int32_t t151 = mpo_step::clamp_q(t145, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[6]);  // IQ29
-  const int32_t t152 = mpo_step::clamp_q(t148, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[7]);  // IQ29
-  const int32_t t153 = mpo_step::mul_q(t152, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t154 = mpo_step::mul_q(t151, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t155 = mpo_step::add_q(t153, 29, t154, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t156 = mpo_step::mul_q(t150, 29, t150, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t157 = mpo_step::mul_q(t149, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t158 = mpo_step::add_q(t156, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t159 = mpo_step::sub_q(t158, 28, t155, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t160 = mpo_step::mul_q(t149, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t161 = mpo_step::mul_q(t150, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t162 = mpo_step::sub_q(t161, 29, t160, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t164 = mpo_step::mul_q(t149, 29, t151, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t165 = mpo_step::mul_q(t150, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t166 = mpo_step::add_q(t164, 29, t165, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t168 = mpo_step::add_q(t160, 29, t161, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t170 = mpo_step::add_q(t153, 29, t156, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t171 = mpo_step::add_q(t154, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t172 = mpo_step::sub_q(t171, 28, t170, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t173 = mpo_step::mul_q(t149, 29, t150, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t174 = mpo_step::mul_q(t151, 29, t152, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t175 = mpo_step::sub_q(t174, 29, t173, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t177 = mpo_step::sub_q(t165, 29, t164, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t179 = mpo_step::add_q(t173, 29, t174, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t181 = mpo_step::add_q(t154, 29, t156, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t182 = mpo_step::add_q(t153, 29, t157, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t183 = mpo_step::sub_q(t182, 28, t181, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t184 = mpo_step::clamp_q(t159, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[8]);  // IQ29
-  const int32_t t185 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t162, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ29
-  const int32_t t186 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t166, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
-  const int32_t t187 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t168, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
-  const int32_t t188 = mpo_step::clamp_q(t172, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
-  const int32_t t189 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t175, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
-  const int32_t t190 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t177, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
-  const int32_t t191 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t85, 28, t179, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
-  const int32_t t192 = mpo_step::clamp_q(t183, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
-  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t184, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t185, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t186, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ21
-  const int32_t t197 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t187, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t188, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t189, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[18]);  // IQ21
-  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t190, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t191, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t192, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[19]);  // IQ21
-  const int32_t t199 = mpo_step::select_q(t10 != 0, t196, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t200 = mpo_step::select_q(t10 != 0, t197, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t201 = static_cast<int32_t>(-658113141L);  // IQ26
-  const int32_t t202 = mpo_step::select_q(t10 != 0, t198, 21, t201, 26, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t206 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t184, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t185, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t186, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[20]);  // IQ18
-  const int32_t t207 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t187, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t188, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t189, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[21]);  // IQ18
-  const int32_t t208 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t190, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t191, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t192, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[22]);  // IQ18
-  const int32_t t209 = mpo_step::dot_finish(mpo_step::dot_term(t206, 18, t206, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t207, 18, t207, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t208, 18, t208, 18, 35, mpo_fixed::half_even_rounding), 35, 5, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ5
-  const int32_t t210 = (mpo_step::less_q(t16, 60, t209, 5) ? 1 : 0);  // IQ0
-  const int32_t t211 = ((t11 != 0 && t210 != 0) ? 1 : 0);  // IQ0
-  const int32_t t212 = mpo_step::sqrt_finish(mpo_step::dot_term(t206, 18, t206, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t207, 18, t207, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t208, 18, t208, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t213 = mpo_step::clamp_q(t212, 17, 17, static_cast<int32_t>(132L), static_cast<int32_t>(566231040L), mpo_fixed::half_even_rounding, &init_saturations[23]);  // IQ17
-  const int32_t t214 = mpo_step::select_q(t211 != 0, t213, 17, t16, 60, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t215 = mpo_step::div_q(t208, 18, t213, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t216 = mpo_step::clamp_q(t215, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[24]);  // IQ29
-  const int32_t t217 = mpo_step::select_q(t211 != 0, t216, 29, t16, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  s->q1 = mpo_step::to_format(t149, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t150, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t151, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t152, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t16, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_x = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t16, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_x = mpo_step::to_format(t199, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_x = mpo_step::to_format(t3, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_x = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_y = mpo_step::to_format(t200, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_y = mpo_step::to_format(t4, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_y = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_z = mpo_step::to_format(t202, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_z = mpo_step::to_format(t5, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_z = mpo_step::to_format(t16, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_count = mpo_step::to_format(t16, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_set = mpo_step::to_format(t211, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_norm = mpo_step::to_format(t214, 17, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_sin_dip = mpo_step::to_format(t217, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t16, 60, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 39; ++i) s->saturations[i] = 0;
+  const int32_t t120 = ((t20 != 0 && t119 != 0) ? 1 : 0);  // IQ0
+  const int32_t t121 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t122 = mpo_step::sub_q(t107, 27, t85, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t123 = (mpo_step::less_q(t121, 28, t107, 27) ? 1 : 0);  // IQ0
+  const int32_t t124 = mpo_step::select_q(t123 != 0, t122, 27, t107, 27, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t125 = mpo_step::add_q(t85, 27, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t126 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t127 = (mpo_step::less_q(t126, 28, t124, 27) ? 1 : 0);  // IQ0
+  const int32_t t128 = (t127 != 0 ? 0 : 1);  // IQ0
+  const int32_t t129 = mpo_step::select_q(t128 != 0, t125, 26, t124, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t130 = mpo_step::clamp_q(t129, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &init_saturations[9]);  // IQ28
+  const int32_t t131 = mpo_step::select_q(t120 != 0, t130, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t132 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t133 = mpo_step::mul_q(t67, 28, t132, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t134 = mpo_step::mul_q(t68, 29, t132, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t135 = mpo_step::mul_q(t131, 28, t132, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::cos_q(t133, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t137 = mpo_step::sin_q(t133, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t138 = mpo_step::cos_q(t134, 30, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t139 = mpo_step::sin_q(t134, 30, 30, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ30
+  const int32_t t140 = mpo_step::cos_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t141 = mpo_step::sin_q(t135, 29, 29, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t142 = mpo_step::mul_q(t137, 29, t139, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t143 = mpo_step::mul_q(t141, 29, t142, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t144 = mpo_step::mul_q(t136, 29, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t145 = mpo_step::mul_q(t140, 29, t144, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t146 = mpo_step::add_q(t143, 30, t145, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t147 = mpo_step::mul_q(t136, 29, t139, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t148 = mpo_step::mul_q(t141, 29, t147, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t149 = mpo_step::mul_q(t137, 29, t138, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t150 = mpo_step::mul_q(t140, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t151 = mpo_step::sub_q(t150, 29, t148, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t152 = mpo_step::mul_q(t141, 29, t149, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t153 = mpo_step::mul_q(t140, 29, t147, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t154 = mpo_step::add_q(t152, 29, t153, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t155 = mpo_step::mul_q(t140, 29, t142, 30, 30, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ30
+  const int32_t t156 = mpo_step::mul_q(t141, 29, t144, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t157 = mpo_step::sub_q(t156, 29, t155, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t158 = mpo_step::clamp_q(t146, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[10]);  // IQ29
+  const int32_t t159 = mpo_step::clamp_q(t151, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[11]);  // IQ29
+  const int32_t t160 = mpo_step::clamp_q(t154, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[12]);  // IQ29
+  const int32_t t161 = mpo_step::clamp_q(t157, 29, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[13]);  // IQ29
+  const int32_t t162 = mpo_step::mul_q(t161, 29, t161, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t163 = mpo_step::mul_q(t160, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t164 = mpo_step::add_q(t162, 29, t163, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t165 = mpo_step::mul_q(t159, 29, t159, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t166 = mpo_step::mul_q(t158, 29, t158, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t167 = mpo_step::add_q(t165, 29, t166, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t168 = mpo_step::sub_q(t167, 28, t164, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t169 = mpo_step::mul_q(t158, 29, t161, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t170 = mpo_step::mul_q(t159, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t171 = mpo_step::sub_q(t170, 29, t169, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t173 = mpo_step::mul_q(t158, 29, t160, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t174 = mpo_step::mul_q(t159, 29, t161, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t175 = mpo_step::add_q(t173, 29, t174, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t177 = mpo_step::add_q(t169, 29, t170, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t179 = mpo_step::add_q(t162, 29, t165, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t180 = mpo_step::add_q(t163, 29, t166, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t181 = mpo_step::sub_q(t180, 28, t179, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = mpo_step::mul_q(t158, 29, t159, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t183 = mpo_step::mul_q(t160, 29, t161, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t184 = mpo_step::sub_q(t183, 29, t182, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t186 = mpo_step::sub_q(t174, 29, t173, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t188 = mpo_step::add_q(t182, 29, t183, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t190 = mpo_step::add_q(t163, 29, t165, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t191 = mpo_step::add_q(t162, 29, t166, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t192 = mpo_step::sub_q(t191, 28, t190, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t193 = mpo_step::clamp_q(t168, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[14]);  // IQ29
+  const int32_t t194 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t171, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[15]);  // IQ29
+  const int32_t t195 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t175, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[16]);  // IQ29
+  const int32_t t196 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t177, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[17]);  // IQ29
+  const int32_t t197 = mpo_step::clamp_q(t181, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[18]);  // IQ29
+  const int32_t t198 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t184, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[19]);  // IQ29
+  const int32_t t199 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t186, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[20]);  // IQ29
+  const int32_t t200 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t94, 28, t188, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[21]);  // IQ29
+  const int32_t t201 = mpo_step::clamp_q(t192, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &init_saturations[22]);  // IQ29
+  const int32_t t205 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t193, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t194, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t195, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[23]);  // IQ21
+  const int32_t t206 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t196, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t197, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t198, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[24]);  // IQ21
+  const int32_t t207 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t199, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t200, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t201, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &init_saturations[25]);  // IQ21
+  const int32_t t208 = mpo_step::select_q(t19 != 0, t205, 21, t25, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t209 = mpo_step::select_q(t19 != 0, t206, 21, t25, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t210 = static_cast<int32_t>(-658113141L);  // IQ26
+  const int32_t t211 = mpo_step::select_q(t19 != 0, t207, 21, t210, 26, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t215 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t193, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t194, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t195, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[26]);  // IQ18
+  const int32_t t216 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t196, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t197, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t198, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[27]);  // IQ18
+  const int32_t t217 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t199, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t200, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t201, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[28]);  // IQ18
+  const int32_t t218 = mpo_step::dot_finish(mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t217, 18, t217, 18, 35, mpo_fixed::half_even_rounding), 35, 5, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ5
+  const int32_t t219 = (mpo_step::less_q(t25, 60, t218, 5) ? 1 : 0);  // IQ0
+  const int32_t t220 = ((t20 != 0 && t219 != 0) ? 1 : 0);  // IQ0
+  const int32_t t221 = mpo_step::sqrt_finish(mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t217, 18, t217, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t222 = mpo_step::clamp_q(t221, 17, 17, static_cast<int32_t>(132L), static_cast<int32_t>(566231040L), mpo_fixed::half_even_rounding, &init_saturations[29]);  // IQ17
+  const int32_t t223 = mpo_step::select_q(t220 != 0, t222, 17, t25, 60, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t224 = mpo_step::div_q(t217, 18, t222, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
+  const int32_t t225 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[30]);  // IQ29
+  const int32_t t226 = mpo_step::select_q(t220 != 0, t225, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  s->q1 = mpo_step::to_format(t158, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t159, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t161, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t25, 60, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_x = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t25, 60, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_x = mpo_step::to_format(t208, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_x = mpo_step::to_format(t7, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_x = mpo_step::to_format(t25, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_y = mpo_step::to_format(t209, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_y = mpo_step::to_format(t9, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_y = mpo_step::to_format(t25, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_z = mpo_step::to_format(t211, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_z = mpo_step::to_format(t11, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_z = mpo_step::to_format(t25, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_count = mpo_step::to_format(t25, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_set = mpo_step::to_format(t220, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_norm = mpo_step::to_format(t223, 17, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_sin_dip = mpo_step::to_format(t226, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_disturbed_count = mpo_step::to_format(t25, 60, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 48; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -257,527 +263,536 @@ void state_words(const State* s, int32_t* words) {
 void step(State* s, const Inputs* in, Outputs* out) {
   int32_t flags[4];
   const int32_t t0 = static_cast<int32_t>(in->gyro[0]);  // gyro_x  // IQ0
-  const int32_t t1 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
-  const int32_t t2 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
-  const int32_t t3 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
-  const int32_t t4 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
-  const int32_t t5 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
-  const int32_t t6 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
-  const int32_t t7 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
-  const int32_t t8 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
-  const int32_t t9 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
-  const int32_t t10 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
-  const int32_t t11 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
-  const int32_t t12 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
-  const int32_t t13 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
-  const int32_t t14 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
-  const int32_t t15 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
-  const int32_t t16 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t17 = static_cast<int32_t>(599690565L);  // IQ39
-  const int32_t t18 = mpo_step::mul_q(t0, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t19 = mpo_step::mul_q(t1, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t20 = mpo_step::mul_q(t2, 0, t17, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t21 = static_cast<int32_t>(673907857L);  // IQ37
-  const int32_t t22 = mpo_step::mul_q(t3, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t23 = mpo_step::mul_q(t4, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t24 = mpo_step::mul_q(t5, 0, t21, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t25 = static_cast<int32_t>(858993459L);  // IQ33
-  const int32_t t26 = mpo_step::mul_q(t6, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t27 = mpo_step::mul_q(t7, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t28 = mpo_step::mul_q(t8, 0, t25, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t29 = s->q1;  // q1  // IQ29
-  const int32_t t30 = s->q2;  // q2  // IQ29
-  const int32_t t31 = s->q3;  // q3  // IQ29
-  const int32_t t32 = s->q4;  // q4  // IQ29
-  const int32_t t33 = s->bias_x;  // bias_x  // IQ33
-  const int32_t t34 = s->bias_y;  // bias_y  // IQ33
-  const int32_t t35 = s->bias_z;  // bias_z  // IQ33
-  const int32_t t36 = s->accel_lp_x;  // accel_lp_x  // IQ21
-  const int32_t t37 = s->accel_lp_y;  // accel_lp_y  // IQ21
-  const int32_t t38 = s->accel_lp_z;  // accel_lp_z  // IQ21
-  const int32_t t39 = s->gyro_held_x;  // gyro_held_x  // IQ24
-  const int32_t t40 = mpo_step::select_q(t9 != 0, t18, 24, t39, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t41 = mpo_step::clamp_q(t40, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ24
-  const int32_t t42 = s->gyro_held_y;  // gyro_held_y  // IQ24
-  const int32_t t43 = mpo_step::select_q(t9 != 0, t19, 24, t42, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t44 = mpo_step::clamp_q(t43, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ24
-  const int32_t t45 = s->gyro_held_z;  // gyro_held_z  // IQ24
-  const int32_t t46 = mpo_step::select_q(t9 != 0, t20, 24, t45, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t47 = mpo_step::clamp_q(t46, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ24
-  const int32_t t48 = s->rest_accel_previous_x;  // rest_accel_previous_x  // IQ15
-  const int32_t t49 = mpo_step::sub_q(t3, 0, t48, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t50 = s->rest_accel_previous_y;  // rest_accel_previous_y  // IQ15
-  const int32_t t51 = mpo_step::sub_q(t4, 0, t50, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t52 = s->rest_accel_previous_z;  // rest_accel_previous_z  // IQ15
-  const int32_t t53 = mpo_step::sub_q(t5, 0, t52, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t54 = static_cast<int32_t>(738197504L);  // IQ22
-  const int32_t t55 = (mpo_step::less_q(t54, 22, t49, 14) ? 1 : 0);  // IQ0
-  const int32_t t56 = mpo_step::select_q(t55 != 0, t54, 22, t49, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t57 = static_cast<int32_t>(-738197504L);  // IQ22
-  const int32_t t58 = (mpo_step::less_q(t56, 14, t57, 22) ? 1 : 0);  // IQ0
-  const int32_t t59 = mpo_step::select_q(t58 != 0, t57, 22, t56, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t60 = (mpo_step::less_q(t54, 22, t51, 14) ? 1 : 0);  // IQ0
-  const int32_t t61 = mpo_step::select_q(t60 != 0, t54, 22, t51, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t62 = (mpo_step::less_q(t61, 14, t57, 22) ? 1 : 0);  // IQ0
-  const int32_t t63 = mpo_step::select_q(t62 != 0, t57, 22, t61, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t64 = (mpo_step::less_q(t54, 22, t53, 14) ? 1 : 0);  // IQ0
-  const int32_t t65 = mpo_step::select_q(t64 != 0, t54, 22, t53, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t66 = (mpo_step::less_q(t65, 14, t57, 22) ? 1 : 0);  // IQ0
-  const int32_t t67 = mpo_step::select_q(t66 != 0, t57, 22, t65, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t68 = mpo_step::dot_finish(mpo_step::dot_term(t59, 22, t59, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t63, 22, t63, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t67, 22, t67, 22, 43, mpo_fixed::half_even_rounding), 43, 13, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ13
-  const int32_t t69 = static_cast<int32_t>(1013055488L);  // IQ15
-  const int32_t t70 = (mpo_step::less_q(t69, 15, t68, 13) ? 1 : 0);  // IQ0
-  const int32_t t71 = (t70 != 0 ? 0 : 1);  // IQ0
-  const int32_t t72 = static_cast<int32_t>(637534208L);  // IQ25
-  const int32_t t73 = (mpo_step::less_q(t72, 25, t0, 0) ? 1 : 0);  // IQ0
-  const int32_t t74 = mpo_step::select_q(t73 != 0, t72, 25, t0, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t75 = static_cast<int32_t>(-637534208L);  // IQ25
-  const int32_t t76 = (mpo_step::less_q(t74, 15, t75, 25) ? 1 : 0);  // IQ0
-  const int32_t t77 = mpo_step::select_q(t76 != 0, t75, 25, t74, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t78 = (mpo_step::less_q(t72, 25, t1, 0) ? 1 : 0);  // IQ0
-  const int32_t t79 = mpo_step::select_q(t78 != 0, t72, 25, t1, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t80 = (mpo_step::less_q(t79, 15, t75, 25) ? 1 : 0);  // IQ0
-  const int32_t t81 = mpo_step::select_q(t80 != 0, t75, 25, t79, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t82 = (mpo_step::less_q(t72, 25, t2, 0) ? 1 : 0);  // IQ0
-  const int32_t t83 = mpo_step::select_q(t82 != 0, t72, 25, t2, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t84 = (mpo_step::less_q(t83, 15, t75, 25) ? 1 : 0);  // IQ0
-  const int32_t t85 = mpo_step::select_q(t84 != 0, t75, 25, t83, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t86 = mpo_step::dot_finish(mpo_step::dot_term(t77, 25, t77, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t81, 25, t81, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t85, 25, t85, 25, 49, mpo_fixed::half_even_rounding), 49, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t87 = static_cast<int32_t>(681574400L);  // IQ21
-  const int32_t t88 = (mpo_step::less_q(t87, 21, t86, 19) ? 1 : 0);  // IQ0
-  const int32_t t89 = (t88 != 0 ? 0 : 1);  // IQ0
-  const int32_t t90 = ((t71 != 0 && t89 != 0) ? 1 : 0);  // IQ0
-  const int32_t t91 = ((t9 != 0 && t10 != 0) ? 1 : 0);  // IQ0
-  const int32_t t92 = s->rest_count;  // rest_count  // IQ21
-  const int32_t t93 = static_cast<int32_t>(536870912L);  // IQ29
-  const int32_t t94 = mpo_step::add_q(t92, 21, t93, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t95 = static_cast<int32_t>(899678208L);  // IQ21
-  const int32_t t96 = (mpo_step::less_q(t95, 21, t94, 21) ? 1 : 0);  // IQ0
-  const int32_t t97 = mpo_step::select_q(t96 != 0, t95, 21, t94, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t98 = (mpo_step::less_q(t97, 21, t16, 60) ? 1 : 0);  // IQ0
-  const int32_t t99 = mpo_step::select_q(t98 != 0, t16, 60, t97, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t100 = ((t90 != 0 && t91 != 0) ? 1 : 0);  // IQ0
-  const int32_t t101 = mpo_step::select_q(t100 != 0, t99, 21, t16, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t102 = (mpo_step::less_q(t101, 21, t95, 21) ? 1 : 0);  // IQ0
-  const int32_t t103 = (t102 != 0 ? 0 : 1);  // IQ0
-  const int32_t t104 = static_cast<int32_t>(536870912L);  // IQ28
-  const int32_t t105 = mpo_step::mul_q(t32, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t106 = mpo_step::mul_q(t31, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t107 = mpo_step::add_q(t105, 29, t106, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t108 = mpo_step::mul_q(t30, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t109 = mpo_step::mul_q(t29, 29, t29, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t110 = mpo_step::add_q(t108, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t111 = mpo_step::sub_q(t110, 28, t107, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t112 = mpo_step::mul_q(t29, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t113 = mpo_step::mul_q(t30, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t114 = mpo_step::sub_q(t113, 29, t112, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t116 = mpo_step::mul_q(t29, 29, t31, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t117 = mpo_step::mul_q(t30, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t118 = mpo_step::add_q(t116, 29, t117, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t120 = mpo_step::add_q(t112, 29, t113, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t122 = mpo_step::add_q(t105, 29, t108, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t123 = mpo_step::add_q(t106, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t124 = mpo_step::sub_q(t123, 28, t122, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t125 = mpo_step::mul_q(t29, 29, t30, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t126 = mpo_step::mul_q(t31, 29, t32, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t127 = mpo_step::sub_q(t126, 29, t125, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t129 = mpo_step::sub_q(t117, 29, t116, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t131 = mpo_step::add_q(t125, 29, t126, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t133 = mpo_step::add_q(t106, 29, t108, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t134 = mpo_step::add_q(t105, 29, t109, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t135 = mpo_step::sub_q(t134, 28, t133, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t136 = mpo_step::clamp_q(t111, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ29
-  const int32_t t137 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t114, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ29
-  const int32_t t138 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t118, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ29
-  const int32_t t139 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t120, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ29
-  const int32_t t140 = mpo_step::clamp_q(t124, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ29
-  const int32_t t141 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t127, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ29
-  const int32_t t142 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t129, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ29
-  const int32_t t143 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t104, 28, t131, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ29
-  const int32_t t144 = mpo_step::clamp_q(t135, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ29
-  const int32_t t145 = static_cast<int32_t>(1073676288L);  // IQ16
-  const int32_t t146 = (mpo_step::less_q(t145, 16, t3, 0) ? 1 : 0);  // IQ0
-  const int32_t t147 = mpo_step::select_q(t146 != 0, t145, 16, t3, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t148 = static_cast<int32_t>(-1073676288L);  // IQ16
-  const int32_t t149 = (mpo_step::less_q(t147, 15, t148, 16) ? 1 : 0);  // IQ0
-  const int32_t t150 = mpo_step::select_q(t149 != 0, t148, 16, t147, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t151 = (mpo_step::less_q(t145, 16, t4, 0) ? 1 : 0);  // IQ0
-  const int32_t t152 = mpo_step::select_q(t151 != 0, t145, 16, t4, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t153 = (mpo_step::less_q(t152, 15, t148, 16) ? 1 : 0);  // IQ0
-  const int32_t t154 = mpo_step::select_q(t153 != 0, t148, 16, t152, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t155 = (mpo_step::less_q(t145, 16, t5, 0) ? 1 : 0);  // IQ0
-  const int32_t t156 = mpo_step::select_q(t155 != 0, t145, 16, t5, 0, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t157 = (mpo_step::less_q(t156, 15, t148, 16) ? 1 : 0);  // IQ0
-  const int32_t t158 = mpo_step::select_q(t157 != 0, t148, 16, t156, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t159 = mpo_step::dot_finish(mpo_step::dot_term(t150, 16, t150, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t154, 16, t154, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t158, 16, t158, 16, 30, mpo_fixed::half_even_rounding), 30, 0, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ0
-  const int32_t t160 = static_cast<int32_t>(805208067L);  // IQ0
-  const int32_t t161 = (mpo_step::less_q(t160, 0, t159, 0) ? 1 : 0);  // IQ0
-  const int32_t t162 = (t161 != 0 ? 0 : 1);  // IQ0
-  const int32_t t163 = ((t10 != 0 && t162 != 0) ? 1 : 0);  // IQ0
-  const int32_t t167 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t136, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t137, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t138, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ21
-  const int32_t t168 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t139, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t140, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t141, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ21
-  const int32_t t169 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t22, 22, t142, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t23, 22, t143, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t24, 22, t144, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ21
-  const int32_t t170 = static_cast<int32_t>(830527989L);  // IQ38
-  const int32_t t171 = mpo_step::sub_q(t167, 21, t36, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t172 = mpo_step::mul_q(t170, 38, t171, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t173 = mpo_step::add_q(t36, 21, t172, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t174 = mpo_step::select_q(t163 != 0, t173, 21, t36, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t175 = mpo_step::sub_q(t168, 21, t37, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t176 = mpo_step::mul_q(t170, 38, t175, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t177 = mpo_step::add_q(t37, 21, t176, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t178 = mpo_step::select_q(t163 != 0, t177, 21, t37, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t179 = mpo_step::sub_q(t169, 21, t38, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t180 = mpo_step::mul_q(t170, 38, t179, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t181 = mpo_step::add_q(t38, 21, t180, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t182 = mpo_step::select_q(t163 != 0, t181, 21, t38, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t183 = static_cast<int32_t>(987169712L);  // IQ26
-  const int32_t t184 = (mpo_step::less_q(t183, 26, t174, 21) ? 1 : 0);  // IQ0
-  const int32_t t185 = mpo_step::select_q(t184 != 0, t183, 26, t174, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t186 = static_cast<int32_t>(-987169712L);  // IQ26
-  const int32_t t187 = (mpo_step::less_q(t185, 21, t186, 26) ? 1 : 0);  // IQ0
-  const int32_t t188 = mpo_step::select_q(t187 != 0, t186, 26, t185, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t189 = (mpo_step::less_q(t183, 26, t178, 21) ? 1 : 0);  // IQ0
-  const int32_t t190 = mpo_step::select_q(t189 != 0, t183, 26, t178, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t191 = (mpo_step::less_q(t190, 21, t186, 26) ? 1 : 0);  // IQ0
-  const int32_t t192 = mpo_step::select_q(t191 != 0, t186, 26, t190, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t193 = (mpo_step::less_q(t183, 26, t182, 21) ? 1 : 0);  // IQ0
-  const int32_t t194 = mpo_step::select_q(t193 != 0, t183, 26, t182, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t195 = (mpo_step::less_q(t194, 21, t186, 26) ? 1 : 0);  // IQ0
-  const int32_t t196 = mpo_step::select_q(t195 != 0, t186, 26, t194, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t197 = mpo_step::dot_finish(mpo_step::dot_term(t188, 26, t188, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t192, 26, t192, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t196, 26, t196, 26, 50, mpo_fixed::half_even_rounding), 50, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t198 = static_cast<int32_t>(907577611L);  // IQ22
-  const int32_t t199 = (mpo_step::less_q(t197, 20, t198, 22) ? 1 : 0);  // IQ0
-  const int32_t t200 = static_cast<int32_t>(806735654L);  // IQ25
-  const int32_t t201 = (mpo_step::less_q(t200, 25, t197, 20) ? 1 : 0);  // IQ0
-  const int32_t t202 = ((t199 != 0 && t201 != 0) ? 1 : 0);  // IQ0
-  const int32_t t203 = static_cast<int32_t>(875929557L);  // IQ33
-  const int32_t t204 = static_cast<int32_t>(714559657L);  // IQ36
-  const int32_t t205 = mpo_step::mul_q(t197, 20, t204, 36, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t206 = static_cast<int32_t>(805306368L);  // IQ28
-  const int32_t t207 = mpo_step::sub_q(t206, 28, t205, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t208 = static_cast<int32_t>(536870912L);  // IQ30
-  const int32_t t209 = mpo_step::mul_q(t207, 28, t208, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t210 = mpo_step::mul_q(t203, 33, t209, 29, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t211 = mpo_step::mul_q(t210, 32, t210, 32, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t212 = mpo_step::mul_q(t197, 20, t211, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t213 = mpo_step::sub_q(t206, 28, t212, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t214 = mpo_step::mul_q(t208, 30, t213, 25, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t215 = mpo_step::mul_q(t210, 32, t214, 26, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t216 = mpo_step::mul_q(t192, 26, t215, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t217 = mpo_step::neg_q(t216, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t218 = mpo_step::select_q(t202 != 0, t217, 25, t16, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t219 = mpo_step::mul_q(t188, 26, t215, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t220 = mpo_step::select_q(t202 != 0, t219, 25, t16, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t221 = s->gps_engaged;  // gps_engaged  // IQ0
-  const int32_t t222 = static_cast<int32_t>(598736896L);  // IQ20
-  const int32_t t223 = (mpo_step::less_q(t222, 20, t15, 0) ? 1 : 0);  // IQ0
-  const int32_t t224 = (t223 != 0 ? 0 : 1);  // IQ0
-  const int32_t t225 = ((t12 != 0 && t224 != 0) ? 1 : 0);  // IQ0
-  const int32_t t226 = static_cast<int32_t>(679477248L);  // IQ22
-  const int32_t t227 = static_cast<int32_t>(566231040L);  // IQ22
-  const int32_t t228 = mpo_step::select_q(t221 != 0, t227, 22, t226, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t229 = (mpo_step::less_q(t13, 0, t228, 22) ? 1 : 0);  // IQ0
-  const int32_t t230 = (t229 != 0 ? 0 : 1);  // IQ0
-  const int32_t t231 = ((t225 != 0 && t230 != 0) ? 1 : 0);  // IQ0
-  const int32_t t235 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t136, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t137, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t138, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ18
-  const int32_t t236 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t139, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t140, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t141, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ18
-  const int32_t t237 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t26, 20, t142, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t27, 20, t143, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t28, 20, t144, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ18
-  const int32_t t238 = mpo_step::mul_q(t236, 18, t236, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
-  const int32_t t239 = mpo_step::mul_q(t235, 18, t235, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
-  const int32_t t240 = mpo_step::add_q(t238, 7, t239, 7, 6, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ6
-  const int32_t t241 = (mpo_step::less_q(t16, 60, t240, 6) ? 1 : 0);  // IQ0
-  const int32_t t243 = mpo_step::sqrt_finish(mpo_step::dot_term(t235, 18, t235, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t236, 18, t236, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t237, 18, t237, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t244 = static_cast<int32_t>(571893350L);  // IQ17
-  const int32_t t245 = (mpo_step::less_q(t244, 17, t243, 17) ? 1 : 0);  // IQ0
-  const int32_t t246 = mpo_step::select_q(t245 != 0, t244, 17, t243, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t247 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t248 = (mpo_step::less_q(t246, 17, t247, 39) ? 1 : 0);  // IQ0
-  const int32_t t249 = mpo_step::select_q(t248 != 0, t247, 39, t246, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t250 = mpo_step::div_q(t237, 18, t249, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t251 = mpo_step::clamp_q(t250, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
-  const int32_t t252 = ((t11 != 0 && t241 != 0) ? 1 : 0);  // IQ0
-  const int32_t t253 = (t231 != 0 ? 0 : 1);  // IQ0
-  const int32_t t254 = ((t252 != 0 && t253 != 0) ? 1 : 0);  // IQ0
-  const int32_t t255 = s->field_set;  // field_set  // IQ0
-  const int32_t t256 = s->field_norm;  // field_norm  // IQ18
-  const int32_t t257 = s->field_sin_dip;  // field_sin_dip  // IQ29
-  const int32_t t258 = s->field_disturbed_count;  // field_disturbed_count  // IQ20
-  const int32_t t259 = static_cast<int32_t>(874733804L);  // IQ34
-  const int32_t t260 = mpo_step::sub_q(t251, 29, t257, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t261 = static_cast<int32_t>(-874733804L);  // IQ34
-  const int32_t t262 = (mpo_step::less_q(t260, 28, t261, 34) ? 1 : 0);  // IQ0
-  const int32_t t263 = (t262 != 0 ? 0 : 1);  // IQ0
-  const int32_t t264 = (mpo_step::less_q(t259, 34, t260, 28) ? 1 : 0);  // IQ0
-  const int32_t t265 = (t264 != 0 ? 0 : 1);  // IQ0
-  const int32_t t266 = ((t263 != 0 && t265 != 0) ? 1 : 0);  // IQ0
-  const int32_t t267 = static_cast<int32_t>(924532551L);  // IQ34
-  const int32_t t268 = mpo_step::mul_q(t256, 18, t267, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t269 = mpo_step::sub_q(t249, 17, t256, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t270 = mpo_step::neg_q(t268, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t271 = (mpo_step::less_q(t269, 17, t270, 22) ? 1 : 0);  // IQ0
+  const int32_t t1 = mpo_step::clamp_q(t0, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[0]);  // IQ15
+  const int32_t t2 = static_cast<int32_t>(in->gyro[1]);  // gyro_y  // IQ0
+  const int32_t t3 = mpo_step::clamp_q(t2, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[1]);  // IQ15
+  const int32_t t4 = static_cast<int32_t>(in->gyro[2]);  // gyro_z  // IQ0
+  const int32_t t5 = mpo_step::clamp_q(t4, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[2]);  // IQ15
+  const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
+  const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[3]);  // IQ15
+  const int32_t t8 = static_cast<int32_t>(in->accel[1]);  // accel_y  // IQ0
+  const int32_t t9 = mpo_step::clamp_q(t8, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[4]);  // IQ15
+  const int32_t t10 = static_cast<int32_t>(in->accel[2]);  // accel_z  // IQ0
+  const int32_t t11 = mpo_step::clamp_q(t10, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[5]);  // IQ15
+  const int32_t t12 = static_cast<int32_t>(in->mag[0]);  // mag_x  // IQ0
+  const int32_t t13 = mpo_step::clamp_q(t12, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[6]);  // IQ17
+  const int32_t t14 = static_cast<int32_t>(in->mag[1]);  // mag_y  // IQ0
+  const int32_t t15 = mpo_step::clamp_q(t14, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[7]);  // IQ17
+  const int32_t t16 = static_cast<int32_t>(in->mag[2]);  // mag_z  // IQ0
+  const int32_t t17 = mpo_step::clamp_q(t16, 0, 17, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &s->saturations[8]);  // IQ17
+  const int32_t t18 = static_cast<int32_t>(in->gyro_valid ? 1 : 0);  // gyro_valid  // IQ0
+  const int32_t t19 = static_cast<int32_t>(in->accel_valid ? 1 : 0);  // accel_valid  // IQ0
+  const int32_t t20 = static_cast<int32_t>(in->mag_valid ? 1 : 0);  // mag_valid  // IQ0
+  const int32_t t21 = static_cast<int32_t>(in->gps.valid ? 1 : 0);  // gps_valid  // IQ0
+  const int32_t t22 = in->gps.speed_centiknots;  // gps_speed_centiknots  // IQ0
+  const int32_t t23 = in->gps.course_centideg;  // gps_course_centideg  // IQ0
+  const int32_t t24 = static_cast<int32_t>(in->gps.age_samples);  // gps_age_samples  // IQ0
+  const int32_t t25 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t26 = static_cast<int32_t>(599690565L);  // IQ39
+  const int32_t t27 = mpo_step::mul_q(t1, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t28 = mpo_step::mul_q(t3, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t29 = mpo_step::mul_q(t5, 15, t26, 39, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t30 = static_cast<int32_t>(673907857L);  // IQ37
+  const int32_t t31 = mpo_step::mul_q(t7, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t32 = mpo_step::mul_q(t9, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t33 = mpo_step::mul_q(t11, 15, t30, 37, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t34 = static_cast<int32_t>(858993459L);  // IQ33
+  const int32_t t35 = mpo_step::mul_q(t13, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t36 = mpo_step::mul_q(t15, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t37 = mpo_step::mul_q(t17, 17, t34, 33, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t38 = s->q1;  // q1  // IQ29
+  const int32_t t39 = s->q2;  // q2  // IQ29
+  const int32_t t40 = s->q3;  // q3  // IQ29
+  const int32_t t41 = s->q4;  // q4  // IQ29
+  const int32_t t42 = s->bias_x;  // bias_x  // IQ33
+  const int32_t t43 = s->bias_y;  // bias_y  // IQ33
+  const int32_t t44 = s->bias_z;  // bias_z  // IQ33
+  const int32_t t45 = s->accel_lp_x;  // accel_lp_x  // IQ21
+  const int32_t t46 = s->accel_lp_y;  // accel_lp_y  // IQ21
+  const int32_t t47 = s->accel_lp_z;  // accel_lp_z  // IQ21
+  const int32_t t48 = s->gyro_held_x;  // gyro_held_x  // IQ24
+  const int32_t t49 = mpo_step::select_q(t18 != 0, t27, 24, t48, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t50 = mpo_step::clamp_q(t49, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[9]);  // IQ24
+  const int32_t t51 = s->gyro_held_y;  // gyro_held_y  // IQ24
+  const int32_t t52 = mpo_step::select_q(t18 != 0, t28, 24, t51, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t53 = mpo_step::clamp_q(t52, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[10]);  // IQ24
+  const int32_t t54 = s->gyro_held_z;  // gyro_held_z  // IQ24
+  const int32_t t55 = mpo_step::select_q(t18 != 0, t29, 24, t54, 24, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t56 = mpo_step::clamp_q(t55, 24, 24, static_cast<int32_t>(-1054143570L), static_cast<int32_t>(1054143570L), mpo_fixed::half_even_rounding, &s->saturations[11]);  // IQ24
+  const int32_t t57 = s->rest_accel_previous_x;  // rest_accel_previous_x  // IQ15
+  const int32_t t58 = mpo_step::sub_q(t7, 15, t57, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t59 = s->rest_accel_previous_y;  // rest_accel_previous_y  // IQ15
+  const int32_t t60 = mpo_step::sub_q(t9, 15, t59, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t61 = s->rest_accel_previous_z;  // rest_accel_previous_z  // IQ15
+  const int32_t t62 = mpo_step::sub_q(t11, 15, t61, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t63 = static_cast<int32_t>(738197504L);  // IQ22
+  const int32_t t64 = (mpo_step::less_q(t63, 22, t58, 14) ? 1 : 0);  // IQ0
+  const int32_t t65 = mpo_step::select_q(t64 != 0, t63, 22, t58, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t66 = static_cast<int32_t>(-738197504L);  // IQ22
+  const int32_t t67 = (mpo_step::less_q(t65, 14, t66, 22) ? 1 : 0);  // IQ0
+  const int32_t t68 = mpo_step::select_q(t67 != 0, t66, 22, t65, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t69 = (mpo_step::less_q(t63, 22, t60, 14) ? 1 : 0);  // IQ0
+  const int32_t t70 = mpo_step::select_q(t69 != 0, t63, 22, t60, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t71 = (mpo_step::less_q(t70, 14, t66, 22) ? 1 : 0);  // IQ0
+  const int32_t t72 = mpo_step::select_q(t71 != 0, t66, 22, t70, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t73 = (mpo_step::less_q(t63, 22, t62, 14) ? 1 : 0);  // IQ0
+  const int32_t t74 = mpo_step::select_q(t73 != 0, t63, 22, t62, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t75 = (mpo_step::less_q(t74, 14, t66, 22) ? 1 : 0);  // IQ0
+  const int32_t t76 = mpo_step::select_q(t75 != 0, t66, 22, t74, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t77 = mpo_step::dot_finish(mpo_step::dot_term(t68, 22, t68, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t72, 22, t72, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t76, 22, t76, 22, 43, mpo_fixed::half_even_rounding), 43, 13, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ13
+  const int32_t t78 = static_cast<int32_t>(1013055488L);  // IQ15
+  const int32_t t79 = (mpo_step::less_q(t78, 15, t77, 13) ? 1 : 0);  // IQ0
+  const int32_t t80 = (t79 != 0 ? 0 : 1);  // IQ0
+  const int32_t t81 = static_cast<int32_t>(637534208L);  // IQ25
+  const int32_t t82 = (mpo_step::less_q(t81, 25, t1, 15) ? 1 : 0);  // IQ0
+  const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 25, t1, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t84 = static_cast<int32_t>(-637534208L);  // IQ25
+  const int32_t t85 = (mpo_step::less_q(t83, 15, t84, 25) ? 1 : 0);  // IQ0
+  const int32_t t86 = mpo_step::select_q(t85 != 0, t84, 25, t83, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t87 = (mpo_step::less_q(t81, 25, t3, 15) ? 1 : 0);  // IQ0
+  const int32_t t88 = mpo_step::select_q(t87 != 0, t81, 25, t3, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t89 = (mpo_step::less_q(t88, 15, t84, 25) ? 1 : 0);  // IQ0
+  const int32_t t90 = mpo_step::select_q(t89 != 0, t84, 25, t88, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t91 = (mpo_step::less_q(t81, 25, t5, 15) ? 1 : 0);  // IQ0
+  const int32_t t92 = mpo_step::select_q(t91 != 0, t81, 25, t5, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t93 = (mpo_step::less_q(t92, 15, t84, 25) ? 1 : 0);  // IQ0
+  const int32_t t94 = mpo_step::select_q(t93 != 0, t84, 25, t92, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t95 = mpo_step::dot_finish(mpo_step::dot_term(t86, 25, t86, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t90, 25, t90, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t94, 25, t94, 25, 49, mpo_fixed::half_even_rounding), 49, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
+  const int32_t t96 = static_cast<int32_t>(681574400L);  // IQ21
+  const int32_t t97 = (mpo_step::less_q(t96, 21, t95, 19) ? 1 : 0);  // IQ0
+  const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
+  const int32_t t99 = ((t80 != 0 && t98 != 0) ? 1 : 0);  // IQ0
+  const int32_t t100 = ((t18 != 0 && t19 != 0) ? 1 : 0);  // IQ0
+  const int32_t t101 = s->rest_count;  // rest_count  // IQ21
+  const int32_t t102 = static_cast<int32_t>(536870912L);  // IQ29
+  const int32_t t103 = mpo_step::add_q(t101, 21, t102, 29, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t104 = static_cast<int32_t>(899678208L);  // IQ21
+  const int32_t t105 = (mpo_step::less_q(t104, 21, t103, 21) ? 1 : 0);  // IQ0
+  const int32_t t106 = mpo_step::select_q(t105 != 0, t104, 21, t103, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t107 = (mpo_step::less_q(t106, 21, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t108 = mpo_step::select_q(t107 != 0, t25, 60, t106, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t109 = ((t99 != 0 && t100 != 0) ? 1 : 0);  // IQ0
+  const int32_t t110 = mpo_step::select_q(t109 != 0, t108, 21, t25, 60, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t111 = (mpo_step::less_q(t110, 21, t104, 21) ? 1 : 0);  // IQ0
+  const int32_t t112 = (t111 != 0 ? 0 : 1);  // IQ0
+  const int32_t t113 = static_cast<int32_t>(536870912L);  // IQ28
+  const int32_t t114 = mpo_step::mul_q(t41, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t115 = mpo_step::mul_q(t40, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t116 = mpo_step::add_q(t114, 29, t115, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t117 = mpo_step::mul_q(t39, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t118 = mpo_step::mul_q(t38, 29, t38, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t119 = mpo_step::add_q(t117, 29, t118, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t120 = mpo_step::sub_q(t119, 28, t116, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t121 = mpo_step::mul_q(t38, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t122 = mpo_step::mul_q(t39, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t123 = mpo_step::sub_q(t122, 29, t121, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t125 = mpo_step::mul_q(t38, 29, t40, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t126 = mpo_step::mul_q(t39, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t127 = mpo_step::add_q(t125, 29, t126, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t129 = mpo_step::add_q(t121, 29, t122, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t131 = mpo_step::add_q(t114, 29, t117, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t132 = mpo_step::add_q(t115, 29, t118, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t133 = mpo_step::sub_q(t132, 28, t131, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t134 = mpo_step::mul_q(t38, 29, t39, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t135 = mpo_step::mul_q(t40, 29, t41, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t136 = mpo_step::sub_q(t135, 29, t134, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t138 = mpo_step::sub_q(t126, 29, t125, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t140 = mpo_step::add_q(t134, 29, t135, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t142 = mpo_step::add_q(t115, 29, t117, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t143 = mpo_step::add_q(t114, 29, t118, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t144 = mpo_step::sub_q(t143, 28, t142, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t145 = mpo_step::clamp_q(t120, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[12]);  // IQ29
+  const int32_t t146 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t123, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[13]);  // IQ29
+  const int32_t t147 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t127, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[14]);  // IQ29
+  const int32_t t148 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t129, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[15]);  // IQ29
+  const int32_t t149 = mpo_step::clamp_q(t133, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[16]);  // IQ29
+  const int32_t t150 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t136, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[17]);  // IQ29
+  const int32_t t151 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t138, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[18]);  // IQ29
+  const int32_t t152 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t113, 28, t140, 28, 56, mpo_fixed::half_even_rounding), 56, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ29
+  const int32_t t153 = mpo_step::clamp_q(t144, 28, 29, static_cast<int32_t>(-536871448L), static_cast<int32_t>(536871448L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
+  const int32_t t154 = static_cast<int32_t>(1073676288L);  // IQ16
+  const int32_t t155 = (mpo_step::less_q(t154, 16, t7, 15) ? 1 : 0);  // IQ0
+  const int32_t t156 = mpo_step::select_q(t155 != 0, t154, 16, t7, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t157 = static_cast<int32_t>(-1073676288L);  // IQ16
+  const int32_t t158 = (mpo_step::less_q(t156, 15, t157, 16) ? 1 : 0);  // IQ0
+  const int32_t t159 = mpo_step::select_q(t158 != 0, t157, 16, t156, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t160 = (mpo_step::less_q(t154, 16, t9, 15) ? 1 : 0);  // IQ0
+  const int32_t t161 = mpo_step::select_q(t160 != 0, t154, 16, t9, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t162 = (mpo_step::less_q(t161, 15, t157, 16) ? 1 : 0);  // IQ0
+  const int32_t t163 = mpo_step::select_q(t162 != 0, t157, 16, t161, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t164 = (mpo_step::less_q(t154, 16, t11, 15) ? 1 : 0);  // IQ0
+  const int32_t t165 = mpo_step::select_q(t164 != 0, t154, 16, t11, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
+  const int32_t t166 = (mpo_step::less_q(t165, 15, t157, 16) ? 1 : 0);  // IQ0
+  const int32_t t167 = mpo_step::select_q(t166 != 0, t157, 16, t165, 15, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t168 = mpo_step::dot_finish(mpo_step::dot_term(t159, 16, t159, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t163, 16, t163, 16, 30, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t167, 16, t167, 16, 30, mpo_fixed::half_even_rounding), 30, 0, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ0
+  const int32_t t169 = static_cast<int32_t>(805208067L);  // IQ0
+  const int32_t t170 = (mpo_step::less_q(t169, 0, t168, 0) ? 1 : 0);  // IQ0
+  const int32_t t171 = (t170 != 0 ? 0 : 1);  // IQ0
+  const int32_t t172 = ((t19 != 0 && t171 != 0) ? 1 : 0);  // IQ0
+  const int32_t t176 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t145, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t146, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t147, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ21
+  const int32_t t177 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t148, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t149, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t150, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ21
+  const int32_t t178 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t151, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t152, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t153, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ21
+  const int32_t t179 = static_cast<int32_t>(830527989L);  // IQ38
+  const int32_t t180 = mpo_step::sub_q(t176, 21, t45, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t181 = mpo_step::mul_q(t179, 38, t180, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t182 = mpo_step::add_q(t45, 21, t181, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t183 = mpo_step::select_q(t172 != 0, t182, 21, t45, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t184 = mpo_step::sub_q(t177, 21, t46, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t185 = mpo_step::mul_q(t179, 38, t184, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t186 = mpo_step::add_q(t46, 21, t185, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t187 = mpo_step::select_q(t172 != 0, t186, 21, t46, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t188 = mpo_step::sub_q(t178, 21, t47, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t189 = mpo_step::mul_q(t179, 38, t188, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t190 = mpo_step::add_q(t47, 21, t189, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t191 = mpo_step::select_q(t172 != 0, t190, 21, t47, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t192 = static_cast<int32_t>(987169712L);  // IQ26
+  const int32_t t193 = (mpo_step::less_q(t192, 26, t183, 21) ? 1 : 0);  // IQ0
+  const int32_t t194 = mpo_step::select_q(t193 != 0, t192, 26, t183, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t195 = static_cast<int32_t>(-987169712L);  // IQ26
+  const int32_t t196 = (mpo_step::less_q(t194, 21, t195, 26) ? 1 : 0);  // IQ0
+  const int32_t t197 = mpo_step::select_q(t196 != 0, t195, 26, t194, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t198 = (mpo_step::less_q(t192, 26, t187, 21) ? 1 : 0);  // IQ0
+  const int32_t t199 = mpo_step::select_q(t198 != 0, t192, 26, t187, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t200 = (mpo_step::less_q(t199, 21, t195, 26) ? 1 : 0);  // IQ0
+  const int32_t t201 = mpo_step::select_q(t200 != 0, t195, 26, t199, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t202 = (mpo_step::less_q(t192, 26, t191, 21) ? 1 : 0);  // IQ0
+  const int32_t t203 = mpo_step::select_q(t202 != 0, t192, 26, t191, 21, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t204 = (mpo_step::less_q(t203, 21, t195, 26) ? 1 : 0);  // IQ0
+  const int32_t t205 = mpo_step::select_q(t204 != 0, t195, 26, t203, 21, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t206 = mpo_step::dot_finish(mpo_step::dot_term(t197, 26, t197, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t201, 26, t201, 26, 50, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t205, 26, t205, 26, 50, mpo_fixed::half_even_rounding), 50, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t207 = static_cast<int32_t>(907577611L);  // IQ22
+  const int32_t t208 = (mpo_step::less_q(t206, 20, t207, 22) ? 1 : 0);  // IQ0
+  const int32_t t209 = static_cast<int32_t>(806735654L);  // IQ25
+  const int32_t t210 = (mpo_step::less_q(t209, 25, t206, 20) ? 1 : 0);  // IQ0
+  const int32_t t211 = ((t208 != 0 && t210 != 0) ? 1 : 0);  // IQ0
+  const int32_t t212 = static_cast<int32_t>(875929557L);  // IQ33
+  const int32_t t213 = static_cast<int32_t>(714559657L);  // IQ36
+  const int32_t t214 = mpo_step::mul_q(t206, 20, t213, 36, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t215 = static_cast<int32_t>(805306368L);  // IQ28
+  const int32_t t216 = mpo_step::sub_q(t215, 28, t214, 27, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t217 = static_cast<int32_t>(536870912L);  // IQ30
+  const int32_t t218 = mpo_step::mul_q(t216, 28, t217, 30, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t219 = mpo_step::mul_q(t212, 33, t218, 29, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t220 = mpo_step::mul_q(t219, 32, t219, 32, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t221 = mpo_step::mul_q(t206, 20, t220, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t222 = mpo_step::sub_q(t215, 28, t221, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t223 = mpo_step::mul_q(t217, 30, t222, 25, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t224 = mpo_step::mul_q(t219, 32, t223, 26, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t225 = mpo_step::mul_q(t201, 26, t224, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t226 = mpo_step::neg_q(t225, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t227 = mpo_step::select_q(t211 != 0, t226, 25, t25, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t228 = mpo_step::mul_q(t197, 26, t224, 29, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t229 = mpo_step::select_q(t211 != 0, t228, 25, t25, 60, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t230 = s->gps_engaged;  // gps_engaged  // IQ0
+  const int32_t t231 = static_cast<int32_t>(598736896L);  // IQ20
+  const int32_t t232 = (mpo_step::less_q(t231, 20, t24, 0) ? 1 : 0);  // IQ0
+  const int32_t t233 = (t232 != 0 ? 0 : 1);  // IQ0
+  const int32_t t234 = ((t21 != 0 && t233 != 0) ? 1 : 0);  // IQ0
+  const int32_t t235 = static_cast<int32_t>(679477248L);  // IQ22
+  const int32_t t236 = static_cast<int32_t>(566231040L);  // IQ22
+  const int32_t t237 = mpo_step::select_q(t230 != 0, t236, 22, t235, 22, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t238 = (mpo_step::less_q(t22, 0, t237, 22) ? 1 : 0);  // IQ0
+  const int32_t t239 = (t238 != 0 ? 0 : 1);  // IQ0
+  const int32_t t240 = ((t234 != 0 && t239 != 0) ? 1 : 0);  // IQ0
+  const int32_t t244 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t145, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t146, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t147, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ18
+  const int32_t t245 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t148, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t149, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t150, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ18
+  const int32_t t246 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t151, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t152, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t153, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ18
+  const int32_t t247 = mpo_step::mul_q(t245, 18, t245, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
+  const int32_t t248 = mpo_step::mul_q(t244, 18, t244, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
+  const int32_t t249 = mpo_step::add_q(t247, 7, t248, 7, 6, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ6
+  const int32_t t250 = (mpo_step::less_q(t25, 60, t249, 6) ? 1 : 0);  // IQ0
+  const int32_t t252 = mpo_step::sqrt_finish(mpo_step::dot_term(t244, 18, t244, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 18, t245, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t246, 18, t246, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t253 = static_cast<int32_t>(571893350L);  // IQ17
+  const int32_t t254 = (mpo_step::less_q(t253, 17, t252, 17) ? 1 : 0);  // IQ0
+  const int32_t t255 = mpo_step::select_q(t254 != 0, t253, 17, t252, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t256 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t257 = (mpo_step::less_q(t255, 17, t256, 39) ? 1 : 0);  // IQ0
+  const int32_t t258 = mpo_step::select_q(t257 != 0, t256, 39, t255, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t259 = mpo_step::div_q(t246, 18, t258, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
+  const int32_t t260 = mpo_step::clamp_q(t259, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t261 = ((t20 != 0 && t250 != 0) ? 1 : 0);  // IQ0
+  const int32_t t262 = (t240 != 0 ? 0 : 1);  // IQ0
+  const int32_t t263 = ((t261 != 0 && t262 != 0) ? 1 : 0);  // IQ0
+  const int32_t t264 = s->field_set;  // field_set  // IQ0
+  const int32_t t265 = s->field_norm;  // field_norm  // IQ18
+  const int32_t t266 = s->field_sin_dip;  // field_sin_dip  // IQ29
+  const int32_t t267 = s->field_disturbed_count;  // field_disturbed_count  // IQ20
+  const int32_t t268 = static_cast<int32_t>(874733804L);  // IQ34
+  const int32_t t269 = mpo_step::sub_q(t260, 29, t266, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t270 = static_cast<int32_t>(-874733804L);  // IQ34
+  const int32_t t271 = (mpo_step::less_q(t269, 28, t270, 34) ? 1 : 0);  // IQ0
   const int32_t t272 = (t271 != 0 ? 0 : 1);  // IQ0
-  const int32_t t273 = (mpo_step::less_q(t268, 22, t269, 17) ? 1 : 0);  // IQ0
+  const int32_t t273 = (mpo_step::less_q(t268, 34, t269, 28) ? 1 : 0);  // IQ0
   const int32_t t274 = (t273 != 0 ? 0 : 1);  // IQ0
   const int32_t t275 = ((t272 != 0 && t274 != 0) ? 1 : 0);  // IQ0
-  const int32_t t276 = ((t266 != 0 && t275 != 0) ? 1 : 0);  // IQ0
-  const int32_t t277 = static_cast<int32_t>(995098624L);  // IQ20
-  const int32_t t278 = (mpo_step::less_q(t258, 20, t277, 20) ? 1 : 0);  // IQ0
-  const int32_t t279 = (t276 != 0 ? 0 : 1);  // IQ0
-  const int32_t t280 = ((t278 != 0 && t279 != 0) ? 1 : 0);  // IQ0
-  const int32_t t281 = ((t255 != 0 && t280 != 0) ? 1 : 0);  // IQ0
-  const int32_t t282 = ((t255 != 0 && t276 != 0) ? 1 : 0);  // IQ0
+  const int32_t t276 = static_cast<int32_t>(924532551L);  // IQ34
+  const int32_t t277 = mpo_step::mul_q(t265, 18, t276, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t278 = mpo_step::sub_q(t258, 17, t265, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t279 = mpo_step::neg_q(t277, mpo_fixed::proven_in_range);  // IQ22
+  const int32_t t280 = (mpo_step::less_q(t278, 17, t279, 22) ? 1 : 0);  // IQ0
+  const int32_t t281 = (t280 != 0 ? 0 : 1);  // IQ0
+  const int32_t t282 = (mpo_step::less_q(t277, 22, t278, 17) ? 1 : 0);  // IQ0
   const int32_t t283 = (t282 != 0 ? 0 : 1);  // IQ0
-  const int32_t t284 = (t281 != 0 ? 0 : 1);  // IQ0
-  const int32_t t285 = ((t283 != 0 && t284 != 0) ? 1 : 0);  // IQ0
-  const int32_t t286 = static_cast<int32_t>(1026092168L);  // IQ43
-  const int32_t t287 = mpo_step::mul_q(t269, 17, t286, 43, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t288 = mpo_step::add_q(t256, 18, t287, 31, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t289 = mpo_step::mul_q(t260, 28, t286, 43, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t290 = mpo_step::add_q(t257, 29, t289, 42, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t291 = mpo_step::select_q(t282 != 0, t288, 18, t256, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t292 = mpo_step::select_q(t285 != 0, t249, 17, t291, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t293 = mpo_step::select_q(t282 != 0, t290, 29, t257, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t294 = mpo_step::select_q(t285 != 0, t251, 29, t293, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t295 = mpo_step::add_q(t93, 29, t258, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t296 = mpo_step::select_q(t281 != 0, t295, 20, t16, 60, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t297 = ((t255 != 0 || t285 != 0) ? 1 : 0);  // IQ0
-  const int32_t t298 = mpo_step::select_q(t254 != 0, t297, 0, t255, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t299 = mpo_step::select_q(t254 != 0, t292, 17, t256, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t300 = mpo_step::clamp_q(t299, 17, 18, static_cast<int32_t>(0L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[19]);  // IQ18
-  const int32_t t301 = mpo_step::select_q(t254 != 0, t294, 29, t257, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t302 = mpo_step::clamp_q(t301, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[20]);  // IQ29
-  const int32_t t303 = mpo_step::select_q(t254 != 0, t296, 20, t258, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t304 = ((t254 != 0 && t284 != 0) ? 1 : 0);  // IQ0
-  const int32_t t305 = static_cast<int32_t>(536870912L);  // IQ18
-  const int32_t t306 = mpo_step::mul_q(t120, 28, t305, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t307 = mpo_step::mul_q(t107, 28, t305, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t308 = static_cast<int32_t>(536870912L);  // IQ19
-  const int32_t t309 = mpo_step::sub_q(t308, 19, t307, 17, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t310 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t311 = mpo_step::mul_q(t14, 0, t310, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t312 = mpo_step::select_q(t231 != 0, t311, 27, t16, 60, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t313 = mpo_step::select_q(t231 != 0, t309, 18, t235, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t314 = mpo_step::select_q(t231 != 0, t306, 17, t236, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t315 = mpo_step::atan2_q(t314, 17, t313, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t316 = ((t231 != 0 || t304 != 0) ? 1 : 0);  // IQ0
-  const int32_t t317 = mpo_step::sub_q(t312, 27, t315, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t318 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t319 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t320 = mpo_step::sub_q(t317, 26, t319, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t321 = (mpo_step::less_q(t318, 28, t317, 26) ? 1 : 0);  // IQ0
-  const int32_t t322 = mpo_step::select_q(t321 != 0, t320, 26, t317, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t323 = mpo_step::add_q(t319, 27, t322, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t324 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t325 = (mpo_step::less_q(t324, 28, t322, 26) ? 1 : 0);  // IQ0
-  const int32_t t326 = (t325 != 0 ? 0 : 1);  // IQ0
-  const int32_t t327 = mpo_step::select_q(t326 != 0, t323, 26, t322, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t328 = mpo_step::clamp_q(t327, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ28
-  const int32_t t329 = mpo_step::select_q(t316 != 0, t328, 28, t16, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t330 = static_cast<int32_t>(594380798L);  // IQ31
-  const int32_t t331 = (mpo_step::less_q(t330, 31, t329, 28) ? 1 : 0);  // IQ0
-  const int32_t t332 = mpo_step::select_q(t331 != 0, t330, 31, t329, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t333 = static_cast<int32_t>(-594380798L);  // IQ31
-  const int32_t t334 = (mpo_step::less_q(t332, 28, t333, 31) ? 1 : 0);  // IQ0
-  const int32_t t335 = mpo_step::select_q(t334 != 0, t333, 31, t332, 28, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t336 = static_cast<int32_t>(615093873L);  // IQ39
-  const int32_t t337 = mpo_step::mul_q(t218, 25, t336, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t338 = mpo_step::mul_q(t220, 25, t336, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t339 = static_cast<int32_t>(712482913L);  // IQ42
-  const int32_t t340 = mpo_step::mul_q(t335, 31, t339, 42, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t341 = mpo_step::sub_q(t41, 24, t33, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t342 = mpo_step::sub_q(t44, 24, t34, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t343 = mpo_step::sub_q(t47, 24, t35, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t344 = mpo_step::clamp_q(t341, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ24
-  const int32_t t345 = mpo_step::clamp_q(t342, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ24
-  const int32_t t346 = mpo_step::clamp_q(t343, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[24]);  // IQ24
-  const int32_t t347 = static_cast<int32_t>(962073636L);  // IQ39
-  const int32_t t348 = static_cast<int32_t>(1029826204L);  // IQ60
-  const int32_t t349 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t350 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t351 = mpo_step::mul_q(t344, 24, t344, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t352 = mpo_step::mul_q(t345, 24, t345, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t353 = mpo_step::mul_q(t346, 24, t346, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t354 = mpo_step::add_q(t351, 18, t352, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t355 = mpo_step::add_q(t353, 18, t354, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t356 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t357 = mpo_step::mul_q(t355, 16, t356, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t358 = mpo_step::sub_q(t350, 60, t357, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t359 = mpo_step::mul_q(t355, 16, t358, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t360 = mpo_step::sub_q(t349, 60, t359, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t361 = mpo_step::mul_q(t355, 16, t360, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t362 = mpo_step::sub_q(t348, 60, t361, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t363 = mpo_step::mul_q(t355, 16, t362, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
-  const int32_t t364 = mpo_step::sub_q(t347, 39, t363, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t365 = mpo_step::mul_q(t30, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t366 = mpo_step::mul_q(t344, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t367 = mpo_step::mul_q(t31, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t368 = mpo_step::mul_q(t345, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t369 = mpo_step::mul_q(t32, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t370 = mpo_step::mul_q(t346, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t371 = static_cast<int32_t>(862018840L);  // IQ49
-  const int32_t t372 = static_cast<int32_t>(450549L);  // IQ60
-  const int32_t t373 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t374 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t375 = mpo_step::mul_q(t355, 16, t374, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t376 = mpo_step::sub_q(t373, 60, t375, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t377 = mpo_step::mul_q(t355, 16, t376, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t378 = mpo_step::sub_q(t372, 60, t377, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t379 = mpo_step::mul_q(t355, 16, t378, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
-  const int32_t t380 = mpo_step::sub_q(t371, 49, t379, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
-  const int32_t t381 = mpo_step::mul_q(t355, 16, t380, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t382 = mpo_step::sub_q(t93, 29, t381, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t383 = mpo_step::mul_q(t29, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t384 = mpo_step::add_q(t366, 33, t368, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t385 = mpo_step::add_q(t370, 33, t384, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t386 = mpo_step::sub_q(t385, 31, t383, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t387 = mpo_step::neg_q(t386, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t388 = mpo_step::mul_q(t29, 29, t364, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t389 = mpo_step::mul_q(t344, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t390 = mpo_step::mul_q(t346, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t391 = mpo_step::mul_q(t345, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t392 = mpo_step::mul_q(t30, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t393 = mpo_step::add_q(t389, 33, t390, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t394 = mpo_step::sub_q(t393, 32, t391, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t395 = mpo_step::add_q(t392, 29, t394, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t396 = mpo_step::mul_q(t345, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t397 = mpo_step::mul_q(t346, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t398 = mpo_step::mul_q(t344, 24, t369, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t399 = mpo_step::mul_q(t31, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t400 = mpo_step::sub_q(t396, 33, t397, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t401 = mpo_step::add_q(t398, 33, t400, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t402 = mpo_step::add_q(t399, 29, t401, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t403 = mpo_step::mul_q(t346, 24, t388, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t404 = mpo_step::mul_q(t345, 24, t365, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t405 = mpo_step::mul_q(t344, 24, t367, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t406 = mpo_step::mul_q(t32, 29, t382, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t407 = mpo_step::add_q(t403, 33, t404, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t408 = mpo_step::sub_q(t407, 32, t405, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t409 = mpo_step::add_q(t406, 29, t408, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t423 = static_cast<int32_t>(-373666030L);  // IQ60
-  const int32_t t424 = mpo_step::mul_q(t218, 25, t423, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
-  const int32_t t425 = mpo_step::mul_q(t220, 25, t423, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
-  const int32_t t426 = static_cast<int32_t>(-54084804L);  // IQ60
-  const int32_t t427 = mpo_step::mul_q(t335, 31, t426, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t428 = mpo_step::select_q(t316 != 0, t427, 60, t16, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t429 = mpo_step::dot_finish(mpo_step::dot_term(t136, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t139, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t142, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t430 = mpo_step::dot_finish(mpo_step::dot_term(t137, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t140, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t143, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t431 = mpo_step::dot_finish(mpo_step::dot_term(t138, 29, t424, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t141, 29, t425, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t144, 29, t428, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t432 = mpo_step::add_q(t33, 33, t429, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t433 = mpo_step::add_q(t34, 33, t430, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t434 = mpo_step::add_q(t35, 33, t431, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t435 = static_cast<int32_t>(541188050L);  // IQ37
-  const int32_t t436 = mpo_step::sub_q(t18, 24, t33, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t437 = mpo_step::mul_q(t435, 37, t436, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t438 = mpo_step::add_q(t33, 33, t437, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t439 = mpo_step::sub_q(t19, 24, t34, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t440 = mpo_step::mul_q(t435, 37, t439, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t441 = mpo_step::add_q(t34, 33, t440, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t442 = mpo_step::sub_q(t20, 24, t35, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t443 = mpo_step::mul_q(t435, 37, t442, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t444 = mpo_step::add_q(t35, 33, t443, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t445 = mpo_step::select_q(t103 != 0, t438, 32, t432, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t446 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t447 = (mpo_step::less_q(t446, 33, t445, 32) ? 1 : 0);  // IQ0
-  const int32_t t448 = mpo_step::select_q(t447 != 0, t446, 33, t445, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t449 = static_cast<int32_t>(-749613206L);  // IQ33
-  const int32_t t450 = (mpo_step::less_q(t448, 32, t449, 33) ? 1 : 0);  // IQ0
-  const int32_t t451 = mpo_step::select_q(t450 != 0, t449, 33, t448, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t452 = mpo_step::select_q(t103 != 0, t441, 32, t433, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t453 = (mpo_step::less_q(t446, 33, t452, 32) ? 1 : 0);  // IQ0
-  const int32_t t454 = mpo_step::select_q(t453 != 0, t446, 33, t452, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t455 = (mpo_step::less_q(t454, 32, t449, 33) ? 1 : 0);  // IQ0
-  const int32_t t456 = mpo_step::select_q(t455 != 0, t449, 33, t454, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t457 = mpo_step::select_q(t103 != 0, t444, 32, t434, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t458 = (mpo_step::less_q(t446, 33, t457, 32) ? 1 : 0);  // IQ0
-  const int32_t t459 = mpo_step::select_q(t458 != 0, t446, 33, t457, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t460 = (mpo_step::less_q(t459, 32, t449, 33) ? 1 : 0);  // IQ0
-  const int32_t t461 = mpo_step::select_q(t460 != 0, t449, 33, t459, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t462 = mpo_step::clamp_q(t451, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[25]);  // IQ33
-  const int32_t t463 = mpo_step::clamp_q(t456, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[26]);  // IQ33
-  const int32_t t464 = mpo_step::clamp_q(t461, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ33
-  const int32_t t465 = mpo_step::mul_q(t208, 30, t337, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t466 = mpo_step::mul_q(t208, 30, t338, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t467 = mpo_step::mul_q(t208, 30, t340, 44, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t468 = mpo_step::dot_finish(mpo_step::dot_term(t93, 29, t387, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t395, 29, t465, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t402, 29, t466, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t409, 29, t467, 45, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t469 = mpo_step::neg_q(t467, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t470 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t465, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t409, 29, t466, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t402, 29, t469, 45, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t471 = mpo_step::add_q(t395, 29, t470, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t472 = mpo_step::neg_q(t465, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t473 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t466, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t395, 29, t467, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t409, 29, t472, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t474 = mpo_step::add_q(t402, 29, t473, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t475 = mpo_step::neg_q(t466, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t476 = mpo_step::dot_finish(mpo_step::dot_term(t387, 29, t467, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t402, 29, t465, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t395, 29, t475, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t477 = mpo_step::add_q(t409, 29, t476, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t478 = mpo_step::mul_q(t468, 29, t468, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t479 = mpo_step::mul_q(t471, 29, t471, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t480 = mpo_step::add_q(t478, 29, t479, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t481 = mpo_step::mul_q(t474, 29, t474, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t482 = mpo_step::add_q(t480, 28, t481, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t483 = mpo_step::mul_q(t477, 29, t477, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t484 = mpo_step::add_q(t482, 27, t483, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t485 = static_cast<int32_t>(805306368L);  // IQ29
-  const int32_t t486 = (mpo_step::less_q(t485, 29, t484, 27) ? 1 : 0);  // IQ0
-  const int32_t t487 = mpo_step::select_q(t486 != 0, t485, 29, t484, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t488 = (mpo_step::less_q(t487, 29, t208, 30) ? 1 : 0);  // IQ0
-  const int32_t t489 = mpo_step::select_q(t488 != 0, t208, 30, t487, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t490 = mpo_step::sub_q(t206, 28, t489, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t491 = mpo_step::mul_q(t208, 30, t490, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t492 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t93, 29, t387, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t395, 29, t465, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t402, 29, t466, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t409, 29, t467, 45, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
-  const int32_t t494 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t492, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t495 = mpo_step::clamp_q(t471, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ29
-  const int32_t t497 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t495, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ29
-  const int32_t t498 = mpo_step::clamp_q(t474, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ29
-  const int32_t t500 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t498, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ29
-  const int32_t t501 = mpo_step::clamp_q(t477, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ29
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t491, 29, t501, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ29
-  const int32_t t504 = mpo_step::mul_q(t178, 21, t340, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t505 = mpo_step::mul_q(t182, 21, t338, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t506 = mpo_step::sub_q(t505, 25, t504, 35, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t507 = mpo_step::mul_q(t182, 21, t337, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t508 = mpo_step::mul_q(t174, 21, t340, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t509 = mpo_step::sub_q(t508, 35, t507, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t510 = mpo_step::mul_q(t174, 21, t338, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t511 = mpo_step::mul_q(t178, 21, t337, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t512 = mpo_step::sub_q(t511, 25, t510, 25, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t513 = mpo_step::add_q(t174, 21, t506, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t514 = mpo_step::add_q(t178, 21, t509, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t515 = mpo_step::add_q(t182, 21, t512, 24, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t516 = mpo_step::clamp_q(t513, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ21
-  const int32_t t517 = mpo_step::clamp_q(t514, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ21
-  const int32_t t518 = mpo_step::clamp_q(t515, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ21
-  const int32_t t519 = (t9 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t494;
-  out->attitude[1] = t497;
-  out->attitude[2] = t500;
-  out->attitude[3] = t503;
-  flags[0] = t519;
-  flags[1] = t163;
-  flags[2] = t316;
-  flags[3] = t231;
-  s->gyro_held_x = mpo_step::to_format(t41, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_y = mpo_step::to_format(t44, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gyro_held_z = mpo_step::to_format(t47, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_x = mpo_step::to_format(t3, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_y = mpo_step::to_format(t4, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_accel_previous_z = mpo_step::to_format(t5, 0, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->rest_count = mpo_step::to_format(t101, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->gps_engaged = mpo_step::to_format(t231, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_set = mpo_step::to_format(t298, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_norm = mpo_step::to_format(t300, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_sin_dip = mpo_step::to_format(t302, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t303, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_x = mpo_step::to_format(t462, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_y = mpo_step::to_format(t463, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_z = mpo_step::to_format(t464, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t494, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t497, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t500, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t503, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_x = mpo_step::to_format(t516, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_y = mpo_step::to_format(t517, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_z = mpo_step::to_format(t518, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  const int32_t t284 = ((t281 != 0 && t283 != 0) ? 1 : 0);  // IQ0
+  const int32_t t285 = ((t275 != 0 && t284 != 0) ? 1 : 0);  // IQ0
+  const int32_t t286 = static_cast<int32_t>(995098624L);  // IQ20
+  const int32_t t287 = (mpo_step::less_q(t267, 20, t286, 20) ? 1 : 0);  // IQ0
+  const int32_t t288 = (t285 != 0 ? 0 : 1);  // IQ0
+  const int32_t t289 = ((t287 != 0 && t288 != 0) ? 1 : 0);  // IQ0
+  const int32_t t290 = ((t264 != 0 && t289 != 0) ? 1 : 0);  // IQ0
+  const int32_t t291 = ((t264 != 0 && t285 != 0) ? 1 : 0);  // IQ0
+  const int32_t t292 = (t291 != 0 ? 0 : 1);  // IQ0
+  const int32_t t293 = (t290 != 0 ? 0 : 1);  // IQ0
+  const int32_t t294 = ((t292 != 0 && t293 != 0) ? 1 : 0);  // IQ0
+  const int32_t t295 = static_cast<int32_t>(1026092168L);  // IQ43
+  const int32_t t296 = mpo_step::mul_q(t278, 17, t295, 43, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t297 = mpo_step::add_q(t265, 18, t296, 31, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t298 = mpo_step::mul_q(t269, 28, t295, 43, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t299 = mpo_step::add_q(t266, 29, t298, 42, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t300 = mpo_step::select_q(t291 != 0, t297, 18, t265, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t301 = mpo_step::select_q(t294 != 0, t258, 17, t300, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t302 = mpo_step::select_q(t291 != 0, t299, 29, t266, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t303 = mpo_step::select_q(t294 != 0, t260, 29, t302, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t304 = mpo_step::add_q(t102, 29, t267, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t305 = mpo_step::select_q(t290 != 0, t304, 20, t25, 60, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t306 = ((t264 != 0 || t294 != 0) ? 1 : 0);  // IQ0
+  const int32_t t307 = mpo_step::select_q(t263 != 0, t306, 0, t264, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t308 = mpo_step::select_q(t263 != 0, t301, 17, t265, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t309 = mpo_step::clamp_q(t308, 17, 18, static_cast<int32_t>(0L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ18
+  const int32_t t310 = mpo_step::select_q(t263 != 0, t303, 29, t266, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t311 = mpo_step::clamp_q(t310, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
+  const int32_t t312 = mpo_step::select_q(t263 != 0, t305, 20, t267, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t313 = ((t263 != 0 && t293 != 0) ? 1 : 0);  // IQ0
+  const int32_t t314 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t315 = mpo_step::mul_q(t129, 28, t314, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t316 = mpo_step::mul_q(t116, 28, t314, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t317 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t318 = mpo_step::sub_q(t317, 19, t316, 17, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t319 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t320 = mpo_step::mul_q(t23, 0, t319, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t321 = mpo_step::select_q(t240 != 0, t320, 27, t25, 60, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t322 = mpo_step::select_q(t240 != 0, t318, 18, t244, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t323 = mpo_step::select_q(t240 != 0, t315, 17, t245, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t324 = mpo_step::atan2_q(t323, 17, t322, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t325 = ((t240 != 0 || t313 != 0) ? 1 : 0);  // IQ0
+  const int32_t t326 = mpo_step::sub_q(t321, 27, t324, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t327 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t328 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t329 = mpo_step::sub_q(t326, 26, t328, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t330 = (mpo_step::less_q(t327, 28, t326, 26) ? 1 : 0);  // IQ0
+  const int32_t t331 = mpo_step::select_q(t330 != 0, t329, 26, t326, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t332 = mpo_step::add_q(t328, 27, t331, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t333 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t334 = (mpo_step::less_q(t333, 28, t331, 26) ? 1 : 0);  // IQ0
+  const int32_t t335 = (t334 != 0 ? 0 : 1);  // IQ0
+  const int32_t t336 = mpo_step::select_q(t335 != 0, t332, 26, t331, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t337 = mpo_step::clamp_q(t336, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
+  const int32_t t338 = mpo_step::select_q(t325 != 0, t337, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t339 = static_cast<int32_t>(594380798L);  // IQ31
+  const int32_t t340 = (mpo_step::less_q(t339, 31, t338, 28) ? 1 : 0);  // IQ0
+  const int32_t t341 = mpo_step::select_q(t340 != 0, t339, 31, t338, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t342 = static_cast<int32_t>(-594380798L);  // IQ31
+  const int32_t t343 = (mpo_step::less_q(t341, 28, t342, 31) ? 1 : 0);  // IQ0
+  const int32_t t344 = mpo_step::select_q(t343 != 0, t342, 31, t341, 28, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t345 = static_cast<int32_t>(615093873L);  // IQ39
+  const int32_t t346 = mpo_step::mul_q(t227, 25, t345, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t347 = mpo_step::mul_q(t229, 25, t345, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t348 = static_cast<int32_t>(712482913L);  // IQ42
+  const int32_t t349 = mpo_step::mul_q(t344, 31, t348, 42, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
+  const int32_t t350 = mpo_step::sub_q(t50, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t351 = mpo_step::sub_q(t53, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t352 = mpo_step::sub_q(t56, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t353 = mpo_step::clamp_q(t350, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ24
+  const int32_t t354 = mpo_step::clamp_q(t351, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ24
+  const int32_t t355 = mpo_step::clamp_q(t352, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ24
+  const int32_t t356 = static_cast<int32_t>(962073636L);  // IQ39
+  const int32_t t357 = static_cast<int32_t>(1029826204L);  // IQ60
+  const int32_t t358 = static_cast<int32_t>(158L);  // IQ60
+  const int32_t t359 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t360 = mpo_step::mul_q(t353, 24, t353, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t361 = mpo_step::mul_q(t354, 24, t354, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t362 = mpo_step::mul_q(t355, 24, t355, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t363 = mpo_step::add_q(t360, 18, t361, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t364 = mpo_step::add_q(t362, 18, t363, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t365 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t366 = mpo_step::mul_q(t364, 16, t365, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t367 = mpo_step::sub_q(t359, 60, t366, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t368 = mpo_step::mul_q(t364, 16, t367, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t369 = mpo_step::sub_q(t358, 60, t368, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t370 = mpo_step::mul_q(t364, 16, t369, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t371 = mpo_step::sub_q(t357, 60, t370, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t372 = mpo_step::mul_q(t364, 16, t371, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t373 = mpo_step::sub_q(t356, 39, t372, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t374 = mpo_step::mul_q(t39, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t375 = mpo_step::mul_q(t353, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t376 = mpo_step::mul_q(t40, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t377 = mpo_step::mul_q(t354, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t378 = mpo_step::mul_q(t41, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t379 = mpo_step::mul_q(t355, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t380 = static_cast<int32_t>(862018840L);  // IQ49
+  const int32_t t381 = static_cast<int32_t>(450549L);  // IQ60
+  const int32_t t382 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t383 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t384 = mpo_step::mul_q(t364, 16, t383, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t385 = mpo_step::sub_q(t382, 60, t384, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t386 = mpo_step::mul_q(t364, 16, t385, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t387 = mpo_step::sub_q(t381, 60, t386, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t388 = mpo_step::mul_q(t364, 16, t387, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t389 = mpo_step::sub_q(t380, 49, t388, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t390 = mpo_step::mul_q(t364, 16, t389, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t391 = mpo_step::sub_q(t102, 29, t390, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t392 = mpo_step::mul_q(t38, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t393 = mpo_step::add_q(t375, 33, t377, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t394 = mpo_step::add_q(t379, 33, t393, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t395 = mpo_step::sub_q(t394, 31, t392, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t396 = mpo_step::neg_q(t395, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t397 = mpo_step::mul_q(t38, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t398 = mpo_step::mul_q(t353, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t399 = mpo_step::mul_q(t355, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t400 = mpo_step::mul_q(t354, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t401 = mpo_step::mul_q(t39, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t402 = mpo_step::add_q(t398, 33, t399, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t403 = mpo_step::sub_q(t402, 32, t400, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t404 = mpo_step::add_q(t401, 29, t403, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t405 = mpo_step::mul_q(t354, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t406 = mpo_step::mul_q(t355, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t407 = mpo_step::mul_q(t353, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t408 = mpo_step::mul_q(t40, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t409 = mpo_step::sub_q(t405, 33, t406, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t410 = mpo_step::add_q(t407, 33, t409, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t411 = mpo_step::add_q(t408, 29, t410, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t412 = mpo_step::mul_q(t355, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t413 = mpo_step::mul_q(t354, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t414 = mpo_step::mul_q(t353, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t415 = mpo_step::mul_q(t41, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t416 = mpo_step::add_q(t412, 33, t413, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t417 = mpo_step::sub_q(t416, 32, t414, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t418 = mpo_step::add_q(t415, 29, t417, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t432 = static_cast<int32_t>(-373666030L);  // IQ60
+  const int32_t t433 = mpo_step::mul_q(t227, 25, t432, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
+  const int32_t t434 = mpo_step::mul_q(t229, 25, t432, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
+  const int32_t t435 = static_cast<int32_t>(-54084804L);  // IQ60
+  const int32_t t436 = mpo_step::mul_q(t344, 31, t435, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t437 = mpo_step::select_q(t325 != 0, t436, 60, t25, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t438 = mpo_step::dot_finish(mpo_step::dot_term(t145, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t148, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t151, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t439 = mpo_step::dot_finish(mpo_step::dot_term(t146, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t149, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t152, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t440 = mpo_step::dot_finish(mpo_step::dot_term(t147, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t150, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t153, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
+  const int32_t t441 = mpo_step::add_q(t42, 33, t438, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t442 = mpo_step::add_q(t43, 33, t439, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t443 = mpo_step::add_q(t44, 33, t440, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t444 = static_cast<int32_t>(541188050L);  // IQ37
+  const int32_t t445 = mpo_step::sub_q(t27, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t446 = mpo_step::mul_q(t444, 37, t445, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t447 = mpo_step::add_q(t42, 33, t446, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t448 = mpo_step::sub_q(t28, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t449 = mpo_step::mul_q(t444, 37, t448, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t450 = mpo_step::add_q(t43, 33, t449, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t451 = mpo_step::sub_q(t29, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t452 = mpo_step::mul_q(t444, 37, t451, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t453 = mpo_step::add_q(t44, 33, t452, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t454 = mpo_step::select_q(t112 != 0, t447, 32, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t455 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t456 = (mpo_step::less_q(t455, 33, t454, 32) ? 1 : 0);  // IQ0
+  const int32_t t457 = mpo_step::select_q(t456 != 0, t455, 33, t454, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t458 = static_cast<int32_t>(-749613206L);  // IQ33
+  const int32_t t459 = (mpo_step::less_q(t457, 32, t458, 33) ? 1 : 0);  // IQ0
+  const int32_t t460 = mpo_step::select_q(t459 != 0, t458, 33, t457, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t461 = mpo_step::select_q(t112 != 0, t450, 32, t442, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t462 = (mpo_step::less_q(t455, 33, t461, 32) ? 1 : 0);  // IQ0
+  const int32_t t463 = mpo_step::select_q(t462 != 0, t455, 33, t461, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t464 = (mpo_step::less_q(t463, 32, t458, 33) ? 1 : 0);  // IQ0
+  const int32_t t465 = mpo_step::select_q(t464 != 0, t458, 33, t463, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t466 = mpo_step::select_q(t112 != 0, t453, 32, t443, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t467 = (mpo_step::less_q(t455, 33, t466, 32) ? 1 : 0);  // IQ0
+  const int32_t t468 = mpo_step::select_q(t467 != 0, t455, 33, t466, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t469 = (mpo_step::less_q(t468, 32, t458, 33) ? 1 : 0);  // IQ0
+  const int32_t t470 = mpo_step::select_q(t469 != 0, t458, 33, t468, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t471 = mpo_step::clamp_q(t460, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ33
+  const int32_t t472 = mpo_step::clamp_q(t465, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ33
+  const int32_t t473 = mpo_step::clamp_q(t470, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ33
+  const int32_t t474 = mpo_step::mul_q(t217, 30, t346, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t475 = mpo_step::mul_q(t217, 30, t347, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t476 = mpo_step::mul_q(t217, 30, t349, 44, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t477 = mpo_step::dot_finish(mpo_step::dot_term(t102, 29, t396, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t404, 29, t474, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t411, 29, t475, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t418, 29, t476, 45, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t478 = mpo_step::neg_q(t476, mpo_fixed::proven_in_range);  // IQ45
+  const int32_t t479 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t474, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t418, 29, t475, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t411, 29, t478, 45, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t480 = mpo_step::add_q(t404, 29, t479, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t481 = mpo_step::neg_q(t474, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t482 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t475, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t404, 29, t476, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t418, 29, t481, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t483 = mpo_step::add_q(t411, 29, t482, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t484 = mpo_step::neg_q(t475, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t485 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t476, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t411, 29, t474, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t404, 29, t484, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t486 = mpo_step::add_q(t418, 29, t485, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t487 = mpo_step::mul_q(t477, 29, t477, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t488 = mpo_step::mul_q(t480, 29, t480, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t489 = mpo_step::add_q(t487, 29, t488, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t490 = mpo_step::mul_q(t483, 29, t483, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t491 = mpo_step::add_q(t489, 28, t490, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t492 = mpo_step::mul_q(t486, 29, t486, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t493 = mpo_step::add_q(t491, 27, t492, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t494 = static_cast<int32_t>(805306368L);  // IQ29
+  const int32_t t495 = (mpo_step::less_q(t494, 29, t493, 27) ? 1 : 0);  // IQ0
+  const int32_t t496 = mpo_step::select_q(t495 != 0, t494, 29, t493, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t497 = (mpo_step::less_q(t496, 29, t217, 30) ? 1 : 0);  // IQ0
+  const int32_t t498 = mpo_step::select_q(t497 != 0, t217, 30, t496, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t499 = mpo_step::sub_q(t215, 28, t498, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t500 = mpo_step::mul_q(t217, 30, t499, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t102, 29, t396, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t404, 29, t474, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t411, 29, t475, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t418, 29, t476, 45, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t501, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t504 = mpo_step::clamp_q(t480, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t507 = mpo_step::clamp_q(t483, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t507, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t510 = mpo_step::clamp_q(t486, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
+  const int32_t t513 = mpo_step::mul_q(t187, 21, t349, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t514 = mpo_step::mul_q(t191, 21, t347, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t515 = mpo_step::sub_q(t514, 25, t513, 35, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t516 = mpo_step::mul_q(t191, 21, t346, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t517 = mpo_step::mul_q(t183, 21, t349, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t518 = mpo_step::sub_q(t517, 35, t516, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t519 = mpo_step::mul_q(t183, 21, t347, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t520 = mpo_step::mul_q(t187, 21, t346, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t521 = mpo_step::sub_q(t520, 25, t519, 25, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t522 = mpo_step::add_q(t183, 21, t515, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t523 = mpo_step::add_q(t187, 21, t518, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
+  const int32_t t524 = mpo_step::add_q(t191, 21, t521, 24, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t525 = mpo_step::clamp_q(t522, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ21
+  const int32_t t526 = mpo_step::clamp_q(t523, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ21
+  const int32_t t527 = mpo_step::clamp_q(t524, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ21
+  const int32_t t528 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t503;
+  out->attitude[1] = t506;
+  out->attitude[2] = t509;
+  out->attitude[3] = t512;
+  flags[0] = t528;
+  flags[1] = t172;
+  flags[2] = t325;
+  flags[3] = t240;
+  s->gyro_held_x = mpo_step::to_format(t50, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_y = mpo_step::to_format(t53, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gyro_held_z = mpo_step::to_format(t56, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_x = mpo_step::to_format(t7, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_y = mpo_step::to_format(t9, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_accel_previous_z = mpo_step::to_format(t11, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->rest_count = mpo_step::to_format(t110, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->gps_engaged = mpo_step::to_format(t240, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_set = mpo_step::to_format(t307, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_norm = mpo_step::to_format(t309, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_sin_dip = mpo_step::to_format(t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_disturbed_count = mpo_step::to_format(t312, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_x = mpo_step::to_format(t471, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_y = mpo_step::to_format(t472, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_z = mpo_step::to_format(t473, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t503, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t506, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t509, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t512, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_x = mpo_step::to_format(t525, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_y = mpo_step::to_format(t526, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_z = mpo_step::to_format(t527, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 39; ++i) total += s->saturations[i];
+  for (int i = 0; i < 48; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

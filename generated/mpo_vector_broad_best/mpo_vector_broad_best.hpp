@@ -2,9 +2,9 @@
  *
  * configuration:        mpo_vector_broad_best (mpo, quat, 285.714 Hz)
  * configuration hash:   a7ee09fc8630d944 (FNV-1a 64 of its canonical text)
- * generator hash:       8439c830f16a0d76 (codegen sources and codegen/VERSION)
+ * generator hash:       3f7f7c4d55df6ac5 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
- * operations per step:  392 (add 43, and 17, atan2 1, clamp 22, div 1, dot 28, less 54, mul 93, neg 6, norm 1, not 16, or 2, select 67, sub 41)
+ * operations per step:  401 (add 43, and 17, atan2 1, clamp 31, div 1, dot 28, less 54, mul 93, neg 6, norm 1, not 16, or 2, select 67, sub 41)
  * Q formats:            mpo_vector_broad_best/qformats.csv
  * profiled bounds:      none (every interval is bounded)
  * overflow policy:      saturate (saturate and count)
@@ -58,7 +58,7 @@ struct State {
   int32_t field_norm;  /* IQ18 */
   int32_t field_sin_dip;  /* IQ29 */
   int32_t field_disturbed_count;  /* IQ20 */
-  uint16_t saturations[39];  /* per saturating signal, qformats.csv */
+  uint16_t saturations[48];  /* per saturating signal, qformats.csv */
   uint16_t unexpected_overflows;
 };
 

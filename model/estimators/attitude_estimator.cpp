@@ -23,7 +23,8 @@ AttitudeEstimator::AttitudeEstimator(const EstimatorConfig& config) : config_(co
     mpo_.emplace(make_mpo_gain(config_));
 }
 
-void AttitudeEstimator::init(const SensorCounts& first) {
+void AttitudeEstimator::init(const SensorCounts& raw_first) {
+  const SensorCounts first = declared_range_counts(raw_first, config_.sensor);
   const BodyInputs in = body_inputs(first, config_);
   const Quat aligned = align_at_rest(in, config_.measurement).quat;
   if (vector_) {
@@ -83,7 +84,8 @@ MatX AttitudeEstimator::gain(const GainProblem& problem) {
   return config_.mpo.gain_form == GainForm::literal ? mpo_->literal(problem) : mpo_->reduced(problem);
 }
 
-void AttitudeEstimator::step(const SensorCounts& counts) {
+void AttitudeEstimator::step(const SensorCounts& raw_counts) {
+  const SensorCounts counts = declared_range_counts(raw_counts, config_.sensor);
   if (vector_) {
     vector_->step(counts);
     const VectorDiagnostics& v = vector_->diagnostics();

@@ -1,6 +1,25 @@
 #include "model/measurements/body_inputs.hpp"
 
+#include <algorithm>
+
 namespace mpo {
+
+namespace {
+
+void saturate_triad(int16_t counts[3], const TriadSpec& spec) {
+  for (int i = 0; i < 3; ++i)
+    counts[i] = static_cast<int16_t>(std::max(spec.min_count, std::min(spec.max_count, int(counts[i]))));
+}
+
+}  // namespace
+
+SensorCounts declared_range_counts(const SensorCounts& counts, const SensorSpec& sensor) {
+  SensorCounts out = counts;
+  saturate_triad(out.gyro, sensor.gyro);
+  saturate_triad(out.accel, sensor.accel);
+  saturate_triad(out.mag, sensor.mag);
+  return out;
+}
 
 Vec3 counts_to_si(const int16_t counts[3], const TriadSpec& spec) {
   return Vec3(counts[0] * spec.lsb, counts[1] * spec.lsb, counts[2] * spec.lsb);

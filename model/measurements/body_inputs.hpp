@@ -16,6 +16,11 @@ struct BodyInputs {
   bool mag_valid = false;
 };
 
+// The counts saturated into each triad's declared range [min_count, max_count], as the
+// generated step saturates its inputs (codegen/step/step_inputs.cpp): what the estimator
+// works on.
+SensorCounts declared_range_counts(const SensorCounts& counts, const SensorSpec& sensor);
+
 // SI value of one triad of counts: count * lsb, in the sensor frame.
 Vec3 counts_to_si(const int16_t counts[3], const TriadSpec& spec);
 

@@ -1,8 +1,9 @@
 // Trap mode (issue 3, "in trap mode nothing overflows"): generated/ built a second time
 // with MPO_FIXED_TRAP, where every overflow calls mpo_fixed_trap() instead of counting
 // (designed saturations, the clamps into proven or declared ranges, still only count). Every configuration runs init and each step of its 60 s simulated
-// log (and the *_broad ones a 60 s BROAD trial slice) without an overflow; a step on
-// inputs far beyond the declared ranges shows that a trap does fire in this build.
+// log (and the *_broad ones a 60 s BROAD trial slice) without an overflow; inputs far
+// beyond the declared ranges are saturated into them, not overflowed; and a trap does fire
+// in this build on the runtime's own overflow.
 #include <gtest/gtest.h>
 
 #ifndef MPO_FIXED_TRAP
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "backtoback/generated_steps.hpp"
+#include "common/mpo_fixed.hpp"  // the runtime copy the generated code uses
 #include "../tests/test_logs.hpp"
 #include "model/broad/broad_trial.hpp"
 #include "model/config/config.hpp"
@@ -104,10 +106,11 @@ TEST(TrapMode, NoBroadConfigurationOverflowsOnA60sTrialSlice) {
   EXPECT_GT(checked, 0);
 }
 
-// The negative case: full-scale counts on every axis, far outside the declared sensor
-// ranges the formats were chosen for, must trap in every configuration (real overflows:
-// the bit-true model counts them as unexpected on that sample).
-TEST(TrapMode, InputsBeyondTheDeclaredRangesTrap) {
+// Full-scale counts on every axis, far outside the declared sensor ranges the formats were
+// chosen for: the step saturates them into those ranges first (counted, as designed
+// saturations count), so nothing overflows and the range proofs the emitted code rests on
+// still hold. Unexpected-overflow counter 0, the saturation sum above 0 at that sample.
+TEST(TrapMode, InputsBeyondTheDeclaredRangesAreSaturatedNotOverflowed) {
   for (const GeneratedStep& generated : generated_steps()) {
     QuantizedLog log = simulated_log(configuration(generated.name));
     log.inputs.resize(2);
@@ -118,8 +121,21 @@ TEST(TrapMode, InputsBeyondTheDeclaredRangesTrap) {
     }
     log.name = "a full-scale sample";
     const TrapTally t = traps_over(generated, log);
-    EXPECT_GT(t.overflows, 0) << generated.name;
-    EXPECT_EQ(t.first, generated.name + " on " + log.name + ", sample 1") << "the in-range init and sample 0 trapped";
-    std::cout << generated.name << ": " << t.overflows << " overflow traps, the first at " << t.first << "\n";
+    EXPECT_EQ(t.overflows, 0) << generated.name << ", first at " << t.first;
+    generated.init(log.inputs[0]);
+    generated.step(log.inputs[0]);
+    const std::vector<int32_t> quiet = generated.step(log.inputs[0]);
+    const std::vector<int32_t> loud = generated.step(log.inputs[1]);
+    EXPECT_GT(loud.back(), quiet.back()) << generated.name << ": the input saturations are counted";
   }
+}
+
+// That a trap does fire in this build: the runtime's own sum of two words past INT32_MAX.
+TEST(TrapMode, AnOverflowTraps) {
+  g_traps = TrapRecord{};
+  g_where = "mpo_fixed::add";
+  uint16_t counter = 0;
+  EXPECT_EQ(mpo_fixed::add(mpo_fixed::kMax, 1, &counter), mpo_fixed::kMax);
+  EXPECT_EQ(g_traps.count, 1);
+  EXPECT_EQ(g_traps.first, "mpo_fixed::add");
 }

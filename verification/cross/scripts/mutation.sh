@@ -18,10 +18,12 @@ cp "$source_file" "$GENERATED/$config/$config.hpp" "$work/mutant/$config/"
 ln -sfn "$GENERATED/common" "$work/original/common"
 ln -sfn "$GENERATED/common" "$work/mutant/common"
 
-# The line and literal to change: first non-zero int32 literal after "void step(".
+# The line and literal to change: first non-zero int32 literal after "void step(", not a
+# clamp's bound (the inputs' saturation into their declared ranges comes first, and on a
+# log inside those ranges its bounds never act).
 read -r line literal < <(awk '
   /^void step\(/ { in_step = 1 }
-  in_step && match($0, /static_cast<int32_t>\(-?[1-9][0-9]*L\)/) {
+  in_step && !/clamp_q\(/ && match($0, /static_cast<int32_t>\(-?[1-9][0-9]*L\)/) {
     print NR, substr($0, RSTART + 21, RLENGTH - 23); exit
   }' "$source_file")
 if [ -z "${literal:-}" ]; then

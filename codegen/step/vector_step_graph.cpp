@@ -1,6 +1,5 @@
 #include "codegen/step/vector_step_graph.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -11,6 +10,7 @@
 #include "model/core/lowpass.hpp"
 #include "model/estimators/vector_gain.hpp"
 #include "model/estimators/vector_observer.hpp"
+#include "model/measurements/field_norm_band.hpp"
 #include "model/measurements/rest_detector.hpp"
 
 namespace mpo::ir {
@@ -56,6 +56,11 @@ NodeMatrix times(Graph& g, const NodeMatrix& C, const NodeMatrix& v, double boun
 // implies), so the range analysis sees the exact range.
 int norm_of(Graph& g, const NodeMatrix& v, double lo, double hi) {
   return limit_node(g, g.sqrt(dot3_node(g, v, v)), lo, hi * 1.01);
+}
+
+// sin_dip (vector_observer.cpp): m_down / |m|, |m| at least 1e-3.
+int sin_dip_node(Graph& g, const NodeMatrix& m, double bound) {
+  return g.clamp(g.div(m(2, 0), norm_of(g, m, 1e-3, bound * std::sqrt(3.0))), Interval{-1.0, 1.0});
 }
 
 // lo2 <= sum clip(x_i)^2 <= hi2 on integer nodes (count_limits.hpp): every value is an
@@ -118,39 +123,82 @@ NodeMatrix tilt_innovation(Graph& g, const EstimatorConfig& c, const StepInputs&
   return e;
 }
 
+// field_norm2 (model/measurements/field_norm_band.cpp) on the magnetometer's counts: an
+// integer below 2^29, exact in fixed point and double alike.
+int field_norm2_node(Graph& g, const StepInputs& in, const FieldNormBand& band) {
+  NodeMatrix v = constant_matrix(g, 3, 1, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    const int d = g.sub(in.mag_counts[static_cast<size_t>(i)], g.constant(double(band.offset[i])));
+    v(i, 0) = limit_node(g, d, -band.clip, band.clip);
+  }
+  return dot3_node(g, v, v);
+}
+
+// field_norm_close: lower ref2 <= scale n2 <= upper ref2, every product an integer below 2^29.
+int field_norm_close_node(Graph& g, const FieldNormBand& band, int norm2, int reference_norm2) {
+  const int scaled = g.mul(g.constant(double(band.scale)), norm2);
+  int close = g.constant(1.0);
+  if (band.upper > 0) close = less_equal(g, scaled, g.mul(g.constant(double(band.upper)), reference_norm2));
+  if (band.lower > 0)
+    close = g.logical_and(close, less_equal(g, g.mul(g.constant(double(band.lower)), reference_norm2), scaled));
+  return close;
+}
+
+// dip_weight (field_reference.cpp): 1 up to the gate, 2 - |d| / gate to twice it, then 0.
+int dip_weight_node(Graph& g, int departure, double gate) {
+  const int magnitude = g.select(g.less(departure, g.constant(0.0)), g.neg(departure), departure);
+  return limit_node(g, g.sub(g.constant(2.0), g.mul(g.constant(1.0 / gate), magnitude)), 0.0, 1.0);
+}
+
+struct FieldDecision {
+  int used = -1;    // the sample may correct heading
+  int weight = -1;  // its dip weight
+};
+
 // FieldReference::accept (model/measurements/field_reference.cpp) when `evaluate`, else
-// the states held; returns whether the sample may correct heading.
-int field_accepts(Graph& g, const EstimatorConfig& c, int evaluate, int norm, int sin_dip) {
+// the states held.
+FieldDecision field_accepts(Graph& g, const EstimatorConfig& c, const StepInputs& in, int evaluate, int sin_dip) {
   const VectorParams& p = c.vector;
+  const FieldNormBand band = field_norm_band(c);
   const double hold = static_cast<double>(samples_of(p.mag_hold, c.sample_period()));
   const double alpha = lowpass_coefficient(p.mag_reference_tau, c.sample_period());
+  const Interval norm2_range{0.0, double(band.norm2_max())};
+  const int norm2 = field_norm2_node(g, in, band);
   const int set = g.flag_state("field_set");
-  const int ref_norm = g.state("field_norm", Interval{0.0, mag_bound(c) * std::sqrt(3.0)});
+  const int ref_norm2 = g.state("field_norm2", norm2_range);
   const int ref_dip = g.state("field_sin_dip", Interval{-1.0, 1.0});
   const int held = g.state("field_disturbed_count", Interval{0.0, hold});
-  const auto within = [&](int a, int b, int gate) {
-    const int d = g.sub(a, b);
-    return g.logical_and(less_equal(g, d, gate), less_equal(g, g.neg(gate), d));
-  };
-  const int close = g.logical_and(within(norm, ref_norm, g.mul(g.constant(p.mag_norm_gate), ref_norm)),
-                                  within(sin_dip, ref_dip, g.constant(p.mag_dip_gate)));
+  const int close = field_norm_close_node(g, band, norm2, ref_norm2);
   const int reject = g.logical_and(set, g.logical_and(g.logical_not(close), g.less(held, g.constant(hold))));
   const int reset = g.logical_and(g.logical_not(reject), g.logical_not(g.logical_and(set, close)));
   const int follow = g.logical_and(set, close);
-  const int a = g.constant(alpha);
-  const int followed_norm = g.add(ref_norm, g.mul(a, g.sub(norm, ref_norm)));
-  const int followed_dip = g.add(ref_dip, g.mul(a, g.sub(sin_dip, ref_dip)));
-  const int next_norm = g.select(reset, norm, g.select(follow, followed_norm, ref_norm));
+  const int departure = g.sub(sin_dip, ref_dip);
+  const int followed_dip = g.add(ref_dip, g.mul(g.constant(alpha), departure));
+  const int next_norm2 = g.select(reset, norm2, ref_norm2);
   const int next_dip = g.select(reset, sin_dip, g.select(follow, followed_dip, ref_dip));
   const int next_held = g.select(reject, g.add(held, g.constant(1.0)), g.constant(0.0));
   g.state_update("field_set", g.select(evaluate, g.logical_or(set, reset), set));
-  g.state_update("field_norm", g.clamp(g.select(evaluate, next_norm, ref_norm), Interval{0.0, mag_bound(c) * std::sqrt(3.0)}));
+  g.state_update("field_norm2", g.select(evaluate, next_norm2, ref_norm2));
   g.state_update("field_sin_dip", g.clamp(g.select(evaluate, next_dip, ref_dip), Interval{-1.0, 1.0}));
   g.state_update("field_disturbed_count", g.select(evaluate, next_held, held));
-  return g.logical_and(evaluate, g.logical_not(reject));
+  FieldDecision d;
+  d.used = g.logical_and(evaluate, g.logical_not(reject));
+  d.weight = g.select(follow, dip_weight_node(g, departure, p.mag_dip_gate), g.constant(1.0));
+  return d;
 }
 
-// The heading innovation (VectorObserver::heading_innovation), capped at heading_limit.
+// bounded_heading (vector_observer.cpp): sign(e) min(|e|, limit, pi - |e|), continuous on
+// the circle.
+int bounded_heading_node(Graph& g, int e, double limit) {
+  const int negative = g.less(e, g.constant(0.0));
+  const int magnitude = g.select(negative, g.neg(e), e);
+  const int capped = limit_node(g, magnitude, 0.0, limit);
+  const int to_pi = g.sub(g.constant(kPi), magnitude);
+  const int bounded = g.select(g.less(to_pi, capped), to_pi, capped);
+  return g.select(negative, g.neg(bounded), bounded);
+}
+
+// The heading innovation (VectorObserver::heading_innovation), bounded and dip-weighted.
 int heading_innovation(Graph& g, const EstimatorConfig& c, const StepInputs& in, const NodeMatrix& q,
                        const NodeMatrix& C, int* gps_in_use, int* heading_used) {
   const double M = mag_bound(c) * std::sqrt(3.0);
@@ -158,10 +206,8 @@ int heading_innovation(Graph& g, const EstimatorConfig& c, const StepInputs& in,
   const NodeMatrix m = times(g, C, in.mag, M);
   const int horizontal2 = g.add(g.mul(m(0, 0), m(0, 0)), g.mul(m(1, 0), m(1, 0)));
   const int has_horizontal = g.less(g.constant(0.0), horizontal2);
-  const int norm = norm_of(g, m, 1e-3, M * std::sqrt(3.0));
-  const int sin_dip = g.clamp(g.div(m(2, 0), norm), Interval{-1.0, 1.0});
   const int evaluate = g.logical_and(g.logical_not(*gps_in_use), g.logical_and(in.mag_valid, has_horizontal));
-  const int mag_used = field_accepts(g, c, evaluate, norm, sin_dip);
+  const FieldDecision field = field_accepts(g, c, in, evaluate, sin_dip_node(g, m, M));
   // One atan2 for either source (VectorObserver::heading_innovation): the yaw vector of q
   // (eq. 13) or the field's horizontal part. The yaw vector is scaled by a power of two
   // near the field's bound (atan2 does not see the scale) so that the selected words share
@@ -173,9 +219,10 @@ int heading_innovation(Graph& g, const EstimatorConfig& c, const StepInputs& in,
   const int course = g.mul(in.gps_course_centideg, g.constant(kPi / 18000.0));
   const int target = g.select(*gps_in_use, course, g.constant(c.measurement.declination));
   const int angle = g.atan2(g.select(*gps_in_use, yaw_y, m(1, 0)), g.select(*gps_in_use, yaw_x, m(0, 0)));
-  *heading_used = g.logical_or(*gps_in_use, mag_used);
+  *heading_used = g.logical_or(*gps_in_use, field.used);
   const int e = g.select(*heading_used, wrap_pi_node(g, g.sub(target, angle)), g.constant(0.0));
-  return limit_node(g, e, -c.vector.heading_limit, c.vector.heading_limit);
+  const int weight = g.select(*gps_in_use, g.constant(1.0), field.weight);
+  return g.mul(weight, bounded_heading_node(g, e, c.vector.heading_limit));
 }
 
 // [1, d/2] (x) p (eq. 7's normalization follows).
@@ -281,12 +328,11 @@ void build_vector_alignment(Graph& g, const EstimatorConfig& c) {
   g.output("rest_count", zero);
   const double M = mag_bound(c) * std::sqrt(3.0);
   const NodeMatrix m = times(g, C, in.mag, M);
-  const int norm2 = dot3_node(g, m, m);
+  const int norm2 = field_norm2_node(g, in, field_norm_band(c));
   const int has_field = g.logical_and(in.mag_valid, g.less(zero, norm2));
-  const int norm = g.clamp(g.sqrt(norm2), Interval{1e-3, M * std::sqrt(3.0)});
   g.output("field_set", has_field);
-  g.output("field_norm", g.select(has_field, norm, zero));
-  g.output("field_sin_dip", g.select(has_field, g.clamp(g.div(m(2, 0), norm), Interval{-1.0, 1.0}), zero));
+  g.output("field_norm2", g.select(has_field, norm2, zero));
+  g.output("field_sin_dip", g.select(has_field, sin_dip_node(g, m, M), zero));
   g.output("field_disturbed_count", zero);
 }
 

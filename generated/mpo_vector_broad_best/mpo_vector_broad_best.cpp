@@ -20,8 +20,8 @@ const mpo_step::math_tables tables = {
 }  // namespace
 
 void init(State* s, const Inputs* in) {
-  uint16_t init_saturations[31];  /* the alignment's clamps, not the step's */
-  for (int i = 0; i < 31; ++i) init_saturations[i] = 0;
+  uint16_t init_saturations[30];  /* the alignment's clamps, not the step's */
+  for (int i = 0; i < 30; ++i) init_saturations[i] = 0;
   s->unexpected_overflows = 0;
   const int32_t t6 = static_cast<int32_t>(in->accel[0]);  // accel_x  // IQ0
   const int32_t t7 = mpo_step::clamp_q(t6, 0, 15, static_cast<int32_t>(-1048576000L), static_cast<int32_t>(1048576000L), mpo_fixed::half_even_rounding, &init_saturations[0]);  // IQ15
@@ -201,15 +201,34 @@ void init(State* s, const Inputs* in) {
   const int32_t t215 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t193, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t194, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t195, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[26]);  // IQ18
   const int32_t t216 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t196, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t197, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t198, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[27]);  // IQ18
   const int32_t t217 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t35, 20, t199, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t36, 20, t200, 29, 48, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t37, 20, t201, 29, 48, mpo_fixed::half_even_rounding), 48, 18, static_cast<int32_t>(-653827286L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &init_saturations[28]);  // IQ18
-  const int32_t t218 = mpo_step::dot_finish(mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t217, 18, t217, 18, 35, mpo_fixed::half_even_rounding), 35, 5, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ5
-  const int32_t t219 = (mpo_step::less_q(t25, 60, t218, 5) ? 1 : 0);  // IQ0
-  const int32_t t220 = ((t20 != 0 && t219 != 0) ? 1 : 0);  // IQ0
-  const int32_t t221 = mpo_step::sqrt_finish(mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t217, 18, t217, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t222 = mpo_step::clamp_q(t221, 17, 17, static_cast<int32_t>(132L), static_cast<int32_t>(566231040L), mpo_fixed::half_even_rounding, &init_saturations[29]);  // IQ17
-  const int32_t t223 = mpo_step::select_q(t220 != 0, t222, 17, t25, 60, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t224 = mpo_step::div_q(t217, 18, t222, 17, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ29
-  const int32_t t225 = mpo_step::clamp_q(t224, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[30]);  // IQ29
-  const int32_t t226 = mpo_step::select_q(t220 != 0, t225, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t218 = static_cast<int32_t>(1048576000L);  // IQ20
+  const int32_t t219 = (mpo_step::less_q(t218, 20, t13, 17) ? 1 : 0);  // IQ0
+  const int32_t t220 = mpo_step::select_q(t219 != 0, t218, 20, t13, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t221 = static_cast<int32_t>(-1048576000L);  // IQ20
+  const int32_t t222 = (mpo_step::less_q(t220, 17, t221, 20) ? 1 : 0);  // IQ0
+  const int32_t t223 = mpo_step::select_q(t222 != 0, t221, 20, t220, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t224 = (mpo_step::less_q(t218, 20, t15, 17) ? 1 : 0);  // IQ0
+  const int32_t t225 = mpo_step::select_q(t224 != 0, t218, 20, t15, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t226 = (mpo_step::less_q(t225, 17, t221, 20) ? 1 : 0);  // IQ0
+  const int32_t t227 = mpo_step::select_q(t226 != 0, t221, 20, t225, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t228 = (mpo_step::less_q(t218, 20, t17, 17) ? 1 : 0);  // IQ0
+  const int32_t t229 = mpo_step::select_q(t228 != 0, t218, 20, t17, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t230 = (mpo_step::less_q(t229, 17, t221, 20) ? 1 : 0);  // IQ0
+  const int32_t t231 = mpo_step::select_q(t230 != 0, t221, 20, t229, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t232 = mpo_step::dot_finish(mpo_step::dot_term(t223, 20, t223, 20, 38, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t227, 20, t227, 20, 38, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t231, 20, t231, 20, 38, mpo_fixed::half_even_rounding), 38, 8, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ8
+  const int32_t t233 = (mpo_step::less_q(t25, 60, t232, 8) ? 1 : 0);  // IQ0
+  const int32_t t234 = ((t20 != 0 && t233 != 0) ? 1 : 0);  // IQ0
+  const int32_t t235 = mpo_step::select_q(t234 != 0, t232, 8, t25, 60, 8, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ8
+  const int32_t t237 = mpo_step::sqrt_finish(mpo_step::dot_term(t215, 18, t215, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t216, 18, t216, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t217, 18, t217, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t238 = static_cast<int32_t>(571893350L);  // IQ17
+  const int32_t t239 = (mpo_step::less_q(t238, 17, t237, 17) ? 1 : 0);  // IQ0
+  const int32_t t240 = mpo_step::select_q(t239 != 0, t238, 17, t237, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t241 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t242 = (mpo_step::less_q(t240, 17, t241, 39) ? 1 : 0);  // IQ0
+  const int32_t t243 = mpo_step::select_q(t242 != 0, t241, 39, t240, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t244 = mpo_step::div_q(t217, 18, t243, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
+  const int32_t t245 = mpo_step::clamp_q(t244, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &init_saturations[29]);  // IQ29
+  const int32_t t246 = mpo_step::select_q(t234 != 0, t245, 29, t25, 60, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
   s->q1 = mpo_step::to_format(t158, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q2 = mpo_step::to_format(t159, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q3 = mpo_step::to_format(t160, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -228,11 +247,11 @@ void init(State* s, const Inputs* in) {
   s->rest_accel_previous_z = mpo_step::to_format(t11, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->bias_z = mpo_step::to_format(t25, 60, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->rest_count = mpo_step::to_format(t25, 60, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_set = mpo_step::to_format(t220, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_norm = mpo_step::to_format(t223, 17, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_sin_dip = mpo_step::to_format(t226, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t25, 60, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  for (int i = 0; i < 48; ++i) s->saturations[i] = 0;
+  s->field_set = mpo_step::to_format(t234, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_norm2 = mpo_step::to_format(t235, 8, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_sin_dip = mpo_step::to_format(t246, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_disturbed_count = mpo_step::to_format(t25, 60, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  for (int i = 0; i < 47; ++i) s->saturations[i] = 0;
 }
 
 void state_words(const State* s, int32_t* words) {
@@ -255,7 +274,7 @@ void state_words(const State* s, int32_t* words) {
   words[16] = s->rest_count;
   words[17] = s->gps_engaged;
   words[18] = s->field_set;
-  words[19] = s->field_norm;
+  words[19] = s->field_norm2;
   words[20] = s->field_sin_dip;
   words[21] = s->field_disturbed_count;
 }
@@ -325,28 +344,28 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t60 = mpo_step::sub_q(t9, 15, t59, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
   const int32_t t61 = s->rest_accel_previous_z;  // rest_accel_previous_z  // IQ15
   const int32_t t62 = mpo_step::sub_q(t11, 15, t61, 15, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t63 = static_cast<int32_t>(738197504L);  // IQ22
-  const int32_t t64 = (mpo_step::less_q(t63, 22, t58, 14) ? 1 : 0);  // IQ0
-  const int32_t t65 = mpo_step::select_q(t64 != 0, t63, 22, t58, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t66 = static_cast<int32_t>(-738197504L);  // IQ22
-  const int32_t t67 = (mpo_step::less_q(t65, 14, t66, 22) ? 1 : 0);  // IQ0
-  const int32_t t68 = mpo_step::select_q(t67 != 0, t66, 22, t65, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t69 = (mpo_step::less_q(t63, 22, t60, 14) ? 1 : 0);  // IQ0
-  const int32_t t70 = mpo_step::select_q(t69 != 0, t63, 22, t60, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t71 = (mpo_step::less_q(t70, 14, t66, 22) ? 1 : 0);  // IQ0
-  const int32_t t72 = mpo_step::select_q(t71 != 0, t66, 22, t70, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t73 = (mpo_step::less_q(t63, 22, t62, 14) ? 1 : 0);  // IQ0
-  const int32_t t74 = mpo_step::select_q(t73 != 0, t63, 22, t62, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
-  const int32_t t75 = (mpo_step::less_q(t74, 14, t66, 22) ? 1 : 0);  // IQ0
-  const int32_t t76 = mpo_step::select_q(t75 != 0, t66, 22, t74, 14, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t77 = mpo_step::dot_finish(mpo_step::dot_term(t68, 22, t68, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t72, 22, t72, 22, 43, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t76, 22, t76, 22, 43, mpo_fixed::half_even_rounding), 43, 13, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ13
-  const int32_t t78 = static_cast<int32_t>(1013055488L);  // IQ15
-  const int32_t t79 = (mpo_step::less_q(t78, 15, t77, 13) ? 1 : 0);  // IQ0
+  const int32_t t63 = static_cast<int32_t>(1023410176L);  // IQ23
+  const int32_t t64 = (mpo_step::less_q(t63, 23, t58, 14) ? 1 : 0);  // IQ0
+  const int32_t t65 = mpo_step::select_q(t64 != 0, t63, 23, t58, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t66 = static_cast<int32_t>(-1023410176L);  // IQ23
+  const int32_t t67 = (mpo_step::less_q(t65, 14, t66, 23) ? 1 : 0);  // IQ0
+  const int32_t t68 = mpo_step::select_q(t67 != 0, t66, 23, t65, 14, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t69 = (mpo_step::less_q(t63, 23, t60, 14) ? 1 : 0);  // IQ0
+  const int32_t t70 = mpo_step::select_q(t69 != 0, t63, 23, t60, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t71 = (mpo_step::less_q(t70, 14, t66, 23) ? 1 : 0);  // IQ0
+  const int32_t t72 = mpo_step::select_q(t71 != 0, t66, 23, t70, 14, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t73 = (mpo_step::less_q(t63, 23, t62, 14) ? 1 : 0);  // IQ0
+  const int32_t t74 = mpo_step::select_q(t73 != 0, t63, 23, t62, 14, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t75 = (mpo_step::less_q(t74, 14, t66, 23) ? 1 : 0);  // IQ0
+  const int32_t t76 = mpo_step::select_q(t75 != 0, t66, 23, t74, 14, 23, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ23
+  const int32_t t77 = mpo_step::dot_finish(mpo_step::dot_term(t68, 23, t68, 23, 44, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t72, 23, t72, 23, 44, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t76, 23, t76, 23, 44, mpo_fixed::half_even_rounding), 44, 14, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ14
+  const int32_t t78 = static_cast<int32_t>(968949760L);  // IQ16
+  const int32_t t79 = (mpo_step::less_q(t78, 16, t77, 14) ? 1 : 0);  // IQ0
   const int32_t t80 = (t79 != 0 ? 0 : 1);  // IQ0
-  const int32_t t81 = static_cast<int32_t>(637534208L);  // IQ25
+  const int32_t t81 = static_cast<int32_t>(838860800L);  // IQ25
   const int32_t t82 = (mpo_step::less_q(t81, 25, t1, 15) ? 1 : 0);  // IQ0
   const int32_t t83 = mpo_step::select_q(t82 != 0, t81, 25, t1, 15, 15, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ15
-  const int32_t t84 = static_cast<int32_t>(-637534208L);  // IQ25
+  const int32_t t84 = static_cast<int32_t>(-838860800L);  // IQ25
   const int32_t t85 = (mpo_step::less_q(t83, 15, t84, 25) ? 1 : 0);  // IQ0
   const int32_t t86 = mpo_step::select_q(t85 != 0, t84, 25, t83, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t87 = (mpo_step::less_q(t81, 25, t3, 15) ? 1 : 0);  // IQ0
@@ -358,8 +377,8 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t93 = (mpo_step::less_q(t92, 15, t84, 25) ? 1 : 0);  // IQ0
   const int32_t t94 = mpo_step::select_q(t93 != 0, t84, 25, t92, 15, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
   const int32_t t95 = mpo_step::dot_finish(mpo_step::dot_term(t86, 25, t86, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t90, 25, t90, 25, 49, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t94, 25, t94, 25, 49, mpo_fixed::half_even_rounding), 49, 19, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ19
-  const int32_t t96 = static_cast<int32_t>(681574400L);  // IQ21
-  const int32_t t97 = (mpo_step::less_q(t96, 21, t95, 19) ? 1 : 0);  // IQ0
+  const int32_t t96 = static_cast<int32_t>(628097024L);  // IQ20
+  const int32_t t97 = (mpo_step::less_q(t96, 20, t95, 19) ? 1 : 0);  // IQ0
   const int32_t t98 = (t97 != 0 ? 0 : 1);  // IQ0
   const int32_t t99 = ((t80 != 0 && t98 != 0) ? 1 : 0);  // IQ0
   const int32_t t100 = ((t18 != 0 && t19 != 0) ? 1 : 0);  // IQ0
@@ -432,7 +451,7 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t176 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t145, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t146, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t147, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[21]);  // IQ21
   const int32_t t177 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t148, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t149, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t150, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[22]);  // IQ21
   const int32_t t178 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t31, 22, t151, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t32, 22, t152, 29, 51, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t33, 22, t153, 29, 51, mpo_fixed::half_even_rounding), 51, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[23]);  // IQ21
-  const int32_t t179 = static_cast<int32_t>(830527989L);  // IQ38
+  const int32_t t179 = static_cast<int32_t>(593107503L);  // IQ38
   const int32_t t180 = mpo_step::sub_q(t176, 21, t45, 21, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
   const int32_t t181 = mpo_step::mul_q(t179, 38, t180, 20, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
   const int32_t t182 = mpo_step::add_q(t45, 21, t181, 28, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
@@ -501,273 +520,298 @@ void step(State* s, const Inputs* in, Outputs* out) {
   const int32_t t248 = mpo_step::mul_q(t244, 18, t244, 18, 7, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ7
   const int32_t t249 = mpo_step::add_q(t247, 7, t248, 7, 6, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ6
   const int32_t t250 = (mpo_step::less_q(t25, 60, t249, 6) ? 1 : 0);  // IQ0
-  const int32_t t252 = mpo_step::sqrt_finish(mpo_step::dot_term(t244, 18, t244, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 18, t245, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t246, 18, t246, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
-  const int32_t t253 = static_cast<int32_t>(571893350L);  // IQ17
-  const int32_t t254 = (mpo_step::less_q(t253, 17, t252, 17) ? 1 : 0);  // IQ0
-  const int32_t t255 = mpo_step::select_q(t254 != 0, t253, 17, t252, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t256 = static_cast<int32_t>(549755814L);  // IQ39
-  const int32_t t257 = (mpo_step::less_q(t255, 17, t256, 39) ? 1 : 0);  // IQ0
-  const int32_t t258 = mpo_step::select_q(t257 != 0, t256, 39, t255, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t259 = mpo_step::div_q(t246, 18, t258, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
-  const int32_t t260 = mpo_step::clamp_q(t259, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
-  const int32_t t261 = ((t20 != 0 && t250 != 0) ? 1 : 0);  // IQ0
-  const int32_t t262 = (t240 != 0 ? 0 : 1);  // IQ0
-  const int32_t t263 = ((t261 != 0 && t262 != 0) ? 1 : 0);  // IQ0
-  const int32_t t264 = s->field_set;  // field_set  // IQ0
-  const int32_t t265 = s->field_norm;  // field_norm  // IQ18
-  const int32_t t266 = s->field_sin_dip;  // field_sin_dip  // IQ29
-  const int32_t t267 = s->field_disturbed_count;  // field_disturbed_count  // IQ20
-  const int32_t t268 = static_cast<int32_t>(874733804L);  // IQ34
-  const int32_t t269 = mpo_step::sub_q(t260, 29, t266, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t270 = static_cast<int32_t>(-874733804L);  // IQ34
-  const int32_t t271 = (mpo_step::less_q(t269, 28, t270, 34) ? 1 : 0);  // IQ0
-  const int32_t t272 = (t271 != 0 ? 0 : 1);  // IQ0
-  const int32_t t273 = (mpo_step::less_q(t268, 34, t269, 28) ? 1 : 0);  // IQ0
-  const int32_t t274 = (t273 != 0 ? 0 : 1);  // IQ0
-  const int32_t t275 = ((t272 != 0 && t274 != 0) ? 1 : 0);  // IQ0
-  const int32_t t276 = static_cast<int32_t>(924532551L);  // IQ34
-  const int32_t t277 = mpo_step::mul_q(t265, 18, t276, 34, 22, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t278 = mpo_step::sub_q(t258, 17, t265, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t279 = mpo_step::neg_q(t277, mpo_fixed::proven_in_range);  // IQ22
-  const int32_t t280 = (mpo_step::less_q(t278, 17, t279, 22) ? 1 : 0);  // IQ0
-  const int32_t t281 = (t280 != 0 ? 0 : 1);  // IQ0
-  const int32_t t282 = (mpo_step::less_q(t277, 22, t278, 17) ? 1 : 0);  // IQ0
-  const int32_t t283 = (t282 != 0 ? 0 : 1);  // IQ0
-  const int32_t t284 = ((t281 != 0 && t283 != 0) ? 1 : 0);  // IQ0
-  const int32_t t285 = ((t275 != 0 && t284 != 0) ? 1 : 0);  // IQ0
-  const int32_t t286 = static_cast<int32_t>(995098624L);  // IQ20
-  const int32_t t287 = (mpo_step::less_q(t267, 20, t286, 20) ? 1 : 0);  // IQ0
-  const int32_t t288 = (t285 != 0 ? 0 : 1);  // IQ0
-  const int32_t t289 = ((t287 != 0 && t288 != 0) ? 1 : 0);  // IQ0
-  const int32_t t290 = ((t264 != 0 && t289 != 0) ? 1 : 0);  // IQ0
-  const int32_t t291 = ((t264 != 0 && t285 != 0) ? 1 : 0);  // IQ0
+  const int32_t t251 = ((t20 != 0 && t250 != 0) ? 1 : 0);  // IQ0
+  const int32_t t252 = (t240 != 0 ? 0 : 1);  // IQ0
+  const int32_t t253 = ((t251 != 0 && t252 != 0) ? 1 : 0);  // IQ0
+  const int32_t t255 = mpo_step::sqrt_finish(mpo_step::dot_term(t244, 18, t244, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t245, 18, t245, 18, 35, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t246, 18, t246, 18, 35, mpo_fixed::half_even_rounding), 35, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ17
+  const int32_t t256 = static_cast<int32_t>(571893350L);  // IQ17
+  const int32_t t257 = (mpo_step::less_q(t256, 17, t255, 17) ? 1 : 0);  // IQ0
+  const int32_t t258 = mpo_step::select_q(t257 != 0, t256, 17, t255, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t259 = static_cast<int32_t>(549755814L);  // IQ39
+  const int32_t t260 = (mpo_step::less_q(t258, 17, t259, 39) ? 1 : 0);  // IQ0
+  const int32_t t261 = mpo_step::select_q(t260 != 0, t259, 39, t258, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t262 = mpo_step::div_q(t246, 18, t261, 17, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ8
+  const int32_t t263 = mpo_step::clamp_q(t262, 8, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[27]);  // IQ29
+  const int32_t t264 = static_cast<int32_t>(1048576000L);  // IQ20
+  const int32_t t265 = (mpo_step::less_q(t264, 20, t13, 17) ? 1 : 0);  // IQ0
+  const int32_t t266 = mpo_step::select_q(t265 != 0, t264, 20, t13, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t267 = static_cast<int32_t>(-1048576000L);  // IQ20
+  const int32_t t268 = (mpo_step::less_q(t266, 17, t267, 20) ? 1 : 0);  // IQ0
+  const int32_t t269 = mpo_step::select_q(t268 != 0, t267, 20, t266, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t270 = (mpo_step::less_q(t264, 20, t15, 17) ? 1 : 0);  // IQ0
+  const int32_t t271 = mpo_step::select_q(t270 != 0, t264, 20, t15, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t272 = (mpo_step::less_q(t271, 17, t267, 20) ? 1 : 0);  // IQ0
+  const int32_t t273 = mpo_step::select_q(t272 != 0, t267, 20, t271, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t274 = (mpo_step::less_q(t264, 20, t17, 17) ? 1 : 0);  // IQ0
+  const int32_t t275 = mpo_step::select_q(t274 != 0, t264, 20, t17, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t276 = (mpo_step::less_q(t275, 17, t267, 20) ? 1 : 0);  // IQ0
+  const int32_t t277 = mpo_step::select_q(t276 != 0, t267, 20, t275, 17, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t278 = mpo_step::dot_finish(mpo_step::dot_term(t269, 20, t269, 20, 38, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t273, 20, t273, 20, 38, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t277, 20, t277, 20, 38, mpo_fixed::half_even_rounding), 38, 8, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ8
+  const int32_t t279 = s->field_set;  // field_set  // IQ0
+  const int32_t t280 = s->field_norm2;  // field_norm2  // IQ8
+  const int32_t t281 = s->field_sin_dip;  // field_sin_dip  // IQ29
+  const int32_t t282 = s->field_disturbed_count;  // field_disturbed_count  // IQ17
+  const int32_t t283 = static_cast<int32_t>(536870912L);  // IQ22
+  const int32_t t284 = mpo_step::mul_q(t278, 8, t283, 22, 1, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ1
+  const int32_t t285 = static_cast<int32_t>(616562688L);  // IQ22
+  const int32_t t286 = mpo_step::mul_q(t280, 8, t285, 22, 1, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ1
+  const int32_t t287 = (mpo_step::less_q(t286, 1, t284, 1) ? 1 : 0);  // IQ0
+  const int32_t t288 = (t287 != 0 ? 0 : 1);  // IQ0
+  const int32_t t289 = static_cast<int32_t>(931135488L);  // IQ23
+  const int32_t t290 = mpo_step::mul_q(t280, 8, t289, 23, 1, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ1
+  const int32_t t291 = (mpo_step::less_q(t284, 1, t290, 1) ? 1 : 0);  // IQ0
   const int32_t t292 = (t291 != 0 ? 0 : 1);  // IQ0
-  const int32_t t293 = (t290 != 0 ? 0 : 1);  // IQ0
-  const int32_t t294 = ((t292 != 0 && t293 != 0) ? 1 : 0);  // IQ0
-  const int32_t t295 = static_cast<int32_t>(1026092168L);  // IQ43
-  const int32_t t296 = mpo_step::mul_q(t278, 17, t295, 43, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t297 = mpo_step::add_q(t265, 18, t296, 31, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t298 = mpo_step::mul_q(t269, 28, t295, 43, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
-  const int32_t t299 = mpo_step::add_q(t266, 29, t298, 42, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t300 = mpo_step::select_q(t291 != 0, t297, 18, t265, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t301 = mpo_step::select_q(t294 != 0, t258, 17, t300, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t302 = mpo_step::select_q(t291 != 0, t299, 29, t266, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t303 = mpo_step::select_q(t294 != 0, t260, 29, t302, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t304 = mpo_step::add_q(t102, 29, t267, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t305 = mpo_step::select_q(t290 != 0, t304, 20, t25, 60, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t306 = ((t264 != 0 || t294 != 0) ? 1 : 0);  // IQ0
-  const int32_t t307 = mpo_step::select_q(t263 != 0, t306, 0, t264, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t308 = mpo_step::select_q(t263 != 0, t301, 17, t265, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t309 = mpo_step::clamp_q(t308, 17, 18, static_cast<int32_t>(0L), static_cast<int32_t>(653827286L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ18
-  const int32_t t310 = mpo_step::select_q(t263 != 0, t303, 29, t266, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t311 = mpo_step::clamp_q(t310, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ29
-  const int32_t t312 = mpo_step::select_q(t263 != 0, t305, 20, t267, 20, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t313 = ((t263 != 0 && t293 != 0) ? 1 : 0);  // IQ0
-  const int32_t t314 = static_cast<int32_t>(536870912L);  // IQ18
-  const int32_t t315 = mpo_step::mul_q(t129, 28, t314, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t316 = mpo_step::mul_q(t116, 28, t314, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t317 = static_cast<int32_t>(536870912L);  // IQ19
-  const int32_t t318 = mpo_step::sub_q(t317, 19, t316, 17, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t319 = static_cast<int32_t>(767603923L);  // IQ42
-  const int32_t t320 = mpo_step::mul_q(t23, 0, t319, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t321 = mpo_step::select_q(t240 != 0, t320, 27, t25, 60, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t322 = mpo_step::select_q(t240 != 0, t318, 18, t244, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t323 = mpo_step::select_q(t240 != 0, t315, 17, t245, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t324 = mpo_step::atan2_q(t323, 17, t322, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
-  const int32_t t325 = ((t240 != 0 || t313 != 0) ? 1 : 0);  // IQ0
-  const int32_t t326 = mpo_step::sub_q(t321, 27, t324, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t327 = static_cast<int32_t>(843314857L);  // IQ28
-  const int32_t t328 = static_cast<int32_t>(843314857L);  // IQ27
-  const int32_t t329 = mpo_step::sub_q(t326, 26, t328, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t330 = (mpo_step::less_q(t327, 28, t326, 26) ? 1 : 0);  // IQ0
-  const int32_t t331 = mpo_step::select_q(t330 != 0, t329, 26, t326, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t332 = mpo_step::add_q(t328, 27, t331, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t333 = static_cast<int32_t>(-843314857L);  // IQ28
-  const int32_t t334 = (mpo_step::less_q(t333, 28, t331, 26) ? 1 : 0);  // IQ0
-  const int32_t t335 = (t334 != 0 ? 0 : 1);  // IQ0
-  const int32_t t336 = mpo_step::select_q(t335 != 0, t332, 26, t331, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
-  const int32_t t337 = mpo_step::clamp_q(t336, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ28
-  const int32_t t338 = mpo_step::select_q(t325 != 0, t337, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t339 = static_cast<int32_t>(594380798L);  // IQ31
-  const int32_t t340 = (mpo_step::less_q(t339, 31, t338, 28) ? 1 : 0);  // IQ0
-  const int32_t t341 = mpo_step::select_q(t340 != 0, t339, 31, t338, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t342 = static_cast<int32_t>(-594380798L);  // IQ31
-  const int32_t t343 = (mpo_step::less_q(t341, 28, t342, 31) ? 1 : 0);  // IQ0
-  const int32_t t344 = mpo_step::select_q(t343 != 0, t342, 31, t341, 28, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t345 = static_cast<int32_t>(615093873L);  // IQ39
-  const int32_t t346 = mpo_step::mul_q(t227, 25, t345, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t347 = mpo_step::mul_q(t229, 25, t345, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t348 = static_cast<int32_t>(712482913L);  // IQ42
-  const int32_t t349 = mpo_step::mul_q(t344, 31, t348, 42, 44, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ44
-  const int32_t t350 = mpo_step::sub_q(t50, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t351 = mpo_step::sub_q(t53, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t352 = mpo_step::sub_q(t56, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t353 = mpo_step::clamp_q(t350, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ24
-  const int32_t t354 = mpo_step::clamp_q(t351, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ24
-  const int32_t t355 = mpo_step::clamp_q(t352, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ24
-  const int32_t t356 = static_cast<int32_t>(962073636L);  // IQ39
-  const int32_t t357 = static_cast<int32_t>(1029826204L);  // IQ60
-  const int32_t t358 = static_cast<int32_t>(158L);  // IQ60
-  const int32_t t359 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t360 = mpo_step::mul_q(t353, 24, t353, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t361 = mpo_step::mul_q(t354, 24, t354, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t362 = mpo_step::mul_q(t355, 24, t355, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
-  const int32_t t363 = mpo_step::add_q(t360, 18, t361, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
-  const int32_t t364 = mpo_step::add_q(t362, 18, t363, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
-  const int32_t t365 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t366 = mpo_step::mul_q(t364, 16, t365, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t367 = mpo_step::sub_q(t359, 60, t366, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t368 = mpo_step::mul_q(t364, 16, t367, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t369 = mpo_step::sub_q(t358, 60, t368, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t370 = mpo_step::mul_q(t364, 16, t369, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t371 = mpo_step::sub_q(t357, 60, t370, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t372 = mpo_step::mul_q(t364, 16, t371, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
-  const int32_t t373 = mpo_step::sub_q(t356, 39, t372, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t374 = mpo_step::mul_q(t39, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t375 = mpo_step::mul_q(t353, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t376 = mpo_step::mul_q(t40, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t377 = mpo_step::mul_q(t354, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t378 = mpo_step::mul_q(t41, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t379 = mpo_step::mul_q(t355, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t380 = static_cast<int32_t>(862018840L);  // IQ49
-  const int32_t t381 = static_cast<int32_t>(450549L);  // IQ60
-  const int32_t t382 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t383 = static_cast<int32_t>(0L);  // IQ60
-  const int32_t t384 = mpo_step::mul_q(t364, 16, t383, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t385 = mpo_step::sub_q(t382, 60, t384, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t386 = mpo_step::mul_q(t364, 16, t385, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t387 = mpo_step::sub_q(t381, 60, t386, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t388 = mpo_step::mul_q(t364, 16, t387, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
-  const int32_t t389 = mpo_step::sub_q(t380, 49, t388, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
-  const int32_t t390 = mpo_step::mul_q(t364, 16, t389, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t391 = mpo_step::sub_q(t102, 29, t390, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t392 = mpo_step::mul_q(t38, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t393 = mpo_step::add_q(t375, 33, t377, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t394 = mpo_step::add_q(t379, 33, t393, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t395 = mpo_step::sub_q(t394, 31, t392, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t396 = mpo_step::neg_q(t395, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t397 = mpo_step::mul_q(t38, 29, t373, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
-  const int32_t t398 = mpo_step::mul_q(t353, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t399 = mpo_step::mul_q(t355, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t400 = mpo_step::mul_q(t354, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t401 = mpo_step::mul_q(t39, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t402 = mpo_step::add_q(t398, 33, t399, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t403 = mpo_step::sub_q(t402, 32, t400, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t404 = mpo_step::add_q(t401, 29, t403, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t405 = mpo_step::mul_q(t354, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t406 = mpo_step::mul_q(t355, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t407 = mpo_step::mul_q(t353, 24, t378, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t408 = mpo_step::mul_q(t40, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t409 = mpo_step::sub_q(t405, 33, t406, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t410 = mpo_step::add_q(t407, 33, t409, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t411 = mpo_step::add_q(t408, 29, t410, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t412 = mpo_step::mul_q(t355, 24, t397, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t413 = mpo_step::mul_q(t354, 24, t374, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t414 = mpo_step::mul_q(t353, 24, t376, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t415 = mpo_step::mul_q(t41, 29, t391, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t416 = mpo_step::add_q(t412, 33, t413, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t417 = mpo_step::sub_q(t416, 32, t414, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
-  const int32_t t418 = mpo_step::add_q(t415, 29, t417, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t432 = static_cast<int32_t>(-373666030L);  // IQ60
-  const int32_t t433 = mpo_step::mul_q(t227, 25, t432, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
-  const int32_t t434 = mpo_step::mul_q(t229, 25, t432, 60, 56, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ56
-  const int32_t t435 = static_cast<int32_t>(-54084804L);  // IQ60
-  const int32_t t436 = mpo_step::mul_q(t344, 31, t435, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t437 = mpo_step::select_q(t325 != 0, t436, 60, t25, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
-  const int32_t t438 = mpo_step::dot_finish(mpo_step::dot_term(t145, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t148, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t151, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t439 = mpo_step::dot_finish(mpo_step::dot_term(t146, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t149, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t152, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t440 = mpo_step::dot_finish(mpo_step::dot_term(t147, 29, t433, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t150, 29, t434, 56, 85, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t153, 29, t437, 60, 85, mpo_fixed::half_even_rounding), 85, 55, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ55
-  const int32_t t441 = mpo_step::add_q(t42, 33, t438, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t442 = mpo_step::add_q(t43, 33, t439, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t443 = mpo_step::add_q(t44, 33, t440, 55, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t444 = static_cast<int32_t>(541188050L);  // IQ37
-  const int32_t t445 = mpo_step::sub_q(t27, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t446 = mpo_step::mul_q(t444, 37, t445, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t447 = mpo_step::add_q(t42, 33, t446, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t448 = mpo_step::sub_q(t28, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t449 = mpo_step::mul_q(t444, 37, t448, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t450 = mpo_step::add_q(t43, 33, t449, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t451 = mpo_step::sub_q(t29, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t452 = mpo_step::mul_q(t444, 37, t451, 24, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t453 = mpo_step::add_q(t44, 33, t452, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t454 = mpo_step::select_q(t112 != 0, t447, 32, t441, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t455 = static_cast<int32_t>(749613206L);  // IQ33
-  const int32_t t456 = (mpo_step::less_q(t455, 33, t454, 32) ? 1 : 0);  // IQ0
-  const int32_t t457 = mpo_step::select_q(t456 != 0, t455, 33, t454, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t458 = static_cast<int32_t>(-749613206L);  // IQ33
-  const int32_t t459 = (mpo_step::less_q(t457, 32, t458, 33) ? 1 : 0);  // IQ0
-  const int32_t t460 = mpo_step::select_q(t459 != 0, t458, 33, t457, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t461 = mpo_step::select_q(t112 != 0, t450, 32, t442, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t462 = (mpo_step::less_q(t455, 33, t461, 32) ? 1 : 0);  // IQ0
-  const int32_t t463 = mpo_step::select_q(t462 != 0, t455, 33, t461, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t464 = (mpo_step::less_q(t463, 32, t458, 33) ? 1 : 0);  // IQ0
-  const int32_t t465 = mpo_step::select_q(t464 != 0, t458, 33, t463, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t466 = mpo_step::select_q(t112 != 0, t453, 32, t443, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t467 = (mpo_step::less_q(t455, 33, t466, 32) ? 1 : 0);  // IQ0
-  const int32_t t468 = mpo_step::select_q(t467 != 0, t455, 33, t466, 32, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
-  const int32_t t469 = (mpo_step::less_q(t468, 32, t458, 33) ? 1 : 0);  // IQ0
-  const int32_t t470 = mpo_step::select_q(t469 != 0, t458, 33, t468, 32, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
-  const int32_t t471 = mpo_step::clamp_q(t460, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ33
-  const int32_t t472 = mpo_step::clamp_q(t465, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ33
-  const int32_t t473 = mpo_step::clamp_q(t470, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ33
-  const int32_t t474 = mpo_step::mul_q(t217, 30, t346, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t475 = mpo_step::mul_q(t217, 30, t347, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t476 = mpo_step::mul_q(t217, 30, t349, 44, 45, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t477 = mpo_step::dot_finish(mpo_step::dot_term(t102, 29, t396, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t404, 29, t474, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t411, 29, t475, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t418, 29, t476, 45, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t478 = mpo_step::neg_q(t476, mpo_fixed::proven_in_range);  // IQ45
-  const int32_t t479 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t474, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t418, 29, t475, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t411, 29, t478, 45, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t480 = mpo_step::add_q(t404, 29, t479, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t481 = mpo_step::neg_q(t474, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t482 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t475, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t404, 29, t476, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t418, 29, t481, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t483 = mpo_step::add_q(t411, 29, t482, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t484 = mpo_step::neg_q(t475, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t485 = mpo_step::dot_finish(mpo_step::dot_term(t396, 29, t476, 45, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t411, 29, t474, 35, 64, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t404, 29, t484, 35, 64, mpo_fixed::half_even_rounding), 64, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
-  const int32_t t486 = mpo_step::add_q(t418, 29, t485, 34, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t487 = mpo_step::mul_q(t477, 29, t477, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t488 = mpo_step::mul_q(t480, 29, t480, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t489 = mpo_step::add_q(t487, 29, t488, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t490 = mpo_step::mul_q(t483, 29, t483, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t491 = mpo_step::add_q(t489, 28, t490, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t492 = mpo_step::mul_q(t486, 29, t486, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t493 = mpo_step::add_q(t491, 27, t492, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
-  const int32_t t494 = static_cast<int32_t>(805306368L);  // IQ29
-  const int32_t t495 = (mpo_step::less_q(t494, 29, t493, 27) ? 1 : 0);  // IQ0
-  const int32_t t496 = mpo_step::select_q(t495 != 0, t494, 29, t493, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t497 = (mpo_step::less_q(t496, 29, t217, 30) ? 1 : 0);  // IQ0
-  const int32_t t498 = mpo_step::select_q(t497 != 0, t217, 30, t496, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t499 = mpo_step::sub_q(t215, 28, t498, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
-  const int32_t t500 = mpo_step::mul_q(t217, 30, t499, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
-  const int32_t t501 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t102, 29, t396, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t404, 29, t474, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t411, 29, t475, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t418, 29, t476, 45, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
-  const int32_t t503 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t501, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
-  const int32_t t504 = mpo_step::clamp_q(t480, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
-  const int32_t t506 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t504, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
-  const int32_t t507 = mpo_step::clamp_q(t483, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
-  const int32_t t509 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t507, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
-  const int32_t t510 = mpo_step::clamp_q(t486, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
-  const int32_t t512 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t500, 29, t510, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ29
-  const int32_t t513 = mpo_step::mul_q(t187, 21, t349, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t514 = mpo_step::mul_q(t191, 21, t347, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t515 = mpo_step::sub_q(t514, 25, t513, 35, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t516 = mpo_step::mul_q(t191, 21, t346, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t517 = mpo_step::mul_q(t183, 21, t349, 44, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
-  const int32_t t518 = mpo_step::sub_q(t517, 35, t516, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t519 = mpo_step::mul_q(t183, 21, t347, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t520 = mpo_step::mul_q(t187, 21, t346, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
-  const int32_t t521 = mpo_step::sub_q(t520, 25, t519, 25, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
-  const int32_t t522 = mpo_step::add_q(t183, 21, t515, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t523 = mpo_step::add_q(t187, 21, t518, 25, 21, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ21
-  const int32_t t524 = mpo_step::add_q(t191, 21, t521, 24, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
-  const int32_t t525 = mpo_step::clamp_q(t522, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ21
-  const int32_t t526 = mpo_step::clamp_q(t523, 21, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ21
-  const int32_t t527 = mpo_step::clamp_q(t524, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[47]);  // IQ21
-  const int32_t t528 = (t18 != 0 ? 0 : 1);  // IQ0
-  out->attitude[0] = t503;
-  out->attitude[1] = t506;
-  out->attitude[2] = t509;
-  out->attitude[3] = t512;
-  flags[0] = t528;
+  const int32_t t293 = ((t288 != 0 && t292 != 0) ? 1 : 0);  // IQ0
+  const int32_t t294 = static_cast<int32_t>(760741888L);  // IQ17
+  const int32_t t295 = (mpo_step::less_q(t282, 17, t294, 17) ? 1 : 0);  // IQ0
+  const int32_t t296 = (t293 != 0 ? 0 : 1);  // IQ0
+  const int32_t t297 = ((t295 != 0 && t296 != 0) ? 1 : 0);  // IQ0
+  const int32_t t298 = ((t279 != 0 && t297 != 0) ? 1 : 0);  // IQ0
+  const int32_t t299 = ((t279 != 0 && t293 != 0) ? 1 : 0);  // IQ0
+  const int32_t t300 = (t299 != 0 ? 0 : 1);  // IQ0
+  const int32_t t301 = (t298 != 0 ? 0 : 1);  // IQ0
+  const int32_t t302 = ((t300 != 0 && t301 != 0) ? 1 : 0);  // IQ0
+  const int32_t t303 = mpo_step::sub_q(t263, 29, t281, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t304 = static_cast<int32_t>(625389285L);  // IQ44
+  const int32_t t305 = mpo_step::mul_q(t303, 28, t304, 44, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t306 = mpo_step::add_q(t281, 29, t305, 43, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t307 = mpo_step::select_q(t302 != 0, t278, 8, t280, 8, 8, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ8
+  const int32_t t308 = mpo_step::select_q(t299 != 0, t306, 29, t281, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t309 = mpo_step::select_q(t302 != 0, t263, 29, t308, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t310 = mpo_step::add_q(t102, 29, t282, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t311 = mpo_step::select_q(t298 != 0, t310, 17, t25, 60, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t312 = ((t279 != 0 || t302 != 0) ? 1 : 0);  // IQ0
+  const int32_t t313 = mpo_step::select_q(t253 != 0, t312, 0, t279, 0, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t314 = mpo_step::select_q(t253 != 0, t307, 8, t280, 8, 8, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ8
+  const int32_t t315 = mpo_step::select_q(t253 != 0, t309, 29, t281, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t316 = mpo_step::clamp_q(t315, 29, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[28]);  // IQ29
+  const int32_t t317 = mpo_step::select_q(t253 != 0, t311, 17, t282, 17, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t318 = ((t253 != 0 && t301 != 0) ? 1 : 0);  // IQ0
+  const int32_t t319 = mpo_step::neg_q(t303, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t320 = (mpo_step::less_q(t303, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t321 = mpo_step::select_q(t320 != 0, t319, 28, t303, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t322 = static_cast<int32_t>(867394948L);  // IQ28
+  const int32_t t323 = mpo_step::mul_q(t321, 28, t322, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t324 = mpo_step::sub_q(t113, 28, t323, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t325 = (mpo_step::less_q(t102, 29, t324, 26) ? 1 : 0);  // IQ0
+  const int32_t t326 = mpo_step::select_q(t325 != 0, t102, 29, t324, 26, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t327 = (mpo_step::less_q(t326, 27, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t328 = mpo_step::select_q(t327 != 0, t25, 60, t326, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t329 = mpo_step::select_q(t299 != 0, t328, 29, t102, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t330 = static_cast<int32_t>(536870912L);  // IQ18
+  const int32_t t331 = mpo_step::mul_q(t129, 28, t330, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t332 = mpo_step::mul_q(t116, 28, t330, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t333 = static_cast<int32_t>(536870912L);  // IQ19
+  const int32_t t334 = mpo_step::sub_q(t333, 19, t332, 17, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t335 = static_cast<int32_t>(767603923L);  // IQ42
+  const int32_t t336 = mpo_step::mul_q(t23, 0, t335, 42, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t337 = mpo_step::select_q(t240 != 0, t336, 27, t25, 60, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t338 = mpo_step::select_q(t240 != 0, t334, 18, t244, 18, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t339 = mpo_step::select_q(t240 != 0, t331, 17, t245, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t340 = mpo_step::atan2_q(t339, 17, t338, 18, 28, tables, mpo_fixed::half_even_rounding, &s->unexpected_overflows);  // IQ28
+  const int32_t t341 = ((t240 != 0 || t318 != 0) ? 1 : 0);  // IQ0
+  const int32_t t342 = mpo_step::sub_q(t337, 27, t340, 28, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t343 = static_cast<int32_t>(843314857L);  // IQ28
+  const int32_t t344 = static_cast<int32_t>(843314857L);  // IQ27
+  const int32_t t345 = mpo_step::sub_q(t342, 26, t344, 27, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t346 = (mpo_step::less_q(t343, 28, t342, 26) ? 1 : 0);  // IQ0
+  const int32_t t347 = mpo_step::select_q(t346 != 0, t345, 26, t342, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t348 = mpo_step::add_q(t344, 27, t347, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t349 = static_cast<int32_t>(-843314857L);  // IQ28
+  const int32_t t350 = (mpo_step::less_q(t349, 28, t347, 26) ? 1 : 0);  // IQ0
+  const int32_t t351 = (t350 != 0 ? 0 : 1);  // IQ0
+  const int32_t t352 = mpo_step::select_q(t351 != 0, t348, 26, t347, 26, 26, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ26
+  const int32_t t353 = mpo_step::clamp_q(t352, 26, 28, static_cast<int32_t>(-843314856L), static_cast<int32_t>(843314856L), mpo_fixed::half_even_rounding, &s->saturations[29]);  // IQ28
+  const int32_t t354 = mpo_step::select_q(t341 != 0, t353, 28, t25, 60, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t355 = mpo_step::select_q(t240 != 0, t102, 29, t329, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t356 = (mpo_step::less_q(t354, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t357 = mpo_step::neg_q(t354, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t358 = mpo_step::select_q(t356 != 0, t357, 28, t354, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t359 = static_cast<int32_t>(591758265L);  // IQ29
+  const int32_t t360 = (mpo_step::less_q(t359, 29, t358, 28) ? 1 : 0);  // IQ0
+  const int32_t t361 = mpo_step::select_q(t360 != 0, t359, 29, t358, 28, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t362 = (mpo_step::less_q(t361, 28, t25, 60) ? 1 : 0);  // IQ0
+  const int32_t t363 = mpo_step::select_q(t362 != 0, t25, 60, t361, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t364 = mpo_step::sub_q(t343, 28, t358, 28, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t365 = (mpo_step::less_q(t364, 27, t363, 29) ? 1 : 0);  // IQ0
+  const int32_t t366 = mpo_step::select_q(t365 != 0, t364, 27, t363, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t367 = mpo_step::neg_q(t366, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t368 = mpo_step::select_q(t356 != 0, t367, 29, t366, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t369 = mpo_step::mul_q(t355, 29, t368, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t370 = static_cast<int32_t>(928109942L);  // IQ39
+  const int32_t t371 = mpo_step::mul_q(t227, 25, t370, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t372 = mpo_step::mul_q(t229, 25, t370, 39, 34, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ34
+  const int32_t t373 = static_cast<int32_t>(670860879L);  // IQ42
+  const int32_t t374 = mpo_step::mul_q(t369, 29, t373, 42, 42, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ42
+  const int32_t t375 = mpo_step::sub_q(t50, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t376 = mpo_step::sub_q(t53, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t377 = mpo_step::sub_q(t56, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t378 = mpo_step::clamp_q(t375, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[30]);  // IQ24
+  const int32_t t379 = mpo_step::clamp_q(t376, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[31]);  // IQ24
+  const int32_t t380 = mpo_step::clamp_q(t377, 24, 24, static_cast<int32_t>(-1055607658L), static_cast<int32_t>(1055607658L), mpo_fixed::half_even_rounding, &s->saturations[32]);  // IQ24
+  const int32_t t381 = static_cast<int32_t>(962073636L);  // IQ39
+  const int32_t t382 = static_cast<int32_t>(1029826204L);  // IQ60
+  const int32_t t383 = static_cast<int32_t>(158L);  // IQ60
+  const int32_t t384 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t385 = mpo_step::mul_q(t378, 24, t378, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t386 = mpo_step::mul_q(t379, 24, t379, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t387 = mpo_step::mul_q(t380, 24, t380, 24, 18, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ18
+  const int32_t t388 = mpo_step::add_q(t385, 18, t386, 18, 17, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ17
+  const int32_t t389 = mpo_step::add_q(t387, 18, t388, 17, 16, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ16
+  const int32_t t390 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t391 = mpo_step::mul_q(t389, 16, t390, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t392 = mpo_step::sub_q(t384, 60, t391, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t393 = mpo_step::mul_q(t389, 16, t392, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t394 = mpo_step::sub_q(t383, 60, t393, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t395 = mpo_step::mul_q(t389, 16, t394, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t396 = mpo_step::sub_q(t382, 60, t395, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t397 = mpo_step::mul_q(t389, 16, t396, 60, 46, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ46
+  const int32_t t398 = mpo_step::sub_q(t381, 39, t397, 46, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t399 = mpo_step::mul_q(t39, 29, t398, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t400 = mpo_step::mul_q(t378, 24, t399, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t401 = mpo_step::mul_q(t40, 29, t398, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t402 = mpo_step::mul_q(t379, 24, t401, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t403 = mpo_step::mul_q(t41, 29, t398, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t404 = mpo_step::mul_q(t380, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t405 = static_cast<int32_t>(862018840L);  // IQ49
+  const int32_t t406 = static_cast<int32_t>(450549L);  // IQ60
+  const int32_t t407 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t408 = static_cast<int32_t>(0L);  // IQ60
+  const int32_t t409 = mpo_step::mul_q(t389, 16, t408, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t410 = mpo_step::sub_q(t407, 60, t409, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t411 = mpo_step::mul_q(t389, 16, t410, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t412 = mpo_step::sub_q(t406, 60, t411, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t413 = mpo_step::mul_q(t389, 16, t412, 60, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t414 = mpo_step::sub_q(t405, 49, t413, 57, 49, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ49
+  const int32_t t415 = mpo_step::mul_q(t389, 16, t414, 49, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t416 = mpo_step::sub_q(t102, 29, t415, 35, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t417 = mpo_step::mul_q(t38, 29, t416, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t418 = mpo_step::add_q(t400, 33, t402, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t419 = mpo_step::add_q(t404, 33, t418, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t420 = mpo_step::sub_q(t419, 31, t417, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t421 = mpo_step::neg_q(t420, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t422 = mpo_step::mul_q(t38, 29, t398, 39, 39, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ39
+  const int32_t t423 = mpo_step::mul_q(t378, 24, t422, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t424 = mpo_step::mul_q(t380, 24, t401, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t425 = mpo_step::mul_q(t379, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t426 = mpo_step::mul_q(t39, 29, t416, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t427 = mpo_step::add_q(t423, 33, t424, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t428 = mpo_step::sub_q(t427, 32, t425, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t429 = mpo_step::add_q(t426, 29, t428, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t430 = mpo_step::mul_q(t379, 24, t422, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t431 = mpo_step::mul_q(t380, 24, t399, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t432 = mpo_step::mul_q(t378, 24, t403, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t433 = mpo_step::mul_q(t40, 29, t416, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t434 = mpo_step::sub_q(t430, 33, t431, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t435 = mpo_step::add_q(t432, 33, t434, 32, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t436 = mpo_step::add_q(t433, 29, t435, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t437 = mpo_step::mul_q(t380, 24, t422, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t438 = mpo_step::mul_q(t379, 24, t399, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t439 = mpo_step::mul_q(t378, 24, t401, 39, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t440 = mpo_step::mul_q(t41, 29, t416, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t441 = mpo_step::add_q(t437, 33, t438, 33, 32, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ32
+  const int32_t t442 = mpo_step::sub_q(t441, 32, t439, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t443 = mpo_step::add_q(t440, 29, t442, 31, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t457 = static_cast<int32_t>(-94274322L);  // IQ60
+  const int32_t t458 = mpo_step::mul_q(t227, 25, t457, 60, 58, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ58
+  const int32_t t459 = mpo_step::mul_q(t229, 25, t457, 60, 58, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ58
+  const int32_t t460 = static_cast<int32_t>(-8513208L);  // IQ60
+  const int32_t t461 = mpo_step::mul_q(t369, 29, t460, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t462 = mpo_step::select_q(t341 != 0, t461, 60, t25, 60, 60, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ60
+  const int32_t t463 = mpo_step::dot_finish(mpo_step::dot_term(t145, 29, t458, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t148, 29, t459, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t151, 29, t462, 60, 87, mpo_fixed::half_even_rounding), 87, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t464 = mpo_step::dot_finish(mpo_step::dot_term(t146, 29, t458, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t149, 29, t459, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t152, 29, t462, 60, 87, mpo_fixed::half_even_rounding), 87, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t465 = mpo_step::dot_finish(mpo_step::dot_term(t147, 29, t458, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t150, 29, t459, 58, 87, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t153, 29, t462, 60, 87, mpo_fixed::half_even_rounding), 87, 57, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ57
+  const int32_t t466 = mpo_step::add_q(t42, 33, t463, 57, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t467 = mpo_step::add_q(t43, 33, t464, 57, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t468 = mpo_step::add_q(t44, 33, t465, 57, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t469 = static_cast<int32_t>(564776847L);  // IQ36
+  const int32_t t470 = mpo_step::sub_q(t27, 24, t42, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t471 = mpo_step::mul_q(t469, 36, t470, 24, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t472 = mpo_step::add_q(t42, 33, t471, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t473 = mpo_step::sub_q(t28, 24, t43, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t474 = mpo_step::mul_q(t469, 36, t473, 24, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t475 = mpo_step::add_q(t43, 33, t474, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t476 = mpo_step::sub_q(t29, 24, t44, 33, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t477 = mpo_step::mul_q(t469, 36, t476, 24, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t478 = mpo_step::add_q(t44, 33, t477, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t479 = mpo_step::select_q(t112 != 0, t472, 31, t466, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t480 = static_cast<int32_t>(749613206L);  // IQ33
+  const int32_t t481 = (mpo_step::less_q(t480, 33, t479, 31) ? 1 : 0);  // IQ0
+  const int32_t t482 = mpo_step::select_q(t481 != 0, t480, 33, t479, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t483 = static_cast<int32_t>(-749613206L);  // IQ33
+  const int32_t t484 = (mpo_step::less_q(t482, 31, t483, 33) ? 1 : 0);  // IQ0
+  const int32_t t485 = mpo_step::select_q(t484 != 0, t483, 33, t482, 31, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t486 = mpo_step::select_q(t112 != 0, t475, 31, t467, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t487 = (mpo_step::less_q(t480, 33, t486, 31) ? 1 : 0);  // IQ0
+  const int32_t t488 = mpo_step::select_q(t487 != 0, t480, 33, t486, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t489 = (mpo_step::less_q(t488, 31, t483, 33) ? 1 : 0);  // IQ0
+  const int32_t t490 = mpo_step::select_q(t489 != 0, t483, 33, t488, 31, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t491 = mpo_step::select_q(t112 != 0, t478, 31, t468, 33, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t492 = (mpo_step::less_q(t480, 33, t491, 31) ? 1 : 0);  // IQ0
+  const int32_t t493 = mpo_step::select_q(t492 != 0, t480, 33, t491, 31, 31, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ31
+  const int32_t t494 = (mpo_step::less_q(t493, 31, t483, 33) ? 1 : 0);  // IQ0
+  const int32_t t495 = mpo_step::select_q(t494 != 0, t483, 33, t493, 31, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t496 = mpo_step::clamp_q(t485, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[33]);  // IQ33
+  const int32_t t497 = mpo_step::clamp_q(t490, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[34]);  // IQ33
+  const int32_t t498 = mpo_step::clamp_q(t495, 33, 33, static_cast<int32_t>(-749613205L), static_cast<int32_t>(749613205L), mpo_fixed::half_even_rounding, &s->saturations[35]);  // IQ33
+  const int32_t t499 = mpo_step::mul_q(t217, 30, t371, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t500 = mpo_step::mul_q(t217, 30, t372, 34, 35, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t501 = mpo_step::mul_q(t217, 30, t374, 42, 43, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t502 = mpo_step::dot_finish(mpo_step::dot_term(t102, 29, t421, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t429, 29, t499, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t436, 29, t500, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t443, 29, t501, 43, 58, mpo_fixed::half_even_rounding), 58, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t503 = mpo_step::neg_q(t501, mpo_fixed::proven_in_range);  // IQ43
+  const int32_t t504 = mpo_step::dot_finish(mpo_step::dot_term(t421, 29, t499, 35, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t500, 35, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 29, t503, 43, 63, mpo_fixed::half_even_rounding), 63, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t505 = mpo_step::add_q(t429, 29, t504, 33, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t506 = mpo_step::neg_q(t499, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t507 = mpo_step::dot_finish(mpo_step::dot_term(t421, 29, t500, 35, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 29, t501, 43, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t443, 29, t506, 35, 63, mpo_fixed::half_even_rounding), 63, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t508 = mpo_step::add_q(t436, 29, t507, 33, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t509 = mpo_step::neg_q(t500, mpo_fixed::proven_in_range);  // IQ35
+  const int32_t t510 = mpo_step::dot_finish(mpo_step::dot_term(t421, 29, t501, 43, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t436, 29, t499, 35, 63, mpo_fixed::half_even_rounding) + mpo_step::dot_term(t429, 29, t509, 35, 63, mpo_fixed::half_even_rounding), 63, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t511 = mpo_step::add_q(t443, 29, t510, 33, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t512 = mpo_step::mul_q(t502, 29, t502, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t513 = mpo_step::mul_q(t505, 29, t505, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t514 = mpo_step::add_q(t512, 29, t513, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t515 = mpo_step::mul_q(t508, 29, t508, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t516 = mpo_step::add_q(t514, 28, t515, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t517 = mpo_step::mul_q(t511, 29, t511, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t518 = mpo_step::add_q(t516, 27, t517, 29, 27, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ27
+  const int32_t t519 = static_cast<int32_t>(805306368L);  // IQ29
+  const int32_t t520 = (mpo_step::less_q(t519, 29, t518, 27) ? 1 : 0);  // IQ0
+  const int32_t t521 = mpo_step::select_q(t520 != 0, t519, 29, t518, 27, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t522 = (mpo_step::less_q(t521, 29, t217, 30) ? 1 : 0);  // IQ0
+  const int32_t t523 = mpo_step::select_q(t522 != 0, t217, 30, t521, 29, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t524 = mpo_step::sub_q(t215, 28, t523, 29, 28, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ28
+  const int32_t t525 = mpo_step::mul_q(t217, 30, t524, 28, 29, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ29
+  const int32_t t526 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t102, 29, t421, 29, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t429, 29, t499, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t436, 29, t500, 35, 58, mpo_fixed::half_even_rounding) - mpo_step::dot_term(t443, 29, t501, 43, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[36]);  // IQ29
+  const int32_t t528 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 29, t526, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[37]);  // IQ29
+  const int32_t t529 = mpo_step::clamp_q(t505, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[38]);  // IQ29
+  const int32_t t531 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 29, t529, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[39]);  // IQ29
+  const int32_t t532 = mpo_step::clamp_q(t508, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[40]);  // IQ29
+  const int32_t t534 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 29, t532, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[41]);  // IQ29
+  const int32_t t535 = mpo_step::clamp_q(t511, 29, 29, static_cast<int32_t>(-1073741824L), static_cast<int32_t>(1073741824L), mpo_fixed::half_even_rounding, &s->saturations[42]);  // IQ29
+  const int32_t t537 = mpo_step::dot_finish_clamped(mpo_step::dot_term(t525, 29, t535, 29, 58, mpo_fixed::half_even_rounding), 58, 29, static_cast<int32_t>(-536870912L), static_cast<int32_t>(536870912L), mpo_fixed::half_even_rounding, &s->saturations[43]);  // IQ29
+  const int32_t t538 = mpo_step::mul_q(t187, 21, t374, 42, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t539 = mpo_step::mul_q(t191, 21, t372, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t540 = mpo_step::sub_q(t539, 25, t538, 33, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t541 = mpo_step::mul_q(t191, 21, t371, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t542 = mpo_step::mul_q(t183, 21, t374, 42, 33, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ33
+  const int32_t t543 = mpo_step::sub_q(t542, 33, t541, 25, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t544 = mpo_step::mul_q(t183, 21, t372, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t545 = mpo_step::mul_q(t187, 21, t371, 34, 25, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ25
+  const int32_t t546 = mpo_step::sub_q(t545, 25, t544, 25, 24, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ24
+  const int32_t t547 = mpo_step::add_q(t183, 21, t540, 25, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t548 = mpo_step::add_q(t187, 21, t543, 25, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t549 = mpo_step::add_q(t191, 21, t546, 24, 20, mpo_fixed::half_even_rounding, mpo_fixed::proven_in_range);  // IQ20
+  const int32_t t550 = mpo_step::clamp_q(t547, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[44]);  // IQ21
+  const int32_t t551 = mpo_step::clamp_q(t548, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[45]);  // IQ21
+  const int32_t t552 = mpo_step::clamp_q(t549, 20, 21, static_cast<int32_t>(-1025896857L), static_cast<int32_t>(1025896857L), mpo_fixed::half_even_rounding, &s->saturations[46]);  // IQ21
+  const int32_t t553 = (t18 != 0 ? 0 : 1);  // IQ0
+  out->attitude[0] = t528;
+  out->attitude[1] = t531;
+  out->attitude[2] = t534;
+  out->attitude[3] = t537;
+  flags[0] = t553;
   flags[1] = t172;
-  flags[2] = t325;
+  flags[2] = t341;
   flags[3] = t240;
   s->gyro_held_x = mpo_step::to_format(t50, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gyro_held_y = mpo_step::to_format(t53, 24, 24, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
@@ -777,22 +821,22 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->rest_accel_previous_z = mpo_step::to_format(t11, 15, 15, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->rest_count = mpo_step::to_format(t110, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->gps_engaged = mpo_step::to_format(t240, 0, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_set = mpo_step::to_format(t307, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_norm = mpo_step::to_format(t309, 18, 18, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_sin_dip = mpo_step::to_format(t311, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->field_disturbed_count = mpo_step::to_format(t312, 20, 20, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_x = mpo_step::to_format(t471, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_y = mpo_step::to_format(t472, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->bias_z = mpo_step::to_format(t473, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q1 = mpo_step::to_format(t503, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q2 = mpo_step::to_format(t506, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q3 = mpo_step::to_format(t509, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->q4 = mpo_step::to_format(t512, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_x = mpo_step::to_format(t525, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_y = mpo_step::to_format(t526, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  s->accel_lp_z = mpo_step::to_format(t527, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_set = mpo_step::to_format(t313, 29, 0, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_norm2 = mpo_step::to_format(t314, 8, 8, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_sin_dip = mpo_step::to_format(t316, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->field_disturbed_count = mpo_step::to_format(t317, 17, 17, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_x = mpo_step::to_format(t496, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_y = mpo_step::to_format(t497, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->bias_z = mpo_step::to_format(t498, 33, 33, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q1 = mpo_step::to_format(t528, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q2 = mpo_step::to_format(t531, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q3 = mpo_step::to_format(t534, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->q4 = mpo_step::to_format(t537, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_x = mpo_step::to_format(t550, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_y = mpo_step::to_format(t551, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
+  s->accel_lp_z = mpo_step::to_format(t552, 21, 21, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 48; ++i) total += s->saturations[i];
+  for (int i = 0; i < 47; ++i) total += s->saturations[i];
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
   uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
   for (int k = 0; k < 4; ++k)

@@ -588,6 +588,21 @@ void read_magnetometer(const Section& root, MagnetometerCalibration& m) {
   m.soft_iron = soft_iron_matrix(*s, "soft_iron");
 }
 
+// The vector model's norm gate leaves the soft-iron matrix out (field_norm_band.hpp): it
+// spreads |m| over orientations by S's condition number, which must stay within half the
+// gate or an undisturbed field is taken as disturbed in some orientations.
+void check_soft_iron_against_gate(const Section& root, const EstimatorConfig& c) {
+  if (c.model != ObservationModel::vector || c.magnetometer.is_identity()) return;
+  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Mat3>(c.magnetometer.soft_iron).eigenvalues();
+  const double spread = eig.maxCoeff() / eig.minCoeff() - 1.0;
+  if (spread <= 0.5 * c.vector.mag_norm_gate) return;
+  const std::optional<Section> s = subsection(root, "magnetometer", false);
+  std::ostringstream what;
+  what << std::setprecision(6) << "expected a condition number within 1 + vector.mag_norm_gate / 2 = "
+       << 1.0 + 0.5 * c.vector.mag_norm_gate << " (the norm gate does not apply S), got " << 1.0 + spread;
+  fail_at(*s, *s->table->get("soft_iron"), "soft_iron", what.str());
+}
+
 // The generator's keys (issue 3, DESIGN.md 6). A bound finer than 1e-9 is below the
 // resolution of a 32-bit word for these outputs (pi / 2^31 = 1.5e-9 rad); one coarser than
 // 1e-3 (0.06 deg) could not keep the attitude within the issue's 0.01 deg of the reference.
@@ -736,6 +751,7 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   read_gps(root, c.gps);
   read_mounting(root, c.mounting);
   read_magnetometer(root, c.magnetometer);
+  check_soft_iron_against_gate(root, c);
   read_fixed_point(root, c.fixed_point);
   return c;
 }

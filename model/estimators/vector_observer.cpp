@@ -28,6 +28,18 @@ double inverse_norm(double n2, double g) {
 // |q|^2 - 1 = -(3/4) eps^2 + O(eps^3): below 1e-9 for |delta| < 0.01, and corrected again
 // by the next sample. |q|^2 is limited to [0.5, 1.5] first (a guard the step shares; from
 // anywhere in it the iteration converges).
+// m_down / |m|, |m| at least 1e-3 uT (the step's guard before it divides).
+double sin_dip(const Vec3& m_nav) { return std::max(-1.0, std::min(1.0, m_nav(2) / std::max(1e-3, m_nav.norm()))); }
+
+// The heading innovation (wrapped into [-pi, pi]) bounded against outliers, continuously on
+// the circle: sign(e) min(|e|, limit, pi - |e|). A plain clamp jumps from +limit to -limit
+// where the wrap crosses 180 deg, and fixed point and double take that crossing on
+// different samples (on BROAD 32, with its magnet, steps of 2 L limit between the two).
+double bounded_heading(double e, double limit) {
+  const double a = std::min(std::min(std::abs(e), limit), kPi - std::abs(e));
+  return e < 0.0 ? -a : a;
+}
+
 Quat newton_normalized(const Quat& q) {
   const double n2 = std::max(0.5, std::min(1.5, q.squaredNorm()));
   Quat out = q * (0.5 * (3.0 - n2));
@@ -48,7 +60,7 @@ VectorObserver::VectorObserver(const EstimatorConfig& config)
       gps_switch_(config.gps, config.sample_rate_hz),
       rest_(config),
       accel_gate_(accel_gate_band(config)),
-      field_(config.vector, config.sample_period()) {}
+      field_(config) {}
 
 void VectorObserver::init(const SensorCounts& first_counts, const Quat& attitude) {
   const BodyInputs first = body_inputs(first_counts, config_);
@@ -60,10 +72,8 @@ void VectorObserver::init(const SensorCounts& first_counts, const Quat& attitude
   accel_lowpass_ = first.accel_valid ? Vec3(C * first.accel) : Vec3(0.0, 0.0, -config_.measurement.gravity);
   rest_.reset(first_counts);
   field_.clear();
-  if (first.mag_valid && first.mag.norm() > 0.0) {
-    const Vec3 m = C * first.mag;
-    field_.reset(m.norm(), m(2) / m.norm());
-  }
+  const int64_t norm2 = field_norm2(field_.band(), first_counts.mag);
+  if (first.mag_valid && norm2 > 0) field_.reset(norm2, sin_dip(C * first.mag));
 }
 
 // The accelerometer low-passed in the navigation frame: motion accelerations average out
@@ -91,7 +101,7 @@ double VectorObserver::heading_innovation(const BodyInputs& in, const SensorCoun
   // minus the yaw of q (eq. 13's atan2), or the declination minus the field's angle from
   // north in the estimated frame. So one atan2 serves both (the generated step selects its
   // arguments).
-  double target = 0.0, x = 0.0, y = 0.0;
+  double target = 0.0, x = 0.0, y = 0.0, weight = 1.0;
   if (gps_switch_.update(counts.gps)) {
     diagnostics_.heading_source = HeadingSource::gps_course;
     target = gps_course_rad(counts.gps);
@@ -99,22 +109,20 @@ double VectorObserver::heading_innovation(const BodyInputs& in, const SensorCoun
     x = 1.0 - 2.0 * (q_(2) * q_(2) + q_(3) * q_(3));
   } else if (in.mag_valid) {
     const Vec3 m = C * in.mag;
-    const double norm = m.norm();
-    const double horizontal = std::hypot(m(0), m(1));
-    if (!(horizontal > 0.0)) return 0.0;
-    if (!field_.accept(norm, m(2) / norm)) {
+    if (!(m(0) * m(0) + m(1) * m(1) > 0.0)) return 0.0;
+    if (!field_.accept(field_norm2(field_.band(), counts.mag), sin_dip(m))) {
       diagnostics_.mag_disturbed = true;
       return 0.0;
     }
     diagnostics_.heading_source = HeadingSource::magnetic;
     target = config_.measurement.declination;
+    weight = field_.dip_weight();
     y = m(1);
     x = m(0);
   } else {
     return 0.0;
   }
-  const double e = wrap_pi(target - std::atan2(y, x));
-  return std::max(-p.heading_limit, std::min(p.heading_limit, e));  // bounded against outliers
+  return weight * bounded_heading(wrap_pi(target - std::atan2(y, x)), p.heading_limit);
 }
 
 void VectorObserver::update_bias(const Vec3& e, const Mat3& C, const Vec3& gyro, bool heading_used, bool at_rest) {

@@ -1,40 +1,46 @@
 #include "model/measurements/field_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/core/lowpass.hpp"
 
 namespace mpo {
 
-FieldReference::FieldReference(const VectorParams& params, double T)
-    : alpha_(lowpass_coefficient(params.mag_reference_tau, T)),
-      norm_gate_(params.mag_norm_gate),
-      dip_gate_(params.mag_dip_gate),
-      hold_samples_(static_cast<long>(std::ceil(params.mag_hold / T))) {}
+double dip_weight(double departure, double gate) {
+  return std::max(0.0, std::min(1.0, 2.0 - std::abs(departure) / gate));
+}
 
-void FieldReference::reset(double norm, double sin_dip) {
-  norm_ = norm;
+FieldReference::FieldReference(const EstimatorConfig& config)
+    : band_(field_norm_band(config)),
+      alpha_(lowpass_coefficient(config.vector.mag_reference_tau, config.sample_period())),
+      dip_gate_(config.vector.mag_dip_gate),
+      hold_samples_(static_cast<long>(std::ceil(config.vector.mag_hold / config.sample_period()))) {}
+
+void FieldReference::reset(int64_t norm2, double sin_dip) {
+  norm2_ = norm2;
   sin_dip_ = sin_dip;
+  dip_weight_ = 1.0;
   disturbed_samples_ = 0;
   set_ = true;
 }
 
-bool FieldReference::accept(double norm, double sin_dip) {
+bool FieldReference::accept(int64_t norm2, double sin_dip) {
   if (!set_) {
-    reset(norm, sin_dip);
+    reset(norm2, sin_dip);
     return true;
   }
-  const bool close = std::abs(norm - norm_) <= norm_gate_ * norm_ && std::abs(sin_dip - sin_dip_) <= dip_gate_;
+  const bool close = field_norm_close(band_, norm2, norm2_);
   if (!close && disturbed_samples_ < hold_samples_) {
     ++disturbed_samples_;
     return false;
   }
   if (!close) {
-    reset(norm, sin_dip);  // held long enough: the field has changed, not a passing disturbance
+    reset(norm2, sin_dip);  // held long enough: the field has changed, not a passing disturbance
     return true;
   }
   disturbed_samples_ = 0;
-  norm_ += alpha_ * (norm - norm_);
+  dip_weight_ = mpo::dip_weight(sin_dip - sin_dip_, dip_gate_);
   sin_dip_ += alpha_ * (sin_dip - sin_dip_);
   return true;
 }

@@ -9,6 +9,7 @@
 #include "model/rotations/rotations.hpp"
 #include "model/simulator/fixed_wing.hpp"
 #include "model/simulator/ground_vehicle.hpp"
+#include "model/simulator/tumble.hpp"
 
 namespace mpo {
 
@@ -75,6 +76,7 @@ void validate_gps(const GpsParams& g, double sample_rate_hz) {
 double default_duration(const std::string& name) {
   if (name == "ground") return 1200.0;
   if (name == "uav") return 1800.0;
+  if (name == "ground_tumble") return 240.0;  // four minutes cover the sphere (tumble.hpp)
   return 30.0;  // static, constant_rate
 }
 
@@ -87,6 +89,7 @@ Trajectory trajectory_for(const ScenarioOptions& o) {
     const auto plan = std::make_shared<FixedWingPlan>(test_flight_plan(o.seed, o.gravity));
     return [plan](double t) { return fixed_wing_pose(*plan, t); };
   }
+  if (o.name == "ground_tumble") return tumble_trajectory();
   const Quat q0 = quat_from_euler(o.attitude);
   if (o.name == "static") {
     return [q0](double) {
@@ -108,7 +111,7 @@ Trajectory trajectory_for(const ScenarioOptions& o) {
 // small UAV's airframe; the bench cases have none.
 MagnetometerIron default_iron(const std::string& name) {
   MagnetometerIron iron;
-  if (name == "ground") {
+  if (name == "ground" || name == "ground_tumble") {
     iron.hard_iron = Vec3(6.0, -4.0, 9.0);
     iron.soft_iron << 1.04, 0.02, -0.01, 0.02, 0.97, 0.015, -0.01, 0.015, 1.01;
   } else if (name == "uav") {
@@ -129,13 +132,13 @@ bool is_moving(const TruthSample& s) {
 
 }  // namespace
 
-std::vector<std::string> scenario_names() { return {"ground", "uav", "static", "constant_rate"}; }
+std::vector<std::string> scenario_names() { return {"ground", "uav", "static", "constant_rate", "ground_tumble"}; }
 
 void validate(const ScenarioOptions& o) {
   const auto names = scenario_names();
   if (std::find(names.begin(), names.end(), o.name) == names.end())
     throw std::invalid_argument("ScenarioOptions.name: unknown scenario '" + o.name +
-                                "', expected one of ground, uav, static, constant_rate");
+                                "', expected one of ground, uav, static, constant_rate, ground_tumble");
   require_positive("sample_rate_hz", o.sample_rate_hz);
   require_non_negative("duration_s", o.duration_s);
   const double duration = o.duration_s > 0.0 ? o.duration_s : default_duration(o.name);

@@ -1,7 +1,8 @@
 // Deterministic, seeded synthetic scenarios (DESIGN.md 8): the paper's two field tests
 // ("ground": test 2, a car in town, 1200 s; "uav": test 1, a fixed-wing flight, 1800 s)
 // and two bench cases for unit tests ("static": 30 s at rest; "constant_rate": 30 s of
-// rotation at a constant body rate), with ADIS16407 and Garmin GPS 35 error models.
+// rotation at a constant body rate), and "ground_tumble" (240 s: the car's magnetometer
+// tumbled in place for a calibration), with ADIS16407 and Garmin GPS 35 error models.
 // The result is a Log in SI units (model/log/log.hpp); quantization to sensor counts is
 // the quantizer's job. Sensor frame = body frame (identity mounting).
 #pragma once

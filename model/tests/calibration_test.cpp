@@ -17,7 +17,7 @@
 #include "model/calibration/ellipsoid_fit.hpp"
 #include "model/calibration/orientation_coverage.hpp"
 #include "model/calibration/swing_fit.hpp"
-#include "model/calibration/tumble.hpp"
+#include "model/simulator/tumble.hpp"
 #include "model/config/config.hpp"
 #include "model/core/angles.hpp"
 #include "model/log/quantize.hpp"

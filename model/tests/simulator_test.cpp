@@ -15,6 +15,7 @@
 #include "model/simulator/profile.hpp"
 #include "model/simulator/random.hpp"
 #include "model/simulator/scenario.hpp"
+#include "model/simulator/magnetic_field.hpp"
 #include "model/simulator/sensor_models.hpp"
 
 using namespace mpo;
@@ -112,8 +113,36 @@ std::vector<std::pair<double, double>> slow_intervals(const std::vector<TruthSam
 
 }  // namespace
 
-TEST(SimulatorScenario, NamesTheFourScenarios) {
-  EXPECT_EQ(scenario_names(), (std::vector<std::string>{"ground", "uav", "static", "constant_rate"}));
+TEST(SimulatorScenario, NamesTheFiveScenarios) {
+  EXPECT_EQ(scenario_names(), (std::vector<std::string>{"ground", "uav", "static", "constant_rate", "ground_tumble"}));
+}
+
+// The calibration log: 240 s in place (no GPS course), the car's iron, the sensor turned
+// through every side: its field samples lie on the car's ellipsoid, |S^-1 (m - h)| = |m_n|
+// within the magnetometer's noise, and leave no plane (coverage as mpo calibrate reads it).
+TEST(SimulatorScenario, GroundTumbleTurnsTheCarsMagnetometerInPlace) {
+  ScenarioOptions o = options_for("ground_tumble");
+  o.sample_rate_hz = 50.0;
+  const Log log = simulate(o);
+  ASSERT_EQ(log.samples.size(), 12000u);
+  const Vec3 h(6.0, -4.0, 9.0);
+  Mat3 S;
+  S << 1.04, 0.02, -0.01, 0.02, 0.97, 0.015, -0.01, 0.015, 1.01;
+  const double field = earth_field_ned(o.site).norm();
+  double worst = 0.0, min_z = 1.0, max_z = -1.0;
+  for (const LogSample& s : log.samples) {
+    ASSERT_TRUE(s.mag.has_value());
+    worst = std::max(worst, std::abs((S.inverse() * (*s.mag - h)).norm() - field));
+    const Vec3 down_body = dcm_from_quat(*s.truth).transpose() * Vec3(0.0, 0.0, 1.0);
+    min_z = std::min(min_z, down_body(2));
+    max_z = std::max(max_z, down_body(2));
+    if (s.gps) {
+      EXPECT_LT(s.gps->speed_mps, 0.5);
+    }
+  }
+  EXPECT_LT(worst, 2.0);                       // uT: noise and bias, not iron (h alone is 11.5 uT)
+  EXPECT_LT(min_z, -0.5);                      // upside down and ...
+  EXPECT_GT(max_z, 0.9);                       // ... upright
 }
 
 TEST(SimulatorScenario, SameSeedGivesTheSameLogAndAnotherSeedAnother) {

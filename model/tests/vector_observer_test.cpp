@@ -262,20 +262,67 @@ TEST(RestDetector, NeedsRestTimeOfStillSamples) {
   EXPECT_FALSE(rest.update(s));
 }
 
+// The norm band by hand, for BROAD's 0.1 uT counts and a gate of 0.1: the clip is
+// 100 uT = 1000 counts, so |m|^2 <= 3e6 counts^2; 1.21 * 3e6 = 3.63e6, and 128 is the
+// largest power of two whose product with it stays within 2^29 = 536870912 (256 gives
+// 9.3e8). So upper = round(128 * 1.21) = round(154.88) = 155, lower = round(128 * 0.81) =
+// round(103.68) = 104. Against a reference of 500^2 = 250000 (50 uT): 128 n2 <= 155 * 250000
+// passes n2 up to 302734.375, and 104 * 250000 <= 128 n2 from n2 = 203125 exactly.
+TEST(FieldNormBand, TestIsTheGateInCounts) {
+  EstimatorConfig c = vector_config();
+  ASSERT_DOUBLE_EQ(c.sensor.mag.lsb, 0.1);
+  c.vector.mag_norm_gate = 0.1;
+  const FieldNormBand band = field_norm_band(c);
+  EXPECT_EQ(band.clip, 1000);
+  EXPECT_EQ(band.scale, 128);
+  EXPECT_EQ(band.upper, 155);
+  EXPECT_EQ(band.lower, 104);
+  const auto n2 = [&](int16_t x, int16_t y, int16_t z) {
+    const int16_t counts[3] = {x, y, z};
+    return field_norm2(band, counts);
+  };
+  const int64_t ref = n2(500, 0, 0);
+  EXPECT_EQ(ref, 250000);
+  EXPECT_EQ(n2(550, 15, 3), 302734);
+  EXPECT_TRUE(field_norm_close(band, n2(550, 15, 3), ref));
+  EXPECT_FALSE(field_norm_close(band, n2(550, 15, 4), ref));  // 302741
+  EXPECT_TRUE(field_norm_close(band, n2(450, 25, 0), ref));   // 203125, the edge itself
+  EXPECT_FALSE(field_norm_close(band, n2(450, 24, 6), ref));  // 203112
+  EXPECT_EQ(n2(-2000, 0, 0), 1000000);                        // clipped at 100 uT
+  // A hard-iron offset of (10, -5, 0) uT is taken off in counts, before the clip.
+  c.magnetometer.offset = Vec3(10.0, -5.0, 0.0);
+  const FieldNormBand offset = field_norm_band(c);
+  const int16_t counts[3] = {600, -50, 0};
+  EXPECT_EQ(field_norm2(offset, counts), 250000);
+  // A gate of 1 or more tests no lower edge; one too wide for 2^29 products no upper edge.
+  c.vector.mag_norm_gate = 20.0;
+  EXPECT_EQ(field_norm_band(c).lower, 0);
+  EXPECT_EQ(field_norm_band(c).upper, 0);
+}
+
 TEST(FieldReference, DisturbedFieldIsHeldThenTakenAsTheNewReference) {
-  VectorParams p;
-  p.mag_norm_gate = 0.1;
-  p.mag_dip_gate = 0.1;
-  p.mag_hold = 1.0;
-  FieldReference field(p, 0.1);
-  field.reset(50.0, 0.8);
-  EXPECT_TRUE(field.accept(52.0, 0.82));  // within both gates
-  EXPECT_FALSE(field.accept(60.0, 0.8));  // norm 20 % off
-  EXPECT_TRUE(field.accept(50.0, 0.8));   // back: accepted, the hold ends
-  for (int k = 0; k < 10; ++k) EXPECT_FALSE(field.accept(50.0, 0.5)) << k;  // dip off, held for 1 s
-  EXPECT_TRUE(field.accept(50.0, 0.5));  // held long enough: the new field is the reference
-  EXPECT_NEAR(field.sin_dip(), 0.5, 1e-12);
-  EXPECT_TRUE(field.accept(50.0, 0.52));
+  EstimatorConfig c = vector_config();
+  c.sample_rate_hz = 10.0;
+  c.vector.mag_norm_gate = 0.1;
+  c.vector.mag_dip_gate = 0.1;
+  c.vector.mag_hold = 1.0;
+  FieldReference field(c);
+  field.reset(250000, 0.8);  // 50 uT
+  EXPECT_TRUE(field.accept(260000, 0.82));  // within the norm gate (302734, above)
+  EXPECT_DOUBLE_EQ(field.dip_weight(), 1.0);
+  EXPECT_FALSE(field.accept(360000, 0.8));  // 60 uT: 20 % off
+  EXPECT_TRUE(field.accept(250000, 0.8));   // back: accepted, the hold ends
+  // The dip weighs, it does not decide: 0.15 from the reference is half weight.
+  const double reference_dip = field.sin_dip();
+  EXPECT_TRUE(field.accept(250000, reference_dip - 0.15));
+  EXPECT_NEAR(field.dip_weight(), 0.5, 1e-12);
+  EXPECT_TRUE(field.accept(250000, reference_dip - 0.25));
+  EXPECT_DOUBLE_EQ(field.dip_weight(), 0.0);
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(field.accept(490000, 0.5)) << k;  // 70 uT, held for 1 s
+  EXPECT_TRUE(field.accept(490000, 0.5));  // held long enough: the new field is the reference
+  EXPECT_EQ(field.norm2(), 490000);
+  EXPECT_DOUBLE_EQ(field.sin_dip(), 0.5);
+  EXPECT_TRUE(field.accept(500000, 0.52));
 }
 
 // The paper's estimators are untouched by the new model: a vector configuration is
@@ -291,6 +338,30 @@ TEST(VectorConfig, NeedsTheQuaternionForm) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "estimator.model");
   }
+}
+
+// The norm gate leaves the soft iron out (field_norm_band.hpp), so a calibration whose
+// condition number spreads |m| by more than half the gate is refused by its key: here
+// eigenvalues 1.1 and 1.0 (spread 10 %) against a gate of 0.1 (half: 5 %). With a gate of
+// 0.3 the same matrix loads.
+TEST(VectorConfig, RefusesASoftIronTheNormGateCannotIgnore) {
+  const auto write = [](const std::string& gate) {
+    const std::string path = ::testing::TempDir() + "/vector_soft_iron.toml";
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(("base = \"broad_tuned\"\nname = \"x\"\n[estimator]\nform = \"quat\"\nmodel = \"vector\"\n"
+                "[vector]\nmag_norm_gate = " + gate +
+                "\n[magnetometer]\nsoft_iron = [[1.1, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\n").c_str(), f);
+    std::fclose(f);
+    return path;
+  };
+  try {
+    load_config(write("0.1"));
+    FAIL() << "accepted a soft iron with a condition number of 1.1 against a norm gate of 0.1";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "magnetometer.soft_iron");
+    EXPECT_NE(std::string(e.what()).find("1.05"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(load_config(write("0.3")));
 }
 
 // The closed loop of one channel, [[1 - L_angle, -T], [-L_bias, 1]], has the characteristic

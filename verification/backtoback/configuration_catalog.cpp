@@ -111,7 +111,7 @@ bool floors_apply(const std::string& name) {
   const auto ends_with = [&](const std::string& suffix) {
     return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  return ends_with("_tuned") || ends_with("_broad") || ends_with("_broad_best");
+  return ends_with("_tuned") || ends_with("_broad") || ends_with("_broad_best") || ends_with("_calibrated");
 }
 
 std::vector<std::string> resolve_configurations(const std::vector<std::string>& requested, const CatalogPaths& paths) {

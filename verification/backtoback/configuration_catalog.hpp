@@ -49,7 +49,7 @@ std::vector<std::string> resolve_configurations(const std::vector<std::string>& 
 // safe (GiNaC): prepare every configuration before running in parallel.
 std::unique_ptr<PreparedConfiguration> prepare_configuration(const std::string& name, const CatalogPaths& paths);
 
-// Tuned and BROAD configurations (*_tuned, *_broad, *_broad_best) carry issue 4's floors;
+// Tuned, BROAD and calibrated configurations (*_tuned, *_broad, *_broad_best, *_calibrated) carry issue 4's floors;
 // the paper's presets do not.
 bool floors_apply(const std::string& name);
 

@@ -114,6 +114,10 @@ std::vector<std::string> broad_trials_in(const std::string& dir) {
 
 std::vector<std::string> default_logs_for(const std::string& configuration, const std::string& broad_dir) {
   if (ends_with(configuration, "_broad") || ends_with(configuration, "_broad_best")) return broad_trials_in(broad_dir);
+  // A calibration belongs to one sensor: the car's (README.md, "Magnetometer calibration").
+  // The edge scenarios simulate a sensor without iron, which its constants would distort;
+  // its uncalibrated twin runs them.
+  if (ends_with(configuration, "_calibrated")) return {"ground", "ground_tumble"};
   std::vector<std::string> logs = {"uav", "ground"};
   for (const std::string& e : edge_scenario_names()) logs.push_back(e);
   return logs;

@@ -21,8 +21,9 @@ LogKind classify_log(const std::string& spec);
 
 // The default logs for a configuration: BROAD configurations (*_broad, and issue 6's tuned
 // *_broad_best) run on every trial
-// in broad_dir (sorted; none when the folder is missing); the others on both field tests
-// and every edge scenario.
+// in broad_dir (sorted; none when the folder is missing); calibrated ones (*_calibrated) on
+// the logs of the sensor they were calibrated for (ground, ground_tumble); the others on
+// both field tests and every edge scenario.
 std::vector<std::string> default_logs_for(const std::string& configuration, const std::string& broad_dir);
 
 // The BROAD trials in `dir`, sorted; empty when the folder does not exist.

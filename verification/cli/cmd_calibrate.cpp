@@ -26,6 +26,7 @@ struct CalibrateArgs {
   std::string log;
   std::string out;
   std::string fit = "ellipsoid";
+  std::string name;  // empty: the output file's stem
   double field_ut = 0.0;
   CLI::Option* field_option = nullptr;
 };
@@ -122,6 +123,8 @@ toml::table calibrated_document(const CalibrateArgs& args, const EstimatorConfig
     table_in(doc, "measurement").insert_or_assign("swing", toml::array{k.A, k.B, k.C, k.D, k.E});
   }
   keep_profile_valid(doc, config, args.out);
+  // A configuration is named by its file (`mpo generate` writes generated/<name>/), as `mpo tune` does.
+  doc.insert_or_assign("name", args.name.empty() ? std::filesystem::path(args.out).stem().string() : args.name);
   return doc;
 }
 
@@ -158,6 +161,7 @@ void add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   args->field_option = cmd->add_option("--field-ut", args->field_ut, "local field magnitude in uT (default: fitted)")
                            ->check(CLI::PositiveNumber);
+  cmd->add_option("--name", args->name, "its name (default: the file's stem)");
   cmd->callback([args] { execute(*args); });
 }
 

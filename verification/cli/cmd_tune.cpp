@@ -147,7 +147,9 @@ void execute(const TuneArgs& args) {
   if (args.folds > 0) cross_validate(run, config, params, logs, metric, on, score_on);
 
   const auto objective = objective_on(logs, config, metric, args.threads, on);
-  const auto scored = objective_on(logs, config, metric, args.threads, score_on);
+  // Scoring what is tuned needs no second objective (nor the logs quantized again).
+  const auto separate = score_on == on ? nullptr : objective_on(logs, config, metric, args.threads, score_on);
+  const TuningObjective* scored = separate ? separate.get() : objective.get();
   print_scores("before, on the tuning logs", scored->scores(config));
   const TuningResult r = tune(config, params, *objective, run.options);
   print_result(r, params);

@@ -77,6 +77,29 @@ TEST(BackToBack, TheGeneratedCodeEqualsTheBitTrueModelAndStaysNearTheReference) 
   EXPECT_LE(r.spectral_radius_median, r.spectral_radius_max);
 }
 
+// A calibrated configuration end to end (issue 6): mpo_quat_ground_tuned_calibrated is
+// mpo_quat_ground_tuned with the ellipsoid fit of the simulator's ground_tumble (README.md,
+// "Magnetometer calibration"). On the ground drive, whose car has that iron (h = [6 -4 9] uT,
+// S off identity by up to 4 %, model/simulator/README.md), its generated code equals its
+// bit-true model, stays within the floors of the double reference, and its heading error
+// against truth is well below the uncalibrated configuration's: the generated constants
+// apply the calibration.
+TEST(BackToBack, ACalibratedConfigurationCorrectsTheIronInTheGeneratedCode) {
+  const auto calibrated = fixture("mpo_quat_ground_tuned_calibrated", 1200.0);
+  const auto plain = fixture("mpo_quat_ground_tuned", 1200.0);
+  ASSERT_FALSE(calibrated->configuration->config.magnetometer.is_identity());
+  ASSERT_TRUE(plain->configuration->config.magnetometer.is_identity());
+  const RunResult c = run(*calibrated), p = run(*plain);
+  EXPECT_TRUE(c.bit_exact) << c.mismatch_message;
+  for (int a = 0; a < 3; ++a) EXPECT_LT(c.angle[a].max_abs_deg, 0.01);
+  EXPECT_EQ(c.saturations, 0u);
+  ASSERT_TRUE(c.paper_fixed.has_value() && p.paper_fixed.has_value());
+  EXPECT_LT(c.paper_fixed->heading.rms_deg, 0.6 * p.paper_fixed->heading.rms_deg)
+      << c.paper_fixed->heading.rms_deg << " against " << p.paper_fixed->heading.rms_deg;
+  // Roll and pitch do not read the magnetometer (the paper's measurement, eq. 14-15).
+  EXPECT_NEAR(c.paper_fixed->roll.rms_deg, p.paper_fixed->roll.rms_deg, 0.01);
+}
+
 // A generated step whose state reads back one word off from sample 100 on: the engine must
 // report exactly that sample, that state, and both words.
 TEST(BackToBack, TheFirstMismatchNamesConfigurationLogSampleSignalAndBothWords) {
@@ -121,11 +144,12 @@ TEST(RunStatistics, DifferencesAreWrappedPerAngleWithMaxAndRms) {
 
 TEST(Catalog, EveryCompiledConfigurationHasItsTomlAndMatchingHash) {
   const std::vector<std::string> names = resolve_configurations({}, paths());
-  EXPECT_EQ(names.size(), 21u);  // issue 3's 20 and issue 6's mpo_vector_broad_best
+  EXPECT_EQ(names.size(), 22u);  // issue 3's 20, issue 6's mpo_vector_broad_best and mpo_quat_ground_tuned_calibrated
   for (const std::string& n : names) EXPECT_TRUE(std::filesystem::exists(paths().configs_dir + "/" + n + ".toml")) << n;
   EXPECT_TRUE(floors_apply("mpo_quat_uav_tuned"));
   EXPECT_TRUE(floors_apply("ekf_euler_broad"));
   EXPECT_TRUE(floors_apply("mpo_vector_broad_best"));
+  EXPECT_TRUE(floors_apply("mpo_quat_ground_tuned_calibrated"));
   EXPECT_FALSE(floors_apply("mpo_quat_uav"));
 }
 

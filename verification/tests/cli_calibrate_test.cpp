@@ -9,7 +9,7 @@
 #include "cli_test_support.hpp"
 #include "codegen/config/generator_config.hpp"
 #include "model/calibration/swing_fit.hpp"
-#include "model/calibration/tumble.hpp"
+#include "model/simulator/tumble.hpp"
 #include "model/config/config.hpp"
 #include "model/log/csv_log.hpp"
 #include "model/log/quantize.hpp"
@@ -51,7 +51,7 @@ TEST(CliCalibrate, EllipsoidFitIsWrittenIntoAConfigurationThatLoads) {
   EXPECT_TRUE(contains(run.out, "coverage:")) << run.out;
   // Loads with the generator's loader too: name, base and [fixed_point] survived.
   const mpo::EstimatorConfig c = mpo::codegen::load_generator_config(out);
-  EXPECT_EQ(c.name, "mpo_quat_ground");
+  EXPECT_EQ(c.name, "sub_cal");  // named by its file, as `mpo tune` names a tuning
   EXPECT_EQ(c.mpo.Np, 1);  // from the base preset
   // The simulator's noise is 0.25 uT over 12000 samples: the model test's bounds.
   EXPECT_LT((c.magnetometer.offset - iron.hard_iron).cwiseAbs().maxCoeff(), 0.03);

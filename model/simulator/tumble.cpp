@@ -1,4 +1,4 @@
-#include "model/calibration/tumble.hpp"
+#include "model/simulator/tumble.hpp"
 
 #include <cmath>
 

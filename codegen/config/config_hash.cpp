@@ -99,6 +99,11 @@ void write_mpo(Canonical& out, const MpoParams& p) {
   out.numbers("mpo.euler.a", p.euler.a);
   out.integers("mpo.euler.N", p.euler.N);
   out.numbers("mpo.euler.R", p.R_euler);
+  if (p.bias) {  // only when set: configurations without bias states keep their hashes
+    out.flag("mpo.bias", p.bias);
+    out.number("mpo.Q_bias", p.Q_bias);
+    out.number("mpo.bias_limit", p.bias_limit);
+  }
 }
 
 void write_ekf(Canonical& out, const EkfParams& p) {

@@ -30,6 +30,8 @@ void build_alignment_graph(Graph& g, const EstimatorConfig& config, const std::v
   }
   g.output("gps_engaged", zero);
   for (const char* axis : {"x", "y", "z"}) g.output(std::string("gyro_held_") + axis, zero);
+  if (config.kind == EstimatorKind::mpo && config.mpo.bias)  // bias states start at zero (AttitudeEstimator::init)
+    for (const char* axis : {"x", "y", "z"}) g.output(std::string("bias_") + axis, zero);
   if (config.kind == EstimatorKind::ekf) {
     const EkfGraphParams p = ekf_graph_params(config);
     const NodeMatrix M0 = ekf_initial_covariance(g, p, q0);

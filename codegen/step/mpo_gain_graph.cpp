@@ -139,13 +139,15 @@ NodeMatrix clamp_entries(Graph& g, const NodeMatrix& A, const std::vector<double
 
 }  // namespace
 
-NodeMatrix mpo_reduced_gain(Graph& g, const MpoGain& gain, const Vec3& Q, const GainGraphInput& in) {
+NodeMatrix mpo_reduced_gain(Graph& g, const MpoGain& gain, const VecX& Q, const GainGraphInput& in) {
   const int n = in.F_d.rows;
   const int p = gain.channels();
   const int Np = gain.Np();
   const NodeMatrix& F = in.F_d;
   const NodeMatrix Ft = transpose(F);
-  const NodeMatrix W = scale_columns(g, in.G_d, {std::sqrt(Q(0)), std::sqrt(Q(1)), std::sqrt(Q(2))});
+  std::vector<double> sqrt_Q(static_cast<size_t>(Q.size()));
+  for (int i = 0; i < Q.size(); ++i) sqrt_Q[static_cast<size_t>(i)] = std::sqrt(Q(i));
+  const NodeMatrix W = scale_columns(g, in.G_d, sqrt_Q);
   const NodeMatrix Wt = transpose(W);
   // H_active = diag(active) with H = I.
   NodeMatrix H = constant_matrix(g, p, n, 0.0);

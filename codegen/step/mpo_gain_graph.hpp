@@ -14,13 +14,14 @@ namespace mpo::ir {
 
 struct GainGraphInput {
   NodeMatrix F_d;            // n x n at x(k), w(k)
-  NodeMatrix G_d;            // n x 3
-  std::vector<int> active;   // p boolean nodes (H = I, a skipped channel contributes nothing)
+  NodeMatrix G_d;            // n x w (w = 3 gyro axes, 6 with bias states)
+  std::vector<int> active;   // p boolean nodes (H = [I 0], a skipped channel contributes nothing)
 };
 
 // L_o (n x p). The Cholesky pivots of M are clamped to [1/2, their interval's upper end]:
 // M = I + (PSD) has eigenvalues >= 1, so every pivot is >= 1 in exact arithmetic and the
 // clamp never acts (it would count).
-NodeMatrix mpo_reduced_gain(Graph& g, const MpoGain& gain, const Vec3& Q, const GainGraphInput& in);
+// Q: one weight per column of G_d.
+NodeMatrix mpo_reduced_gain(Graph& g, const MpoGain& gain, const VecX& Q, const GainGraphInput& in);
 
 }  // namespace mpo::ir

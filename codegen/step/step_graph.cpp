@@ -5,6 +5,7 @@
 
 #include "codegen/step/alignment_graph.hpp"
 #include "codegen/step/angle_nodes.hpp"
+#include "codegen/step/bias_state_nodes.hpp"
 #include "codegen/step/ekf_gain_graph.hpp"
 #include "codegen/step/measurement_graph.hpp"
 #include "codegen/step/mpo_gain_graph.hpp"
@@ -12,6 +13,7 @@
 #include "codegen/step/vector_step_graph.hpp"
 #include "codegen/symbolic/kinematics_model.hpp"
 #include "codegen/symbolic/to_graph.hpp"
+#include "model/estimators/bias_states.hpp"
 
 namespace mpo::ir {
 
@@ -69,11 +71,29 @@ NodeMatrix corrected(Graph& g, const NodeMatrix& f, const NodeMatrix& L, const N
   return next;
 }
 
+bool has_bias_states(const EstimatorConfig& c) { return c.kind == EstimatorKind::mpo && c.mpo.bias; }
+
 // L_o of the configured estimator: the MPO's reduced gain (DESIGN.md 5.3) or the EKF's
-// F_d K with P a state (5.4); both on the same F_d, G_d and active channels.
+// F_d K with P a state (5.4); both on the same F_d, G_d and active channels. With bias
+// states, the MPO's on the augmented problem (model/estimators/bias_states.hpp): n + 3 rows.
 NodeMatrix observer_gain(Graph& g, const EstimatorConfig& c, const Kinematics& k, const std::vector<int>& active) {
   if (c.kind == EstimatorKind::ekf) return ekf_gain_graph(g, ekf_graph_params(c), k.F_d, k.G_d, active).L_o;
+  if (has_bias_states(c))
+    return mpo_reduced_gain(g, make_mpo_gain(c), bias_augmented_weights(c.mpo.Q, c.mpo.Q_bias),
+                            GainGraphInput{bias_augmented_transition_nodes(g, k.F_d, k.G_d),
+                                           bias_augmented_input_nodes(g, k.G_d), active});
   return mpo_reduced_gain(g, make_mpo_gain(c), c.mpo.Q, GainGraphInput{k.F_d, k.G_d, active});
+}
+
+// The prediction's rate: w, or w - b with bias states (limited by proof, not by a clamp
+// that acts: |w_i| and |b_i| are within their own bounds).
+NodeMatrix prediction_rate(Graph& g, const EstimatorConfig& c, const NodeMatrix& w, const NodeMatrix& b,
+                           double* rate_bound) {
+  if (!has_bias_states(c)) return w;
+  *rate_bound = c.sensor.gyro.max_count * c.sensor.gyro.lsb * 1.8 + c.mpo.bias_limit;
+  NodeMatrix rate = subtract(g, w, b);
+  for (int& id : rate.ids) id = g.clamp(id, Interval{-*rate_bound, *rate_bound});
+  return rate;
 }
 
 void quaternion_step(StepGraph& s, const EstimatorConfig& c) {
@@ -84,15 +104,18 @@ void quaternion_step(StepGraph& s, const EstimatorConfig& c) {
   for (int i = 0; i < 4; ++i) q(i, 0) = g.state(s.attitude_states[static_cast<size_t>(i)], Interval{-1.0, 1.0});
   const MeasurementNodes y = build_measurement(g, c, in, q);
   const NodeMatrix w = held_gyro(g, c, in);
-  const double rate_bound = c.sensor.gyro.max_count * c.sensor.gyro.lsb;
-  const Kinematics k = kinematics(g, symbolic::quaternion_symbolic_model(c.sample_period(), rate_bound), q, w);
+  const NodeMatrix b = has_bias_states(c) ? bias_state_nodes(g, c) : NodeMatrix{};
+  double rate_bound = c.sensor.gyro.max_count * c.sensor.gyro.lsb;
+  const NodeMatrix rate = prediction_rate(g, c, w, b, &rate_bound);
+  const Kinematics k = kinematics(g, symbolic::quaternion_symbolic_model(c.sample_period(), rate_bound), q, rate);
   const NodeMatrix L = observer_gain(g, c, k, {y.quat_active, y.quat_active, y.quat_active, y.quat_active});
   s.gain = L.ids;
   NodeMatrix e = constant_matrix(g, 4, 1, 0.0);
   for (int i = 0; i < 4; ++i) e(i, 0) = g.select(y.quat_active, g.sub(y.quat(i, 0), q(i, 0)), g.constant(0.0));
+  if (has_bias_states(c)) update_bias_states(g, c, b, L, e);
   // Each component of a unit quaternion plus a correction smaller than the state is within
   // [-2, 2]; eq. 7: the norm is close to 1; clamp it into [0.5, 2] so the division is bounded.
-  const NodeMatrix next = corrected(g, k.f, L, e, std::vector<Interval>(4, Interval{-2.0, 2.0}));
+  const NodeMatrix next = corrected(g, k.f, block(L, 0, 0, 4, 4), e, std::vector<Interval>(4, Interval{-2.0, 2.0}));
   int norm2 = g.constant(0.0);
   for (int i = 0; i < 4; ++i) norm2 = g.add(norm2, g.mul(next(i, 0), next(i, 0)));
   const int inverse_norm = g.div(g.constant(1.0), g.sqrt(g.clamp(norm2, Interval{0.25, 4.0})));
@@ -115,7 +138,9 @@ void euler_step(StepGraph& s, const EstimatorConfig& c) {
   x(2, 0) = g.state("psi", Interval{-kPi, kPi});
   const MeasurementNodes y = build_measurement(g, c, in, quaternion_of_euler(g, x(0, 0), x(1, 0), x(2, 0)));
   const NodeMatrix w = held_gyro(g, c, in);
-  const Kinematics k = kinematics(g, symbolic::euler_symbolic_model(c.sample_period()), x, w);
+  const NodeMatrix b = has_bias_states(c) ? bias_state_nodes(g, c) : NodeMatrix{};
+  double rate_bound = 0.0;  // the Euler model needs none
+  const Kinematics k = kinematics(g, symbolic::euler_symbolic_model(c.sample_period()), x, prediction_rate(g, c, w, b, &rate_bound));
   const NodeMatrix L = observer_gain(g, c, k, {y.euler_active[0], y.euler_active[1], y.euler_active[2]});
   s.gain = L.ids;
   NodeMatrix e = constant_matrix(g, 3, 1, 0.0);
@@ -131,8 +156,10 @@ void euler_step(StepGraph& s, const EstimatorConfig& c) {
   // sum (at 2 pi) would count real trouble.
   NodeMatrix f = k.f;
   f(1, 0) = limit_node(g, f(1, 0), -limit, limit);
+  if (has_bias_states(c)) update_bias_states(g, c, b, L, e);
   const Interval wrap_domain{-2.99 * kPi, 2.99 * kPi};
-  const NodeMatrix next = corrected(g, f, L, e, {wrap_domain, Interval{-2.0 * kPi, 2.0 * kPi}, wrap_domain});
+  const NodeMatrix next =
+      corrected(g, f, block(L, 0, 0, 3, 3), e, {wrap_domain, Interval{-2.0 * kPi, 2.0 * kPi}, wrap_domain});
   const int phi = wrap_pi_node(g, next(0, 0));
   const int theta = limit_node(g, next(1, 0), -limit, limit);
   const int psi = wrap_pi_node(g, next(2, 0));

@@ -186,6 +186,22 @@ TEST(StepGraph, TunedMpoStepsTrackTheReferenceInDoubleAndFixedPoint) {
     }
 }
 
+// Issue 6: the paper's MPO forms with gyro-bias states (model/estimators/bias_states.hpp):
+// the step graph in double equals the reference, its fixed point stays within the issue's
+// bounds, on 60 s of the ground drive (whose gyro has the simulator's bias and drift).
+TEST(StepGraph, BiasStateStepsTrackTheReference) {
+  ScenarioOptions o;
+  o.name = "ground";
+  o.duration_s = 60.0;
+  const Log log = simulate(o);
+  for (Form form : {Form::quat, Form::euler}) {
+    EstimatorConfig c = estimator_config("ground_tuned", EstimatorKind::mpo, form);
+    c.mpo.bias = true;
+    c.name += "_bias";
+    expect_fixed_point_tracks(c, quantize(log, c.sensor), Assert::issue_bounds);
+  }
+}
+
 // BROAD (DESIGN.md 9): a 60 s slice of every trial in MPO_BROAD_DIR (compile definition;
 // the environment variable of that name overrides it; MPO_BROAD_TRIAL picks one file stem).
 // Without trials the test skips, except under CI=true.

@@ -410,9 +410,17 @@ void read_laguerre(const Section& form, std::size_t channels, LaguerreParams& l,
 
 void read_mpo(const Section& root, MpoParams& p) {
   const Section s = *subsection(root, "mpo", true);
-  check_known_keys(s, {"Np", "Q", "gain_form"}, {"quat", "euler"});
+  check_known_keys(s, {"Np", "Q", "gain_form", "bias", "Q_bias", "bias_limit_dps"}, {"quat", "euler"});
   p.Np = integer(s, "Np", kHorizon, std::nullopt);
   p.Q = vec3(s, "Q", kPositive, std::nullopt);
+  p.bias = flag(s, "bias", false);
+  p.Q_bias = number(s, "Q_bias", kPositive, 1e-5);
+  p.bias_limit = number(s, "bias_limit_dps", kPositive, 5.0) * kDegToRad;
+  // The bias enters the prediction one step late, so a horizon of one gives it no gain.
+  if (p.bias && p.Np < 2)
+    fail_at(s, *s.table->get("Np"), "Np",
+            "expected Np >= 2 with bias = true (with a horizon of one the bias gain is exactly zero), got " +
+                std::to_string(p.Np));
   p.gain_form = choice(s, "gain_form", {"reduced", "literal"}, 0) == 0 ? GainForm::reduced
                                                                        : GainForm::literal;
   read_laguerre(*subsection(s, "quat", true), 4, p.quat, p.R_quat);
@@ -752,6 +760,11 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   read_mounting(root, c.mounting);
   read_magnetometer(root, c.magnetometer);
   check_soft_iron_against_gate(root, c);
+  if (c.model == ObservationModel::vector && c.mpo.bias) {
+    const Section mpo_section = *subsection(root, "mpo", true);
+    fail_at(mpo_section, *mpo_section.table->get("bias"), "bias",
+            "expected no [mpo] bias states with model = \"vector\" (the vector model has its own: [vector] bias)");
+  }
   read_fixed_point(root, c.fixed_point);
   return c;
 }

@@ -28,6 +28,10 @@ struct MpoParams {
   std::vector<double> R_quat;       // 4 entries (eq. 83)
   std::vector<double> R_euler;      // 3 entries, rad^2
   GainForm gain_form = GainForm::reduced;
+  // Issue 6: three gyro-bias states appended to the paper's (SCHEMA.md [mpo]).
+  bool bias = false;
+  double Q_bias = 1e-5;              // (rad/s)^2 per step, the bias random walk's weight
+  double bias_limit = 5.0 * kDegToRad;  // rad/s, each bias held within it
 };
 
 struct EkfParams {

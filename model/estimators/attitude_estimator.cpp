@@ -1,5 +1,8 @@
 #include "model/estimators/attitude_estimator.hpp"
 
+#include <algorithm>
+
+#include "model/estimators/bias_states.hpp"
 #include "model/estimators/ekf_bounds.hpp"
 #include "model/core/angles.hpp"
 #include "model/kinematics/euler_kinematics.hpp"
@@ -44,6 +47,7 @@ void AttitudeEstimator::init(const Quat& attitude) {
   x_ = euler_from_quat(q_);
   builder_.reset();
   last_good_gyro_.setZero();
+  b_.setZero();
   if (config_.kind == EstimatorKind::ekf) make_ekf();
 }
 
@@ -70,10 +74,17 @@ Quat AttitudeEstimator::attitude() const {
 
 Euler AttitudeEstimator::euler() const { return config_.form == Form::quat ? euler_from_quat(attitude()) : x_; }
 
+bool AttitudeEstimator::has_bias_states() const { return config_.kind == EstimatorKind::mpo && config_.mpo.bias; }
+
 GainProblem AttitudeEstimator::gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const {
   const int p = channel_count(config_.form);
-  GainProblem problem{F_d, G_d, config_.kind == EstimatorKind::mpo ? config_.mpo.Q : config_.ekf.Q,
-                      MatX::Identity(p, p), std::vector<bool>(static_cast<size_t>(p), m.quat_active)};
+  const std::vector<bool> active(static_cast<size_t>(p), m.quat_active);
+  GainProblem problem = has_bias_states()
+                            ? GainProblem{bias_augmented_transition(F_d, G_d), bias_augmented_input(G_d),
+                                          bias_augmented_weights(config_.mpo.Q, config_.mpo.Q_bias),
+                                          bias_augmented_measurement(p), active}
+                            : GainProblem{F_d, G_d, config_.kind == EstimatorKind::mpo ? config_.mpo.Q : config_.ekf.Q,
+                                          MatX::Identity(p, p), active};
   if (config_.form == Form::euler)
     for (int j = 0; j < 3; ++j) problem.active[static_cast<size_t>(j)] = m.euler_active[static_cast<size_t>(j)];
   return problem;
@@ -105,22 +116,31 @@ void AttitudeEstimator::step(const SensorCounts& raw_counts) {
     step_euler(last_good_gyro_, m);
 }
 
+// b += L_b e, each bias held within bias_limit (an algorithmic limit, as the step's).
+void AttitudeEstimator::correct_bias(const MatX& L_o, const VecX& innovation) {
+  if (!has_bias_states()) return;
+  const Vec3 next = b_ + L_o.bottomRows(kBiasStates) * innovation;
+  const double limit = config_.mpo.bias_limit;
+  for (int i = 0; i < 3; ++i) b_(i) = std::max(-limit, std::min(limit, next(i)));
+}
+
 void AttitudeEstimator::step_quaternion(const Vec3& w, const Measurement& m) {
-  const QuatTransition t = quat_transition(q_, w, config_.sample_period());
+  const QuatTransition t = quat_transition(q_, w - b_, config_.sample_period());
   const GainProblem problem = gain_problem(t.F_d, t.G_d, m);
   const MatX L_o = gain(problem);
   const Vec4 innovation = m.quat_active ? Vec4(m.quat - q_) : Vec4::Zero();
   const Quat prediction = t.F_d * q_;
-  diagnostics_.F_d = t.F_d;
+  diagnostics_.F_d = problem.F_d;
   diagnostics_.L_o = L_o;
   diagnostics_.H_active = problem.H_active();
   if (spectral_radius_enabled_)
-    diagnostics_.spectral_radius = spectral_radius(t.F_d, L_o, diagnostics_.H_active, &prediction);
-  q_ = (prediction + L_o * innovation).normalized();  // eq. 7
+    diagnostics_.spectral_radius = spectral_radius(problem.F_d, L_o, diagnostics_.H_active, &prediction);
+  q_ = (prediction + L_o.topRows(4) * innovation).normalized();  // eq. 7
+  correct_bias(L_o, innovation);
 }
 
 void AttitudeEstimator::step_euler(const Vec3& w, const Measurement& m) {
-  const EulerTransition t = euler_transition(x_, w, config_.sample_period(), config_.measurement.pitch_limit);
+  const EulerTransition t = euler_transition(x_, w - b_, config_.sample_period(), config_.measurement.pitch_limit);
   const GainProblem problem = gain_problem(t.F_d, t.G_d, m);
   const MatX L_o = gain(problem);
   Vec3 innovation = Vec3::Zero();
@@ -129,11 +149,13 @@ void AttitudeEstimator::step_euler(const Vec3& w, const Measurement& m) {
     if (m.euler_active[static_cast<size_t>(j)]) innovation(j) = m.euler(j) - x(j);
   innovation(0) = wrap_pi(innovation(0));
   innovation(2) = wrap_pi(innovation(2));  // heading innovations wrapped (step contract item 7)
-  diagnostics_.F_d = t.F_d;
+  diagnostics_.F_d = problem.F_d;
   diagnostics_.L_o = L_o;
   diagnostics_.H_active = problem.H_active();
-  if (spectral_radius_enabled_) diagnostics_.spectral_radius = spectral_radius(t.F_d, L_o, diagnostics_.H_active, nullptr);
-  const Vec3 next = to_vector(t.next) + L_o * innovation;
+  if (spectral_radius_enabled_)
+    diagnostics_.spectral_radius = spectral_radius(problem.F_d, L_o, diagnostics_.H_active, nullptr);
+  const Vec3 next = to_vector(t.next) + L_o.topRows(3) * innovation;
+  correct_bias(L_o, innovation);
   const double limit = config_.measurement.pitch_limit;
   x_ = Euler{wrap_pi(next(0)), std::max(-limit, std::min(limit, next(1))), wrap_pi(next(2))};
 }
@@ -144,7 +166,9 @@ double AttitudeEstimator::spectral_radius(const MatX& F_d, const MatX& L_o, cons
   MatX closed_loop = F_d - L_o * H;
   if (prediction) {
     const Quat q = prediction->normalized();
-    closed_loop = (MatX::Identity(4, 4) - q * q.transpose()) * closed_loop;
+    MatX projection = MatX::Identity(closed_loop.rows(), closed_loop.cols());
+    projection.topLeftCorner(4, 4) -= q * q.transpose();  // the bias states, if any, unprojected
+    closed_loop = projection * closed_loop;
   }
   return Eigen::EigenSolver<MatX>(closed_loop, false).eigenvalues().cwiseAbs().maxCoeff();
 }

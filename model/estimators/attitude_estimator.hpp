@@ -43,11 +43,15 @@ class AttitudeEstimator {
   // The projected closed-loop spectral radius costs an eigen-decomposition per step.
   void enable_spectral_radius(bool on) { spectral_radius_enabled_ = on; }
   const EstimatorConfig& config() const { return config_; }
+  // The gyro-bias estimate of a form with bias states ([mpo] bias, issue 6), else zero.
+  const Vec3& bias() const { return b_; }
   // The vector observation model's estimator (config.model == vector), else null.
   const VectorObserver* vector_observer() const { return vector_ ? &*vector_ : nullptr; }
 
  private:
+  bool has_bias_states() const;
   GainProblem gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const;
+  void correct_bias(const MatX& L_o, const VecX& innovation);
   MatX gain(const GainProblem& problem);
   void step_quaternion(const Vec3& w, const Measurement& m);
   void step_euler(const Vec3& w, const Measurement& m);
@@ -62,6 +66,7 @@ class AttitudeEstimator {
   Quat q_ = Quat(1, 0, 0, 0);  // quaternion form state
   Euler x_;                    // Euler form state
   Vec3 last_good_gyro_ = Vec3::Zero();
+  Vec3 b_ = Vec3::Zero();      // gyro bias, body, rad/s (forms with bias states)
   bool spectral_radius_enabled_ = false;
   StepDiagnostics diagnostics_;
 };

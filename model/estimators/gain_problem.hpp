@@ -9,8 +9,8 @@ namespace mpo {
 
 struct GainProblem {
   MatX F_d;                  // n x n discrete transition
-  MatX G_d;                  // n x 3 gyro input matrix
-  Vec3 Q;                    // per gyro axis weight / noise
+  MatX G_d;                  // n x w input matrix (w = 3 gyro axes, 6 with bias states)
+  VecX Q;                    // per input weight / noise (w entries)
   MatX H;                    // p x n measurement matrix
   std::vector<bool> active;  // per channel; a skipped channel contributes nothing
 

@@ -14,12 +14,12 @@
 #include "model/measurements/field_reference.hpp"
 #include "model/measurements/rest_detector.hpp"
 #include "model/rotations/rotations.hpp"
+#include "still_sensor.hpp"
 
 using namespace mpo;
 
 namespace {
 
-constexpr double kG = 9.80665;
 
 EstimatorConfig vector_config() {
   EstimatorConfig c = load_preset("broad_tuned");
@@ -34,23 +34,12 @@ EstimatorConfig vector_config() {
 }
 
 // An Earth field of 50 uT with a 60 deg dip, magnetic north along true north (NED).
-Vec3 field_ned() { return 50.0 * Vec3(std::cos(60.0 * kDegToRad), 0.0, std::sin(60.0 * kDegToRad)); }
+Vec3 field_ned() { return testing_support::still_field_ned(); }
 
-int16_t count_of(double value, const TriadSpec& t) { return static_cast<int16_t>(std::lround(value / t.lsb)); }
+using testing_support::count_of;
 
-// The counts a perfect sensor reads at attitude q (body to NED), at rest, turning at w.
 SensorCounts still_counts(const EstimatorConfig& c, const Quat& q, const Vec3& gyro, const Vec3& field = field_ned()) {
-  const Mat3 C_nb = dcm_from_quat(q).transpose();
-  const Vec3 f = C_nb * Vec3(0.0, 0.0, -kG);
-  const Vec3 m = C_nb * field;
-  SensorCounts s;
-  for (int i = 0; i < 3; ++i) {
-    s.gyro[i] = count_of(gyro(i), c.sensor.gyro);
-    s.accel[i] = count_of(f(i), c.sensor.accel);
-    s.mag[i] = count_of(m(i), c.sensor.mag);
-  }
-  s.gyro_valid = s.accel_valid = s.mag_valid = true;
-  return s;
+  return testing_support::still_counts(c, q, gyro, field);
 }
 
 Vec3 quantized_gyro(const EstimatorConfig& c, const Vec3& w) {

@@ -13,7 +13,8 @@ if(MPO_TUNING_TESTS)
   add_executable(tuning_tests ${MPO_TUNING_TESTS})
   target_compile_options(tuning_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_compile_definitions(tuning_tests PRIVATE MPO_BROAD_DIR="${MPO_BROAD_DIR}"
-    MPO_MATHFN_DATA_DIR="${PROJECT_SOURCE_DIR}/codegen/mathfn/data")
+    MPO_MATHFN_DATA_DIR="${PROJECT_SOURCE_DIR}/codegen/mathfn/data"
+    MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(tuning_tests PRIVATE mpo_tuning mpo_model GTest::gtest_main)
   gtest_discover_tests(tuning_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -123,7 +123,18 @@ std::vector<TunableParameter> paper_parameters(const EstimatorConfig& config) {
                                [](const EstimatorConfig& c) { return &c.mpo.quat.a; }, p, 0.0, 0.95, false)
                 : shared_array("mpo.euler.a", [](EstimatorConfig& c) { return &c.mpo.euler.a; },
                                [](const EstimatorConfig& c) { return &c.mpo.euler.a; }, p, 0.0, 0.95, false);
-  return {shared_q("mpo.Q", false), R, a, gate};
+  std::vector<TunableParameter> params{shared_q("mpo.Q", false), R, a, gate};
+  if (config.mpo.bias) {  // issue 6's bias states: their random walk's weight
+    TunableParameter q_bias;
+    q_bias.key = "mpo.Q_bias";
+    q_bias.lo = 1e-12;
+    q_bias.hi = 1e-1;
+    q_bias.log_scale = true;
+    q_bias.set = [](EstimatorConfig& c, double v) { c.mpo.Q_bias = v; };
+    q_bias.get = [](const EstimatorConfig& c) { return c.mpo.Q_bias; };
+    params.push_back(q_bias);
+  }
+  return params;
 }
 
 }  // namespace

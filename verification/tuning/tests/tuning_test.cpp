@@ -96,6 +96,24 @@ TEST(Tuning, UnknownParameterIsNamed) {
   }
 }
 
+// The paper's MPO with bias states tunes their weight, mpo.Q_bias, written back where the
+// loader reads it; without bias states the key is not offered.
+TEST(Tuning, PaperMpoWithBiasStatesTunesTheBiasWeight) {
+  const std::string source = std::string(MPO_SOURCE_DIR) + "/codegen/configs/mpo_quat_bias_broad.toml";
+  const EstimatorConfig config = load_config(source);
+  ASSERT_TRUE(config.mpo.bias);
+  const std::vector<TunableParameter> params = select_parameters(config, {"mpo.Q_bias", "mpo.quat.R"});
+  const std::string out = ::testing::TempDir() + "/tuned_bias.toml";
+  write_tuned_config(out, tuned_config_text(source, "tuned_bias", params, {2.5e-6, 4e-5}, "# test\n"));
+  const EstimatorConfig tuned = load_config(out);
+  EXPECT_TRUE(tuned.mpo.bias);
+  EXPECT_DOUBLE_EQ(tuned.mpo.Q_bias, 2.5e-6);
+  EXPECT_DOUBLE_EQ(tuned.mpo.R_quat[3], 4e-5);
+  EstimatorConfig plain = config;
+  plain.mpo.bias = false;
+  EXPECT_THROW(select_parameters(plain, {"mpo.Q_bias"}), std::invalid_argument);
+}
+
 // From a tuning that trusts every noisy sample (R = 1e-11, correction time constants of
 // about 3 ms), Ipopt must find a clearly better
 // one on a BROAD trial; its reported value is the objective of the returned config.

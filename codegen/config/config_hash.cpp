@@ -112,6 +112,12 @@ void write_ekf(Canonical& out, const EkfParams& p) {
   out.number("ekf.p_max_multiple", p.p_max_multiple);
   out.numbers("ekf.quat.R", p.R_quat);
   out.numbers("ekf.euler.R", p.R_euler);
+  if (p.bias) {  // as [mpo]'s: only when set
+    out.flag("ekf.bias", p.bias);
+    out.number("ekf.Q_bias", p.Q_bias);
+    out.number("ekf.P0_bias_sigma", p.P0_bias_sigma);
+    out.number("ekf.bias_limit", p.bias_limit);
+  }
 }
 
 // Only a configuration of the vector model has these lines, so the hashes of the paper's

@@ -4,6 +4,7 @@
 #include "codegen/step/ekf_gain_graph.hpp"
 #include "codegen/step/measurement_graph.hpp"
 #include "codegen/step/step_inputs.hpp"
+#include "model/estimators/bias_states.hpp"
 
 namespace mpo::ir {
 
@@ -30,7 +31,7 @@ void build_alignment_graph(Graph& g, const EstimatorConfig& config, const std::v
   }
   g.output("gps_engaged", zero);
   for (const char* axis : {"x", "y", "z"}) g.output(std::string("gyro_held_") + axis, zero);
-  if (config.kind == EstimatorKind::mpo && config.mpo.bias)  // bias states start at zero (AttitudeEstimator::init)
+  if (has_bias_states(config))  // bias states start at zero (AttitudeEstimator::init)
     for (const char* axis : {"x", "y", "z"}) g.output(std::string("bias_") + axis, zero);
   if (config.kind == EstimatorKind::ekf) {
     const EkfGraphParams p = ekf_graph_params(config);

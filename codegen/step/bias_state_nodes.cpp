@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "codegen/step/angle_nodes.hpp"
+#include "model/estimators/bias_states.hpp"
 
 namespace mpo::ir {
 
@@ -14,7 +15,7 @@ const char* const kBiasStates[] = {"bias_x", "bias_y", "bias_z"};
 }  // namespace
 
 NodeMatrix bias_state_nodes(Graph& g, const EstimatorConfig& c) {
-  const double limit = c.mpo.bias_limit;
+  const double limit = bias_limit(c);
   NodeMatrix b = constant_matrix(g, 3, 1, 0.0);
   for (int i = 0; i < 3; ++i) b(i, 0) = g.state(kBiasStates[i], Interval{-limit, limit});
   return b;
@@ -39,7 +40,7 @@ NodeMatrix bias_augmented_input_nodes(Graph& g, const NodeMatrix& G_d) {
 
 void update_bias_states(Graph& g, const EstimatorConfig& c, const NodeMatrix& b, const NodeMatrix& L,
                         const NodeMatrix& e) {
-  const double limit = c.mpo.bias_limit;
+  const double limit = bias_limit(c);
   const int n = L.rows - 3;
   const int one = g.constant(1.0);
   for (int i = 0; i < 3; ++i) {

@@ -1,6 +1,6 @@
 // The paper's forms with gyro-bias states in the dataflow graph (issue 6; the reference is
 // model/estimators/bias_states.hpp and AttitudeEstimator): states "bias_x/y/z" (body,
-// rad/s, held within mpo.bias_limit), the augmented gain problem's F and G as nodes, and
+// rad/s, held within the configured bias_limit), the augmented gain problem's F and G as nodes, and
 // the bias rows of the correction.
 #pragma once
 

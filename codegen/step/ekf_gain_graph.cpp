@@ -6,6 +6,7 @@
 
 #include "codegen/ranges/range_analysis.hpp"
 #include "codegen/step/angle_nodes.hpp"
+#include "model/estimators/bias_states.hpp"
 
 namespace mpo::ir {
 
@@ -14,14 +15,26 @@ namespace mpo::ir {
 EkfGraphParams ekf_graph_params(const EstimatorConfig& config, const std::string& prefix) {
   const EkfBounds bounds = ekf_bounds(config);
   EkfGraphParams p;
-  p.Q = config.ekf.Q;
+  p.Q = bounds.bias_states > 0 ? bias_augmented_weights(config) : VecX(config.ekf.Q);
   p.R = config.form == Form::quat ? config.ekf.R_quat : config.ekf.R_euler;
-  p.p_min = bounds.p_min;
-  p.p_max = bounds.p_max.front();  // one power of two for every state
+  p.p_max = bounds.p_max.front();  // one power of two for every state of M
   p.scale_steps = bounds.scale_steps;
   p.initial_variance = bounds.initial_variance;
+  p.bias_states = bounds.bias_states;
+  p.bias_scale = bounds.bias_scale;
+  p.initial_bias_variance = bounds.initial_bias_variance;
+  for (size_t i = 0; i < bounds.p_min.size(); ++i) {
+    const double d = ekf_state_scale(p, static_cast<int>(i));
+    p.p_min.push_back(bounds.p_min[i] / (d * d));  // M's floor: the same for every state
+  }
   p.prefix = prefix;
   return p;
+}
+
+int ekf_state_count(const EkfGraphParams& p) { return static_cast<int>(p.R.size()) + p.bias_states; }
+
+double ekf_state_scale(const EkfGraphParams& p, int i) {
+  return i < static_cast<int>(p.R.size()) ? 1.0 : p.bias_scale;
 }
 
 std::string ekf_M_state_name(const std::string& prefix, int i, int j) {
@@ -41,7 +54,9 @@ Interval ekf_scale_declared_range(const EkfGraphParams& p) {
 }
 
 double ekf_initial_scale(const EkfGraphParams& p, bool quaternion) {
-  const double largest = p.initial_variance.maxCoeff() * (quaternion ? 0.25 : 1.0);
+  const double attitude = p.initial_variance.maxCoeff() * (quaternion ? 0.25 : 1.0);
+  const double bias = p.bias_states > 0 ? p.initial_bias_variance / (p.bias_scale * p.bias_scale) : 0.0;
+  const double largest = std::max(attitude, bias);
   const Interval c = ekf_scale_declared_range(p);
   return std::clamp(std::exp2(std::floor(std::log2(1.0 / largest))), c.lo, c.hi);
 }
@@ -49,7 +64,8 @@ double ekf_initial_scale(const EkfGraphParams& p, bool quaternion) {
 NodeMatrix ekf_initial_covariance(Graph& g, const EkfGraphParams& p, const NodeMatrix& q0) {
   const double c0 = ekf_initial_scale(p, q0.rows == 4);
   const std::vector<double> var{c0 * p.initial_variance(0), c0 * p.initial_variance(1), c0 * p.initial_variance(2)};
-  NodeMatrix M0;
+  const int n = ekf_state_count(p), channels = static_cast<int>(p.R.size());
+  NodeMatrix M0 = constant_matrix(g, n, n, 0.0);
   if (q0.rows == 4) {
     // G = Xi(q0) / 2 (eq. 64), the rows as in model/kinematics/quaternion_kinematics.cpp.
     const int q1 = q0(0, 0), q2 = q0(1, 0), q3 = q0(2, 0), q4 = q0(3, 0);
@@ -58,11 +74,11 @@ NodeMatrix ekf_initial_covariance(Graph& g, const EkfGraphParams& p, const NodeM
     const int xi[4][3] = {{g.neg(q2), g.neg(q3), g.neg(q4)}, {q1, g.neg(q4), q3}, {q4, q1, g.neg(q2)}, {g.neg(q3), q2, q1}};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 3; ++c) G(r, c) = g.mul(half, xi[r][c]);
-    M0 = multiply(g, scale_columns(g, G, var), transpose(G));
+    set_block(M0, 0, 0, multiply(g, scale_columns(g, G, var), transpose(G)));
   } else {
-    M0 = constant_matrix(g, 3, 3, 0.0);
     for (int i = 0; i < 3; ++i) M0(i, i) = g.constant(var[static_cast<size_t>(i)]);
   }
+  for (int i = channels; i < n; ++i) M0(i, i) = g.constant(c0 * p.initial_bias_variance / (p.bias_scale * p.bias_scale));
   for (int i = 0; i < M0.rows; ++i)
     for (int j = i; j < M0.cols; ++j) M0(i, j) = M0(j, i) = g.clamp(M0(i, j), ekf_M_declared_range(p, i, j));
   return M0;
@@ -85,20 +101,22 @@ Interval below_prior_range(int i, int j) {
 }
 
 void validate(const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d, const std::vector<int>& active) {
-  const int n = F_d.rows;
+  const int n = ekf_state_count(p);
   const auto fail = [](const std::string& what) { throw std::invalid_argument("ekf_gain_graph: " + what); };
-  if (F_d.cols != n || G_d.rows != n || G_d.cols != 3) fail("F_d must be n x n and G_d n x 3");
-  if (static_cast<int>(active.size()) != n) fail("one active flag per channel (H = I, p = n)");
-  if (static_cast<int>(p.R.size()) != n || static_cast<int>(p.p_min.size()) != n)
-    fail("R and p_min need one value per channel");
+  if (F_d.rows != n || F_d.cols != n || G_d.rows != n || G_d.cols != static_cast<int>(p.Q.size()))
+    fail("F_d must be n x n and G_d n x w (n = channels + bias states, w = Q's size)");
+  if (active.size() != p.R.size()) fail("one active flag per channel (H = [I 0])");
+  if (static_cast<int>(p.p_min.size()) != n) fail("p_min needs one value per state");
+  int d_exponent = 0;
+  if (p.bias_states > 0 && std::frexp(p.bias_scale, &d_exponent) != 0.5) fail("bias_scale must be a power of two");
   int exponent = 0;
   if (!(std::isfinite(p.p_max) && p.p_max > 0.0 && std::frexp(p.p_max, &exponent) == 0.5))
     fail("p_max must be a positive power of two");
   if (p.scale_steps < 0 || p.scale_steps > 40) fail("scale_steps must be in [0, 40]");
-  for (int j = 0; j < n; ++j) {
-    if (!(p.R[at(j)] > 0.0)) fail("measurement noise R must be positive");
-    if (!(p.p_min[at(j)] > 0.0 && p.p_min[at(j)] < p.p_max)) fail("P bounds need 0 < p_min < p_max");
-  }
+  for (const double r : p.R)
+    if (!(r > 0.0)) fail("measurement noise R must be positive");
+  for (const double floor : p.p_min)
+    if (!(floor > 0.0 && floor < p.p_max)) fail("P bounds need 0 < p_min < p_max");
 }
 
 // One step's view of P = M / c: M from its upper-triangle states (mirrored), c, and the
@@ -116,9 +134,9 @@ ScaledCovariance read_covariance(Graph& g, const EkfGraphParams& p, int n) {
   for (int i = 0; i < n; ++i)
     for (int j = i; j < n; ++j)
       cov.M(i, j) = cov.M(j, i) = g.state(ekf_M_state_name(p.prefix, i, j), ekf_M_declared_range(p, i, j));
-  for (int j = 0; j < n; ++j) {
-    cov.R.push_back(g.mul(g.constant(p.R[at(j)]), cov.scale));
-    cov.R_low.push_back(p.R[at(j)] / p.p_max);
+  for (size_t j = 0; j < p.R.size(); ++j) {
+    cov.R.push_back(g.mul(g.constant(p.R[j]), cov.scale));
+    cov.R_low.push_back(p.R[j] / p.p_max);
   }
   return cov;
 }
@@ -128,11 +146,11 @@ int both(Graph& g, int a, int b) { return a == b ? a : g.logical_and(a, b); }
 // S' = H_a M H_a^T + D, D = diag(R_j c active, 1 skipped): a skipped channel's row and
 // column are the identity's, so S' >= min(1, min R_low) I and (S'^-1)'s block for it is 1.
 NodeMatrix innovation_covariance(Graph& g, const ScaledCovariance& cov, const std::vector<int>& active) {
-  const int n = cov.M.rows;
-  NodeMatrix S = constant_matrix(g, n, n, 0.0);
-  for (int i = 0; i < n; ++i) {
+  const int m = static_cast<int>(active.size());
+  NodeMatrix S = constant_matrix(g, m, m, 0.0);
+  for (int i = 0; i < m; ++i) {
     S(i, i) = g.select(active[at(i)], g.add(cov.M(i, i), cov.R[at(i)]), g.constant(1.0));
-    for (int j = i + 1; j < n; ++j)
+    for (int j = i + 1; j < m; ++j)
       S(i, j) = S(j, i) = g.select(both(g, active[at(i)], active[at(j)]), cov.M(i, j), g.constant(0.0));
   }
   return S;
@@ -182,33 +200,35 @@ Factor cholesky(Graph& g, const NodeMatrix& S, double s_min) {
 // row c and column j share their flag node (the diagonal; every entry of the quaternion,
 // whose channels share one flag) both are active or K_cj = 0, and on the active set
 // K_aa = R^(1/2) X R^(-1/2) with X = A (A + I)^-1, A = R^(-1/2) P_aa R^(-1/2), 0 <= X < I,
-// so |K_cj| <= sqrt(X_cc X_jj r_c / r_j) < sqrt(r_c / r_j) as well.
+// so |K_cj| <= sqrt(X_cc X_jj r_c / r_j) < sqrt(r_c / r_j) as well. A bias row c (not
+// measured) has only the first bound, which needs nothing but M_cc <= 1.
 double gain_bound(const EkfGraphParams& p, const ScaledCovariance& cov, const std::vector<int>& active, int c, int j) {
   const double bound = 0.5 * std::sqrt(1.0 / std::min(cov.R_low[at(j)], 1.0));
-  return active[at(c)] == active[at(j)] ? std::min(bound, std::sqrt(p.R[at(c)] / p.R[at(j)])) : bound;
+  const bool measured = c < static_cast<int>(active.size());
+  return measured && active[at(c)] == active[at(j)] ? std::min(bound, std::sqrt(p.R[at(c)] / p.R[at(j)])) : bound;
 }
 
 NodeMatrix kalman_gain(Graph& g, const EkfGraphParams& p, const Factor& f, const ScaledCovariance& cov,
                        const std::vector<int>& active) {
-  const int n = cov.M.rows;
+  const int n = cov.M.rows, m = static_cast<int>(active.size());
   const NodeMatrix& L = f.L;
-  NodeMatrix B = constant_matrix(g, n, n, 0.0);
-  for (int j = 0; j < n; ++j)
+  NodeMatrix B = constant_matrix(g, m, n, 0.0);
+  for (int j = 0; j < m; ++j)
     for (int c = 0; c < n; ++c) B(j, c) = g.select(active[at(j)], cov.M(j, c), g.constant(0.0));
   NodeMatrix Y = B;
   const double y_bound = with_slack(1.0);
   for (int c = 0; c < n; ++c)
-    for (int j = 0; j < n; ++j) {
+    for (int j = 0; j < m; ++j) {
       Products products;
       for (int k = 0; k < j; ++k) products.emplace_back(L(j, k), Y(k, c));
       const int s = minus_products(g, B(j, c), products);
       Y(j, c) = g.clamp(g.mul(s, f.inverse_pivot[at(j)]), Interval{-y_bound, y_bound});
     }
-  NodeMatrix K = constant_matrix(g, n, n, 0.0);  // K(c, j) = X(j, c)
+  NodeMatrix K = constant_matrix(g, n, m, 0.0);  // K(c, j) = X(j, c)
   for (int c = 0; c < n; ++c)
-    for (int j = n - 1; j >= 0; --j) {
+    for (int j = m - 1; j >= 0; --j) {
       Products products;
-      for (int k = j + 1; k < n; ++k) products.emplace_back(L(k, j), K(c, k));
+      for (int k = j + 1; k < m; ++k) products.emplace_back(L(k, j), K(c, k));
       const int s = minus_products(g, Y(j, c), products);
       const double bound = with_slack(gain_bound(p, cov, active, c, j));
       K(c, j) = g.clamp(g.mul(s, f.inverse_pivot[at(j)]), Interval{-bound, bound});
@@ -223,14 +243,16 @@ int row_dot(Graph& g, const NodeMatrix& A, int i, const NodeMatrix& B, int j) {
   return sum_of_products(g, products);
 }
 
-// Joseph form M+ = (I - K H_a) M (I - K H_a)^T + K (R c) K^T, with K H_a = K (K's skipped
-// columns are zero). For the optimal K, (I - K)M = M - M H^T S'^-1 H M is the posterior,
+// Joseph form M+ = (I - K H_a) M (I - K H_a)^T + K (R c) K^T, with K H_a = [K 0] (K's
+// skipped columns are zero; H = [I 0]). For the optimal K, (I - K)M = M - M H^T S'^-1 H M is the posterior,
 // symmetric with 0 <= M+ <= M; (I - K) M (I - K)^T = M+ - K R c K^T and K R c K^T are both
 // in [0, M+]: every factor is clamped to the range of a matrix between 0 and M. A is kept
 // whole so the Joseph form stays symmetric PSD for a rounded K.
 NodeMatrix joseph_update(Graph& g, const ScaledCovariance& cov, const NodeMatrix& K) {
   const int n = cov.M.rows;
-  const NodeMatrix I_K = subtract(g, identity_matrix(g, n), K);
+  NodeMatrix KH = constant_matrix(g, n, n, 0.0);
+  set_block(KH, 0, 0, K);
+  const NodeMatrix I_K = subtract(g, identity_matrix(g, n), KH);
   NodeMatrix A = multiply(g, I_K, cov.M);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) A(i, j) = g.clamp(A(i, j), below_prior_range(i, j));
@@ -241,7 +263,7 @@ NodeMatrix joseph_update(Graph& g, const ScaledCovariance& cov, const NodeMatrix
   NodeMatrix KR = K;
   const Interval unit{-with_slack(1.0), with_slack(1.0)};
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) KR(i, j) = g.dot({DotTerm{K(i, j), cov.R[at(j)], false}}, unit);
+    for (int j = 0; j < K.cols; ++j) KR(i, j) = g.dot({DotTerm{K(i, j), cov.R[at(j)], false}}, unit);
   NodeMatrix M_plus = constant_matrix(g, n, n, 0.0);
   for (int i = 0; i < n; ++i)
     for (int j = i; j < n; ++j) {
@@ -273,13 +295,6 @@ std::vector<DotTerm> prediction_terms(const PredictionFactors& f, int i, int j) 
   }
   for (int k = 0; k < f.W.cols; ++k) terms.push_back(DotTerm{f.cW(i, k), f.W(j, k), false});
   return terms;
-}
-
-NodeMatrix scaled_rows(Graph& g, const NodeMatrix& m, const std::vector<int>& s) {
-  NodeMatrix r = m;
-  for (int i = 0; i < m.rows; ++i)
-    for (int k = 0; k < m.cols; ++k) r(i, k) = g.mul(s[at(i)], m(i, k));
-  return r;
 }
 
 int any_of(Graph& g, const std::vector<int>& flags) {
@@ -323,13 +338,13 @@ int renormalization(Graph& g, const EkfGraphParams& p, const std::vector<int>& p
 // operation s_i is exactly 1 and f a power of two, so every scaled factor is exact. Each
 // entry is then one saturating dot into the declared range: the diagonal's rounding at 1
 // acts there and counts (DESIGN.md 5.4); its floor p_min c is an uncounted limit (below).
-void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d,
+// F_d and W are M's: D^-1 F D and D^-1 G Q^(1/2) (see the header).
+void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& W,
                        const NodeMatrix& M_plus, int scale) {
   const int n = F_d.rows;
   NodeMatrix E = F_d;
   for (int i = 0; i < n; ++i) E(i, i) = g.sub(F_d(i, i), g.constant(1.0));
-  const NodeMatrix W = scale_columns(g, G_d, {std::sqrt(p.Q(0)), std::sqrt(p.Q(1)), std::sqrt(p.Q(2))});
-  const NodeMatrix cW = scaled_rows(g, W, std::vector<int>(at(n), scale));
+  const NodeMatrix cW = scale_rows(g, std::vector<int>(at(n), scale), W);
   const std::vector<int> ones(at(n), g.constant(1.0));
   const PredictionFactors plain{M_plus, E, multiply(g, E, M_plus), cW, M_plus, E, W, ones};
   std::vector<int> predicted;
@@ -345,9 +360,9 @@ void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d,
     s[at(i)] = g.select(over, g.sqrt(g.div(g.constant(1.0), limit_node(g, q, 1.0, hi))), g.constant(1.0));
     u[at(i)] = g.mul(f, s[at(i)]);
   }
-  const PredictionFactors scaled{scaled_rows(g, M_plus, u), scaled_rows(g, E, u), scaled_rows(g, plain.EM, u),
-                                 scaled_rows(g, cW, u),     scaled_rows(g, M_plus, s), scaled_rows(g, E, s),
-                                 scaled_rows(g, W, s),      s};
+  const PredictionFactors scaled{scale_rows(g, u, M_plus), scale_rows(g, u, E), scale_rows(g, u, plain.EM),
+                                 scale_rows(g, u, cW),     scale_rows(g, s, M_plus), scale_rows(g, s, E),
+                                 scale_rows(g, s, W),      s};
   for (int i = 0; i < n; ++i)
     for (int j = i; j < n; ++j) {
       if (i != j) {
@@ -365,6 +380,19 @@ void predict_and_store(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d,
     }
 }
 
+// diag(row) A diag(column) for scales that are powers of two (each product exact; entries
+// whose factor is 1 are left as they are): F' = D^-1 F D, W' = D^-1 W, L_o = D (F' K').
+template <typename RowScale, typename ColumnScale>
+NodeMatrix rescaled(Graph& g, const NodeMatrix& a, RowScale row, ColumnScale column) {
+  NodeMatrix r = a;
+  for (int i = 0; i < a.rows; ++i)
+    for (int j = 0; j < a.cols; ++j) {
+      const double factor = row(i) * column(j);
+      if (factor != 1.0) r(i, j) = g.mul(g.constant(factor), a(i, j));
+    }
+  return r;
+}
+
 }  // namespace
 
 EkfGainNodes ekf_gain_graph(Graph& g, const EkfGraphParams& p, const NodeMatrix& F_d, const NodeMatrix& G_d,
@@ -374,9 +402,16 @@ EkfGainNodes ekf_gain_graph(Graph& g, const EkfGraphParams& p, const NodeMatrix&
   const ScaledCovariance cov = read_covariance(g, p, n);
   const double s_min = std::min(1.0, *std::min_element(cov.R_low.begin(), cov.R_low.end()));
   const Factor factor = cholesky(g, innovation_covariance(g, cov, active), s_min);
-  const NodeMatrix K = kalman_gain(g, p, factor, cov, active);
-  predict_and_store(g, p, F_d, G_d, joseph_update(g, cov, K), cov.scale);
-  return EkfGainNodes{multiply(g, F_d, K)};
+  const NodeMatrix K = kalman_gain(g, p, factor, cov, active);  // K' = D^-1 K
+  std::vector<double> root_Q;
+  for (int k = 0; k < p.Q.size(); ++k) root_Q.push_back(std::sqrt(p.Q(k)));
+  const auto d = [&p](int i) { return ekf_state_scale(p, i); };
+  const auto inverse_d = [&p](int i) { return 1.0 / ekf_state_scale(p, i); };
+  const auto one = [](int) { return 1.0; };
+  const NodeMatrix F_M = rescaled(g, F_d, inverse_d, d);
+  const NodeMatrix W_M = rescaled(g, scale_columns(g, G_d, root_Q), inverse_d, one);
+  predict_and_store(g, p, F_M, W_M, joseph_update(g, cov, K), cov.scale);
+  return EkfGainNodes{rescaled(g, multiply(g, F_M, K), d, one)};  // L_o = F K = D F' K'
 }
 
 }  // namespace mpo::ir

@@ -71,18 +71,16 @@ NodeMatrix corrected(Graph& g, const NodeMatrix& f, const NodeMatrix& L, const N
   return next;
 }
 
-bool has_bias_states(const EstimatorConfig& c) { return c.kind == EstimatorKind::mpo && c.mpo.bias; }
-
 // L_o of the configured estimator: the MPO's reduced gain (DESIGN.md 5.3) or the EKF's
 // F_d K with P a state (5.4); both on the same F_d, G_d and active channels. With bias
-// states, the MPO's on the augmented problem (model/estimators/bias_states.hpp): n + 3 rows.
+// states, either on the augmented problem (model/estimators/bias_states.hpp): n + 3 rows.
 NodeMatrix observer_gain(Graph& g, const EstimatorConfig& c, const Kinematics& k, const std::vector<int>& active) {
-  if (c.kind == EstimatorKind::ekf) return ekf_gain_graph(g, ekf_graph_params(c), k.F_d, k.G_d, active).L_o;
-  if (has_bias_states(c))
-    return mpo_reduced_gain(g, make_mpo_gain(c), bias_augmented_weights(c.mpo.Q, c.mpo.Q_bias),
-                            GainGraphInput{bias_augmented_transition_nodes(g, k.F_d, k.G_d),
-                                           bias_augmented_input_nodes(g, k.G_d), active});
-  return mpo_reduced_gain(g, make_mpo_gain(c), c.mpo.Q, GainGraphInput{k.F_d, k.G_d, active});
+  const bool bias = has_bias_states(c);
+  const NodeMatrix F = bias ? bias_augmented_transition_nodes(g, k.F_d, k.G_d) : k.F_d;
+  const NodeMatrix G = bias ? bias_augmented_input_nodes(g, k.G_d) : k.G_d;
+  if (c.kind == EstimatorKind::ekf) return ekf_gain_graph(g, ekf_graph_params(c), F, G, active).L_o;
+  const VecX weights = bias ? bias_augmented_weights(c) : VecX(c.mpo.Q);
+  return mpo_reduced_gain(g, make_mpo_gain(c), weights, GainGraphInput{F, G, active});
 }
 
 // The prediction's rate: w, or w - b with bias states (limited by proof, not by a clamp
@@ -90,7 +88,7 @@ NodeMatrix observer_gain(Graph& g, const EstimatorConfig& c, const Kinematics& k
 NodeMatrix prediction_rate(Graph& g, const EstimatorConfig& c, const NodeMatrix& w, const NodeMatrix& b,
                            double* rate_bound) {
   if (!has_bias_states(c)) return w;
-  *rate_bound = c.sensor.gyro.max_count * c.sensor.gyro.lsb * 1.8 + c.mpo.bias_limit;
+  *rate_bound = c.sensor.gyro.max_count * c.sensor.gyro.lsb * 1.8 + bias_limit(c);
   NodeMatrix rate = subtract(g, w, b);
   for (int& id : rate.ids) id = g.clamp(id, Interval{-*rate_bound, *rate_bound});
   return rate;

@@ -80,9 +80,10 @@ void expect_default_fixed_point(const FixedPointParams& f) {
 }
 
 // Issue 6's configurations: written by `mpo tune` (verification/tuning/README.md), by
-// `mpo calibrate` (README.md, "Magnetometer calibration"), and the paper's MPO forms with
-// bias states.
-const char* const kTunedConfigs[] = {"mpo_vector_broad_best", "mpo_quat_ground_tuned_calibrated", "mpo_quat_bias_broad"};
+// `mpo calibrate` (README.md, "Magnetometer calibration"), and the paper's forms with
+// bias states (MPO and EKF).
+const char* const kTunedConfigs[] = {"mpo_vector_broad_best", "mpo_quat_ground_tuned_calibrated", "mpo_quat_bias_broad",
+                                     "ekf_quat_bias_broad"};
 
 TEST(CodegenConfigs, TheTwentyFilesAreExactlyTheIssuesList) {
   std::set<std::string> found, wanted;
@@ -104,7 +105,7 @@ TEST(CodegenConfigs, EveryNameIsItsFileStem) {
 
 TEST(CodegenConfigs, ListingIsSortedFullPaths) {
   const std::vector<std::string> files = generator_config_files(kConfigsDir.string());
-  ASSERT_EQ(files.size(), 23u);
+  ASSERT_EQ(files.size(), 24u);
   EXPECT_EQ(std::filesystem::path(files.front()).filename().string(), "ekf_euler_broad.toml");
   EXPECT_EQ(std::filesystem::path(files.back()).filename().string(), "mpo_vector_broad_best.toml");
   for (std::size_t i = 1; i < files.size(); ++i) EXPECT_LT(files[i - 1], files[i]);
@@ -183,7 +184,7 @@ TEST(CodegenConfigs, HashesAreDistinct) {
   std::set<std::string> hashes;
   for (const std::string& f : generator_config_files(kConfigsDir.string()))
     hashes.insert(config_content_hash(load_config(f)));
-  EXPECT_EQ(hashes.size(), 23u);
+  EXPECT_EQ(hashes.size(), 24u);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -14,6 +14,8 @@
 #include "codegen/step/ekf_gain_graph.hpp"
 #include "codegen/symbolic/kinematics_model.hpp"
 #include "codegen/symbolic/to_graph.hpp"
+#include "model/estimators/bias_states.hpp"
+#include "model/estimators/ekf_bounds.hpp"
 #include "model/estimators/ekf_gain.hpp"
 #include "model/kinematics/euler_kinematics.hpp"
 #include "model/kinematics/quaternion_kinematics.hpp"
@@ -40,30 +42,37 @@ void bind(std::map<std::string, double>& values, const char* name, const MatX& m
     for (int c = 0; c < m.cols(); ++c) values[entry(name, r, c)] = m(r, c);
 }
 
-// The gain graph on named inputs F_r_c, G_r_c, active_j (or one shared flag) with outputs L_r_c.
+// The gain graph on named inputs F_r_c, G_r_c, active_j (or one shared flag) with outputs
+// L_r_c: n states (channels + bias states), m channels.
 struct EkfGraph {
   Graph g;
-  int n = 0;
+  int n = 0, m = 0;
   bool shared_flag = false;
+  std::vector<double> d;  // D's diagonal: P = D M D / c
 };
 
-void build(EkfGraph& e, const EkfGraphParams& p, int n, bool shared_flag) {
+void build(EkfGraph& e, const EkfGraphParams& p, int m, bool shared_flag) {
+  const int n = m + p.bias_states;
   e.n = n;
+  e.m = m;
   e.shared_flag = shared_flag;
+  for (int i = 0; i < n; ++i) e.d.push_back(ekf_state_scale(p, i));
   const NodeMatrix F = matrix_inputs(e.g, "F", n, n, {-2, 2});
-  const NodeMatrix G = matrix_inputs(e.g, "G", n, 3, {-1, 1});
+  const NodeMatrix G = matrix_inputs(e.g, "G", n, static_cast<int>(p.Q.size()), {-1, 1});
   std::vector<int> active;
-  for (int j = 0; j < n; ++j) active.push_back(e.g.flag_input(shared_flag ? "active" : "active" + std::to_string(j)));
+  for (int j = 0; j < m; ++j) active.push_back(e.g.flag_input(shared_flag ? "active" : "active" + std::to_string(j)));
   const EkfGainNodes out = ekf_gain_graph(e.g, p, F, G, active);
   for (int r = 0; r < out.L_o.rows; ++r)
     for (int c = 0; c < out.L_o.cols; ++c) e.g.output(entry("L", r, c), out.L_o(r, c));
 }
 
-// The graph's states for P = M / c at the scale c.
-std::map<std::string, double> P_states(const std::string& prefix, const MatX& P, double c) {
+// The graph's states for P = D M D / c at the scale c (D = I when d is empty).
+std::map<std::string, double> P_states(const std::string& prefix, const MatX& P, double c,
+                                       const std::vector<double>& d = {}) {
   std::map<std::string, double> s;
+  const auto scale = [&d](int i) { return d.empty() ? 1.0 : d[static_cast<size_t>(i)]; };
   for (int i = 0; i < P.rows(); ++i)
-    for (int j = i; j < P.cols(); ++j) s[ekf_M_state_name(prefix, i, j)] = c * P(i, j);
+    for (int j = i; j < P.cols(); ++j) s[ekf_M_state_name(prefix, i, j)] = c * P(i, j) / (scale(i) * scale(j));
   s[ekf_scale_state_name(prefix)] = c;
   return s;
 }
@@ -95,16 +104,17 @@ StepResult evaluate(const EkfGraph& e, const std::string& prefix, const MatX& F_
   std::map<std::string, double> inputs;
   bind(inputs, "F", F_d);
   bind(inputs, "G", G_d);
-  for (int j = 0; j < e.n; ++j) inputs[e.shared_flag ? "active" : "active" + std::to_string(j)] = active[static_cast<size_t>(j)] ? 1.0 : 0.0;
+  for (int j = 0; j < e.m; ++j) inputs[e.shared_flag ? "active" : "active" + std::to_string(j)] = active[static_cast<size_t>(j)] ? 1.0 : 0.0;
   const DoubleResult r = evaluate_double(e.g, inputs, states);
   StepResult out;
-  out.L = MatX(e.n, e.n);
+  out.L = MatX(e.n, e.m);
   out.M_next = M_from_states(prefix, r.next_states, e.n);
   out.scale_next = r.next_states.at(ekf_scale_state_name(prefix));
-  out.P_next = out.M_next / out.scale_next;
+  const VecX d = Eigen::Map<const VecX>(e.d.data(), e.n);
+  out.P_next = d.asDiagonal() * out.M_next * d.asDiagonal() / out.scale_next;
   out.states = r.next_states;
   for (int row = 0; row < e.n; ++row)
-    for (int c = 0; c < e.n; ++c) out.L(row, c) = r.outputs.at(entry("L", row, c));
+    for (int c = 0; c < e.m; ++c) out.L(row, c) = r.outputs.at(entry("L", row, c));
   for (const int id : e.g.live_nodes()) {
     const Node& node = e.g.node(id);
     if (node.op == Op::clamp && r.values[static_cast<size_t>(id)] != r.values[static_cast<size_t>(node.args[0])]) ++out.clamps_acting;
@@ -141,26 +151,33 @@ std::vector<bool> active_at(int k, int n, std::mt19937& rng, bool shared) {
 }
 
 // 200 consecutive steps, states carried on both sides; returns the worst relative error.
-void run_against_reference(Form form, bool shared_flag) {
+// With bias states, on the augmented problem of model/estimators/bias_states.hpp.
+void run_against_reference(Form form, bool shared_flag, bool bias = false) {
   const bool quat = form == Form::quat;
-  const int n = quat ? 4 : 3;
-  const EstimatorConfig c = ekf_config(form);
+  const int m = quat ? 4 : 3, n = m + (bias ? 3 : 0);
+  EstimatorConfig c = ekf_config(form);
+  c.ekf.bias = bias;
+  c.ekf.Q_bias = 1e-8;
+  c.ekf.P0_bias_sigma = 2.0 * kDegToRad;
   const EkfGraphParams p = ekf_graph_params(c, "ekf_");
+  const EkfBounds bounds = ekf_bounds(c);
   EkfGraph e;
-  build(e, p, n, shared_flag);
+  build(e, p, m, shared_flag);
 
   std::mt19937 rng(quat ? 11 : 12);
   std::uniform_real_distribution<double> angle(-1.2, 1.2), rate(-2.0, 2.0);
   Euler x{angle(rng), angle(rng), angle(rng)};
   Quat q = quat_from_euler(x);
   const Vec3 variance = p.initial_variance;
-  MatX P0 = MatX(variance.asDiagonal());
+  MatX P0 = MatX::Zero(n, n);
+  P0.topLeftCorner(3, 3) = variance.asDiagonal();
   if (quat) {
     const Eigen::Matrix<double, 4, 3> G = quat_input_jacobian(q);
-    P0 = G * variance.asDiagonal() * G.transpose();
+    P0.topLeftCorner(4, 4) = G * variance.asDiagonal() * G.transpose();
   }
-  EkfGain reference(P0, quat ? c.ekf.R_quat : c.ekf.R_euler, p.p_min, std::vector<double>(static_cast<size_t>(n), p.p_max));
-  std::map<std::string, double> states = P_states(p.prefix, P0, ekf_initial_scale(p, quat));
+  for (int i = m; i < n; ++i) P0(i, i) = p.initial_bias_variance;
+  EkfGain reference(P0, quat ? c.ekf.R_quat : c.ekf.R_euler, bounds.p_min, bounds.p_max);
+  std::map<std::string, double> states = P_states(p.prefix, P0, ekf_initial_scale(p, quat), e.d);
   Vec3 w(rate(rng), rate(rng), rate(rng));
   double worst_L = 0.0, worst_P = 0.0;
   int skipped_steps = 0, acting = 0;
@@ -180,14 +197,17 @@ void run_against_reference(Form form, bool shared_flag) {
       G_d = t.G_d;
       x = t.next;
     }
-    const std::vector<bool> active = active_at(k, n, rng, shared_flag);
+    const std::vector<bool> active = active_at(k, m, rng, shared_flag);
     skipped_steps += std::count(active.begin(), active.end(), false) > 0 ? 1 : 0;
-    const MatX L_ref = reference.update(GainProblem{F_d, G_d, c.ekf.Q, MatX::Identity(n, n), active});
-    const StepResult r = evaluate(e, p.prefix, F_d, G_d, active, states);
+    const GainProblem problem = bias ? GainProblem{bias_augmented_transition(F_d, G_d), bias_augmented_input(G_d),
+                                                   bias_augmented_weights(c), bias_augmented_measurement(m), active}
+                                     : GainProblem{F_d, G_d, c.ekf.Q, MatX::Identity(m, m), active};
+    const MatX L_ref = reference.update(problem);
+    const StepResult r = evaluate(e, p.prefix, problem.F_d, problem.G_d, active, states);
     states = r.states;
     scales.insert(r.scale_next);
     acting += r.clamps_acting;
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < m; ++j)
       if (!active[static_cast<size_t>(j)]) {
         EXPECT_EQ(r.L.col(j).norm(), 0.0) << "step " << k << " channel " << j;
       }
@@ -199,7 +219,8 @@ void run_against_reference(Form form, bool shared_flag) {
   EXPECT_EQ(acting, 0) << "a theorem clamp acted: its bound is wrong";
   EXPECT_LT(worst_L, 1e-10);
   EXPECT_LT(worst_P, 1e-10);
-  std::cout << "[ekf " << (quat ? "quat" : "euler") << (shared_flag ? " shared flag" : "") << "] worst relative L_o "
+  std::cout << "[ekf " << (quat ? "quat" : "euler") << (shared_flag ? " shared flag" : "") << (bias ? " bias" : "")
+            << "] worst relative L_o "
             << worst_L << ", P " << worst_P << ", " << scales.size() << " scales\n";
 }
 
@@ -208,6 +229,8 @@ void run_against_reference(Form form, bool shared_flag) {
 TEST(EkfGainGraph, QuaternionEqualsReferenceOver200Steps) { run_against_reference(Form::quat, false); }
 TEST(EkfGainGraph, QuaternionWithOneSharedFlagEqualsReference) { run_against_reference(Form::quat, true); }
 TEST(EkfGainGraph, EulerEqualsReferenceOver200Steps) { run_against_reference(Form::euler, false); }
+TEST(EkfGainGraph, QuaternionWithBiasStatesEqualsReference) { run_against_reference(Form::quat, true, true); }
+TEST(EkfGainGraph, EulerWithBiasStatesEqualsReference) { run_against_reference(Form::euler, false, true); }
 
 // The bound rule (model/estimators/ekf_bounds.hpp) against hand-computed numbers
 // (T = 0.02 s, Q_max = 5e-4). Euler: qbar = 4e-4 * 5e-4 = 2e-7, p_ss(r) = (qbar +

@@ -186,20 +186,23 @@ TEST(StepGraph, TunedMpoStepsTrackTheReferenceInDoubleAndFixedPoint) {
     }
 }
 
-// Issue 6: the paper's MPO forms with gyro-bias states (model/estimators/bias_states.hpp):
-// the step graph in double equals the reference, its fixed point stays within the issue's
-// bounds, on 60 s of the ground drive (whose gyro has the simulator's bias and drift).
+// Issue 6: the paper's MPO and EKF forms with gyro-bias states
+// (model/estimators/bias_states.hpp): the step graph in double equals the reference, its
+// fixed point stays within the issue's bounds, on 60 s of the ground drive (whose gyro has
+// the simulator's bias and drift). The EKF's bias block of P is held scaled (D M D / c).
 TEST(StepGraph, BiasStateStepsTrackTheReference) {
   ScenarioOptions o;
   o.name = "ground";
   o.duration_s = 60.0;
   const Log log = simulate(o);
-  for (Form form : {Form::quat, Form::euler}) {
-    EstimatorConfig c = estimator_config("ground_tuned", EstimatorKind::mpo, form);
-    c.mpo.bias = true;
-    c.name += "_bias";
-    expect_fixed_point_tracks(c, quantize(log, c.sensor), Assert::issue_bounds);
-  }
+  for (EstimatorKind kind : {EstimatorKind::mpo, EstimatorKind::ekf})
+    for (Form form : {Form::quat, Form::euler}) {
+      EstimatorConfig c = estimator_config("ground_tuned", kind, form);
+      c.mpo.bias = kind == EstimatorKind::mpo;
+      c.ekf.bias = kind == EstimatorKind::ekf;
+      c.name += "_bias";
+      expect_fixed_point_tracks(c, quantize(log, c.sensor), Assert::issue_bounds);
+    }
 }
 
 // BROAD (DESIGN.md 9): a 60 s slice of every trial in MPO_BROAD_DIR (compile definition;

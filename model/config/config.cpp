@@ -435,11 +435,16 @@ std::vector<double> ekf_R(const Section& ekf, std::string_view form, std::size_t
 
 void read_ekf(const Section& root, EkfParams& p) {
   const Section s = *subsection(root, "ekf", true);
-  check_known_keys(s, {"Q", "P0_deg", "p_max_multiple"}, {"quat", "euler"});
+  check_known_keys(s, {"Q", "P0_deg", "p_max_multiple", "bias", "Q_bias", "P0_bias_dps", "bias_limit_dps"},
+                   {"quat", "euler"});
   p.Q = vec3(s, "Q", kPositive, std::nullopt);
   const Bound sigma{0.0, 180.0, false, true, "in (0, 180]"};
   p.P0_sigma = vec3(s, "P0_deg", sigma, std::vector<double>{5.0, 5.0, 10.0}) * kDegToRad;
   p.p_max_multiple = number(s, "p_max_multiple", {2.0, 1e9, true, true, "in [2, 1e9]"}, 100.0);
+  p.bias = flag(s, "bias", false);
+  p.Q_bias = number(s, "Q_bias", kPositive, 1e-9);
+  p.P0_bias_sigma = number(s, "P0_bias_dps", kPositive, 1.0) * kDegToRad;
+  p.bias_limit = number(s, "bias_limit_dps", kPositive, 5.0) * kDegToRad;
   p.R_quat = ekf_R(s, "quat", 4);
   p.R_euler = ekf_R(s, "euler", 3);
 }
@@ -760,10 +765,13 @@ EstimatorConfig load_config(const std::string& path, const std::string& preset_d
   read_mounting(root, c.mounting);
   read_magnetometer(root, c.magnetometer);
   check_soft_iron_against_gate(root, c);
-  if (c.model == ObservationModel::vector && c.mpo.bias) {
-    const Section mpo_section = *subsection(root, "mpo", true);
-    fail_at(mpo_section, *mpo_section.table->get("bias"), "bias",
-            "expected no [mpo] bias states with model = \"vector\" (the vector model has its own: [vector] bias)");
+  for (const char* table : {"mpo", "ekf"}) {
+    const bool bias = std::string(table) == "mpo" ? c.mpo.bias : c.ekf.bias;
+    if (c.model != ObservationModel::vector || !bias) continue;
+    const Section section = *subsection(root, table, true);
+    fail_at(section, *section.table->get("bias"), "bias",
+            std::string("expected no [") + table +
+                "] bias states with model = \"vector\" (the vector model has its own: [vector] bias)");
   }
   read_fixed_point(root, c.fixed_point);
   return c;

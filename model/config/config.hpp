@@ -42,6 +42,11 @@ struct EkfParams {
   // p_max = p_max_multiple * (steady-state variance), ekf_bounds.hpp: how far P may grow
   // before its clamp holds it; each factor of 2 costs P's words a bit at steady state.
   double p_max_multiple = 100.0;
+  // Issue 6: three gyro-bias states appended to the paper's (SCHEMA.md [ekf]), as [mpo]'s.
+  bool bias = false;
+  double Q_bias = 1e-9;                      // (rad/s)^2 per step, the bias random walk's variance
+  double P0_bias_sigma = 1.0 * kDegToRad;    // rad/s, the initial bias 1-sigma
+  double bias_limit = 5.0 * kDegToRad;       // rad/s, each bias held within it
 };
 
 // One sensor triad: SI value = count * lsb; counts saturate to [min_count, max_count].

@@ -53,17 +53,20 @@ void AttitudeEstimator::init(const Quat& attitude) {
 
 // P0 from the stated roll, pitch, yaw uncertainties (DESIGN.md 5.4); for the quaternion
 // they are mapped through G(q0) of eq. 64, since a small rotation dtheta moves q by G dtheta.
+// Bias states ([ekf] bias) start at zero with variance P0_bias^2, uncorrelated.
 void AttitudeEstimator::make_ekf() {
   const EkfBounds bounds = ekf_bounds(config_);
   const Vec3& variance = bounds.initial_variance;  // sigma^2 capped (ekf_bounds.hpp)
   const bool quat = config_.form == Form::quat;
-  MatX P0;
+  const int n = channel_count(config_.form);
+  MatX P0 = MatX::Zero(n + bounds.bias_states, n + bounds.bias_states);
   if (quat) {
     const Eigen::Matrix<double, 4, 3> G = quat_input_jacobian(q_);
-    P0 = G * variance.asDiagonal() * G.transpose();
+    P0.topLeftCorner(4, 4) = G * variance.asDiagonal() * G.transpose();
   } else {
-    P0 = variance.asDiagonal();
+    P0.topLeftCorner(3, 3) = variance.asDiagonal();
   }
+  P0.bottomRightCorner(bounds.bias_states, bounds.bias_states).diagonal().setConstant(bounds.initial_bias_variance);
   ekf_.emplace(P0, quat ? config_.ekf.R_quat : config_.ekf.R_euler, bounds.p_min, bounds.p_max);
 }
 
@@ -74,15 +77,12 @@ Quat AttitudeEstimator::attitude() const {
 
 Euler AttitudeEstimator::euler() const { return config_.form == Form::quat ? euler_from_quat(attitude()) : x_; }
 
-bool AttitudeEstimator::has_bias_states() const { return config_.kind == EstimatorKind::mpo && config_.mpo.bias; }
-
 GainProblem AttitudeEstimator::gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const {
   const int p = channel_count(config_.form);
   const std::vector<bool> active(static_cast<size_t>(p), m.quat_active);
-  GainProblem problem = has_bias_states()
+  GainProblem problem = has_bias_states(config_)
                             ? GainProblem{bias_augmented_transition(F_d, G_d), bias_augmented_input(G_d),
-                                          bias_augmented_weights(config_.mpo.Q, config_.mpo.Q_bias),
-                                          bias_augmented_measurement(p), active}
+                                          bias_augmented_weights(config_), bias_augmented_measurement(p), active}
                             : GainProblem{F_d, G_d, config_.kind == EstimatorKind::mpo ? config_.mpo.Q : config_.ekf.Q,
                                           MatX::Identity(p, p), active};
   if (config_.form == Form::euler)
@@ -118,9 +118,9 @@ void AttitudeEstimator::step(const SensorCounts& raw_counts) {
 
 // b += L_b e, each bias held within bias_limit (an algorithmic limit, as the step's).
 void AttitudeEstimator::correct_bias(const MatX& L_o, const VecX& innovation) {
-  if (!has_bias_states()) return;
+  if (!has_bias_states(config_)) return;
   const Vec3 next = b_ + L_o.bottomRows(kBiasStates) * innovation;
-  const double limit = config_.mpo.bias_limit;
+  const double limit = bias_limit(config_);
   for (int i = 0; i < 3; ++i) b_(i) = std::max(-limit, std::min(limit, next(i)));
 }
 

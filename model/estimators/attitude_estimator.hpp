@@ -43,13 +43,12 @@ class AttitudeEstimator {
   // The projected closed-loop spectral radius costs an eigen-decomposition per step.
   void enable_spectral_radius(bool on) { spectral_radius_enabled_ = on; }
   const EstimatorConfig& config() const { return config_; }
-  // The gyro-bias estimate of a form with bias states ([mpo] bias, issue 6), else zero.
+  // The gyro-bias estimate of a form with bias states ([mpo] or [ekf] bias, issue 6), else zero.
   const Vec3& bias() const { return b_; }
   // The vector observation model's estimator (config.model == vector), else null.
   const VectorObserver* vector_observer() const { return vector_ ? &*vector_ : nullptr; }
 
  private:
-  bool has_bias_states() const;
   GainProblem gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const;
   void correct_bias(const MatX& L_o, const VecX& innovation);
   MatX gain(const GainProblem& problem);

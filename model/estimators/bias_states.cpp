@@ -2,6 +2,18 @@
 
 namespace mpo {
 
+bool has_bias_states(const EstimatorConfig& c) {
+  if (c.model == ObservationModel::vector) return false;
+  return c.kind == EstimatorKind::mpo ? c.mpo.bias : c.ekf.bias;
+}
+
+double bias_limit(const EstimatorConfig& c) { return c.kind == EstimatorKind::mpo ? c.mpo.bias_limit : c.ekf.bias_limit; }
+
+VecX bias_augmented_weights(const EstimatorConfig& c) {
+  return c.kind == EstimatorKind::mpo ? bias_augmented_weights(c.mpo.Q, c.mpo.Q_bias)
+                                      : bias_augmented_weights(c.ekf.Q, c.ekf.Q_bias);
+}
+
 MatX bias_augmented_transition(const MatX& F_d, const MatX& G_d) {
   const int n = static_cast<int>(F_d.rows());
   MatX F = MatX::Identity(n + kBiasStates, n + kBiasStates);

@@ -7,11 +7,20 @@
 // for b; with Np = 1 it is exactly zero (b moves x only one step later).
 #pragma once
 
+#include "model/config/config.hpp"
 #include "model/core/types.hpp"
 
 namespace mpo {
 
 constexpr int kBiasStates = 3;
+
+// Whether the configured paper estimator carries the bias states ([mpo] bias with kind =
+// "mpo", [ekf] bias with kind = "ekf"; the vector model has its own, never these).
+bool has_bias_states(const EstimatorConfig& c);
+// Each bias is held within it, rad/s (the configured estimator's bias_limit_dps).
+double bias_limit(const EstimatorConfig& c);
+// diag(Q, Q_bias I) of the configured estimator (MPO weights or EKF noise variances).
+VecX bias_augmented_weights(const EstimatorConfig& c);
 
 MatX bias_augmented_transition(const MatX& F_d, const MatX& G_d);
 MatX bias_augmented_input(const MatX& G_d);

@@ -7,6 +7,27 @@
 
 namespace mpo {
 
+namespace {
+
+// The scale d of the bias states (see the header): the least power of two with
+// d^2 p_max >= max(m p_bias_ss, margin P0_bias^2).
+double bias_state_scale(const EstimatorConfig& config, const std::vector<double>& R, double p_max) {
+  const double T = config.sample_period();
+  const double unit = config.form == Form::quat ? 4.0 : 1.0;  // angle variance per channel unit
+  const double q = config.ekf.Q.maxCoeff() * T, q_b = config.ekf.Q_bias / T;
+  double steady = 0.0;
+  for (const double r_channel : R) {
+    const double r = unit * r_channel * T;
+    const double p_angle = std::sqrt(r * (q + 2.0 * std::sqrt(q_b * r)));
+    steady = std::max(steady, p_angle * std::sqrt(q_b / r));
+  }
+  const double needed = std::max(config.ekf.p_max_multiple * steady,
+                                 kEkfInitialMargin * config.ekf.P0_bias_sigma * config.ekf.P0_bias_sigma);
+  return std::exp2(std::ceil(0.5 * std::log2(needed / p_max)));
+}
+
+}  // namespace
+
 EkfBounds ekf_bounds(const EstimatorConfig& config) {
   const bool quat = config.form == Form::quat;
   const std::vector<double>& R = quat ? config.ekf.R_quat : config.ekf.R_euler;
@@ -34,6 +55,13 @@ EkfBounds ekf_bounds(const EstimatorConfig& config) {
     const double cap = (quat ? 4.0 * b.p_max[0] : b.p_max[0]) / kEkfInitialMargin;
     b.initial_variance(k) = std::min(variance(k), cap);
   }
+  if (!config.ekf.bias) return b;
+  b.bias_states = 3;
+  b.bias_scale = bias_state_scale(config, R, b.p_max[0]);
+  const double d2 = b.bias_scale * b.bias_scale;
+  b.p_max.insert(b.p_max.end(), 3, d2 * b.p_max[0]);
+  b.p_min.insert(b.p_min.end(), 3, d2 * b.p_min[0]);
+  b.initial_bias_variance = config.ekf.P0_bias_sigma * config.ekf.P0_bias_sigma;
   return b;
 }
 

@@ -26,6 +26,18 @@
 //     first measurements shrink it. The cap only slows the first second of convergence from
 //     an alignment that is itself a measurement (at the default m; at ekf_euler_broad's the
 //     configured P0 is below it).
+// With bias states ([ekf] bias, issue 6) three more states follow, in (rad/s)^2, orders of
+// magnitude below the attitude's variances. The generated step holds them as D M D / c with
+// D = diag(1, .., 1, d, d, d), d = bias_scale a power of two, so that M's bias block sits in
+// the same range as its attitude block; their bounds are d^2 times the attitude's:
+//   p_bias_ss = p_angle sqrt(q_b / r) with p_angle = sqrt(r (q + 2 sqrt(q_b r))), the
+//     steady state of one axis' continuous-time Riccati equation for [angle; bias]' =
+//     [[0, -1], [0, 0]] [angle; bias] + noise, y = angle + noise, with the densities
+//     q = Q T (gyro), q_b = Q_bias / T (bias walk), r = r_angle T (r_angle = r, or 4 r for a
+//     quaternion channel, whose unit is half an angle); only its magnitude is used;
+//   d^2 = the least power of four with d^2 p_max >= max(m p_bias_ss, kEkfInitialMargin
+//     P0_bias^2): the bias clamp lies m steady states out and the configured initial bias
+//     variance is never capped.
 #pragma once
 
 #include <vector>
@@ -40,9 +52,12 @@ constexpr double kEkfFloorFraction = 1e-6;
 constexpr double kEkfScaleHeadroom = 4.0;
 
 struct EkfBounds {
-  std::vector<double> p_min, p_max;  // per state (p_max: one power of two for all)
+  std::vector<double> p_min, p_max;  // per state (p_max: the attitude's, times d^2 for a bias)
   int scale_steps = 0;               // log2 of the generated step's scale range
   Vec3 initial_variance;             // roll, pitch, yaw: min(sigma^2, the cap)
+  int bias_states = 0;               // 3 with [ekf] bias, else 0
+  double bias_scale = 1.0;           // d, a power of two
+  double initial_bias_variance = 0.0;  // P0_bias^2, (rad/s)^2
 };
 
 // std::invalid_argument when R has the wrong length for the form.

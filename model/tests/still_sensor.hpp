@@ -17,4 +17,7 @@ int16_t count_of(double value, const TriadSpec& t);
 // reading `gyro` (a turn rate or a bias), in `field` (NED, uT).
 SensorCounts still_counts(const EstimatorConfig& c, const Quat& q, const Vec3& gyro, const Vec3& field);
 
+// What the estimator reads of a gyro rate w: w rounded to counts, back in rad/s.
+Vec3 quantized_gyro(const EstimatorConfig& c, const Vec3& w);
+
 }  // namespace mpo::testing_support

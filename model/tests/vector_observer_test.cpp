@@ -42,11 +42,7 @@ SensorCounts still_counts(const EstimatorConfig& c, const Quat& q, const Vec3& g
   return testing_support::still_counts(c, q, gyro, field);
 }
 
-Vec3 quantized_gyro(const EstimatorConfig& c, const Vec3& w) {
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) out(i) = count_of(w(i), c.sensor.gyro) * c.sensor.gyro.lsb;
-  return out;
-}
+using testing_support::quantized_gyro;
 
 }  // namespace
 

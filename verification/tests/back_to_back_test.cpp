@@ -144,7 +144,8 @@ TEST(RunStatistics, DifferencesAreWrappedPerAngleWithMaxAndRms) {
 
 TEST(Catalog, EveryCompiledConfigurationHasItsTomlAndMatchingHash) {
   const std::vector<std::string> names = resolve_configurations({}, paths());
-  EXPECT_EQ(names.size(), 23u);  // issue 3's 20; issue 6's mpo_vector_broad_best, mpo_quat_ground_tuned_calibrated, mpo_quat_bias_broad
+  EXPECT_EQ(names.size(), 24u);  // issue 3's 20; issue 6's mpo_vector_broad_best, mpo_quat_ground_tuned_calibrated,
+                                 // mpo_quat_bias_broad, ekf_quat_bias_broad
   for (const std::string& n : names) EXPECT_TRUE(std::filesystem::exists(paths().configs_dir + "/" + n + ".toml")) << n;
   EXPECT_TRUE(floors_apply("mpo_quat_uav_tuned"));
   EXPECT_TRUE(floors_apply("ekf_euler_broad"));

@@ -97,6 +97,24 @@ std::vector<TunableParameter> vector_parameters() {
           vector_key("rest_bias_tau_s", &VectorParams::rest_bias_tau, 0.1, 30.0, true)};
 }
 
+// Issue 6's bias states: their random walk's weight (MPO) or variance per step (EKF).
+TunableParameter bias_walk(EstimatorKind kind) {
+  const bool mpo = kind == EstimatorKind::mpo;
+  TunableParameter q_bias;
+  q_bias.key = mpo ? "mpo.Q_bias" : "ekf.Q_bias";
+  q_bias.lo = 1e-14;
+  q_bias.hi = 1e-1;
+  q_bias.log_scale = true;
+  if (mpo) {
+    q_bias.set = [](EstimatorConfig& c, double v) { c.mpo.Q_bias = v; };
+    q_bias.get = [](const EstimatorConfig& c) { return c.mpo.Q_bias; };
+  } else {
+    q_bias.set = [](EstimatorConfig& c, double v) { c.ekf.Q_bias = v; };
+    q_bias.get = [](const EstimatorConfig& c) { return c.ekf.Q_bias; };
+  }
+  return q_bias;
+}
+
 std::vector<TunableParameter> paper_parameters(const EstimatorConfig& config) {
   const bool quat = config.form == Form::quat;
   const int p = quat ? 4 : 3;
@@ -113,7 +131,9 @@ std::vector<TunableParameter> paper_parameters(const EstimatorConfig& config) {
                                  [](const EstimatorConfig& c) { return &c.ekf.R_quat; }, p, 1e-10, 1e2, true)
                   : shared_array("ekf.euler.R", [](EstimatorConfig& c) { return &c.ekf.R_euler; },
                                  [](const EstimatorConfig& c) { return &c.ekf.R_euler; }, p, 1e-10, 1e2, true);
-    return {shared_q("ekf.Q", true), R, gate};
+    std::vector<TunableParameter> params{shared_q("ekf.Q", true), R, gate};
+    if (config.ekf.bias) params.push_back(bias_walk(EstimatorKind::ekf));
+    return params;
   }
   auto R = quat ? shared_array("mpo.quat.R", [](EstimatorConfig& c) { return &c.mpo.R_quat; },
                                [](const EstimatorConfig& c) { return &c.mpo.R_quat; }, p, 1e-12, 1e2, true)
@@ -124,16 +144,7 @@ std::vector<TunableParameter> paper_parameters(const EstimatorConfig& config) {
                 : shared_array("mpo.euler.a", [](EstimatorConfig& c) { return &c.mpo.euler.a; },
                                [](const EstimatorConfig& c) { return &c.mpo.euler.a; }, p, 0.0, 0.95, false);
   std::vector<TunableParameter> params{shared_q("mpo.Q", false), R, a, gate};
-  if (config.mpo.bias) {  // issue 6's bias states: their random walk's weight
-    TunableParameter q_bias;
-    q_bias.key = "mpo.Q_bias";
-    q_bias.lo = 1e-12;
-    q_bias.hi = 1e-1;
-    q_bias.log_scale = true;
-    q_bias.set = [](EstimatorConfig& c, double v) { c.mpo.Q_bias = v; };
-    q_bias.get = [](const EstimatorConfig& c) { return c.mpo.Q_bias; };
-    params.push_back(q_bias);
-  }
+  if (config.mpo.bias) params.push_back(bias_walk(EstimatorKind::mpo));
   return params;
 }
 

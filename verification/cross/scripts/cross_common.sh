@@ -26,7 +26,9 @@ now_ms() { date +%s%3N; }
 
 # run_simavr ELF BASE: runs ELF on an ATmega2560 at 16 MHz under simavr (10 min at most)
 # and writes the "MPO <record>;" lines of its UART (driver/avr_uart.hpp) to BASE.out, one
-# record per line; a non-zero exit or a time-out fails with simavr's last output.
+# record per line; a non-zero exit or a time-out fails with simavr's last output. simavr
+# prints the UART in lines of at most 255 characters, each opened by a colour escape, so a
+# longer record (the EKF with bias states: 7 states, 28 covariance words) is joined first.
 run_simavr() {
   local elf="$1" base="$2" status=0
   timeout 600 simavr -m atmega2560 -f 16000000 "$elf" > "$base.simavr.stdout" 2> "$base.simavr.stderr" || status=$?
@@ -35,5 +37,6 @@ run_simavr() {
     tail -n 20 "$base.simavr.stderr" >&2
     exit 1
   fi
-  grep -ao 'MPO [^;]*;' "$base.simavr.stderr" | sed 's/^MPO //; s/;$//' > "$base.out" || true
+  tr -d '\n' < "$base.simavr.stderr" | sed 's/\x1b\[0m\x1b\[32m//g' | grep -ao 'MPO [^;]*;' | sed 's/^MPO //; s/;$//' \
+    > "$base.out" || true
 }

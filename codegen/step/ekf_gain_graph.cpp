@@ -196,14 +196,15 @@ Factor cholesky(Graph& g, const NodeMatrix& S, double s_min) {
 // ||Y e_c||^2 = e_c^T M H^T S'^-1 H M e_c <= M_cc <= 1 (the posterior is PSD), so
 // |Y_jc| <= 1. For K: by Cauchy-Schwarz in M's inner product,
 // K_cj^2 <= M_cc e_j^T S'^-1 (S' - D) S'^-1 e_j <= M_cc / (4 D_jj), since X - X^2 <= I/4 for
-// X = D^(1/2) S'^-1 D^(1/2) in (0, I]; so |K_cj| <= sqrt(1 / min(R_low_j, 1)) / 2. When
+// X = D^(1/2) S'^-1 D^(1/2) in (0, I]; an active channel has D_jj = R_j c >= R_low_j (a
+// skipped one gives K_cj = 0 exactly), so |K_cj| <= sqrt(1 / R_low_j) / 2. When
 // row c and column j share their flag node (the diagonal; every entry of the quaternion,
 // whose channels share one flag) both are active or K_cj = 0, and on the active set
 // K_aa = R^(1/2) X R^(-1/2) with X = A (A + I)^-1, A = R^(-1/2) P_aa R^(-1/2), 0 <= X < I,
 // so |K_cj| <= sqrt(X_cc X_jj r_c / r_j) < sqrt(r_c / r_j) as well. A bias row c (not
 // measured) has only the first bound, which needs nothing but M_cc <= 1.
 double gain_bound(const EkfGraphParams& p, const ScaledCovariance& cov, const std::vector<int>& active, int c, int j) {
-  const double bound = 0.5 * std::sqrt(1.0 / std::min(cov.R_low[at(j)], 1.0));
+  const double bound = 0.5 * std::sqrt(1.0 / cov.R_low[at(j)]);
   const bool measured = c < static_cast<int>(active.size());
   return measured && active[at(c)] == active[at(j)] ? std::min(bound, std::sqrt(p.R[at(c)] / p.R[at(j)])) : bound;
 }

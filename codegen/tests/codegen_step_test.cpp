@@ -462,11 +462,14 @@ void attribution_report(const EstimatorConfig& c, const QuantizedLog& log) {
 
 TEST(StepGraphDiagnostic, PrecisionReport) {
   const char* which = std::getenv("MPO_DEBUG_PRECISION");
-  if (!which) GTEST_SKIP() << "set MPO_DEBUG_PRECISION=preset:form";
+  if (!which) GTEST_SKIP() << "set MPO_DEBUG_PRECISION=preset:form[:ekf] or a configuration file (.toml)";
   const std::string spec(which);
-  EstimatorConfig c = load_preset(spec.substr(0, spec.find(':')));
-  c.kind = spec.find(":ekf") != std::string::npos ? EstimatorKind::ekf : EstimatorKind::mpo;
-  c.form = spec.find(":euler") != std::string::npos ? Form::euler : Form::quat;
+  const bool file = spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".toml") == 0;
+  EstimatorConfig c = file ? load_config(spec) : load_preset(spec.substr(0, spec.find(':')));
+  if (!file) {
+    c.kind = spec.find(":ekf") != std::string::npos ? EstimatorKind::ekf : EstimatorKind::mpo;
+    c.form = spec.find(":euler") != std::string::npos ? Form::euler : Form::quat;
+  }
   // MPO_DEBUG_PRECISION_TRIAL=<BROAD file stem>: a 60 s slice of that trial instead.
   const char* trial = std::getenv("MPO_DEBUG_PRECISION_TRIAL");
   Log log;

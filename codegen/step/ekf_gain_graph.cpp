@@ -15,7 +15,7 @@ namespace mpo::ir {
 EkfGraphParams ekf_graph_params(const EstimatorConfig& config, const std::string& prefix) {
   const EkfBounds bounds = ekf_bounds(config);
   EkfGraphParams p;
-  p.Q = bounds.bias_states > 0 ? bias_augmented_weights(config) : VecX(config.ekf.Q);
+  p.Q = bounds.bias_states > 0 ? bias_augmented_weights(config.ekf.Q, config.ekf.Q_bias) : VecX(config.ekf.Q);
   p.R = config.form == Form::quat ? config.ekf.R_quat : config.ekf.R_euler;
   p.p_max = bounds.p_max.front();  // one power of two for every state of M
   p.scale_steps = bounds.scale_steps;

@@ -41,7 +41,8 @@ if(MPO_CLI_TESTS)
   target_compile_options(verification_tests PRIVATE ${MPO_HOST_WARNINGS})
   target_compile_definitions(verification_tests PRIVATE MPO_EXE="$<TARGET_FILE:mpo>" MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MPO_BROAD_DIR="${MPO_BROAD_DIR}")
-  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen mpo_calibration mpo_test_support GTest::gtest_main)
+  target_link_libraries(verification_tests PRIVATE mpo_verification mpo_codegen mpo_calibration mpo_test_support GTest::gtest_main
+    PkgConfig::TINYXML2)
   target_compile_definitions(verification_tests PRIVATE MPO_MATHFN_DATA_DIR="${PROJECT_SOURCE_DIR}/codegen/mathfn/data")
   if(TARGET mpo_generated)
     target_link_libraries(verification_tests PRIVATE mpo_backtoback)

@@ -1,6 +1,7 @@
 #include "model/estimators/attitude_estimator.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "model/estimators/bias_states.hpp"
 #include "model/estimators/ekf_bounds.hpp"
@@ -171,6 +172,39 @@ double AttitudeEstimator::spectral_radius(const MatX& F_d, const MatX& L_o, cons
     closed_loop = projection * closed_loop;
   }
   return Eigen::EigenSolver<MatX>(closed_loop, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+std::vector<std::string> AttitudeEstimator::continuous_state_names() const {
+  std::vector<std::string> names;
+  if (config_.form == Form::quat || vector_)
+    names = {"q1", "q2", "q3", "q4"};
+  else
+    names = {"phi", "theta", "psi"};
+  if (vector_ || has_bias_states(config_)) names.insert(names.end(), {"bias_x", "bias_y", "bias_z"});
+  if (vector_) names.insert(names.end(), {"accel_lp_x", "accel_lp_y", "accel_lp_z"});
+  return names;
+}
+
+void AttitudeEstimator::perturb_continuous_state(const std::vector<double>& delta) {
+  if (delta.size() != continuous_state_names().size())
+    throw std::invalid_argument("perturb_continuous_state: " + std::to_string(delta.size()) + " deltas for " +
+                                std::to_string(continuous_state_names().size()) + " states");
+  if (vector_) {
+    vector_->perturb(Vec4(delta[0], delta[1], delta[2], delta[3]), Vec3(delta[4], delta[5], delta[6]),
+                     Vec3(delta[7], delta[8], delta[9]));
+    return;
+  }
+  std::size_t next = 0;
+  if (config_.form == Form::quat) {
+    q_ = (q_ + Vec4(delta[0], delta[1], delta[2], delta[3])).normalized();
+    next = 4;
+  } else {
+    const double limit = config_.measurement.pitch_limit;
+    x_ = Euler{wrap_pi(x_.roll + delta[0]), std::max(-limit, std::min(limit, x_.pitch + delta[1])),
+               wrap_pi(x_.yaw + delta[2])};
+    next = 3;
+  }
+  if (has_bias_states(config_)) b_ += Vec3(delta[next], delta[next + 1], delta[next + 2]);
 }
 
 }  // namespace mpo

@@ -7,6 +7,8 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "model/config/config.hpp"
 #include "model/estimators/ekf_gain.hpp"
@@ -47,6 +49,16 @@ class AttitudeEstimator {
   const Vec3& bias() const { return b_; }
   // The vector observation model's estimator (config.model == vector), else null.
   const VectorObserver* vector_observer() const { return vector_ ? &*vector_ : nullptr; }
+
+  // The reference's own sensitivity (issue 17): its continuous estimate, named as the
+  // generated step names those state words (q1..q4, or phi, theta, psi; bias_x..z with bias
+  // states; accel_lp_x..z for the vector model), in SI units. Discrete states (counters,
+  // GPS engagement) and the EKF's covariance are not among them: P weighs the correction
+  // and reaches the attitude only through the gain.
+  std::vector<std::string> continuous_state_names() const;
+  // Adds delta (in continuous_state_names' order) to those states. The quaternion is then
+  // renormalized, as eq. 7 keeps it, and the Euler pitch held within its limit.
+  void perturb_continuous_state(const std::vector<double>& delta);
 
  private:
   GainProblem gain_problem(const MatX& F_d, const MatX& G_d, const Measurement& m) const;

@@ -158,4 +158,10 @@ void VectorObserver::step(const SensorCounts& counts) {
   accel_lowpass_ += delta.cross(accel_lowpass_);  // the low-pass turns with the correction
 }
 
+void VectorObserver::perturb(const Vec4& dq, const Vec3& db, const Vec3& d_accel_lowpass) {
+  q_ = (q_ + dq).normalized();
+  b_ += db;
+  accel_lowpass_ += d_accel_lowpass;
+}
+
 }  // namespace mpo

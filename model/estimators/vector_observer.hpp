@@ -45,6 +45,9 @@ class VectorObserver {
   const Vec3& bias() const { return b_; }
   const VectorGain& gain() const { return gain_; }
   const VectorDiagnostics& diagnostics() const { return diagnostics_; }
+  // The reference's own sensitivity (issue 17): adds to the attitude (then renormalized, as
+  // the step keeps it), the bias and the navigation-frame accelerometer low-pass.
+  void perturb(const Vec4& dq, const Vec3& db, const Vec3& d_accel_lowpass);
 
  private:
   Vec3 tilt_innovation(const BodyInputs& in, const SensorCounts& counts, const Mat3& C);

@@ -101,9 +101,14 @@ Quat quat_conjugate(const Quat& q) { return Quat(q(0), -q(1), -q(2), -q(3)); }
 
 Quat quat_normalized(const Quat& q) { return q / q.norm(); }
 
+// For unit a and b = +-a rotated by theta, |a - b| = 2 sin(theta / 4) and |a + b| =
+// 2 cos(theta / 4) (the sign taken so that a.b >= 0: q and -q are one rotation). atan2 of the
+// two keeps full relative precision at small angles, where 2 acos(a.b) cannot resolve below
+// about 3e-8 rad (a.b rounds to 1): issue 17 measures differences of 1e-9 rad.
 double rotation_angle_between(const Quat& a, const Quat& b) {
-  const double d = std::abs(a.normalized().dot(b.normalized()));
-  return 2.0 * std::acos(std::min(1.0, d));
+  const Quat u = a.normalized();
+  const Quat v = u.dot(b) < 0 ? Quat(-b.normalized()) : Quat(b.normalized());
+  return 4.0 * std::atan2((u - v).norm(), (u + v).norm());
 }
 
 Quat quat_from_rotation_vector(const Vec3& v) {

@@ -88,3 +88,18 @@ TEST(Rotations, QuaternionProductComposesRotations) {
   EXPECT_LT((dcm_from_quat(quat_multiply(a, b)) - dcm_from_quat(a) * dcm_from_quat(b)).norm(), 1e-14);
   EXPECT_LT((quat_multiply(a, quat_conjugate(a)) - Quat(1, 0, 0, 0)).norm(), 1e-15);
 }
+
+// Issue 17 measures the reference against itself at one LSB (1e-9 rad and below): the
+// angle between two attitudes keeps its relative precision there, where 2 acos(a.b)
+// returns 0 or 2e-8 rad (a.b rounds to 1). Known answers: a turn by theta about any axis,
+// and the same from -q; pi at the far end.
+TEST(Rotations, AngleBetweenIsExactForTinyAndLargeTurns) {
+  const Quat q = quat_from_rotation_vector(Vec3(0.3, -1.1, 0.7));
+  for (const double theta : {1e-12, 1e-9, 3e-8, 1e-3, 1.0, 3.0}) {
+    const Quat turned = quat_multiply(q, quat_from_rotation_vector(theta * Vec3(1, 2, -2).normalized()));
+    EXPECT_NEAR(rotation_angle_between(q, turned), theta, 1e-15 + 1e-12 * theta) << theta;
+    EXPECT_NEAR(rotation_angle_between(q, Quat(-turned)), theta, 1e-15 + 1e-12 * theta) << theta;
+  }
+  EXPECT_NEAR(rotation_angle_between(Quat(1, 0, 0, 0), Quat(0, 0, 1, 0)), kPi, 1e-15);
+  EXPECT_EQ(rotation_angle_between(q, q), 0.0);
+}

@@ -7,6 +7,7 @@
 
 #include "backtoback/bit_exact_compare.hpp"
 #include "backtoback/edge/edge_expectations.hpp"
+#include "backtoback/reference_sensitivity.hpp"
 #include "backtoback/run_statistics.hpp"
 #include "codegen/bittrue/bit_true_estimator.hpp"
 #include "model/estimators/attitude_estimator.hpp"
@@ -24,13 +25,14 @@ double seconds_between(Clock::time_point a, Clock::time_point b) { return std::c
 class SideBySide {
  public:
   SideBySide(const PreparedConfiguration& p, const GeneratedStep& g, const RunInputs& in)
-      : p_(p), generated_(g), reference_(p.config), model_(p.step, p.formats, in.tables),
-        signals_(p.step.graph, p.formats.step), differences_(p.config.form) {
+      : p_(p), generated_(g), reference_(p.config), sensitivity_(p, in.quantized->name),
+        model_(p.step, p.formats, in.tables), signals_(p.step.graph, p.formats.step), differences_(p.config.form) {
     reference_.enable_spectral_radius(true);
   }
 
   void init(const SensorCounts& first) {
     reference_.init(first);
+    sensitivity_.init(first);
     model_.init(first);
     generated_.init(first);
     mismatch_ = first_difference(generated_, p_.step, p_.formats, model_, -1, nullptr);
@@ -51,6 +53,7 @@ class SideBySide {
     }
     seconds_[0] += seconds_between(t0, t1);
     seconds_[1] += seconds_between(t1, t2);
+    sensitivity_.step(counts, reference_.attitude());
     record();
   }
 
@@ -66,6 +69,8 @@ class SideBySide {
       r.mismatch_message = "configuration " + p_.config.name + ", log " + q.name + ", " + mismatch_.message;
     }
     differences_.fill(r);
+    r.reference_sensitivity = sensitivity_.stats();
+    for (const Euler& e : reference_e_) r.reference_pitch_max_abs_deg = std::max(r.reference_pitch_max_abs_deg, std::abs(e.pitch) * kRadToDeg);
     signals_.fill(r, model_.counters());
     r.finite = reference_finite_ && r.out_of_range_signals == 0;
     fill_spectral_radius(r);
@@ -130,6 +135,7 @@ class SideBySide {
   const PreparedConfiguration& p_;
   const GeneratedStep& generated_;
   AttitudeEstimator reference_;
+  ReferenceSensitivity sensitivity_;
   ir::BitTrueEstimator model_;
   Mismatch mismatch_;
   SignalTracker signals_;

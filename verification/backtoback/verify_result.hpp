@@ -60,6 +60,14 @@ struct DifferenceStats {
   double max_abs_deg = 0, rms_deg = 0;
 };
 
+// The double reference's own sensitivity (issue 17, backtoback/reference_sensitivity.hpp):
+// how far, as a rotation, the reference moves from itself when its continuous state words
+// are perturbed each step by a seeded, uniform +-1 LSB of their Q formats.
+struct ReferenceSensitivityStats {
+  double rotation_max_deg = 0, rotation_rms_deg = 0;
+  double seconds = 0;          // wall time of the perturbed twin over the log
+};
+
 // One signal of the generated step and its Q format.
 struct SignalHeadroom {
   std::string name;            // the IR label ("state q1", "dot 17 (P11)", ...)
@@ -106,7 +114,11 @@ struct RunResult {
 
   // Quantization: fixed (bit-true) minus double reference.
   DifferenceStats angle[3];          // roll, pitch, heading
-  double rotation_max_deg = 0, rotation_rms_deg = 0;  // as a rotation angle
+  double rotation_max_deg = 0, rotation_rms_deg = 0;  // as a rotation angle: what the floors judge
+  ReferenceSensitivityStats reference_sensitivity;
+  // The largest |pitch| of the double reference over the log: an Euler-form run beyond the
+  // thresholds' envelope is outside the paper's vehicle forms' domain (issue 17).
+  double reference_pitch_max_abs_deg = 0;
   std::uint64_t saturations = 0;     // total of the per-signal counters
   std::uint32_t unexpected_overflows = 0;
   bool finite = true;                // every reference value finite and no signal out of range

@@ -22,7 +22,7 @@ namespace {
 
 struct VerifyArgs {
   verify::VerifyOptions options;
-  std::string report_dir;
+  VerifyOutputs outputs;
   std::string thresholds_file;
   bool shortened = false;
   double short_seconds = 20.0;
@@ -48,14 +48,18 @@ void execute(VerifyArgs& args) {
   args.options.source_dir = MPO_SOURCE_DIR;
   if (args.options.broad_dir.empty()) args.options.broad_dir = MPO_BROAD_DIR;
   if (args.shortened) args.options.max_seconds = args.short_seconds;
-  // The thresholds first: a bad file is refused before minutes of work.
+  // The outputs' folders and the thresholds first: a bad path or file is refused before minutes of work.
+  const std::filesystem::path junit(args.outputs.junit_file);
+  if (!junit.empty() && junit.has_parent_path() && !std::filesystem::is_directory(junit.parent_path()))
+    throw std::runtime_error("--junit " + args.outputs.junit_file + ": the folder " + junit.parent_path().string() +
+                             " does not exist");
   const report::Thresholds thresholds =
       report::load_thresholds(args.thresholds_file.empty() ? report::default_thresholds_file()
                                                            : std::filesystem::path(args.thresholds_file));
   std::function<void(const verify::Progress&)> progress;
   if (show_progress()) progress = print_progress;
   const verify::VerifyRun run = verify::run_verify(args.options, progress);
-  const std::vector<std::string> failing = report_and_summarize(run, thresholds, args.report_dir, std::cout);
+  const std::vector<std::string> failing = report_and_summarize(run, thresholds, args.outputs, std::cout);
   if (failing.empty()) return;
   std::string names;
   for (std::size_t i = 0; i < failing.size() && i < 3; ++i) names += (names.empty() ? "" : "; ") + failing[i];
@@ -74,7 +78,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--log", args->options.logs,
                   "log: a .csv file, a BROAD .hdf5 file or a scenario name (repeatable; default: the field tests, the edge "
                   "scenarios and the BROAD trials)");
-  cmd->add_option("--report", args->report_dir, "write DIR/index.html, DIR/summary.json and DIR/figures/*.png");
+  cmd->add_option("--report", args->outputs.report_dir, "write DIR/index.html, DIR/summary.json and DIR/figures/*.png");
+  cmd->add_option("--junit", args->outputs.junit_file,
+                  "write JUnit XML to FILE: one test case per check, failures and warnings with their detail");
   cmd->add_option("--thresholds", args->thresholds_file, "pass / warn / fail thresholds (default: verification/report/thresholds.toml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--broad-dir", args->options.broad_dir, "BROAD trials for the default logs (default: ../shared/datasets/broad)");

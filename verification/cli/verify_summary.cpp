@@ -7,6 +7,7 @@
 #include <map>
 
 #include "plot/renderer.hpp"
+#include "report/junit_xml.hpp"
 #include "report/lookup.hpp"
 #include "report/provenance.hpp"
 #include "report/thresholds.hpp"
@@ -40,31 +41,37 @@ void print_counts(const verify::VerifyRun& run, std::ostream& out) {
       << " runs\n";
 }
 
+// Issue 17: the floors judge the rotation; the runs whose floors only warn (outside the
+// Euler envelope, ill-conditioned) are listed with their reasons and left out of the worst.
 void print_quantization(const verify::VerifyRun& run, const report::Thresholds& t, std::ostream& out) {
-  const char* angles[] = {"roll", "pitch", "heading"};
-  double worst_max[3] = {0, 0, 0}, worst_rms[3] = {0, 0, 0};
-  std::string where_max[3];
+  double worst_max = 0, worst_rms = 0, worst_sensitivity = 0;
+  std::string where_max, where_sensitivity;
   std::uint64_t floor_saturations = 0, other_saturations = 0;
-  std::size_t known = 0;
+  std::vector<std::string> warn_only;
   for (const auto& r : run.runs) {
     const bool floors = report::floors_apply(run, r, t);
     (floors ? floor_saturations : other_saturations) += r.saturations;
+    if (r.reference_sensitivity.rotation_max_deg > worst_sensitivity)
+      worst_sensitivity = r.reference_sensitivity.rotation_max_deg, where_sensitivity = r.configuration + " on " + r.log;
     if (!floors) continue;
-    if (t.known_failure(r.configuration, r.log, "quantization_max") || t.known_failure(r.configuration, r.log, "saturations")) {
-      ++known;
+    const report::FloorConditions f = report::floor_conditions(run, r, t);
+    for (const std::string* reason : {&f.outside_envelope, &f.ill_conditioned})
+      if (!reason->empty()) warn_only.push_back(r.configuration + " on " + r.log + ": " + *reason);
+    if (!f.outside_envelope.empty() || !f.ill_conditioned.empty()) continue;
+    if (t.known_failure(r.configuration, r.log, "quantization_max") || t.known_failure(r.configuration, r.log, "saturations"))
       continue;
-    }
-    for (int a = 0; a < 3; ++a) {
-      if (r.angle[a].max_abs_deg > worst_max[a]) worst_max[a] = r.angle[a].max_abs_deg, where_max[a] = r.configuration + " on " + r.log;
-      worst_rms[a] = std::max(worst_rms[a], r.angle[a].rms_deg);
-    }
+    if (r.rotation_max_deg > worst_max) worst_max = r.rotation_max_deg, where_max = r.configuration + " on " + r.log;
+    worst_rms = std::max(worst_rms, r.rotation_rms_deg);
   }
-  out << "  fixed - double, worst over the runs with floors (tuned and BROAD configurations on field tests and BROAD";
-  out << (known ? ", " + std::to_string(known) + " runs with known failures left out" : std::string()) << "):\n";
-  for (int a = 0; a < 3; ++a)
-    out << "    " << angles[a] << format(": max %.2e deg", worst_max[a]) << format(", RMS %.2e deg", worst_rms[a])
-        << (where_max[a].empty() ? "" : " (max: " + where_max[a] + ")") << "\n";
-  out << "  saturations: " << floor_saturations << " on the runs with floors (known failures included), " << other_saturations
+  out << "  fixed - double as a rotation, worst over the runs with floors (tuned and BROAD configurations on field tests "
+         "and BROAD): "
+      << format("max %.2e deg", worst_max) << format(", RMS %.2e deg", worst_rms)
+      << (where_max.empty() ? "" : " (max: " + where_max + ")") << "\n";
+  out << "  reference sensitivity (the double reference under +-1 LSB of its state words), largest: "
+      << format("%.2e deg", worst_sensitivity) << (where_sensitivity.empty() ? "" : " (" + where_sensitivity + ")") << "\n";
+  if (!warn_only.empty()) out << "  floors warn only on " << warn_only.size() << " run(s):\n";
+  for (const std::string& line : warn_only) out << "    " << line << "\n";
+  out << "  saturations: " << floor_saturations << " on the runs with floors, " << other_saturations
       << " elsewhere (paper presets, edge scenarios)\n";
 }
 
@@ -100,7 +107,8 @@ void print_broad(const verify::VerifyRun& run, std::ostream& out) {
 }  // namespace
 
 std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, const report::Thresholds& thresholds,
-                                              const std::string& report_dir, std::ostream& out) {
+                                              const VerifyOutputs& outputs, std::ostream& out) {
+  const std::string& report_dir = outputs.report_dir;
   const std::vector<verify::Check> checks = report::evaluate_checks(run, thresholds);
   print_counts(run, out);
   print_quantization(run, thresholds, out);
@@ -119,8 +127,12 @@ std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, cons
   if (!report_dir.empty()) {
     std::unique_ptr<plot::Renderer> renderer = plot::make_renderer();
     const report::Provenance provenance = report::collect_provenance(run, MPO_SOURCE_DIR, thresholds, renderer.get());
-    report::write_report(run, checks, provenance, report_dir, *renderer);
+    report::write_report(run, checks, thresholds, provenance, report_dir, *renderer);
     out << "  report: " << report_dir << "/index.html (summary.json beside it)\n";
+  }
+  if (!outputs.junit_file.empty()) {
+    report::write_junit(outputs.junit_file, run, checks);
+    out << "  JUnit XML: " << outputs.junit_file << "\n";
   }
   return failing;
 }

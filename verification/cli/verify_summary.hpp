@@ -11,9 +11,15 @@
 
 namespace mpo::cli {
 
-// Prints the summary to `out`, writes the report when report_dir is not empty, and
-// returns the names of the failing checks (empty when every check holds).
+// What to write besides the printed summary; an empty path: nothing.
+struct VerifyOutputs {
+  std::string report_dir;   // --report: index.html, summary.json, figures/
+  std::string junit_file;   // --junit: JUnit XML, one test case per check
+};
+
+// Prints the summary to `out`, writes the outputs asked for, and returns the names of the
+// failing checks (empty when every check holds).
 std::vector<std::string> report_and_summarize(const verify::VerifyRun& run, const report::Thresholds& thresholds,
-                                              const std::string& report_dir, std::ostream& out);
+                                              const VerifyOutputs& outputs, std::ostream& out);
 
 }  // namespace mpo::cli

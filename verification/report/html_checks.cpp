@@ -57,9 +57,24 @@ std::string run_matrix(const verify::VerifyRun& run, const std::vector<verify::C
   return html_table(header, rows, "Worst verdict per configuration and log (-: not run)");
 }
 
+// Issue 17: the runs whose floors only warn because of the problem, not the implementation.
+std::string warn_only_runs(const verify::VerifyRun& run, const Thresholds& thresholds) {
+  std::string items;
+  for (const auto& r : run.runs) {
+    const FloorConditions f = floor_conditions(run, r, thresholds);
+    for (const std::string* reason : {&f.outside_envelope, &f.ill_conditioned})
+      if (!reason->empty()) items += "<li>" + escape_html(r.configuration + " / " + r.log + ": " + *reason) + "</li>";
+  }
+  if (items.empty()) return "";
+  return "<p>Runs whose floors warn instead of failing (outside the Euler envelope, or ill-conditioned: the double "
+         "reference's own sensitivity to one LSB of its state words exceeds " +
+         fmt(thresholds.ill_conditioned_share) + " of a floor):</p><ul class=\"failing\">" + items + "</ul>\n";
+}
+
 }  // namespace
 
-std::string verdict_section(const verify::VerifyRun& run, const std::vector<verify::Check>& checks) {
+std::string verdict_section(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
+                            const Thresholds& thresholds) {
   const verify::Verdict overall = overall_verdict(checks);
   std::string body = "<p class=\"banner " + std::string(verdict_name(overall)) + "\">Overall verdict: " +
                      std::string(verdict_name(overall)) + " (" + std::to_string(checks.size()) + " checks)</p>\n";
@@ -76,6 +91,7 @@ std::string verdict_section(const verify::VerifyRun& run, const std::vector<veri
   if (!known.empty())
     body += "<p>Known failures (thresholds.toml <code>[[known_failures]]</code>; reported as warnings, not fixed):</p>"
             "<ul class=\"failing\">" + known + "</ul>\n";
+  body += warn_only_runs(run, thresholds);
   body += counts_table(checks) + run_matrix(run, checks);
   body += check_list(checks, verify::Verdict::fail);
   const std::string warnings = check_list(checks, verify::Verdict::warn);
@@ -93,27 +109,42 @@ std::string bit_exact_section(const verify::VerifyRun& run) {
                       html_table({"configuration", "log", "samples", "verdict", "first mismatch"}, rows));
 }
 
-std::string quantization_section(const verify::VerifyRun& run) {
+std::string quantization_section(const verify::VerifyRun& run, const Thresholds& thresholds) {
   std::vector<std::vector<Cell>> rows;
   for (const auto& r : run.runs) {
-    std::vector<Cell> row{Cell(r.configuration), Cell(r.log)};
+    const FloorConditions f = floor_conditions(run, r, thresholds);
+    std::vector<Cell> row{Cell(r.configuration), Cell(r.log), Cell(fmt(r.rotation_max_deg, 3)), Cell(fmt(r.rotation_rms_deg, 3)),
+                          Cell(fmt(r.reference_sensitivity.rotation_max_deg, 3)),
+                          Cell(fmt(r.reference_sensitivity.rotation_rms_deg, 3)),
+                          Cell(f.ill_conditioned.empty() ? "" : "ill-conditioned", f.ill_conditioned.empty() ? "" : "warn"),
+                          Cell(fmt(r.reference_pitch_max_abs_deg, 3),
+                               f.outside_envelope.empty() ? "" : "warn")};
     for (int a = 0; a < 3; ++a) {
       row.emplace_back(fmt(r.angle[a].max_abs_deg, 3));
       row.emplace_back(fmt(r.angle[a].rms_deg, 3));
     }
-    row.emplace_back(fmt(r.rotation_max_deg, 3));
     rows.push_back(row);
   }
-  std::vector<std::string> header{"configuration", "log"};
+  std::vector<std::string> header{"configuration", "log", "rotation max (deg)", "rotation RMS (deg)",
+                                  "reference sensitivity max (deg)", "reference sensitivity RMS (deg)", "conditioning",
+                                  "reference |pitch| max (deg)"};
   for (const char* a : kAngles) {
     header.push_back(std::string(a) + " max (deg)");
     header.push_back(std::string(a) + " RMS (deg)");
   }
-  header.push_back("rotation max (deg)");
+  const std::string text =
+      "The floors judge the rotation angle between the fixed-point and the double attitude: " +
+      fmt(thresholds.quantization_max_deg.fail_above) + " deg max, " + fmt(thresholds.quantization_rms_deg.fail_above) +
+      " deg RMS, for tuned and BROAD configurations on the synthetic tests and BROAD trials. The per-angle differences "
+      "(wrapped to (-180, 180] deg) are information: near pitch 90 deg roll and heading are ill-conditioned and their "
+      "differences measure the chart, not the implementation. Reference sensitivity: the double reference run a second "
+      "time with its continuous state words (attitude, gyro bias, the vector model's accelerometer low-pass) perturbed "
+      "after every step by a seeded, uniform +-1 LSB of the Q format the generated code stores each in, as a rotation "
+      "from the unperturbed reference. A run whose sensitivity exceeds " + fmt(thresholds.ill_conditioned_share) +
+      " of a floor is ill-conditioned: its quantization floors warn. An Euler-form run whose reference |pitch| exceeds " +
+      fmt(thresholds.euler_pitch_limit_deg) + " deg is outside the Euler envelope: its floors warn.";
   return html_section("quantization", "Quantization: fixed point minus double reference",
-                      paragraph("Differences wrapped to (-180, 180] deg. Floors for tuned and BROAD configurations on "
-                                "the synthetic tests and BROAD trials: 0.01 deg max, 0.002 deg RMS per angle.") +
-                          html_table(header, rows));
+                      paragraph(text) + html_table(header, rows));
 }
 
 std::string saturation_section(const verify::VerifyRun& run) {

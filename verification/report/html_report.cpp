@@ -67,11 +67,11 @@ std::string provenance_section(const Provenance& p) {
 }
 
 std::string html_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
-                        const Provenance& provenance, const std::vector<FigureFile>& figures) {
+                        const Thresholds& thresholds, const Provenance& provenance, const std::vector<FigureFile>& figures) {
   const std::string title = std::string("mpo verify: ") + verdict_name(overall_verdict(checks));
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + escape_html(title) +
                      "</title>\n" + kStyle + "</head><body>\n<h1>" + escape_html(title) + "</h1>\n" + navigation();
-  page += verdict_section(run, checks) + bit_exact_section(run) + quantization_section(run) + paper_section(run) +
+  page += verdict_section(run, checks, thresholds) + bit_exact_section(run) + quantization_section(run, thresholds) + paper_section(run) +
           broad_section(run) + saturation_section(run) + expectation_section(run) + headroom_section(run) +
           spectral_section(run) + cost_section(run) + speed_section(run) + figure_section(figures) +
           provenance_section(provenance);

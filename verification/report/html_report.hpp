@@ -8,10 +8,11 @@
 #include "backtoback/verify_result.hpp"
 #include "report/figures.hpp"
 #include "report/provenance.hpp"
+#include "report/thresholds.hpp"
 
 namespace mpo::report {
 
 std::string html_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
-                        const Provenance& provenance, const std::vector<FigureFile>& figures);
+                        const Thresholds& thresholds, const Provenance& provenance, const std::vector<FigureFile>& figures);
 
 }  // namespace mpo::report

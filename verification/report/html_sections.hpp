@@ -10,13 +10,15 @@
 #include "report/figures.hpp"
 #include "report/lookup.hpp"
 #include "report/provenance.hpp"
+#include "report/thresholds.hpp"
 
 namespace mpo::report {
 
 // html_checks.cpp: the verdicts, bit-exactness, quantization, saturations, expectations.
-std::string verdict_section(const verify::VerifyRun& run, const std::vector<verify::Check>& checks);
+std::string verdict_section(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
+                            const Thresholds& thresholds);
 std::string bit_exact_section(const verify::VerifyRun& run);
-std::string quantization_section(const verify::VerifyRun& run);
+std::string quantization_section(const verify::VerifyRun& run, const Thresholds& thresholds);
 std::string saturation_section(const verify::VerifyRun& run);
 std::string expectation_section(const verify::VerifyRun& run);
 

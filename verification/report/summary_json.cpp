@@ -72,11 +72,25 @@ json implementations_json(const verify::RunResult& r) {
   return out;
 }
 
-json run_json(const verify::RunResult& r) {
+// Issue 17: the reference's own sensitivity, its pitch, and why the floors only warn.
+void add_conditioning(json& out, const verify::RunResult& r, const FloorConditions& f) {
+  const auto& s = r.reference_sensitivity;
+  out["reference_sensitivity"] = {{"rotation_max_deg", number(s.rotation_max_deg)},
+                                  {"rotation_rms_deg", number(s.rotation_rms_deg)}, {"seconds", number(s.seconds)}};
+  out["reference_pitch_max_abs_deg"] = number(r.reference_pitch_max_abs_deg);
+  out["ill_conditioned"] = !f.ill_conditioned.empty();
+  out["outside_euler_envelope"] = !f.outside_envelope.empty();
+  json reasons = json::array();
+  for (const std::string* reason : {&f.ill_conditioned, &f.outside_envelope})
+    if (!reason->empty()) reasons.push_back(*reason);
+  out["floors_warn_only_because"] = reasons;
+}
+
+json run_json(const verify::RunResult& r, const FloorConditions& conditions) {
   json signals = json::array(), expectations = json::array();
   for (const auto& s : r.signals) signals.push_back(signal_json(s));
   for (const auto& e : r.expectations) expectations.push_back({{"name", e.name}, {"holds", e.holds}, {"measured", e.measured}, {"accuracy", e.accuracy}});
-  return {{"configuration", r.configuration}, {"log", r.log}, {"samples", r.samples}, {"bit_exact", r.bit_exact},
+  json out = {{"configuration", r.configuration}, {"log", r.log}, {"samples", r.samples}, {"bit_exact", r.bit_exact},
           {"first_mismatch_sample", r.first_mismatch_sample < 0 ? json(nullptr) : json(r.first_mismatch_sample)},
           {"mismatch_signal", r.mismatch_signal}, {"mismatch_message", r.mismatch_message},
           {"quantization", quantization_json(r)}, {"saturations", r.saturations},
@@ -87,6 +101,8 @@ json run_json(const verify::RunResult& r) {
           {"spectral_radius", {{"min", number(r.spectral_radius_min)}, {"median", number(r.spectral_radius_median)},
                                {"max", number(r.spectral_radius_max)}}},
           {"implementations", implementations_json(r)}, {"expectations", expectations}};
+  add_conditioning(out, r, conditions);
+  return out;
 }
 
 json check_json(const verify::Check& c) {
@@ -116,13 +132,13 @@ json counts_json(const std::vector<verify::Check>& checks) {
 }  // namespace
 
 nlohmann::json summary_json(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
-                            const Provenance& provenance) {
+                            const Thresholds& thresholds, const Provenance& provenance) {
   json configurations = json::array(), logs = json::array(), runs = json::array(), check_list = json::array();
   json bit_exact = json::object();
   for (const auto& c : run.configurations) configurations.push_back(configuration_json(c));
   for (const auto& l : run.logs) logs.push_back(log_json(l));
   for (const auto& r : run.runs) {
-    runs.push_back(run_json(r));
+    runs.push_back(run_json(r, floor_conditions(run, r, thresholds)));
     bit_exact[r.configuration][r.log] = r.bit_exact;
   }
   for (const auto& c : checks) check_list.push_back(check_json(c));

@@ -9,12 +9,13 @@
 
 #include "backtoback/verify_result.hpp"
 #include "report/provenance.hpp"
+#include "report/thresholds.hpp"
 
 namespace mpo::report {
 
-constexpr int kSummarySchemaVersion = 1;
+constexpr int kSummarySchemaVersion = 2;  // 2: quantization checks judge the rotation (issue 17)
 
 nlohmann::json summary_json(const verify::VerifyRun& run, const std::vector<verify::Check>& checks,
-                            const Provenance& provenance);
+                            const Thresholds& thresholds, const Provenance& provenance);
 
 }  // namespace mpo::report

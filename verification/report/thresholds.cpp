@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -106,6 +107,22 @@ std::string non_empty_string(const Place& place, const toml::table& t, const std
   return node->as_string()->get();
 }
 
+std::string shortest_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// A table of one number >= 0 (and at most `most`): [reference_sensitivity], [euler_envelope].
+double single_number(const Place& place, const toml::table& root, const std::string& table, const std::string& key,
+                     double most) {
+  const toml::table& t = table_at(place, root, table, table);
+  only_keys(place, t, {key}, table);
+  const double value = limit_value(place, t, key, table);
+  if (value > most) place.fail(t.get(key), table + "." + key, "must be at most " + shortest_text(most));
+  return value;
+}
+
 // [[known_failures]] entries (optional).
 std::vector<KnownFailure> read_known_failures(const Place& place, const toml::table& root) {
   std::vector<KnownFailure> out;
@@ -130,7 +147,8 @@ std::vector<KnownFailure> read_known_failures(const Place& place, const toml::ta
 Thresholds read_document(const Place& place, const toml::table& root) {
   only_keys(place, root,
             {"schema", "floors", "bit_exact", "finite", "expectations", "quantization_max_deg",
-             "quantization_rms_deg", "saturations", "unexpected_overflows", "accuracy", "known_failures"},
+             "quantization_rms_deg", "saturations", "unexpected_overflows", "reference_sensitivity", "euler_envelope",
+             "accuracy", "known_failures"},
             "(top level)");
   const toml::node* schema = root.get("schema");
   if (schema == nullptr || schema->value<std::int64_t>() != std::int64_t{1})
@@ -145,6 +163,9 @@ Thresholds read_document(const Place& place, const toml::table& root) {
   t.quantization_rms_deg = read_limit(place, root, "quantization_rms_deg");
   t.saturations = read_limit(place, root, "saturations");
   t.unexpected_overflows = read_limit(place, root, "unexpected_overflows");
+  const double any = std::numeric_limits<double>::infinity();
+  t.ill_conditioned_share = single_number(place, root, "reference_sensitivity", "ill_conditioned_share", any);
+  t.euler_pitch_limit_deg = single_number(place, root, "euler_envelope", "pitch_limit_deg", 90.0);
   const toml::table& accuracy = table_at(place, root, "accuracy", "accuracy");
   only_keys(place, accuracy, {"broad_total_rmse_deg", "truth_rms_deg"}, "accuracy");
   t.broad_total_rmse_deg = read_warn_only(place, accuracy, "broad_total_rmse_deg");

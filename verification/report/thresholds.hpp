@@ -32,6 +32,12 @@ struct Thresholds {
   bool bit_exact_required = true, finite_required = true, expectations_required = true;
   Limit quantization_max_deg, quantization_rms_deg, saturations, unexpected_overflows;
   Limit broad_total_rmse_deg, truth_rms_deg;  // warn only: fail_above stays infinite
+  // Issue 17: a run whose reference sensitivity (max or RMS) exceeds this share of the
+  // quantization floor (its fail_above) is ill-conditioned, and its quantization floors warn.
+  double ill_conditioned_share = 0.5;
+  // Issue 17: an Euler-form run whose reference |pitch| exceeds this (deg) is outside the
+  // Euler envelope, and its floors (quantization, saturations) warn.
+  double euler_pitch_limit_deg = 80.0;
   std::vector<KnownFailure> known_failures;
   // The known failure covering (configuration, log, check), or null.
   const KnownFailure* known_failure(const std::string& configuration, const std::string& log, const std::string& check) const;

@@ -24,6 +24,7 @@ struct RunContext {
   const verify::RunResult& run;
   bool floors;  // the floors fail here (otherwise they only warn)
   bool tuned;   // a configuration with floors (tuned, BROAD): its accuracy expectations are required
+  FloorConditions conditions;
   std::vector<Check>& out;
 
   void add(const std::string& name, Verdict verdict, double value, const Limit& limit, std::string detail) const {
@@ -37,20 +38,26 @@ struct RunContext {
   void numeric(const std::string& name, double value, const Limit& limit, bool warn_only, std::string detail) const {
     add(name, judge(value, limit, warn_only), value, limit, std::move(detail));
   }
+  // A floor check: it only warns where floors do not apply, or for one of `reasons`.
+  void floor(const std::string& name, double value, const Limit& limit, std::string detail,
+             const std::vector<const std::string*>& reasons) const {
+    bool warn_only = !floors;
+    if (!floors) detail += " (floors do not apply: warn only)";
+    for (const std::string* reason : reasons)
+      if (!reason->empty()) warn_only = true, detail += " (" + *reason + ": warn only)";
+    numeric(name, value, limit, warn_only, std::move(detail));
+  }
 };
 
-// The worst angle of a quantization measure and a detail naming every angle.
-void quantization(const RunContext& c, const std::string& name, double verify::DifferenceStats::*member,
-                  const Limit& limit) {
-  double worst = -1;
-  std::string detail;
-  for (int a = 0; a < 3; ++a) {
-    const double value = c.run.angle[a].*member;
-    worst = std::isnan(value) || std::isnan(worst) ? kNaN : std::max(worst, value);
-    detail += std::string(a ? ", " : "") + kAngles[a] + " " + number(value) + " deg";
-  }
-  if (!c.floors) detail += " (floors do not apply: warn only)";
-  c.numeric(name, worst, limit, !c.floors, detail);
+// A quantization floor, judged on the rotation angle between the fixed-point and the double
+// attitude (issue 17: per-angle differences near the Euler singularity measure the chart,
+// not the implementation); the per-angle numbers are named as information.
+void quantization(const RunContext& c, const std::string& name, double verify::RunResult::*rotation,
+                  double verify::DifferenceStats::*per_angle, const Limit& limit) {
+  std::string detail = "rotation " + number(c.run.*rotation) + " deg (per angle: ";
+  for (int a = 0; a < 3; ++a) detail += std::string(a ? ", " : "") + kAngles[a] + " " + number(c.run.angle[a].*per_angle);
+  detail += " deg)";
+  c.floor(name, c.run.*rotation, limit, detail, {&c.conditions.ill_conditioned, &c.conditions.outside_envelope});
 }
 
 void accuracy(const RunContext& c, const Thresholds& t) {
@@ -73,11 +80,14 @@ void run_checks(const RunContext& c, const Thresholds& t) {
   c.boolean("bit_exact", r.bit_exact, t.bit_exact_required,
             r.bit_exact ? "every word equal at every sample" : r.mismatch_message);
   c.boolean("finite", r.finite, t.finite_required, r.finite ? "all finite and in range" : "non-finite or out-of-range value");
-  quantization(c, "quantization_max", &verify::DifferenceStats::max_abs_deg, t.quantization_max_deg);
-  quantization(c, "quantization_rms", &verify::DifferenceStats::rms_deg, t.quantization_rms_deg);
-  const std::string floors_note = c.floors ? "" : " (floors do not apply: warn only)";
-  c.numeric("saturations", static_cast<double>(r.saturations), t.saturations, !c.floors,
-            std::to_string(r.saturations) + " saturations" + floors_note);
+  quantization(c, "quantization_max", &verify::RunResult::rotation_max_deg, &verify::DifferenceStats::max_abs_deg,
+               t.quantization_max_deg);
+  quantization(c, "quantization_rms", &verify::RunResult::rotation_rms_deg, &verify::DifferenceStats::rms_deg,
+               t.quantization_rms_deg);
+  // Conditioning is about the reference's own path, not about word ranges: only the
+  // envelope lets the saturation floor warn.
+  c.floor("saturations", static_cast<double>(r.saturations), t.saturations, std::to_string(r.saturations) + " saturations",
+          {&c.conditions.outside_envelope});
   c.numeric("unexpected_overflows", r.unexpected_overflows, t.unexpected_overflows, false,
             std::to_string(r.unexpected_overflows) + " unexpected overflows");
   for (const auto& e : r.expectations) {
@@ -89,6 +99,24 @@ void run_checks(const RunContext& c, const Thresholds& t) {
 }
 
 }  // namespace
+
+FloorConditions floor_conditions(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
+  FloorConditions f;
+  const verify::ReferenceSensitivityStats& s = r.reference_sensitivity;
+  const double max_limit = t.ill_conditioned_share * t.quantization_max_deg.fail_above;
+  const double rms_limit = t.ill_conditioned_share * t.quantization_rms_deg.fail_above;
+  if (s.rotation_max_deg > max_limit || s.rotation_rms_deg > rms_limit)
+    f.ill_conditioned = "ill-conditioned: the double reference itself moves " + number(s.rotation_max_deg) + " deg max, " +
+                        number(s.rotation_rms_deg) + " deg RMS under +-1 LSB state perturbations, above " +
+                        number(max_limit) + " / " + number(rms_limit) + " deg (" + number(t.ill_conditioned_share) +
+                        " of the floors)";
+  const auto* config = find_configuration_info(v, r.configuration);
+  if (config != nullptr && config->form == "euler" && r.reference_pitch_max_abs_deg > t.euler_pitch_limit_deg)
+    f.outside_envelope = "outside the Euler envelope: the reference's pitch reaches " +
+                         number(r.reference_pitch_max_abs_deg) + " deg, beyond +-" + number(t.euler_pitch_limit_deg) +
+                         " deg";
+  return f;
+}
 
 bool floors_apply(const verify::VerifyRun& v, const verify::RunResult& r, const Thresholds& t) {
   const auto* config = find_configuration_info(v, r.configuration);
@@ -127,7 +155,9 @@ std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Threshold
   std::vector<Check> checks;
   for (const auto& r : run.runs) {
     const verify::ConfigurationInfo* config = find_configuration_info(run, r.configuration);
-    run_checks(RunContext{r, floors_apply(run, r, thresholds), config && config->floors_apply, checks}, thresholds);
+    run_checks(RunContext{r, floors_apply(run, r, thresholds), config && config->floors_apply,
+                          floor_conditions(run, r, thresholds), checks},
+               thresholds);
   }
   apply_known_failures(checks, thresholds);
   return checks;

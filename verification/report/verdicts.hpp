@@ -18,6 +18,18 @@ using verify::Verdict;
 // warn-only accuracy checks (broad_total_rmse, truth_rms) where truth exists.
 std::vector<Check> evaluate_checks(const verify::VerifyRun& run, const Thresholds& thresholds);
 
+// Why a run's floors only warn although they apply (issue 17); each is empty or the reason
+// with the numbers behind it.
+struct FloorConditions {
+  // The reference's own sensitivity (max or RMS) exceeds thresholds' share of the floor:
+  // the quantization floors warn.
+  std::string ill_conditioned;
+  // An Euler-form run whose reference pitch leaves the envelope: the quantization and
+  // saturation floors warn.
+  std::string outside_envelope;
+};
+FloorConditions floor_conditions(const verify::VerifyRun& run, const verify::RunResult& r, const Thresholds& t);
+
 // Issue 4's floors fail this run (a tuned or BROAD configuration on a log of one of the
 // thresholds' floor log kinds); elsewhere they only warn.
 bool floors_apply(const verify::VerifyRun& run, const verify::RunResult& r, const Thresholds& t);

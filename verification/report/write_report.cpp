@@ -36,12 +36,13 @@ void render_figures(const std::vector<FigureFile>& figures, const fs::path& root
     std::visit([&](const auto& figure) { plot::write_png(figure, renderer, root / f.file); }, f.figure);
 }
 
-void write_contents(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Provenance& provenance,
-                    const fs::path& root, plot::Renderer& renderer, const FigurePolicy& policy) {
+void write_contents(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Thresholds& thresholds,
+                    const Provenance& provenance, const fs::path& root, plot::Renderer& renderer,
+                    const FigurePolicy& policy) {
   const auto figures = build_figures(run, checks, policy);
   render_figures(figures, root, renderer);
-  write_text(root / "summary.json", summary_json(run, checks, provenance).dump(2) + "\n");
-  write_text(root / "index.html", html_report(run, checks, provenance, figures));
+  write_text(root / "summary.json", summary_json(run, checks, thresholds, provenance).dump(2) + "\n");
+  write_text(root / "index.html", html_report(run, checks, thresholds, provenance, figures));
 }
 
 // Moves the finished folder to dir: the old report aside first, back again if the move fails.
@@ -65,8 +66,8 @@ void swap_in(const fs::path& fresh, const fs::path& dir) {
 
 }  // namespace
 
-void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Provenance& provenance,
-                  const fs::path& dir, plot::Renderer& renderer, const FigurePolicy& policy) {
+void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Thresholds& thresholds,
+                  const Provenance& provenance, const fs::path& dir, plot::Renderer& renderer, const FigurePolicy& policy) {
   const fs::path target = dir.has_filename() ? dir : dir.parent_path();  // "reports/x/" names "reports/x"
   std::error_code ignored;  // reports/ is not committed: make it; if that fails, mkdtemp says why
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ignored);
@@ -75,7 +76,7 @@ void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>
     // mkdtemp makes the folder private; a report is for reading by others.
     fs::permissions(fresh, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                fs::perms::others_read | fs::perms::others_exec);
-    write_contents(run, checks, provenance, fresh, renderer, policy);
+    write_contents(run, checks, thresholds, provenance, fresh, renderer, policy);
     swap_in(fresh, target);
   } catch (const std::exception& e) {
     fs::remove_all(fresh, ignored);

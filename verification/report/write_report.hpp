@@ -10,11 +10,13 @@
 #include "plot/renderer.hpp"
 #include "report/figures.hpp"
 #include "report/provenance.hpp"
+#include "report/thresholds.hpp"
 
 namespace mpo::report {
 
 // Throws std::runtime_error naming the path on failure; DIR is then as it was.
-void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Provenance& provenance,
+void write_report(const verify::VerifyRun& run, const std::vector<verify::Check>& checks, const Thresholds& thresholds,
+                  const Provenance& provenance,
                   const std::filesystem::path& dir, plot::Renderer& renderer, const FigurePolicy& policy = {});
 
 }  // namespace mpo::report

@@ -56,7 +56,11 @@ TEST(CliVerify, AFailingCheckExitsNonZeroNamingIt) {
   std::string strict = committed_thresholds();
   const std::string from = "[quantization_max_deg]\nwarn_above = 0.005\nfail_above = 0.01";
   ASSERT_TRUE(contains(strict, from)) << "the committed thresholds changed; update this test";
-  strict.replace(strict.find(from), from.size(), "[quantization_max_deg]\nwarn_above = 0\nfail_above = 0");
+  strict.replace(strict.find(from), from.size(), "[quantization_max_deg]\nwarn_above = 0\nfail_above = 1e-9");
+  // Half of a 1e-9 deg floor would call every run ill-conditioned (issue 17): not here.
+  const std::string share = "ill_conditioned_share = 0.5";
+  ASSERT_TRUE(contains(strict, share)) << "the committed thresholds changed; update this test";
+  strict.replace(strict.find(share), share.size(), "ill_conditioned_share = 1e9");
   write_text(dir / "strict.toml", strict);
   // edge scenarios carry no floors (warn only): use the field test, where they apply.
   const CliRun run = run_mpo({"verify", "--config", "mpo_quat_uav_tuned", "--log", "ground", "--short", "--short-seconds", "5",

@@ -108,7 +108,8 @@ verify::VerifyRun make_fixture() {
   mismatch.first_mismatch_sample = 17;
   mismatch.mismatch_signal = "state phi";
   mismatch.mismatch_message = "ekf_euler_test / uav: sample 17, state phi: generated 0x00001234 (1.0e-5) vs bit-true 0x00001235 (1.1e-5)";
-  v.runs[1].angle[2].max_abs_deg = 0.02;  // mpo_quat_test_tuned on the BROAD trial: above the 0.01 deg floor
+  // mpo_quat_test_tuned on the BROAD trial: above the 0.01 deg floor, as a rotation.
+  v.runs[1].angle[2].max_abs_deg = v.runs[1].rotation_max_deg = 0.02;
   v.runs[3].saturations = 3;  // ekf_euler_test on BROAD: a paper preset, so only a warning
   v.runs[3].signals[3].saturations = 3;
   v.wall_seconds = 1.5;

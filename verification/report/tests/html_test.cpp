@@ -26,7 +26,7 @@ struct Page : ::testing::Test {
   Thresholds thresholds = load_thresholds(default_thresholds_file());
   std::string page() {
     const auto checks = evaluate_checks(run, thresholds);
-    return html_report(run, checks, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, nullptr), {});
+    return html_report(run, checks, thresholds, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, nullptr), {});
   }
 };
 

@@ -19,7 +19,7 @@ void write_fixture_report(const std::filesystem::path& dir, plot::Renderer& rend
   const auto run = make_fixture();
   const auto thresholds = load_thresholds(default_thresholds_file());
   const auto checks = evaluate_checks(run, thresholds);
-  write_report(run, checks, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, &renderer), dir, renderer);
+  write_report(run, checks, thresholds, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, &renderer), dir, renderer);
 }
 
 std::vector<std::string> leftovers(const std::filesystem::path& dir) {

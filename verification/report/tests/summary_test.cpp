@@ -14,7 +14,7 @@ struct Summary : ::testing::Test {
   Thresholds thresholds = load_thresholds(default_thresholds_file());
   nlohmann::json parsed() {
     const auto checks = evaluate_checks(run, thresholds);
-    const auto text = summary_json(run, checks, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, nullptr)).dump(2);
+    const auto text = summary_json(run, checks, thresholds, collect_provenance(run, MPO_REPORT_SOURCE_DIR, thresholds, nullptr)).dump(2);
     return nlohmann::json::parse(text);  // what a reader of the file gets
   }
 };
@@ -47,6 +47,28 @@ TEST_F(Summary, CarriesTheRunNumbers) {
   EXPECT_EQ(j["configurations"][0]["operations"]["mul"], 139);
   EXPECT_EQ(j["provenance"]["configuration_hashes"]["ekf_euler_test"], "0123456789abcdef");
   EXPECT_EQ(j["provenance"]["thresholds_sha256"].get<std::string>().size(), 64u);
+}
+
+// Issue 17: the reference's own sensitivity per run, and why a run's floors only warn.
+TEST_F(Summary, CarriesTheReferenceSensitivityAndTheFloorConditions) {
+  run.runs[1].reference_sensitivity = {0.006, 0.0004, 0.25};
+  run.runs[1].reference_pitch_max_abs_deg = 12.5;
+  run.configurations[1].floors_apply = true;
+  run.runs[3].reference_pitch_max_abs_deg = 85.0;  // Euler form, beyond +-80 deg
+  const auto j = parsed();
+  const auto& ill = j["runs"][1];
+  EXPECT_DOUBLE_EQ(ill["reference_sensitivity"]["rotation_max_deg"].get<double>(), 0.006);
+  EXPECT_DOUBLE_EQ(ill["reference_sensitivity"]["rotation_rms_deg"].get<double>(), 0.0004);
+  EXPECT_DOUBLE_EQ(ill["reference_pitch_max_abs_deg"].get<double>(), 12.5);
+  EXPECT_EQ(ill["ill_conditioned"], true);
+  EXPECT_EQ(ill["outside_euler_envelope"], false);
+  ASSERT_EQ(ill["floors_warn_only_because"].size(), 1u);
+  EXPECT_EQ(ill["floors_warn_only_because"][0].get<std::string>().rfind("ill-conditioned: ", 0), 0u);
+  EXPECT_EQ(j["runs"][3]["outside_euler_envelope"], true);
+  EXPECT_EQ(j["runs"][0]["ill_conditioned"], false);
+  EXPECT_EQ(j["runs"][0]["floors_warn_only_because"].size(), 0u);
+  // The ill-conditioned run's 0.02 deg warns: only the mismatch fails now.
+  EXPECT_EQ(j["check_counts"]["fail"], 1);
 }
 
 TEST_F(Summary, NaNAndInfinityBecomeNull) {

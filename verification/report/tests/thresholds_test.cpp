@@ -32,6 +32,10 @@ fail_above = 0
 warn_above = 10.0
 [accuracy.truth_rms_deg]
 warn_above = 5.0
+[reference_sensitivity]
+ill_conditioned_share = 0.5
+[euler_envelope]
+pitch_limit_deg = 80.0
 )";
 
 std::string error_of(const std::string& text) {
@@ -57,6 +61,18 @@ TEST(Thresholds, CommittedFileLoadsWithTheIssueFloors) {
   EXPECT_TRUE(t.bit_exact_required);
   EXPECT_EQ(t.broad_total_rmse_deg.fail_above, INFINITY);  // accuracy warns only
   EXPECT_EQ(t.floor_log_kinds, (std::vector<std::string>{"scenario", "broad"}));
+  // Issue 17: ill-conditioned above half a floor, the Euler envelope at +-80 deg pitch.
+  EXPECT_DOUBLE_EQ(t.ill_conditioned_share, 0.5);
+  EXPECT_DOUBLE_EQ(t.euler_pitch_limit_deg, 80.0);
+}
+
+TEST(Thresholds, SensitivityShareAndEnvelopeAreBoundedAndRequired) {
+  EXPECT_EQ(error_of(replaced(kValid, "ill_conditioned_share = 0.5", "ill_conditioned_share = -0.5")),
+            "bad.toml:27: key 'reference_sensitivity.ill_conditioned_share': must be >= 0");
+  EXPECT_EQ(error_of(replaced(kValid, "pitch_limit_deg = 80.0", "pitch_limit_deg = 95.0")),
+            "bad.toml:29: key 'euler_envelope.pitch_limit_deg': must be at most 90");
+  EXPECT_NE(error_of(replaced(kValid, "[euler_envelope]\npitch_limit_deg = 80.0\n", "")).find("key 'euler_envelope': missing table"),
+            std::string::npos);
 }
 
 TEST(Thresholds, ValidTextParses) { EXPECT_EQ(error_of(kValid), "(no error)"); }

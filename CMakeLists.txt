@@ -21,7 +21,9 @@ option(MPO_SANITIZE "Build with -fsanitize=undefined,address" OFF)
 if(MPO_SANITIZE)
   # -O1 after the build type's flags: it wins, and compiles the large generated steps under
   # ASan far faster than -O2 -g while still running the logs at a usable speed.
-  add_compile_options(-fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  # (external configurations' objects are compiled with them too: verification/backtoback/)
+  set(MPO_SANITIZE_OPTIONS -fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  add_compile_options(${MPO_SANITIZE_OPTIONS})
   add_link_options(-fsanitize=undefined,address)
 endif()
 

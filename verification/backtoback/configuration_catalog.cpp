@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 constexpr double kCpuHz = 150e6;  // F28335 SYSCLKOUT (hardware-facts.md 2)
 
-std::string how_to_add(const std::string& name) {
-  return "to verify it, copy it to codegen/configs/" + name +
-         ".toml, run `mpo generate --all` and rebuild (cmake --build build): only configurations compiled into "
-         "this build are verified";
-}
-
 // The configuration hash written into generated/<name>/<name>.hpp by `mpo generate`.
 std::string generated_config_hash(const CatalogPaths& paths, const std::string& name) {
   const fs::path header = fs::path(paths.generated_dir) / name / (name + ".hpp");
@@ -56,6 +50,32 @@ bool is_compiled(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+ConfigurationRequest compiled_request(const CatalogPaths& paths, const std::string& name) {
+  return {name, config_path(paths, name), generated_config_hash(paths, name), true};
+}
+
+std::string compiled_names_text() {
+  std::string all;
+  for (const std::string& n : compiled_configuration_names()) all += (all.empty() ? "" : ", ") + n;
+  return all;
+}
+
+// A TOML is compiled in only when generated/ holds exactly its content; any other is
+// generated and compiled at run time.
+ConfigurationRequest resolve_one(const std::string& arg, const CatalogPaths& paths) {
+  const bool is_file = arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0;
+  if (!is_file) {
+    if (is_compiled(arg)) return compiled_request(paths, arg);
+    throw std::runtime_error("--config " + arg + ": not a configuration of this build (expected one of: " +
+                             compiled_names_text() + "; or a TOML file)");
+  }
+  if (!fs::exists(arg)) throw std::runtime_error("--config " + arg + ": no such file");
+  const EstimatorConfig config = codegen::load_generator_config(arg);
+  ConfigurationRequest r{config.name, arg, codegen::config_content_hash(config), false};
+  r.compiled_in = is_compiled(r.name) && generated_config_hash(paths, r.name) == r.config_hash;
+  return r;
+}
+
 void fill_operations(const ir::Graph& graph, const cost::StepCost& c, ConfigurationInfo& info) {
   for (const auto& [op, oc] : c.by_op)
     if (op != ir::Op::input && op != ir::Op::state && op != ir::Op::constant)
@@ -83,8 +103,7 @@ ConfigurationInfo describe(const PreparedConfiguration& p, const CatalogPaths& p
   info.f28335_budget_share = info.f28335_cycles * p.config.sample_rate_hz / kCpuHz;
   info.state_words32 = static_cast<int>(p.step.state_names.size());
   info.counter_words16 = p.formats.step.saturation_counters + 1;  // and the unexpected-overflow counter
-  for (const GeneratedStep& g : generated_steps())
-    if (g.name == p.config.name) info.host_state_bytes = g.state_bytes;
+  info.host_state_bytes = p.make_generated().state_bytes;
   return info;
 }
 
@@ -114,42 +133,48 @@ bool floors_apply(const std::string& name) {
   return ends_with("_tuned") || ends_with("_broad") || ends_with("_broad_best") || ends_with("_calibrated");
 }
 
-std::vector<std::string> resolve_configurations(const std::vector<std::string>& requested, const CatalogPaths& paths) {
-  if (requested.empty()) return compiled_configuration_names();
-  std::vector<std::string> names;
-  for (const std::string& arg : requested) {
-    const bool is_file = arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0;
-    std::string name = arg;
-    if (is_file) {
-      if (!fs::exists(arg)) throw std::runtime_error("--config " + arg + ": no such file");
-      name = codegen::load_generator_config(arg).name;
-      if (!is_compiled(name))
-        throw std::runtime_error("--config " + arg + ": configuration '" + name + "' is not compiled into this build; " +
-                                 how_to_add(name));
-      load_checked(paths, name, arg);  // the file must be what generated/<name> came from
-    } else if (!is_compiled(name)) {
-      std::string all;
-      for (const std::string& n : compiled_configuration_names()) all += (all.empty() ? "" : ", ") + n;
-      throw std::runtime_error("--config " + arg + ": not a configuration of this build (expected one of: " + all +
-                               "; or a TOML file)");
-    }
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+std::vector<ConfigurationRequest> resolve_configurations(const std::vector<std::string>& requested, const CatalogPaths& paths) {
+  std::vector<ConfigurationRequest> requests;
+  if (requested.empty()) {
+    for (const std::string& name : compiled_configuration_names()) requests.push_back(compiled_request(paths, name));
+    return requests;
   }
-  return names;
+  for (const std::string& arg : requested) {
+    const ConfigurationRequest r = resolve_one(arg, paths);
+    const auto same = std::find_if(requests.begin(), requests.end(), [&](const ConfigurationRequest& q) { return q.name == r.name; });
+    if (same == requests.end()) {
+      requests.push_back(r);
+    } else if (same->config_hash != r.config_hash) {
+      throw std::runtime_error("--config " + arg + ": configuration '" + r.name + "' (hash " + r.config_hash +
+                               ") is also requested as " + same->toml + " (hash " + same->config_hash +
+                               "): one run verifies one configuration of a name; give the copy a name of its own (its "
+                               "`name` key)");
+    }
+  }
+  return requests;
 }
 
-std::unique_ptr<PreparedConfiguration> prepare_configuration(const std::string& name, const CatalogPaths& paths) {
-  const std::string path = config_path(paths, name);
+std::unique_ptr<PreparedConfiguration> prepare_configuration(const ConfigurationRequest& request, const CatalogPaths& paths,
+                                                             const ExternalBuildOptions& external) {
   auto p = std::make_unique<PreparedConfiguration>();
-  p->config = load_checked(paths, name, path);
+  p->config = request.compiled_in ? load_checked(paths, request.name, request.toml) : codegen::load_generator_config(request.toml);
   p->step = ir::build_step_graph(p->config);
-  // The formats exactly as `mpo generate` chooses them (codegen/generate/generator.cpp).
-  const fs::path profile = fs::path(paths.profiles_dir) / (name + ".csv");
+  // The formats exactly as `mpo generate` chooses them (codegen/generate/generator.cpp):
+  // codegen/profiles/<name>.csv when there is one, for external configurations too.
+  const fs::path profile = fs::path(paths.profiles_dir) / (p->config.name + ".csv");
   profile::ProfileFile bounds;
   if (!paths.profiles_dir.empty() && fs::exists(profile)) bounds = profile::read_profile(profile.string());
   p->formats = ir::choose_step_formats(p->step, codegen::fixed_point_options(p->config), bounds.step, bounds.init);
-  p->info = describe(*p, paths, path);
+  if (request.compiled_in)
+    p->make_generated = [name = request.name] { return generated_step(name); };
+  else
+    p->make_generated = external_step_factory(p->config, request.toml, external);
+  p->info = describe(*p, paths, request.toml);
   return p;
+}
+
+std::unique_ptr<PreparedConfiguration> prepare_configuration(const std::string& name, const CatalogPaths& paths) {
+  return prepare_configuration(compiled_request(paths, name), paths, ExternalBuildOptions{});
 }
 
 }  // namespace mpo::verify

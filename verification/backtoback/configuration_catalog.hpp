@@ -1,12 +1,16 @@
 // The configurations `mpo verify` can run: those compiled into this build (generated/,
-// linked as mpo_generated), each with its TOML from codegen/configs/, its step graph and Q
-// formats (the bit-true model's input) and what the report says about it.
+// linked as mpo_generated), each with its TOML from codegen/configs/, and any other
+// generator TOML, whose code is generated, compiled and loaded at run time
+// (external_configuration.hpp); each with its step graph and Q formats (the bit-true
+// model's input), its generated code and what the report says about it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "backtoback/external_configuration.hpp"
 #include "backtoback/generated_steps.hpp"
 #include "backtoback/verify_result.hpp"
 #include "codegen/qformat/step_formats.hpp"
@@ -20,6 +24,17 @@ struct PreparedConfiguration {
   ir::StepGraph step;
   ir::StepFormats formats;
   ConfigurationInfo info;
+  // The generated code: every call gives a GeneratedStep with a State of its own (one per
+  // worker thread), from generated/ compiled in or from an external configuration's object.
+  std::function<GeneratedStep()> make_generated;
+};
+
+// One --config argument, resolved.
+struct ConfigurationRequest {
+  std::string name;
+  std::string toml;         // the file to load: codegen/configs/<name>.toml for a name, else the argument
+  std::string config_hash;  // codegen::config_content_hash of it
+  bool compiled_in = true;  // false: generated, compiled and loaded at run time
 };
 
 struct CatalogPaths {
@@ -39,14 +54,22 @@ std::string config_path(const CatalogPaths& paths, const std::string& name);
 // The names compiled into this build, in generated/ order.
 std::vector<std::string> compiled_configuration_names();
 
-// Resolves --config arguments (a compiled-in name, or a TOML path whose configuration is
-// compiled in) to names; empty `requested` means all. Throws std::runtime_error naming the
-// argument when it is not compiled in (saying how to add it) or when the TOML differs from
-// what generated/ was generated from (saying how to regenerate).
-std::vector<std::string> resolve_configurations(const std::vector<std::string>& requested, const CatalogPaths& paths);
+// Resolves --config arguments (a compiled-in name, or any generator TOML); empty
+// `requested` means every compiled-in configuration. A TOML is compiled in when its name is
+// and it hashes to what generated/<name> was generated from; otherwise it is external.
+// Throws std::runtime_error naming the argument when it is neither a compiled-in name nor
+// an existing TOML, when the TOML cannot be loaded, and when two arguments name the same
+// configuration with different contents (one run reports each name once).
+std::vector<ConfigurationRequest> resolve_configurations(const std::vector<std::string>& requested, const CatalogPaths& paths);
 
-// Loads, builds the step graph and formats, and fills the ConfigurationInfo. Not thread
-// safe (GiNaC): prepare every configuration before running in parallel.
+// Loads request.toml, builds the step graph and formats exactly as the generator chooses
+// them, makes the generated code (compiling an external configuration with `external`) and
+// fills the ConfigurationInfo. Not thread safe (GiNaC): prepare every configuration before
+// running in parallel.
+std::unique_ptr<PreparedConfiguration> prepare_configuration(const ConfigurationRequest& request, const CatalogPaths& paths,
+                                                             const ExternalBuildOptions& external);
+
+// The compiled-in configuration of that name, from codegen/configs/<name>.toml.
 std::unique_ptr<PreparedConfiguration> prepare_configuration(const std::string& name, const CatalogPaths& paths);
 
 // Tuned, BROAD and calibrated configurations (*_tuned, *_broad, *_broad_best, *_calibrated) carry issue 4's floors;

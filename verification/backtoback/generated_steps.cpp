@@ -4,6 +4,7 @@
 
 #include <iterator>
 #include <memory>
+#include <stdexcept>
 
 #include "experiments/generated_inputs.hpp"
 #include "generated_includes.inc"
@@ -49,13 +50,24 @@ GeneratedStep make_step(const char* name, void (*init)(State*, const Inputs*), v
 
 }  // namespace
 
-#define MPO_GENERATED_CONFIGURATION(NS) make_step(#NS, &NS::init, &NS::step, &NS::state_words, NS::state_count, NS::attitude_q),
+#define MPO_STEP_OF(NS) make_step(#NS, &NS::init, &NS::step, &NS::state_words, NS::state_count, NS::attitude_q)
+#define MPO_GENERATED_CONFIGURATION(NS) MPO_STEP_OF(NS),
 std::vector<GeneratedStep> generated_steps() {
   return {
 #include "generated_configurations.inc"
   };
 }
 #undef MPO_GENERATED_CONFIGURATION
+
+// Only the one asked for: a State for each of the others would be made and thrown away.
+#define MPO_GENERATED_CONFIGURATION(NS) \
+  if (name == #NS) return MPO_STEP_OF(NS);
+GeneratedStep generated_step(const std::string& name) {
+#include "generated_configurations.inc"
+  throw std::runtime_error("configuration '" + name + "' is not compiled into this build");
+}
+#undef MPO_GENERATED_CONFIGURATION
+#undef MPO_STEP_OF
 
 }  // namespace mpo::verify
 

@@ -28,4 +28,8 @@ struct GeneratedStep {
 // owns its State, so two calls give independent instances.
 std::vector<GeneratedStep> generated_steps();
 
+// The one compiled-in configuration of that name, with a State of its own; throws
+// std::runtime_error when it is not compiled in.
+GeneratedStep generated_step(const std::string& name);
+
 }  // namespace mpo::verify

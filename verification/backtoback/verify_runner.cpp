@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "backtoback/back_to_back.hpp"
-#include "backtoback/generated_steps.hpp"
 #include "backtoback/log_catalog.hpp"
 #include "codegen/mathfn/math_data.hpp"
 #include "codegen/mathfn/quantize.hpp"
@@ -131,8 +130,11 @@ int worker_count(int requested, std::size_t pairs) {
 VerifyRun run_verify(const VerifyOptions& o, const std::function<void(const Progress&)>& progress) {
   const Clock::time_point start = Clock::now();
   const CatalogPaths paths = catalog_paths(o.source_dir);
+  ExternalBuildOptions external = o.external;
+  if (external.source_dir.empty()) external.source_dir = o.source_dir;
   std::vector<std::unique_ptr<PreparedConfiguration>> configs;
-  for (const std::string& name : resolve_configurations(o.configurations, paths)) configs.push_back(prepare_configuration(name, paths));
+  for (const ConfigurationRequest& r : resolve_configurations(o.configurations, paths))
+    configs.push_back(prepare_configuration(r, paths, external));
   LogSet logs(o.max_seconds);
   const std::vector<Pair> pairs = plan_pairs(o, configs, logs);
 
@@ -149,13 +151,12 @@ VerifyRun run_verify(const VerifyOptions& o, const std::function<void(const Prog
   std::mutex error_mutex;
   std::string error;
   const auto work = [&] {
-    std::vector<GeneratedStep> generated = generated_steps();  // this thread's own States
     for (std::size_t i = next++; i < pairs.size(); i = next++) {
       try {
         const PreparedConfiguration& p = *configs[pairs[i].configuration];
         const LoadedLog& l = logs.logs()[pairs[i].log];
         const QuantizedLog q = quantize(l.log, p.config.sensor);
-        const auto g = std::find_if(generated.begin(), generated.end(), [&](const GeneratedStep& s) { return s.name == p.config.name; });
+        const GeneratedStep generated = p.make_generated();  // this pair's own State
         RunInputs in;
         in.log = &l.log;
         in.quantized = &q;
@@ -166,7 +167,7 @@ VerifyRun run_verify(const VerifyOptions& o, const std::function<void(const Prog
         const std::string current = p.config.name + " on " + l.info.name;
         std::size_t reported = 0;
         in.progress = [&](std::size_t done) { reporter.samples(done - reported, current), reported = done; };
-        run.runs[i] = run_back_to_back(p, *g, in);
+        run.runs[i] = run_back_to_back(p, generated, in);
         reporter.samples(q.inputs.size() - reported, current);
         reporter.pair_done();
       } catch (const std::exception& e) {

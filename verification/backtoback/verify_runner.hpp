@@ -12,12 +12,13 @@
 namespace mpo::verify {
 
 struct VerifyOptions {
-  std::vector<std::string> configurations;  // names or TOML files; empty: every compiled-in one
+  std::vector<std::string> configurations;  // names or any generator TOML files; empty: every compiled-in one
   std::vector<std::string> logs;            // specs; empty: each configuration's default logs
   std::string source_dir;                   // the source tree (codegen/configs, generated/)
   std::string broad_dir;                    // BROAD trials for the default logs
   double max_seconds = 0;                   // > 0: shortened logs (the sanitizer build)
   int jobs = 0;                             // worker threads; 0: the machine's cores
+  ExternalBuildOptions external;            // for TOMLs not compiled in (source_dir "": the one above)
 };
 
 // What the progress display is told as pairs finish and samples go by.

@@ -5,7 +5,7 @@
 #include "codegen/config/generator_config.hpp"
 #include "codegen/generate/generator.hpp"
 #include "commands.hpp"
-#include "generator_hash.hpp"
+#include "generator_inputs.hpp"
 
 namespace mpo::cli {
 
@@ -17,15 +17,10 @@ struct GenerateArgs {
   bool all = false;
 };
 
-codegen::GeneratorInputs generator_inputs() {
-  return codegen::GeneratorInputs{MPO_SOURCE_DIR "/codegen/runtime", MPO_SOURCE_DIR "/codegen/mathfn/data",
-                                  MPO_GENERATOR_SOURCES_HASH, MPO_SOURCE_DIR "/codegen/profiles"};
-}
-
 // Generates one configuration completely in memory, then writes it.
 void generate_one(const std::string& path, const std::string& out) {
   const EstimatorConfig config = codegen::load_generator_config(path);
-  const auto files = codegen::generate_configuration(config, generator_inputs());
+  const auto files = codegen::generate_configuration(config, project_generator_inputs());
   codegen::write_generated(files, out);
   std::cout << "generated " << config.name << " into " << out << "/" << config.name << "\n";
 }

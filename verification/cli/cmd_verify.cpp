@@ -1,5 +1,6 @@
-// mpo verify (issue 4): every configuration compiled into this build on its logs, the
-// double reference, the bit-true model and the generated code side by side; a one-screen
+// mpo verify (issue 4): every configuration compiled into this build on its logs, or any
+// generator TOML (issue 17: generated and compiled at run time), the double reference,
+// the bit-true model and the generated code side by side; a one-screen
 // summary, an optional report (HTML, summary.json, PNG figures), and an exit code that
 // is 0 only when every check holds.
 #ifdef MPO_HAVE_GENERATED
@@ -14,6 +15,7 @@
 
 #include "backtoback/verify_runner.hpp"
 #include "commands.hpp"
+#include "generator_inputs.hpp"
 #include "verify_summary.hpp"
 
 namespace mpo::cli {
@@ -48,6 +50,8 @@ void execute(VerifyArgs& args) {
   args.options.source_dir = MPO_SOURCE_DIR;
   if (args.options.broad_dir.empty()) args.options.broad_dir = MPO_BROAD_DIR;
   if (args.shortened) args.options.max_seconds = args.short_seconds;
+  args.options.external.generator = project_generator_inputs();
+  args.options.external.note = [](const std::string& line) { std::cerr << line << "\n"; };
   // The thresholds first: a bad file is refused before minutes of work.
   const report::Thresholds thresholds =
       report::load_thresholds(args.thresholds_file.empty() ? report::default_thresholds_file()
@@ -70,7 +74,8 @@ void add_verify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "verify", "run the double reference, the bit-true model and the generated code side by side on logs and check them");
   cmd->add_option("--config", args->options.configurations,
-                  "configuration name or TOML compiled into this build (repeatable; default: all)");
+                  "configuration: a name compiled into this build, or any generator TOML, generated and compiled when it is "
+                  "not (repeatable; default: every compiled-in one)");
   cmd->add_option("--log", args->options.logs,
                   "log: a .csv file, a BROAD .hdf5 file or a scenario name (repeatable; default: the field tests, the edge "
                   "scenarios and the BROAD trials)");
@@ -80,6 +85,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--broad-dir", args->options.broad_dir, "BROAD trials for the default logs (default: ../shared/datasets/broad)");
   cmd->add_flag("--short", args->shortened, "shortened logs (the sanitizer build): the first --short-seconds of each");
   cmd->add_option("--short-seconds", args->short_seconds, "length of the shortened logs in s (default 20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--cache-dir", args->options.external.cache_dir,
+                  "compiled external configurations (default: $MPO_CACHE_DIR, else $XDG_CACHE_HOME/mpo, else "
+                  "$HOME/.cache/mpo)");
   cmd->add_option("--jobs", args->options.jobs, "worker threads (default: the machine's cores)")->check(CLI::NonNegativeNumber);
   cmd->callback([args] { execute(*args); });
 }

@@ -143,7 +143,11 @@ TEST(RunStatistics, DifferencesAreWrappedPerAngleWithMaxAndRms) {
 }
 
 TEST(Catalog, EveryCompiledConfigurationHasItsTomlAndMatchingHash) {
-  const std::vector<std::string> names = resolve_configurations({}, paths());
+  std::vector<std::string> names;
+  for (const ConfigurationRequest& r : resolve_configurations({}, paths())) {
+    EXPECT_TRUE(r.compiled_in) << r.name;
+    names.push_back(r.name);
+  }
   EXPECT_EQ(names.size(), 24u);  // issue 3's 20; issue 6's mpo_vector_broad_best, mpo_quat_ground_tuned_calibrated,
                                  // mpo_quat_bias_broad, ekf_quat_bias_broad
   for (const std::string& n : names) EXPECT_TRUE(std::filesystem::exists(paths().configs_dir + "/" + n + ".toml")) << n;
@@ -163,7 +167,10 @@ std::string message_of(const std::function<void()>& f) {
   return "";
 }
 
-TEST(Catalog, RefusesUnknownNamesAndTomlsThatAreNotCompiledInOrDiffer) {
+// A TOML is compiled in only when generated/ holds exactly its content; another name or
+// another content is external (generated and compiled at run time); two of one name with
+// different contents cannot share a run.
+TEST(Catalog, TellsCompiledInFromExternalTomlsAndRefusesUnknownNamesAndClashes) {
   const std::string unknown = message_of([] { resolve_configurations({"mpo_quat_nowhere"}, paths()); });
   EXPECT_NE(unknown.find("mpo_quat_nowhere"), std::string::npos);
   EXPECT_NE(unknown.find("mpo_quat_uav_tuned"), std::string::npos);  // lists what there is
@@ -182,16 +189,27 @@ TEST(Catalog, RefusesUnknownNamesAndTomlsThatAreNotCompiledInOrDiffer) {
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? t : t.replace(at, from.size(), to);
   };
+  const auto only = [&](const std::vector<std::string>& args) {
+    const std::vector<ConfigurationRequest> r = resolve_configurations(args, paths());
+    EXPECT_EQ(r.size(), 1u);
+    return r.empty() ? ConfigurationRequest{} : r[0];
+  };
   const std::string other = write("mine.toml", replaced("name = \"mpo_quat_uav_tuned\"", "name = \"my_own_estimator\""));
-  const std::string not_compiled = message_of([&] { resolve_configurations({other}, paths()); });
-  EXPECT_NE(not_compiled.find("not compiled into this build"), std::string::npos) << not_compiled;
-  EXPECT_NE(not_compiled.find("mpo generate --all"), std::string::npos) << not_compiled;
+  const ConfigurationRequest mine = only({other});
+  EXPECT_EQ(mine.name, "my_own_estimator");
+  EXPECT_EQ(mine.toml, other);
+  EXPECT_FALSE(mine.compiled_in);
 
   const std::string retuned = write("changed.toml", replaced("headroom_bits = 1 ", "headroom_bits = 2 "));
-  const std::string changed = message_of([&] { resolve_configurations({retuned}, paths()); });
-  EXPECT_NE(changed.find("generated/mpo_quat_uav_tuned was generated from"), std::string::npos) << changed;
+  EXPECT_FALSE(only({retuned}).compiled_in);
+  const std::string clash = message_of([&] { resolve_configurations({"mpo_quat_uav_tuned", retuned}, paths()); });
+  EXPECT_NE(clash.find("configuration 'mpo_quat_uav_tuned'"), std::string::npos) << clash;
+  EXPECT_NE(clash.find(paths().configs_dir + "/mpo_quat_uav_tuned.toml"), std::string::npos) << clash;
 
-  EXPECT_EQ(resolve_configurations({write("same.toml", text)}, paths()), std::vector<std::string>{"mpo_quat_uav_tuned"});
+  const std::string same = write("same.toml", text);
+  EXPECT_TRUE(only({same}).compiled_in);
+  EXPECT_TRUE(only({same, "mpo_quat_uav_tuned"}).compiled_in);  // one configuration, named twice
+  EXPECT_EQ(only({same}).toml, same);
   std::filesystem::remove_all(dir);
 }
 

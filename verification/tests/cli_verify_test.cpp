@@ -92,16 +92,7 @@ TEST(CliVerify, UnknownLogsAndConfigurationsAreRefusedByName) {
   const CliRun config = run_mpo({"verify", "--config", "mpo_quat_mars", "--log", "ground"}, dir.path());
   EXPECT_NE(config.exit_code, 0);
   EXPECT_TRUE(contains(config.err, "mpo_quat_mars")) << config.describe();
-  // A TOML of its own is not compiled in: refused, saying how to add it.
-  std::string toml = read_text(fs::path(MPO_SOURCE_DIR) / "codegen/configs/mpo_quat_uav_tuned.toml");
-  const std::string name = "name = \"mpo_quat_uav_tuned\"";
-  ASSERT_TRUE(contains(toml, name));
-  toml.replace(toml.find(name), name.size(), "name = \"my_estimator\"");
-  write_text(dir / "my_estimator.toml", toml);
-  const CliRun mine = run_mpo({"verify", "--config", (dir / "my_estimator.toml").string(), "--log", "ground"}, dir.path());
-  EXPECT_NE(mine.exit_code, 0);
-  EXPECT_TRUE(contains(mine.err, "not compiled into this build")) << mine.describe();
-  EXPECT_TRUE(contains(mine.err, "codegen/configs/my_estimator.toml")) << mine.describe();
+  // A TOML of its own is verified too: cli_verify_external_test.cpp.
 }
 
 TEST(CliVerify, AReportThatCannotBeWrittenFailsAndKeepsWhatWasThere) {

@@ -1,0 +1,12 @@
+#include "generator_inputs.hpp"
+
+#include "generator_hash.hpp"
+
+namespace mpo::cli {
+
+codegen::GeneratorInputs project_generator_inputs() {
+  return codegen::GeneratorInputs{MPO_SOURCE_DIR "/codegen/runtime", MPO_SOURCE_DIR "/codegen/mathfn/data",
+                                  MPO_GENERATOR_SOURCES_HASH, MPO_SOURCE_DIR "/codegen/profiles"};
+}
+
+}  // namespace mpo::cli

@@ -2,11 +2,13 @@
 // the command line: an object built from generate_configuration's files steps word for word
 // as the same configuration compiled into this executable (same namespace: its symbols must
 // bind inside the object), and a compile error names the configuration and the file with
-// the compiler's first lines and leaves nothing in the cache.
+// the compiler's first lines and leaves nothing in the cache; a file that is no object is
+// refused naming it.
 #ifdef MPO_HAVE_GENERATED
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,19 @@ TEST(ExternalConfiguration, ACompileErrorNamesTheFileWithTheCompilersFirstLinesA
   EXPECT_NE(message.find("the compiler's first lines:"), std::string::npos) << message;
   EXPECT_NE(message.find("deliberately"), std::string::npos) << "the compiler's own output: " << message;
   EXPECT_TRUE(entries(cache.path()).empty()) << "nothing partial in the cache";
+}
+
+TEST(ExternalConfiguration, AFileThatIsNoObjectIsRefusedNamingIt) {
+  testing::TempDir dir;
+  const fs::path path = dir / "mpo_euler_uav-0.so";
+  std::ofstream(path) << "not a shared object\n";
+  std::string message;
+  try {
+    step_plugin_factory(path.string(), kName);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(path.string() + ": cannot load the configuration's shared object"), std::string::npos) << message;
 }
 
 }  // namespace

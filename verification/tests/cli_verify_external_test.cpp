@@ -7,13 +7,13 @@
 #ifdef MPO_HAVE_GENERATED
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli_test_support.hpp"
+#include "testing/scoped_environment.hpp"
 
 namespace fs = std::filesystem;
 using mpo::clitest::CliRun;
@@ -23,6 +23,7 @@ using mpo::clitest::read_text;
 using mpo::clitest::run_mpo;
 using mpo::clitest::TempDir;
 using mpo::clitest::write_text;
+using mpo::testing::ScopedEnvironment;
 
 namespace {
 
@@ -53,28 +54,6 @@ std::vector<fs::path> objects_in(const fs::path& cache) {
   for (const std::string& name : list_names(cache)) objects.push_back(cache / name);
   return objects;
 }
-
-// Sets an environment variable for the children `mpo` the test starts, and restores it.
-class ScopedEnvironment {
- public:
-  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
-    const char* old = std::getenv(name);
-    had_ = old != nullptr;
-    if (had_) old_ = old;
-    setenv(name, value.c_str(), 1);
-  }
-  ~ScopedEnvironment() {
-    if (had_) setenv(name_, old_.c_str(), 1);
-    else unsetenv(name_);
-  }
-  ScopedEnvironment(const ScopedEnvironment&) = delete;
-  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
- private:
-  const char* name_;
-  bool had_ = false;
-  std::string old_;
-};
 
 TEST(CliVerifyExternal, AConfigurationOfItsOwnIsVerifiedBitExactAndReusedFromTheCache) {
   TempDir dir;

@@ -3,7 +3,7 @@
 // as the same configuration compiled into this executable (same namespace: its symbols must
 // bind inside the object), and a compile error names the configuration and the file with
 // the compiler's first lines and leaves nothing in the cache; a file that is no object is
-// refused naming it.
+// refused naming it; the cache folder's default follows the environment.
 #ifdef MPO_HAVE_GENERATED
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 #include "backtoback/external_configuration.hpp"
 #include "backtoback/step_plugin.hpp"
 #include "codegen/config/generator_config.hpp"
+#include "testing/scoped_environment.hpp"
 #include "testing/temp_dir.hpp"
 
 namespace mpo::verify {
@@ -97,6 +98,22 @@ TEST(ExternalConfiguration, AFileThatIsNoObjectIsRefusedNamingIt) {
     message = e.what();
   }
   EXPECT_NE(message.find(path.string() + ": cannot load the configuration's shared object"), std::string::npos) << message;
+}
+
+TEST(ExternalConfiguration, TheCacheFolderIsMpoCacheDirElseXdgCacheHomeElseHome) {
+  using testing::ScopedEnvironment;
+  const ScopedEnvironment home("HOME", "/home/someone");
+  const ScopedEnvironment xdg("XDG_CACHE_HOME", "/var/cache/someone");
+  {
+    const ScopedEnvironment mine("MPO_CACHE_DIR", "/tmp/mine");
+    EXPECT_EQ(default_plugin_cache_dir(), "/tmp/mine");
+  }
+  const ScopedEnvironment no_mpo("MPO_CACHE_DIR", std::nullopt);
+  EXPECT_EQ(default_plugin_cache_dir(), "/var/cache/someone/mpo");
+  const ScopedEnvironment no_xdg("XDG_CACHE_HOME", std::nullopt);
+  EXPECT_EQ(default_plugin_cache_dir(), "/home/someone/.cache/mpo");
+  const ScopedEnvironment no_home("HOME", std::nullopt);
+  EXPECT_NE(default_plugin_cache_dir().find("plugin_cache"), std::string::npos) << "the build tree's";
 }
 
 }  // namespace

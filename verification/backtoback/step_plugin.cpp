@@ -15,7 +15,9 @@ namespace {
 class Library {
  public:
   explicit Library(const std::string& path) : handle_(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-    if (handle_ == nullptr) throw std::runtime_error(path + ": cannot load the configuration's shared object: " + last_error());
+    if (handle_ == nullptr)
+      throw std::runtime_error(path + ": cannot load the configuration's shared object: " + last_error() +
+                               " (a cached object can be removed: it is compiled again)");
   }
   ~Library() { dlclose(handle_); }
   Library(const Library&) = delete;

@@ -26,7 +26,7 @@ struct ConfigurationInfo {
   std::string form;            // "quat" or "euler"
   double sample_rate_hz = 0;
   std::string config_hash;     // FNV-1a 64 of the canonical TOML text (the generated header's)
-  std::string source_file;     // codegen/configs/<name>.toml
+  std::string source_file;     // the TOML verified: codegen/configs/<name>.toml, or the user's own file
   bool floors_apply = false;   // tuned and BROAD configurations: issue 4's floors hold for them
   // The generator's operation counts per step ("mul" -> 139, ...) and their total.
   std::vector<std::pair<std::string, int>> operations;

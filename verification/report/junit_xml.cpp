@@ -7,30 +7,19 @@
 #include <utility>
 
 #include "model/io/atomic_file.hpp"
+#include "report/html.hpp"
 #include "report/verdicts.hpp"
 
 namespace mpo::report {
 namespace {
 
-// Text and attribute values: the five entities, and characters XML 1.0 does not allow
-// (controls other than tab, newline and carriage return) as '?'.
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
-          out += '?';
-        else
-          out += c;
-    }
-  }
-  return out;
+// Text and attribute values: HTML's escapes are XML's too (&#39; is a character reference),
+// and characters XML 1.0 does not allow (controls other than tab, newline and carriage
+// return) become '?'.
+std::string escape_xml(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') c = '?';
+  return escape_html(text);
 }
 
 std::string seconds_text(double seconds) {

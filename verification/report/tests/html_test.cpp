@@ -51,7 +51,7 @@ TEST_F(Page, VerdictTableComesFirstAndNamesTheFailingChecks) {
 
 TEST_F(Page, APassingRunSaysPass) {
   run.runs[2].bit_exact = true;
-  run.runs[1].angle[2].max_abs_deg = 0.004;
+  run.runs[1].angle[2].max_abs_deg = run.runs[1].rotation_max_deg = 0.004;  // the floors judge the rotation
   run.runs[3].saturations = 0;
   EXPECT_NE(page().find("Overall verdict: pass"), std::string::npos);
 }

@@ -32,14 +32,34 @@ const uint16_t kTcrStop = 0x0010u, kTcrReload = 0x0020u, kTcrSoft = 0x0400u, kTc
 namespace pie {
 const uint32_t kBase = 0x0CE0u;
 const uint32_t kPiectrl = 0x0u, kPieack = 0x1u, kPieier1 = 0x2u;
+// PIEIERx at kPieier1 + 2 (x - 1), PIEIFRx one word above it, x = 1..12 [V: f28335-bringup 4].
+const unsigned kGroups = 12u;
+const uint16_t kPiectrlEnable = 0x0001u;  // ENPIE, bit 0 [V]
+const uint16_t kAckAll = 0x0FFFu;         // one bit per group
 const uint32_t kVectorTable = 0x0D00u;
+const unsigned kVectors = 128u;           // 32-bit vectors, 0x0D00-0x0DFF [V]
 const uint16_t kAckGroup1 = 0x0001u;  // TINT0 is PIE group 1, INTx7 [V]
 const uint16_t kGroup1Tint0 = 0x0040u;
 }  // namespace pie
 
 namespace sysctrl {
 const uint32_t kBase = 0x7010u;
-const uint32_t kLospcp = 11u, kPclkcr0 = 12u, kPclkcr3 = 16u, kScsr = 18u, kWdcntr = 19u, kWdkey = 21u, kWdcr = 25u;
+// PLLSTS 0x7011, HISPCP 0x701A, LOSPCP 0x701B, PCLKCR0 0x701C, PCLKCR3 0x7020, PLLCR 0x7021,
+// SCSR 0x7022, WDCNTR 0x7023, WDKEY 0x7025, WDCR 0x7029 [V: f28335-bringup 1, 2].
+const uint32_t kPllsts = 1u, kHispcp = 10u, kLospcp = 11u, kPclkcr0 = 12u, kPclkcr3 = 16u, kPllcr = 17u, kScsr = 18u,
+               kWdcntr = 19u, kWdkey = 21u, kWdcr = 25u;
+// PLLSTS: PLLLOCKS b0, PLLOFF b2, MCLKSTS b3, MCLKCLR b4, OSCOFF b5, MCLKOFF b6, DIVSEL
+// b8:7 [V: f28335-bringup 2].
+const uint16_t kPllLocks = 0x0001u, kMissingClock = 0x0008u, kMissingClockOff = 0x0040u, kDivselMask = 0x0180u;
+const unsigned kDivselShift = 7u;
+// 30 MHz x PLLCR.DIV 10 / 2 (DIVSEL = 2) = 150 MHz [V: f28335-bringup 2].
+const uint16_t kPllDiv = 10u, kDivselHalf = 2u;
+// HSPCLK = SYSCLKOUT / 2 (HISPCP = 1), LSPCLK = SYSCLKOUT / 4 (LOSPCP = 2): TI's defaults [V].
+const uint16_t kHispcpDefault = 1u, kLospcpDefault = 2u;
+// PCLKCR0: SPIAENCLK b8, SCIAENCLK b10, SCIBENCLK b11 [V: f28335-bringup 2].
+const uint16_t kPclkcr0SpiA = 0x0100u, kPclkcr0SciA = 0x0400u, kPclkcr0SciB = 0x0800u;
+// PCLKCR3: CPUTIMER0ENCLK b8, GPIOINENCLK b13 [V: f28335-bringup 2].
+const uint16_t kPclkcr3Timer0 = 0x0100u, kPclkcr3GpioIn = 0x2000u;
 // PCLKCR0 [V: SPIAENCLK, SCIAENCLK named in DSP2833x_SysCtrl.c; bit positions U].
 // The watchdog (hardware-facts 3) [V]: WDKEY 0x55 then 0xAA services it; WDCR = 0x0068
 // (WDDIS with WDCHK = 101) disables it, 0x0028 (WDCHK = 101, prescale 0) enables it.
@@ -53,8 +73,26 @@ const uint32_t kWatchdogTimeoutUs = 279620u;
 }  // namespace sysctrl
 
 namespace gpio {
-const uint32_t kCtrlBase = 0x6F80u;  // [U]
+// GPIO control at 0x6F80, data at 0x6FC0 [V: f28335-bringup 5]. Within them (32-bit
+// registers as two words, low first) [U: TI's GPIO_CTRL_REGS / GPIO_DATA_REGS order as
+// reproduced in public copies]: GPACTRL +0, GPAQSEL1 +2, GPAQSEL2 +4, GPAMUX1 +6, GPAMUX2
+// +8, GPADIR +0xA, GPAPUD +0xC; GPADAT +0, GPASET +2, GPACLEAR +4, GPATOGGLE +6.
+const uint32_t kCtrlBase = 0x6F80u;
+const uint32_t kDataBase = 0x6FC0u;
+const uint32_t kGpaqsel2Low = 0x4u, kGpaqsel2High = 0x5u, kGpamux2Low = 0x8u, kGpamux2High = 0x9u, kGpadirHigh = 0xBu;
+const uint32_t kGpasetHigh = 0x3u, kGpaclearHigh = 0x5u;
 }  // namespace gpio
+
+namespace flash {
+// FOPT 0x0A80, FBANKWAIT 0x0A86, FOTPWAIT 0x0A87 [V: f28335-bringup 3]; FSTDBYWAIT 0x0A84,
+// FACTIVEWAIT 0x0A85 [U: the FLASH_REGS order FOPT, reserved, FPWR, FSTATUS, FSTDBYWAIT,
+// FACTIVEWAIT, FBANKWAIT, FOTPWAIT, consistent with the verified three].
+const uint32_t kBase = 0x0A80u;
+const uint32_t kFopt = 0u, kFstdbywait = 4u, kFactivewait = 5u, kFbankwait = 6u, kFotpwait = 7u;
+// At 150 MHz [V: f28335-bringup 3]: the pipeline on, PAGEWAIT 5 (bits 11:8) and RANDWAIT 5
+// (bits 3:0), OTP wait 8, the standby and active waits 0x01FF.
+const uint16_t kFoptPipeline = 0x0001u, kBankWait150MHz = 0x0505u, kOtpWait150MHz = 8u, kPowerWaits = 0x01FFu;
+}  // namespace flash
 
 }  // namespace mpo_fw
 

@@ -38,12 +38,19 @@ HostBus::Mapping& HostBus::find(uint32_t address) {
 
 uint16_t HostBus::read(uint32_t address) {
   Mapping& m = find(address);
-  return m.peripheral->read(address - m.base);
+  const uint16_t value = m.peripheral->read(address - m.base);
+  if (recording_) trace_.push_back({BusEvent::read, address, value, eallow_, ""});
+  return value;
 }
 
 void HostBus::write(uint32_t address, uint16_t value) {
   Mapping& m = find(address);
+  if (recording_) trace_.push_back({BusEvent::write, address, value, eallow_, ""});
   m.peripheral->write(address - m.base, value, eallow_);
+}
+
+void HostBus::cpu_operation(const std::string& name) {
+  if (recording_) trace_.push_back({BusEvent::cpu, 0, 0, eallow_, name});
 }
 
 void HostBus::elapse_us(uint64_t us) {

@@ -21,6 +21,18 @@ class Peripheral {
   virtual void elapse_us(uint64_t us) { (void)us; }
 };
 
+// One entry of the bus's trace (issue 18: the start-up sequence checked in order): a
+// register write or read with the EALLOW state it happened in, or a CPU-core operation of
+// target/hal/cpu.hpp by name.
+struct BusEvent {
+  enum Kind { write, read, cpu };
+  Kind kind;
+  uint32_t address;   // write, read
+  uint16_t value;     // write, read
+  bool eallow;
+  std::string operation;  // cpu: "disable_interrupts", "copy_ramfuncs", "run_from_ram begin", ...
+};
+
 class HostBus {
  public:
   HostBus();
@@ -38,6 +50,12 @@ class HostBus {
   void elapse_us(uint64_t us);
   uint64_t now_us() const { return now_us_; }
 
+  // Recording every access and CPU operation from now on (off by default: the loop's
+  // millions of accesses are not kept).
+  void record_trace(bool on) { recording_ = on; }
+  const std::vector<BusEvent>& trace() const { return trace_; }
+  void cpu_operation(const std::string& name);
+
   // The bus the HAL calls of this thread go to: the most recently constructed one alive.
   static HostBus& current();
 
@@ -51,6 +69,8 @@ class HostBus {
   std::vector<Mapping> map_;
   bool eallow_ = false;
   uint64_t now_us_ = 0;
+  bool recording_ = false;
+  std::vector<BusEvent> trace_;
   HostBus* previous_ = nullptr;
 };
 

@@ -15,8 +15,15 @@ if(MPO_FIRMWARE_SOURCES)
   if(MPO_FIRMWARE_TESTS)
     add_executable(firmware_tests ${MPO_FIRMWARE_TESTS})
     target_compile_options(firmware_tests PRIVATE ${MPO_HOST_WARNINGS})
-    target_compile_definitions(firmware_tests PRIVATE MPO_FIRMWARE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+    target_compile_definitions(firmware_tests PRIVATE MPO_FIRMWARE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
+      MPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPO_SHARED_SPECS_DIR="${PROJECT_SOURCE_DIR}/../shared/specs")
     target_link_libraries(firmware_tests PRIVATE mpo_firmware GTest::gtest_main)
     gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 60)
   endif()
 endif()
+
+# The F28335 image's own project (target/f28335/CMakeLists.txt, for TI's compiler) configured
+# with the host compiler: every source it names exists and the configuration is generated.
+add_test(NAME firmware_image_configures
+         COMMAND ${CMAKE_COMMAND} -S "${CMAKE_CURRENT_SOURCE_DIR}/f28335" -B "${CMAKE_CURRENT_BINARY_DIR}/f28335-configure"
+                 -DMPO_CONFIG=mpo_quat_uav_tuned)

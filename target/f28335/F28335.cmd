@@ -8,7 +8,7 @@
  *   0x000000-0x0007FF (the boot ROM uses 0x000-0x04F as its stack); the PIE vector table at
  *   0x000D00 (specs/hardware-facts.md 3).
  * No heap (-heap 0): the firmware allocates nothing (DESIGN.md 6). The generated step's
- * State, the NMEA parser and the rings are static data (.ebss). */
+ * State, the NMEA parser and the rings are static data (.bss). */
 -heap 0x0
 -stack 0x400
 
@@ -31,19 +31,25 @@ PAGE 1:    /* data */
 
 SECTIONS
 {
-   codestart   : > BEGIN,     PAGE = 0   /* a branch to the C start-up */
+   /* Section names of the EABI, the ABI toolchain-cl2000.cmake selects (--abi=eabi: 64-bit
+    * double, zero-initialised .bss, one object format with TI's current libraries; the
+    * COFF names .econst, .ebss, .pinit and .esysmem are not emitted under it, SPRACZ7
+    * Table 3-1). target/tests/linker_command_file_test.cpp checks that every section this
+    * ABI emits is placed here and that the memories match the F28335's map. */
+   codestart   : > BEGIN,     PAGE = 0   /* code_start.asm: the watchdog off, then _c_int00 */
    .text       : > FLASHHB,   PAGE = 0
    .cinit      : > FLASHA,    PAGE = 0
-   .pinit      : > FLASHA,    PAGE = 0
-   .econst     : > FLASHA,    PAGE = 0   /* the generated constants and math tables */
+   .init_array : > FLASHA,    PAGE = 0   /* the static constructors (COFF's .pinit) */
+   .const      : > FLASHA,    PAGE = 0   /* the generated constants and math tables */
    .switch     : > FLASHA,    PAGE = 0
-   ramfuncs    : LOAD = FLASHA, RUN = RAML0L3, LOAD_START(_RamfuncsLoadStart),
-                 LOAD_END(_RamfuncsLoadEnd), RUN_START(_RamfuncsRunStart), PAGE = 0
+   ramfuncs    : LOAD = FLASHA, RUN = RAML0L3, LOAD_START(RamfuncsLoadStart),
+                 LOAD_END(RamfuncsLoadEnd), RUN_START(RamfuncsRunStart), PAGE = 0
    csm_rsvd    : > CSM_RSVD,  PAGE = 0
    csmpasswds  : > CSM_PWL,   PAGE = 0
    .reset      : > RESET,     PAGE = 0, TYPE = DSECT   /* the boot ROM's, not ours */
 
    .stack      : > RAMM0M1,   PAGE = 1
-   .ebss       : > RAML4L7,   PAGE = 1
-   .esysmem    : > RAML4L7,   PAGE = 1
+   .bss        : > RAML4L7,   PAGE = 1   /* the step's State, the parser, the rings */
+   .data       : > RAML4L7,   PAGE = 1   /* initialised at start-up from .cinit */
+   .sysmem     : > RAML4L7,   PAGE = 1   /* empty: -heap 0 */
 }

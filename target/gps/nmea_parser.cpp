@@ -68,6 +68,7 @@ NmeaParser::NmeaParser()
     : state_(outside), length_(0), body_end_(0), xor_(0), received_(0), fix_(empty_fix()), last_rmc_(empty_fix()),
       have_rmc_(0), reject_(nmea_reject_bad_checksum) {
   counters_.fixes_rmc = counters_.fixes_vtg = counters_.ignored = counters_.garbage_octets = 0;
+  counters_.terminated_crlf = counters_.terminated_lf = 0;
   for (unsigned i = 0; i < nmea_reject_count; ++i) counters_.rejected[i] = 0;
   for (unsigned i = 0; i < 3; ++i) counters_.line_errors[i] = 0;
 }
@@ -128,13 +129,19 @@ NmeaEvent NmeaParser::dispatch(uint16_t c) {
     case checksum_high:
     case checksum_low:
       return in_checksum(c);
-    case want_cr:
+    case want_cr_or_lf:
+      if (c == '\n') {
+        // A bare LF (a capture that lost its CR): the CR it stands for still counts towards
+        // the 82, so that the limit means the same characters as with CR LF.
+        if (length_ > kNmeaMaxSentence - 1u) return reject(nmea_reject_overlong);
+        return at_end(true);
+      }
       if (c != '\r') return reject(nmea_reject_bad_terminator);
       state_ = want_lf;
       return nmea_event_none;
     case want_lf:
       if (c != '\n') return reject(nmea_reject_bad_terminator);
-      return at_end();
+      return at_end(false);
     default:
       return reject(nmea_reject_truncated);
   }
@@ -161,12 +168,14 @@ NmeaEvent NmeaParser::in_checksum(uint16_t c) {
     return nmea_event_none;
   }
   received_ = static_cast<uint16_t>(received_ | digit);
-  state_ = want_cr;
+  state_ = want_cr_or_lf;
   return nmea_event_none;
 }
 
-NmeaEvent NmeaParser::at_end() {
+NmeaEvent NmeaParser::at_end(bool bare_lf) {
   const NmeaEvent e = received_ != xor_ ? reject(nmea_reject_bad_checksum) : interpret();
+  if (e == nmea_event_fix || e == nmea_event_ignored)
+    count(bare_lf ? &counters_.terminated_lf : &counters_.terminated_crlf);
   state_ = outside;
   return e;
 }

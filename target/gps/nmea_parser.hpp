@@ -1,10 +1,19 @@
 // NMEA 0183 receiver for the Garmin GPS 35 on SCI (issue 5, DESIGN.md 7): octets in, one at
 // a time, from the SCI receive ring buffer; fixed-point fixes out, no floats, no heap.
 //
-// Framing: a sentence is '$', at most 79 characters, '*', two hex digits of the XOR of the
-// characters between '$' and '*', CR, LF: 82 characters at most (NMEA 0183 v3.01 section
-// 5.3, as quoted in specs/hardware-facts.md 7). The fix is ready at the LF, i.e. at the
-// sample in which the sentence's last octet arrived.
+// Framing: a sentence is '$', the body, '*', two hex digits of the XOR of the body (the
+// characters between '$' and '*'), then CR LF or a bare LF. NMEA 0183 v3.01 section 5.3 (as
+// quoted in specs/hardware-facts.md 7) ends every sentence with CR LF; a bare LF is accepted
+// as well because many real receiver captures end their lines with one (a logger or capture
+// tool stripped the CR; gpsd accepts both), and `mpo nmea` runs this parser on them. Nothing
+// else is relaxed: the checksum stays mandatory (CR or LF before '*' is no_checksum), and
+// after it only CR LF or LF may follow (CR then anything but LF, or any other octet, is
+// bad_terminator; CR then '$' is truncated, as is any '$' inside a sentence). The length
+// limit is the standard's 82 characters from '$' through CR LF, and it counts the terminator
+// as CR LF whichever one arrived: at most 80 octets from '$' through the second checksum
+// digit, so a bare-LF sentence is at most 81 octets. Every accepted or ignored sentence is
+// counted by how it ended (terminated_crlf, terminated_lf). The fix is ready at the LF, i.e.
+// at the sample in which the sentence's last octet arrived.
 //
 // Sentences used (field layouts: Garmin GPS 35LP / TracPak specifications, in
 // specs/hardware-facts.md 7):
@@ -29,10 +38,10 @@ namespace mpo_fw {
 enum NmeaReject {
   nmea_reject_bad_checksum = 0,   // the two hex digits are not the XOR of the body
   nmea_reject_no_checksum,        // CR or LF before '*' (a sentence must carry one)
-  nmea_reject_overlong,           // more than 82 characters
+  nmea_reject_overlong,           // more than 82 characters, the terminator counted as CR LF
   nmea_reject_truncated,          // a '$' arrived before the sentence ended
   nmea_reject_bad_character,      // a control or non-ASCII octet inside the sentence
-  nmea_reject_bad_terminator,     // the checksum not followed by CR LF
+  nmea_reject_bad_terminator,     // the checksum not followed by CR LF or LF
   nmea_reject_unknown_talker,     // not a GNSS talker (GP, GN, GL, GA, GB, BD, GQ) nor $P
   nmea_reject_bad_field,          // RMC / VTG with a malformed, missing or out-of-range field
   nmea_reject_line_error,         // a framing, parity or overrun error inside the sentence
@@ -62,12 +71,18 @@ struct NmeaCounters {
   uint32_t fixes_rmc;
   uint32_t fixes_vtg;
   uint32_t ignored;
+  // How each accepted or ignored sentence ended, so that `mpo nmea` shows whether a capture
+  // lost its CRs: the two sum to fixes_rmc + fixes_vtg + ignored (until one saturates).
+  uint32_t terminated_crlf;
+  uint32_t terminated_lf;
   uint32_t rejected[nmea_reject_count];
   uint32_t garbage_octets;   // octets outside any sentence other than CR and LF
   uint32_t line_errors[3];   // framing, parity, overrun, as the SCI reported them
 };
 
-// The longest sentence: '$' + 79 characters + CR LF (NMEA 0183 5.3: 82 with '$' and CR LF).
+// The longest sentence: '$' through CR LF (NMEA 0183 5.3: 82 characters), also the size of the
+// buffer. One that ends in a bare LF is at most 81 octets: the limit counts the same
+// characters either way.
 const unsigned kNmeaMaxSentence = 82u;
 
 class NmeaParser {
@@ -90,13 +105,13 @@ class NmeaParser {
 
  private:
   // skipping: the rest of a rejected sentence, up to its LF (its octets are not garbage).
-  enum State { outside, body, checksum_high, checksum_low, want_cr, want_lf, skipping };
+  enum State { outside, body, checksum_high, checksum_low, want_cr_or_lf, want_lf, skipping };
 
   NmeaEvent start(uint16_t c);
   NmeaEvent dispatch(uint16_t c);
   NmeaEvent in_body(uint16_t c);
   NmeaEvent in_checksum(uint16_t c);
-  NmeaEvent at_end();
+  NmeaEvent at_end(bool bare_lf);
   NmeaEvent reject(NmeaReject why);
   NmeaEvent interpret();
   NmeaEvent interpret_rmc();

@@ -51,6 +51,39 @@ NmeaReject only_reject(const std::string& bytes) {
 }
 
 const char* const kRmc = "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6A\r\n";
+const std::string kRmcBody = "GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W";
+
+// The same bytes as a capture tool that strips CRs would log them.
+std::string without_cr(const std::string& bytes) {
+  std::string out;
+  for (char c : bytes)
+    if (c != '\r') out += c;
+  return out;
+}
+
+// Published examples and field forms: fixes from RMC and VTG, valid and not, sentences that
+// are ignored, and ones that are rejected for their checksum, talker or fields.
+std::string mixed_sentences() {
+  return std::string(kRmc) + "$GPVTG,054.7,T,034.4,M,005.5,N,010.2,K*48\r\n" +
+         "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n" + "$PGRME,15.0,M,45.0,M,25.0,M*1C\r\n" +
+         "$GPRMC,225446,A,4916.45,N,12311.12,W,000.5,054.7,191194,020.3,E*68\r\n" +
+         with_checksum("GNRMC,235959.125,A,,,,,12.345,359.99,010100,,,A") + with_checksum("GPRMC,123519,V,,,,,,,230394,,") +
+         with_checksum("GPVTG,054.7,T,034.4,M,005.5,N,010.2,K,N") +
+         "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6B\r\n" +
+         with_checksum("IIRMC,123519,A,,,,,022.4,084.4,230394,,") + with_checksum("GPRMC,1235,A,,,,,022.4,084.4,230394,,");
+}
+
+void expect_same_fixes(const std::vector<NmeaFix>& a, const std::vector<NmeaFix>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].valid, b[i].valid) << i;
+    EXPECT_EQ(a[i].from_vtg, b[i].from_vtg) << i;
+    EXPECT_EQ(a[i].has_utc, b[i].has_utc) << i;
+    EXPECT_EQ(a[i].utc_ms, b[i].utc_ms) << i;
+    EXPECT_EQ(a[i].speed_centiknots, b[i].speed_centiknots) << i;
+    EXPECT_EQ(a[i].course_centideg, b[i].course_centideg) << i;
+  }
+}
 
 }  // namespace
 
@@ -148,11 +181,10 @@ TEST(NmeaParser, UnusedSentencesAreIgnoredNotRejected) {
 }
 
 TEST(NmeaParser, EachMalformedCaseIsRejectedWithItsReason) {
-  const std::string body = "GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W";
+  const std::string& body = kRmcBody;
   EXPECT_EQ(only_reject("$" + body + "*6B\r\n"), nmea_reject_bad_checksum);
   EXPECT_EQ(only_reject("$" + body + "*G0\r\n"), nmea_reject_bad_checksum);
   EXPECT_EQ(only_reject("$" + body + "\r\n"), nmea_reject_no_checksum);
-  EXPECT_EQ(only_reject("$" + body + "*6A\n"), nmea_reject_bad_terminator);
   EXPECT_EQ(only_reject("$" + body + "*6AX\r\n"), nmea_reject_bad_terminator);
   EXPECT_EQ(only_reject("$GPRMC," + std::string(90, '1') + "*00\r\n"), nmea_reject_overlong);
   std::string control = "$" + body + "*6A\r\n";
@@ -227,4 +259,117 @@ TEST(NmeaParser, TheSentenceAccessorShowsWhatWasRejected) {
   for (unsigned i = 0; i < p.sentence_length(); ++i) text += static_cast<char>(p.sentence()[i]);
   EXPECT_EQ(text, "$GPXXX*00\r\n");
   EXPECT_STREQ(nmea_reject_name(p.last_reject()), "bad_checksum");
+}
+
+TEST(NmeaParser, BareLfSentencesGiveTheSameFixesAsCrLf) {
+  NmeaParser crlf;
+  NmeaParser lf;
+  const Fed a = feed(crlf, mixed_sentences());
+  const Fed b = feed(lf, without_cr(mixed_sentences()));
+  ASSERT_EQ(a.fixes.size(), 6u);  // 4 RMC, 2 VTG
+  expect_same_fixes(a.fixes, b.fixes);
+  EXPECT_EQ(a.events, b.events);
+  EXPECT_EQ(a.rejects, b.rejects);
+  const NmeaCounters& c = crlf.counters();
+  const NmeaCounters& d = lf.counters();
+  EXPECT_EQ(c.fixes_rmc, d.fixes_rmc);
+  EXPECT_EQ(c.fixes_vtg, d.fixes_vtg);
+  EXPECT_EQ(c.ignored, d.ignored);
+  EXPECT_EQ(c.garbage_octets, d.garbage_octets);
+  for (unsigned r = 0; r < nmea_reject_count; ++r) EXPECT_EQ(c.rejected[r], d.rejected[r]) << nmea_reject_name(NmeaReject(r));
+}
+
+TEST(NmeaParser, TheBareLfFixIsReadyAtTheLf) {
+  NmeaParser p;
+  const std::string s = without_cr(kRmc);
+  for (size_t i = 0; i + 1 < s.size(); ++i) EXPECT_EQ(p.feed(static_cast<uint16_t>(s[i])), nmea_event_none) << i;
+  EXPECT_EQ(p.feed('\n'), nmea_event_fix);
+  EXPECT_EQ(p.last_fix().speed_centiknots, 2240);
+}
+
+TEST(NmeaParser, LineEndsAreCountedByKindForAcceptedAndIgnoredSentences) {
+  NmeaParser crlf;
+  feed(crlf, mixed_sentences());
+  const NmeaCounters& c = crlf.counters();
+  EXPECT_EQ(c.fixes_rmc + c.fixes_vtg + c.ignored, 8u);  // 6 fixes, GGA and PGRME ignored
+  EXPECT_EQ(c.terminated_crlf, 8u);                      // the 3 rejected ones are not counted
+  EXPECT_EQ(c.terminated_lf, 0u);
+  NmeaParser lf;
+  feed(lf, without_cr(mixed_sentences()));
+  EXPECT_EQ(lf.counters().terminated_crlf, 0u);
+  EXPECT_EQ(lf.counters().terminated_lf, 8u);
+}
+
+TEST(NmeaParser, CrLfAndBareLfMixInOneStream) {
+  NmeaParser p;
+  const std::string vtg = "$GPVTG,054.7,T,034.4,M,005.5,N,010.2,K*48\r\n";
+  const std::string gga = "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n";
+  const Fed f = feed(p, std::string(kRmc) + without_cr(vtg) + without_cr(kRmc) + gga + without_cr(gga) + vtg);
+  ASSERT_EQ(f.fixes.size(), 4u);
+  EXPECT_TRUE(f.rejects.empty());
+  EXPECT_EQ(f.fixes[1].speed_centiknots, 550);
+  EXPECT_EQ(f.fixes[2].speed_centiknots, 2240);
+  EXPECT_EQ(f.fixes[3].utc_ms, f.fixes[2].utc_ms);  // the VTG after a bare-LF RMC takes its time
+  EXPECT_EQ(p.counters().terminated_crlf, 3u);
+  EXPECT_EQ(p.counters().terminated_lf, 3u);
+  EXPECT_EQ(p.counters().ignored, 2u);
+  EXPECT_EQ(p.counters().garbage_octets, 0u);
+}
+
+TEST(NmeaParser, OtherLineEndsAreRejectedAndTheChecksumStaysMandatory) {
+  struct Case {
+    const char* end;  // what follows the body of kRmc
+    NmeaReject why;
+  };
+  const Case cases[] = {
+      {"*6A\r\r\n", nmea_reject_bad_terminator},  // CR CR LF
+      {"*6A\rX\n", nmea_reject_bad_terminator},    // CR, then neither LF nor '$'
+      {"*6AX\n", nmea_reject_bad_terminator},
+      {"*6A \n", nmea_reject_bad_terminator},
+      {"\n", nmea_reject_no_checksum},  // a bare LF ends a sentence only after a checksum
+      {"\r", nmea_reject_no_checksum},
+      {"*\n", nmea_reject_bad_checksum},
+      {"*6\n", nmea_reject_bad_checksum},
+      {"*6B\n", nmea_reject_bad_checksum},
+  };
+  for (const Case& c : cases) EXPECT_EQ(only_reject("$" + kRmcBody + c.end), c.why) << ::testing::PrintToString(c.end);
+}
+
+TEST(NmeaParser, TheNextSentenceIsReadAfterARejectedLineEnd) {
+  // CR then '$': the sentence never ended, as with any '$' inside one.
+  NmeaParser p;
+  Fed f = feed(p, "$" + kRmcBody + "*6A\r" + without_cr(kRmc));
+  EXPECT_EQ(f.rejects, (std::vector<NmeaReject>{nmea_reject_truncated}));
+  EXPECT_EQ(f.fixes.size(), 1u);
+  // CR CR LF: the stray LF ends the rejected sentence and is not garbage.
+  f = feed(p, "$" + kRmcBody + "*6A\r\r\n" + without_cr(kRmc));
+  EXPECT_EQ(f.rejects, (std::vector<NmeaReject>{nmea_reject_bad_terminator}));
+  EXPECT_EQ(f.fixes.size(), 1u);
+  f = feed(p, "$" + kRmcBody + "*6B\n" + "$" + kRmcBody + "\r" + without_cr(kRmc));
+  EXPECT_EQ(f.rejects, (std::vector<NmeaReject>{nmea_reject_bad_checksum, nmea_reject_no_checksum}));
+  EXPECT_EQ(f.fixes.size(), 1u);
+  EXPECT_EQ(p.counters().garbage_octets, 0u);
+  EXPECT_EQ(p.counters().terminated_lf, 3u);  // the accepted ones only
+  EXPECT_EQ(p.counters().terminated_crlf, 0u);
+}
+
+TEST(NmeaParser, TheLengthLimitCountsABareLfAsCrLf) {
+  // '$' + 76 + '*' + 2 hex = 80 octets before the line end: 82 with CR LF, the most allowed.
+  const std::string longest = with_checksum("GPTXT," + std::string(70, 'A'));
+  ASSERT_EQ(longest.size(), kNmeaMaxSentence);
+  const std::string too_long = with_checksum("GPTXT," + std::string(71, 'A'));
+  NmeaParser crlf;
+  Fed f = feed(crlf, longest);
+  EXPECT_EQ(f.events, (std::vector<NmeaEvent>{nmea_event_ignored}));
+  NmeaParser lf;
+  f = feed(lf, without_cr(longest));
+  EXPECT_EQ(f.events, (std::vector<NmeaEvent>{nmea_event_ignored}));
+  EXPECT_EQ(lf.sentence_length(), kNmeaMaxSentence - 1u);
+  EXPECT_EQ(only_reject(too_long), nmea_reject_overlong);
+  EXPECT_EQ(only_reject(without_cr(too_long)), nmea_reject_overlong);  // 81 octets, but 83 with CR LF
+  // The rejected sentence ended at its LF: the next one is read and nothing is garbage.
+  NmeaParser next;
+  f = feed(next, without_cr(too_long) + without_cr(kRmc));
+  EXPECT_EQ(f.fixes.size(), 1u);
+  EXPECT_EQ(next.counters().garbage_octets, 0u);
 }

@@ -73,7 +73,8 @@ void print_counters(const mpo_fw::NmeaCounters& c) {
             << c.line_errors[mpo_fw::nmea_line_overrun] << "\nrejected:";
   for (int r = 0; r < mpo_fw::nmea_reject_count; ++r)
     std::cout << " " << mpo_fw::nmea_reject_name(static_cast<mpo_fw::NmeaReject>(r)) << " " << c.rejected[r];
-  std::cout << "\n";
+  // Both kinds are accepted; the split says whether the capture kept the receiver's CRs.
+  std::cout << "\nline ends: CR LF " << c.terminated_crlf << ", LF " << c.terminated_lf << "\n";
 }
 
 void run_nmea(const std::string& path, bool csv) {

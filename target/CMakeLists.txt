@@ -27,3 +27,16 @@ endif()
 add_test(NAME firmware_image_configures
          COMMAND ${CMAKE_COMMAND} -S "${CMAKE_CURRENT_SOURCE_DIR}/f28335" -B "${CMAKE_CURRENT_BINARY_DIR}/f28335-configure"
                  -DMPO_CONFIG=mpo_quat_uav_tuned)
+
+# A configuration generated for another board does not compile against the firmware
+# (issue 18, target/loop/board_check.hpp): mpo_vector_broad_best runs at 285.7 Hz on BROAD's
+# sensor scales. The chip's main compiled (syntax only) for it must fail naming the rate and
+# the scales; compiled for a 50 Hz ADIS16407 configuration it builds (cross_firmware).
+foreach(mismatch sample_rate_is_not_the_loop_rate gyro_lsb_is_not_the_adis16407_drivers)
+  add_test(NAME firmware_refuses_another_boards_configuration_${mismatch}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++98 -fsyntax-only -I${PROJECT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/generated
+                   -DMPO_CONFIG=mpo_vector_broad_best "-DMPO_CONFIG_HEADER=\"mpo_vector_broad_best/mpo_vector_broad_best.hpp\""
+                   ${CMAKE_CURRENT_SOURCE_DIR}/f28335/main_f28335.cpp)
+  set_tests_properties(firmware_refuses_another_boards_configuration_${mismatch} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "mpo_vector_broad_best_${mismatch}")
+endforeach()

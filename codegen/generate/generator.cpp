@@ -117,6 +117,28 @@ struct Emission {
   std::string hash;
 };
 
+// A positive quantity in millionths of a unit, as an exact integer for the firmware's
+// compile-time comparison (target/loop/board_check.hpp).
+unsigned long millionths(double value) { return static_cast<unsigned long>(std::llround(value * 1e6)); }
+
+// Issue 18: the rate and sensor this configuration was generated for, so a firmware built
+// against another loop rate or sensor scale does not compile. LSBs in the units of
+// [sensor] (SCHEMA.md), the data sheet's, in millionths; ranges in counts.
+std::string board_constants(const EstimatorConfig& c) {
+  std::ostringstream h;
+  h << "/* The rate and sensor this configuration was generated for: a firmware checks them at\n"
+    << " * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in\n"
+    << " * millionths of deg/s, mg and mgauss; full scale in counts. */\n"
+    << "static const uint32_t sample_rate_millihz = " << millionths(c.sample_rate_hz / 1000.0) << "UL;\n"
+    << "static const uint32_t gyro_lsb_micro_dps = " << millionths(c.sensor.gyro.lsb * kRadToDeg) << "UL;\n"
+    << "static const uint32_t accel_lsb_micro_mg = " << millionths(c.sensor.accel.lsb / kMs2PerMg) << "UL;\n"
+    << "static const uint32_t mag_lsb_micro_mgauss = " << millionths(c.sensor.mag.lsb / kUtPerMgauss) << "UL;\n"
+    << "static const int32_t gyro_full_scale_counts = " << c.sensor.gyro.max_count << ";\n"
+    << "static const int32_t accel_full_scale_counts = " << c.sensor.accel.max_count << ";\n"
+    << "static const int32_t mag_full_scale_counts = " << c.sensor.mag.max_count << ";\n\n";
+  return h.str();
+}
+
 std::string header_text(const EstimatorConfig& config, const Emission& e, const GeneratorInputs& inputs) {
   const ir::Graph& g = e.step.graph;
   const OpCounts ops = count_ops(g);
@@ -185,7 +207,8 @@ std::string header_text(const EstimatorConfig& config, const Emission& e, const 
       if (out.first == e.step.attitude_states[i]) id = out.second;
     h << (i ? ", " : "") << e.formats.nodes[static_cast<size_t>(id)].n;
   }
-  h << "};\n\n/* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the\n"
+  h << "};\n\n" << board_constants(config);
+  h << "/* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the\n"
     << " * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */\n"
     << "void init(State* s, const Inputs* in);\n"
     << "/* Every state word, in the generator's order (the bit-true model's state order). */\n"

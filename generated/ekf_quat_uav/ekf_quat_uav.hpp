@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_uav (ekf, quat, 50 Hz)
  * configuration hash:   a90a261beba42207 (FNV-1a 64 of its canonical text)
- * generator hash:       0b4856ca08b719ea (codegen sources and codegen/VERSION)
+ * generator hash:       7c9d632de0a5376c (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  826 (add 55, and 20, asin 2, atan2 4, clamp 37, cos 5, div 17, dot 184, less 53, mul 247, neg 28, norm 3, not 22, or 7, select 82, sin 5, sqrt 10, sub 45)
  * Q formats:            ekf_quat_uav/qformats.csv
@@ -67,6 +67,17 @@ struct Outputs {
 
 /* Fractional bits of the attitude words. */
 static const int attitude_q[4] = {29, 29, 29, 29};
+
+/* The rate and sensor this configuration was generated for: a firmware checks them at
+ * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in
+ * millionths of deg/s, mg and mgauss; full scale in counts. */
+static const uint32_t sample_rate_millihz = 50000UL;
+static const uint32_t gyro_lsb_micro_dps = 50000UL;
+static const uint32_t accel_lsb_micro_mg = 3333000UL;
+static const uint32_t mag_lsb_micro_mgauss = 500000UL;
+static const int32_t gyro_full_scale_counts = 6000;
+static const int32_t accel_full_scale_counts = 5401;
+static const int32_t mag_full_scale_counts = 5000;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

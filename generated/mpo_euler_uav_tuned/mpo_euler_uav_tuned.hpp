@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_uav_tuned (mpo, euler, 50 Hz)
  * configuration hash:   5ca28f9507772af8 (FNV-1a 64 of its canonical text)
- * generator hash:       0b4856ca08b719ea (codegen sources and codegen/VERSION)
+ * generator hash:       7c9d632de0a5376c (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  882 (add 89, and 12, asin 2, atan2 3, clamp 41, cos 8, div 16, dot 371, less 34, mul 193, neg 6, norm 1, not 18, or 2, select 43, sin 8, sqrt 9, sub 26)
  * Q formats:            mpo_euler_uav_tuned/qformats.csv
@@ -55,6 +55,17 @@ struct Outputs {
 
 /* Fractional bits of the attitude words. */
 static const int attitude_q[3] = {28, 29, 28};
+
+/* The rate and sensor this configuration was generated for: a firmware checks them at
+ * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in
+ * millionths of deg/s, mg and mgauss; full scale in counts. */
+static const uint32_t sample_rate_millihz = 50000UL;
+static const uint32_t gyro_lsb_micro_dps = 50000UL;
+static const uint32_t accel_lsb_micro_mg = 3333000UL;
+static const uint32_t mag_lsb_micro_mgauss = 500000UL;
+static const int32_t gyro_full_scale_counts = 6000;
+static const int32_t accel_full_scale_counts = 5401;
+static const int32_t mag_full_scale_counts = 5000;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

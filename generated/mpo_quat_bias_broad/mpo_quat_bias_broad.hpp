@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_bias_broad (mpo, quat, 285.714 Hz)
  * configuration hash:   cd533544f9f7f59f (FNV-1a 64 of its canonical text)
- * generator hash:       0b4856ca08b719ea (codegen sources and codegen/VERSION)
+ * generator hash:       7c9d632de0a5376c (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  1003 (add 65, and 15, asin 2, atan2 4, clamp 39, cos 5, div 18, dot 453, less 33, mul 207, neg 19, norm 3, not 21, or 4, select 57, sin 5, sqrt 11, sub 42)
  * Q formats:            mpo_quat_bias_broad/qformats.csv
@@ -59,6 +59,17 @@ struct Outputs {
 
 /* Fractional bits of the attitude words. */
 static const int attitude_q[4] = {29, 29, 29, 29};
+
+/* The rate and sensor this configuration was generated for: a firmware checks them at
+ * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in
+ * millionths of deg/s, mg and mgauss; full scale in counts. */
+static const uint32_t sample_rate_millihz = 285714UL;
+static const uint32_t gyro_lsb_micro_dps = 62500UL;
+static const uint32_t accel_lsb_micro_mg = 500000UL;
+static const uint32_t mag_lsb_micro_mgauss = 1000000UL;
+static const int32_t gyro_full_scale_counts = 32000;
+static const int32_t accel_full_scale_counts = 32000;
+static const int32_t mag_full_scale_counts = 8000;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

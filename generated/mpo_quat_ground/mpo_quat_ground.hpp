@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_ground (mpo, quat, 50 Hz)
  * configuration hash:   8b5a676f42e4346e (FNV-1a 64 of its canonical text)
- * generator hash:       0b4856ca08b719ea (codegen sources and codegen/VERSION)
+ * generator hash:       7c9d632de0a5376c (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  529 (add 44, and 15, asin 2, atan2 4, clamp 30, cos 5, div 12, dot 108, less 27, mul 137, neg 16, norm 3, not 21, or 4, select 51, sin 5, sqrt 5, sub 40)
  * Q formats:            mpo_quat_ground/qformats.csv
@@ -56,6 +56,17 @@ struct Outputs {
 
 /* Fractional bits of the attitude words. */
 static const int attitude_q[4] = {29, 29, 29, 29};
+
+/* The rate and sensor this configuration was generated for: a firmware checks them at
+ * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in
+ * millionths of deg/s, mg and mgauss; full scale in counts. */
+static const uint32_t sample_rate_millihz = 50000UL;
+static const uint32_t gyro_lsb_micro_dps = 50000UL;
+static const uint32_t accel_lsb_micro_mg = 3333000UL;
+static const uint32_t mag_lsb_micro_mgauss = 500000UL;
+static const int32_t gyro_full_scale_counts = 6000;
+static const int32_t accel_full_scale_counts = 5401;
+static const int32_t mag_full_scale_counts = 5000;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

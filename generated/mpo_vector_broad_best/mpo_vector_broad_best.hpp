@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_vector_broad_best (mpo, quat, 285.714 Hz)
  * configuration hash:   b9e602f991c9d653 (FNV-1a 64 of its canonical text)
- * generator hash:       0b4856ca08b719ea (codegen sources and codegen/VERSION)
+ * generator hash:       7c9d632de0a5376c (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  424 (add 42, and 15, atan2 1, clamp 30, div 1, dot 29, less 63, mul 96, neg 8, norm 1, not 14, or 2, select 80, sub 42)
  * Q formats:            mpo_vector_broad_best/qformats.csv
@@ -70,6 +70,17 @@ struct Outputs {
 
 /* Fractional bits of the attitude words. */
 static const int attitude_q[4] = {29, 29, 29, 29};
+
+/* The rate and sensor this configuration was generated for: a firmware checks them at
+ * compile time against its loop and sensor driver (target/loop/board_check.hpp). LSBs in
+ * millionths of deg/s, mg and mgauss; full scale in counts. */
+static const uint32_t sample_rate_millihz = 285714UL;
+static const uint32_t gyro_lsb_micro_dps = 62500UL;
+static const uint32_t accel_lsb_micro_mg = 500000UL;
+static const uint32_t mag_lsb_micro_mgauss = 1000000UL;
+static const int32_t gyro_full_scale_counts = 32000;
+static const int32_t accel_full_scale_counts = 32000;
+static const int32_t mag_full_scale_counts = 8000;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

@@ -97,10 +97,6 @@ struct IntBound {
 const IntBound kTermCount{1, 1000, "in [1, 1000]"};
 const IntBound kHorizon{1, 1000, "in [1, 1000]"};
 
-// The ADIS16407 data sheet's "g" is standard gravity, 9.80665 m/s^2 (not the configured
-// local gravity, which only sets the accelerometer gate).
-constexpr double kMs2PerMg = 1e-3 * 9.80665;
-constexpr double kUtPerMgauss = 0.1;  // 1 gauss = 100 uT
 constexpr long kInt16Max = 32767;
 
 std::string with_bound(const std::string& noun, const char* text) {

@@ -50,6 +50,12 @@ struct EkfParams {
 };
 
 // One sensor triad: SI value = count * lsb; counts saturate to [min_count, max_count].
+// The sensor keys' units (SCHEMA.md [sensor]) in SI. The ADIS16407 data sheet's "g" is
+// standard gravity, 9.80665 m/s^2 (not the configured local gravity, which only sets the
+// accelerometer gate).
+constexpr double kMs2PerMg = 1e-3 * 9.80665;
+constexpr double kUtPerMgauss = 0.1;  // 1 gauss = 100 uT
+
 struct TriadSpec {
   double lsb = 1.0;
   int min_count = -8192;

@@ -23,6 +23,15 @@ const uint16_t kAdisSmplPrd = 0x0001u;
 // alias onto DC is suppressed), -7 dB at the loop's Nyquist of 25 Hz, group delay 15
 // samples = 18 ms. (Filter structure from the ADIS16405 description [U for the 16407].)
 const uint16_t kAdisSensAvg = 0x0404u;
+// The scales of the counts this driver delivers, with SENS_AVG's +-300 deg/s gyro range
+// (specs/hardware-facts.md 6 [S]: 0.05 deg/s, 3.333 mg, 0.5 mgauss per LSB), in millionths
+// of those units, and the full scales the configurations declare (+-300 deg/s, +-18 g,
+// +-2.5 gauss), so that target/loop/board_check.hpp can refuse a configuration generated
+// for another sensor.
+const uint32_t kAdisGyroLsbMicroDps = 50000UL;
+const uint32_t kAdisAccelLsbMicroMg = 3333000UL;
+const uint32_t kAdisMagLsbMicroMgauss = 500000UL;
+const uint32_t kAdisGyroRangeDps = 300UL, kAdisAccelRangeMg = 18000UL, kAdisMagRangeMgauss = 2500UL;
 // Words clocked out after the burst command: SUPPLY_OUT .. ZMAGN_OUT (burst order entries
 // 0..9). The step needs no more; raising CS ends the burst early.
 const unsigned kAdisBurstWordsRead = 10u;

@@ -15,6 +15,7 @@
 // the SCI FIFOs); every PIE vector points at the default handler, which counts and parks.
 #include MPO_CONFIG_HEADER
 
+#include "target/loop/board_check.hpp"
 #include "target/loop/firmware_loop.hpp"
 #include "target/loop/generated_estimator.hpp"
 #include "target/registers/f28335_sci.hpp"
@@ -22,6 +23,7 @@
 #include "target/startup/device_init.hpp"
 
 MPO_FIRMWARE_ESTIMATOR(FlownEstimator, MPO_CONFIG)
+MPO_CHECK_BOARD(MPO_CONFIG)  // its rate is the loop's, its scales the ADIS16407 driver's
 
 namespace {
 

@@ -1,4 +1,4 @@
-// `mpo firmware-run` end to end (issue 5): the whole firmware on a field test, its
+// `mpo firmware-run` end to end (issues 5, 18): the whole firmware on a field test, its
 // telemetry written as CSV, one row per sample; bad arguments refused with a message.
 #include <gtest/gtest.h>
 
@@ -33,6 +33,18 @@ TEST(CliFirmwareRun, AnUnknownConfigurationIsRefused) {
   EXPECT_FALSE(run.signaled) << run.describe();
   EXPECT_NE(run.exit_code, 0);
   EXPECT_TRUE(contains(run.err, "no_such_configuration")) << run.describe();
+}
+
+// Issue 18: mpo_vector_broad_best was generated for BROAD's 285.7 Hz and sensor scales; the
+// firmware's loop runs at 50 Hz on the ADIS16407 driver's. Refused naming both values,
+// before the log is simulated.
+TEST(CliFirmwareRun, AConfigurationForAnotherBoardIsRefusedNamingBothValues) {
+  const CliRun run = run_mpo({"firmware-run", "--config", "mpo_vector_broad_best", "--log", "ground"});
+  EXPECT_FALSE(run.signaled) << run.describe();
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_TRUE(contains(run.err, "'mpo_vector_broad_best' was generated for a sample rate of 285.714 Hz, the firmware "
+                                "loop's is 50 Hz"))
+      << run.describe();
 }
 
 #endif

@@ -2,8 +2,6 @@
 // the whole firmware loop (target/loop/ and its drivers) on the simulated peripherals of
 // verification/peripherals/, fed from a log, and its telemetry decoded (issue 5).
 #ifdef MPO_HAVE_GENERATED
-#include <cmath>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -16,6 +14,7 @@
 #include "model/io/atomic_file.hpp"
 #include "model/log/quantize.hpp"
 #include "peripherals/firmware_dispatch.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace mpo::cli {
 
@@ -31,26 +30,15 @@ struct FirmwareRunArgs {
 
 void write_telemetry_csv(const std::string& path, const std::string& config, const sim::FirmwareRun& run) {
   write_file_atomically(path, [&](std::ostream& out) {
-    out << std::setprecision(12);
-    out << "sequence,status,faults,fraction_bits";
-    const unsigned n = run.frames.empty() ? 4u : run.frames.front().attitude_words;
-    for (unsigned k = 0; k < n; ++k) out << ",word" << k << ",value" << k;
-    out << ",saturations,step_cycles\n";
-    for (const mpo_fw::TelemetryFrame& f : run.frames) {
-      out << f.sequence << "," << f.status_bits << "," << f.fault_bits << "," << f.fraction_bits;
-      for (unsigned k = 0; k < f.attitude_words; ++k) {
-        // The step's own word: the frame carries it scaled to the finest of the formats.
-        const int q = sim::firmware_attitude_q(config, k);
-        const int32_t word = f.attitude[k] >> (f.fraction_bits - q);
-        out << "," << word << "," << std::ldexp(static_cast<double>(word), -q);
-      }
-      out << "," << f.saturation_total << "," << f.step_cycles << "\n";
-    }
+    verify::TelemetryCsvWriter csv(out, [&config](unsigned k) { return sim::firmware_attitude_q(config, k); });
+    for (const mpo_fw::TelemetryFrame& f : run.frames) csv.write(f);
+    csv.finish();
   });
 }
 
 void run(const FirmwareRunArgs& a) {
   const EstimatorConfig config = load_config(verify::config_path(verify::catalog_paths(MPO_SOURCE_DIR), a.config));
+  sim::check_firmware_board(a.config);  // before the log is simulated at another board's rate
   const verify::LoadedLog loaded = verify::load_log(a.log, config.sample_rate_hz, 0.0);
   if (!verify::rate_matches(loaded.log, config.sample_rate_hz))
     throw std::runtime_error("firmware-run: the log " + a.log + " is not at the configuration's " +

@@ -21,6 +21,7 @@ void add_calibrate_command(CLI::App& app);
 #ifdef MPO_HAVE_GENERATED
 void add_verify_command(CLI::App& app);  // needs the generated code compiled in
 void add_firmware_run_command(CLI::App& app);
+void add_telemetry_command(CLI::App& app);  // the telemetry library comes with the generated code
 #endif
 
 }  // namespace mpo::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 #ifdef MPO_HAVE_GENERATED
   mpo::cli::add_verify_command(app);
   mpo::cli::add_firmware_run_command(app);
+  mpo::cli::add_telemetry_command(app);
 #endif
   try {
     app.parse(argc, argv);

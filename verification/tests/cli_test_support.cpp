@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/ioctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,6 +59,12 @@ void wait_child(pid_t pid, double timeout_s, CliRun& run) {
   }
 }
 
+// Whether the child has ended, leaving it to be reaped by wait_child.
+bool has_ended(pid_t pid) {
+  siginfo_t info{};
+  return waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid;
+}
+
 }  // namespace
 
 std::string CliRun::describe() const {
@@ -71,27 +78,94 @@ std::string CliRun::describe() const {
   return s.str();
 }
 
-CliRun run_mpo(const std::vector<std::string>& args, const fs::path& cwd, double timeout_s) {
-  const TempDir capture;
-  const std::string out_path = (capture / "stdout").string();
-  const std::string err_path = (capture / "stderr").string();
+BackgroundMpo::BackgroundMpo(const std::vector<std::string>& args, const fs::path& cwd)
+    : out_path_((capture_ / "stdout").string()), err_path_((capture_ / "stderr").string()) {
   const std::string cwd_text = cwd.string();
   std::vector<std::string> words{MPO_EXE};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid_ == 0) exec_child(cwd_text.c_str(), out_path_.c_str(), err_path_.c_str(), argv.data());
+}
 
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) exec_child(cwd_text.c_str(), out_path.c_str(), err_path.c_str(), argv.data());
+BackgroundMpo::~BackgroundMpo() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+}
+
+bool BackgroundMpo::wait_for_output(const std::string& needle, double timeout_s) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::error_code ec;  // the child may not have created its stdout yet
+    if (fs::exists(out_path_, ec) && contains(read_text(out_path_), needle)) return true;
+    if (pid_ <= 0 || has_ended(pid_)) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+CliRun BackgroundMpo::wait(double timeout_s) {
   CliRun run;
-  wait_child(pid, timeout_s, run);
-  run.out = read_text(out_path);
-  run.err = read_text(err_path);
+  wait_child(pid_, timeout_s, run);
+  pid_ = -1;
+  run.out = read_text(out_path_);
+  run.err = read_text(err_path_);
   return run;
 }
 
+CliRun run_mpo(const std::vector<std::string>& args, const fs::path& cwd, double timeout_s) {
+  BackgroundMpo child(args, cwd);
+  return child.wait(timeout_s);
+}
+
+PseudoTerminal::PseudoTerminal() {
+  master_ = posix_openpt(O_RDWR | O_NOCTTY);
+  // Close-on-exec: a child holding the master open would never see the cut.
+  const bool ready = master_ >= 0 && fcntl(master_, F_SETFD, FD_CLOEXEC) == 0 && grantpt(master_) == 0 &&
+                     unlockpt(master_) == 0;
+  const char* name = ready ? ptsname(master_) : nullptr;
+  if (name == nullptr) {
+    const std::string reason = std::strerror(errno);
+    if (master_ >= 0) close(master_);
+    throw std::runtime_error("pseudo-terminal: " + reason);
+  }
+  slave_path_ = name;
+}
+
+PseudoTerminal::~PseudoTerminal() { cut(); }
+
+void PseudoTerminal::write(const std::vector<uint8_t>& octets) {
+  for (std::size_t at = 0; at < octets.size();) {
+    const ssize_t n = ::write(master_, octets.data() + at, octets.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error(std::string("pseudo-terminal write: ") + std::strerror(errno));
+    at += static_cast<std::size_t>(n);
+  }
+}
+
+bool PseudoTerminal::wait_until_read(double timeout_s) const {
+  const int slave = open(slave_path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  if (slave < 0) throw std::runtime_error("cannot open " + slave_path_ + ": " + std::strerror(errno));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int empty_checks = 0;  // several in a row: octets may still be on their way to the queue
+  while (empty_checks < 10 && std::chrono::steady_clock::now() < deadline) {
+    int queued = 0;
+    if (ioctl(slave, FIONREAD, &queued) != 0) queued = 1;
+    empty_checks = queued == 0 ? empty_checks + 1 : 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  close(slave);
+  return empty_checks >= 10;
+}
+
+void PseudoTerminal::cut() {
+  if (master_ >= 0) close(master_);
+  master_ = -1;
+}
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -2,6 +2,9 @@
 // (stdin from /dev/null, stdout and stderr captured), and a temporary folder per test.
 #pragma once
 
+#include <sys/types.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,8 +30,53 @@ struct CliRun {
 CliRun run_mpo(const std::vector<std::string>& args, const std::filesystem::path& cwd = {},
                double timeout_s = 300.0);
 
+// A pseudo-terminal pair standing in for a serial cable (posix_openpt): the test is the
+// board on the master side, `mpo telemetry --port <slave_path()>` reads the slave side.
+class PseudoTerminal {
+ public:
+  PseudoTerminal();  // throws std::runtime_error with errno's text
+  ~PseudoTerminal();
+  PseudoTerminal(const PseudoTerminal&) = delete;
+  PseudoTerminal& operator=(const PseudoTerminal&) = delete;
+
+  const std::string& slave_path() const { return slave_path_; }
+  // Writes every octet, waiting while the slave's input queue is full.
+  void write(const std::vector<uint8_t>& octets);
+  // Whether the reader took everything written within timeout_s: closing the master
+  // discards what the slave has not read yet.
+  bool wait_until_read(double timeout_s) const;
+  // Closes the master: the slave side hangs up, as on a cut cable.
+  void cut();
+
+ private:
+  int master_ = -1;
+  std::string slave_path_;
+};
+
 using ::mpo::testing::read_text;
 using ::mpo::testing::TempDir;
+
+// MPO_EXE started without waiting for it, for a test that talks to it meanwhile (through a
+// pseudo-terminal) or signals it; wait() then reports as run_mpo does.
+class BackgroundMpo {
+ public:
+  explicit BackgroundMpo(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+  ~BackgroundMpo();  // kills and reaps a child that is still running
+  BackgroundMpo(const BackgroundMpo&) = delete;
+  BackgroundMpo& operator=(const BackgroundMpo&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // Whether stdout shows `needle` within timeout_s (false at once if the child ended).
+  bool wait_for_output(const std::string& needle, double timeout_s) const;
+  // Waits for the end, killing the child after timeout_s.
+  CliRun wait(double timeout_s = 300.0);
+
+ private:
+  TempDir capture_;
+  std::string out_path_;
+  std::string err_path_;
+  pid_t pid_ = -1;
+};
 
 void write_text(const std::filesystem::path& path, const std::string& text);
 // File names (not paths) in `dir`, sorted; empty when `dir` does not exist.

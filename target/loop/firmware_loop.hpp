@@ -33,7 +33,12 @@ enum LoopFault {
   fault_imu_lost = 0x0002u,             // more than imu_hold_samples rejected in a row
   fault_imu_boot = 0x0004u,             // PROD_ID, SMPL_PRD or SENS_AVG failed at boot
   fault_telemetry_dropped = 0x0008u,    // a frame did not fit the transmit ring
-  fault_gps_line_errors = 0x0010u       // framing, parity or overrun since the last frame
+  fault_gps_line_errors = 0x0010u,      // framing, parity or overrun since the last frame
+  // Issue 18: a control register written at boot (SMPL_PRD, SENS_AVG) did not read back as
+  // written. Their addresses are inferred, not read from the data sheet's Table 8
+  // (adis16407_registers.hpp), so this bit, set with fault_imu_boot from the first frame
+  // on, says the register map is suspect rather than the wiring (a wrong PROD_ID) is.
+  fault_imu_register_readback = 0x0020u
 };
 
 struct LoopConfig {
@@ -71,8 +76,11 @@ class FirmwareLoop {
     sci_init(config_.telemetry_sci_base, config_.telemetry_baud);
     octet_ring_clear(&gps_ring_);
     octet_ring_clear(&telemetry_ring_);
-    const bool imu_ok = adis16407_boot(&imu_, config_.chip_select) == kAdisBootOk;
+    const Adis16407BootStatus imu = adis16407_boot(&imu_, config_.chip_select);
+    const bool imu_ok = imu == kAdisBootOk;
     if (!imu_ok) faults_ = static_cast<uint16_t>(faults_ | fault_imu_boot);
+    if (imu == kAdisBootSmplPrdNotSet || imu == kAdisBootSensAvgNotSet)
+      faults_ = static_cast<uint16_t>(faults_ | fault_imu_register_readback);
     read_imu(&inputs_);
     fill_gps(false);
     Estimator::init(&state_, &inputs_);

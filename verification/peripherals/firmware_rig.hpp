@@ -39,6 +39,10 @@ struct FirmwareRunOptions {
   uint32_t wait_poll_us = 500;
   uint16_t imu_hold_samples = 25;
   std::vector<ImuFault> imu_faults;
+  // The ADIS16407 model at boot: the product ID it answers, and whether it drops every
+  // register write (as a part would whose control registers sit at other addresses).
+  uint16_t imu_prod_id = 0x4017;
+  bool imu_ignores_writes = false;
   // The receiver sends nothing for the log's fixes in [from, to) seconds (an outage).
   double gps_dropout_from_s = -1.0, gps_dropout_to_s = -1.0;
 };
@@ -77,6 +81,8 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
   bus.attach(mpo_fw::cpu_timer0::kBase, 8, &timer);
   bus.attach(mpo_fw::sysctrl::kBase, 32, &sys);
   spi.attach(&adis);
+  adis.set_prod_id(o.imu_prod_id);
+  adis.set_ignore_writes(o.imu_ignores_writes);
   gps_sci.connect(&gps);
   detail::g_spi = &spi;
 

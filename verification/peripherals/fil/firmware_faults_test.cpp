@@ -64,6 +64,33 @@ TEST(FirmwareFaults, ImuFaultsAreReportedAndTheLoopKeepsRunning) {
       << first;
 }
 
+// Issue 18: the register map proven at boot. A part that drops the control-register writes
+// (as one whose SMPL_PRD / SENS_AVG sit at other addresses would) shows fault bits 2 and 5
+// in the first frame; a wrong PROD_ID (wiring, another part) shows bit 2 alone, since the
+// boot stops before writing. The loop runs on either way.
+TEST(FirmwareFaults, AControlRegisterThatDoesNotReadBackIsItsOwnFaultBitFromTheFirstFrame) {
+  const mpo::QuantizedLog log = field_log("uav", "mpo_quat_uav_tuned", 2.0);
+  FirmwareRunOptions o;
+  o.imu_ignores_writes = true;
+  const FirmwareRun map = mpo::sim::run_firmware<mpo_quat_uav_tuned_estimator>(log, o);
+  EXPECT_FALSE(map.imu_booted);
+  ASSERT_FALSE(map.frames.empty());
+  EXPECT_EQ(map.frames.front().fault_bits & (mpo_fw::fault_imu_boot | mpo_fw::fault_imu_register_readback),
+            mpo_fw::fault_imu_boot | mpo_fw::fault_imu_register_readback);
+  EXPECT_EQ(map.frames.size(), log.inputs.size());
+
+  FirmwareRunOptions wrong_part;
+  wrong_part.imu_prod_id = 0x4015;
+  const FirmwareRun id = mpo::sim::run_firmware<mpo_quat_uav_tuned_estimator>(log, wrong_part);
+  ASSERT_FALSE(id.frames.empty());
+  EXPECT_NE(id.frames.front().fault_bits & mpo_fw::fault_imu_boot, 0);
+  EXPECT_EQ(id.frames.front().fault_bits & mpo_fw::fault_imu_register_readback, 0);
+
+  const FirmwareRun good = mpo::sim::run_firmware<mpo_quat_uav_tuned_estimator>(log, FirmwareRunOptions{});
+  EXPECT_TRUE(good.imu_booted);
+  EXPECT_EQ(good.frames.front().fault_bits & (mpo_fw::fault_imu_boot | mpo_fw::fault_imu_register_readback), 0);
+}
+
 TEST(FirmwareFaults, AGpsOutageSwitchesHeadingToTheMagnetometerAndBack) {
   const mpo::QuantizedLog log = field_log("ground", "mpo_quat_ground_tuned", 600.0);
   FirmwareRunOptions o;

@@ -38,7 +38,10 @@ enum LoopFault {
   // written. Their addresses are inferred, not read from the data sheet's Table 8
   // (adis16407_registers.hpp), so this bit, set with fault_imu_boot from the first frame
   // on, says the register map is suspect rather than the wiring (a wrong PROD_ID) is.
-  fault_imu_register_readback = 0x0020u
+  fault_imu_register_readback = 0x0020u,
+  // Issue 18: the timer's tick came before the previous period's work ended (the polled
+  // wait found TIF already set), so this period started late; counted in missed_periods().
+  fault_period_missed = 0x0040u
 };
 
 struct LoopConfig {
@@ -64,7 +67,7 @@ class FirmwareLoop {
   // and has no place in the 50 Hz path.
   explicit FirmwareLoop(const LoopConfig& config)
       : config_(config), timer_period_register_(cpu_timer0_period_register(kSysclkHz, kLoopRateHz)),
-        rejected_in_a_row_(0), sequence_(0), faults_(0) {}
+        rejected_in_a_row_(0), sequence_(0), faults_(0), missed_periods_(0) {}
 
   // Drivers up, the estimator aligned on the first IMU sample, the timer started, the
   // watchdog enabled. Returns false when the IMU failed its boot checks (the loop still
@@ -115,10 +118,17 @@ class FirmwareLoop {
   const NmeaParser& parser() const { return parser_; }
   const Adis16407& imu() const { return imu_; }
   uint16_t faults() const { return faults_; }
+  // Periods whose tick arrived while the previous period's work still ran.
+  uint32_t missed_periods() const { return missed_periods_; }
   uint32_t telemetry_dropped() const { return telemetry_ring_.dropped; }
 
  private:
   void wait_for_period() {
+    if (cpu_timer0_period_elapsed()) {  // TIF set before the wait began: the tick was missed
+      ++missed_periods_;
+      faults_ = static_cast<uint16_t>(faults_ | fault_period_missed);
+      return;
+    }
     while (!cpu_timer0_period_elapsed()) {
       sci_receive(config_.gps_sci_base, &gps_ring_);
       sci_transmit_pump(config_.telemetry_sci_base, &telemetry_ring_);
@@ -176,7 +186,7 @@ class FirmwareLoop {
     uint16_t octets[kTelemetryMaxFrameOctets];
     const unsigned n = encode_telemetry_frame(frame, octets, kTelemetryMaxFrameOctets);
     if (!sci_tx_queue(&telemetry_ring_, octets, n)) faults_ = static_cast<uint16_t>(faults_ | fault_telemetry_dropped);
-    else faults_ = static_cast<uint16_t>(faults_ & ~(fault_telemetry_dropped | fault_gps_line_errors));
+    else faults_ = static_cast<uint16_t>(faults_ & ~(fault_telemetry_dropped | fault_gps_line_errors | fault_period_missed));
   }
 
   LoopConfig config_;
@@ -192,6 +202,7 @@ class FirmwareLoop {
   uint16_t rejected_in_a_row_;
   uint16_t sequence_;
   uint16_t faults_;
+  uint32_t missed_periods_;
 };
 
 }  // namespace mpo_fw

@@ -55,7 +55,7 @@ void run(const FirmwareRunArgs& a) {
             << r.telemetry_dropped << "\n"
             << "  IMU reads " << r.imu.reads << ", good " << r.imu.good << "; IMU boot " << (r.imu_booted ? "ok" : "FAILED")
             << "\n  GPS fixes sent " << r.fix_arrival_us.size() << ", accepted RMC " << r.nmea.fixes_rmc << "\n"
-            << "  watchdog resets " << r.watchdog_resets << "\n"
+            << "  watchdog resets " << r.watchdog_resets << ", missed timer periods " << r.missed_periods << "\n"
             << "  step cycles: 0 on the host (the simulated timer does not run during the step); on the chip they are "
                "CPU Timer 0 counts\n";
   if (!a.out.empty()) {

@@ -6,6 +6,7 @@
 // octet stream, decoded by verification/telemetry/.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct FirmwareRunOptions {
   // register write (as a part would whose control registers sit at other addresses).
   uint16_t imu_prod_id = 0x4017;
   bool imu_ignores_writes = false;
+  // After each of these samples the loop's work takes `stall_us` longer (a slow step, a
+  // debugger halt): the next timer tick arrives before the loop waits for it.
+  std::vector<std::size_t> stall_after_samples;
+  uint64_t stall_us = 0;
   // The receiver sends nothing for the log's fixes in [from, to) seconds (an outage).
   double gps_dropout_from_s = -1.0, gps_dropout_to_s = -1.0;
 };
@@ -58,6 +63,7 @@ struct FirmwareRun {
   bool imu_booted = false;
   uint32_t telemetry_dropped = 0;
   uint64_t watchdog_resets = 0;
+  uint32_t missed_periods = 0;
 };
 
 namespace detail {
@@ -126,6 +132,8 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
     serve_gps(k);
     loop.period();
     run.sample_us.push_back(bus.now_us());
+    if (std::find(o.stall_after_samples.begin(), o.stall_after_samples.end(), k) != o.stall_after_samples.end())
+      bus.elapse_us(o.stall_us);
   }
   for (int t = 0; t < 100; ++t) {  // let the last frames leave the transmit FIFO
     bus.elapse_us(o.wait_poll_us);
@@ -138,6 +146,7 @@ FirmwareRun run_firmware(const QuantizedLog& log, const FirmwareRunOptions& o = 
   run.telemetry_rejections = decoder.rejections();
   run.nmea = loop.parser().counters();
   run.imu = loop.imu().counters;
+  run.missed_periods = loop.missed_periods();
   run.telemetry_dropped = loop.telemetry_dropped();
   run.watchdog_resets = sys.watchdog_resets();
   detail::g_spi = nullptr;

@@ -24,6 +24,7 @@ const NamedBit kFaultBits[] = {{mpo_fw::fault_imu_sample_rejected, "imu_sample_r
                                {mpo_fw::fault_imu_lost, "imu_lost"},
                                {mpo_fw::fault_imu_boot, "imu_boot"},
                                {mpo_fw::fault_imu_register_readback, "imu_register_readback"},
+                               {mpo_fw::fault_period_missed, "period_missed"},
                                {mpo_fw::fault_telemetry_dropped, "telemetry_dropped"},
                                {mpo_fw::fault_gps_line_errors, "gps_line_errors"}};
 

@@ -24,17 +24,19 @@ void cpu_timer0_start(uint32_t sysclk_hz, uint32_t rate_hz) {
   set(kTcr, static_cast<uint16_t>(kTcrSoft | kTcrFree | kTcrInterrupt));  // TSS = 0: running
 }
 
-uint32_t cpu_timer0_count() {
+uint32_t cpu_timer_count_at(uint32_t base) {
   // High word first, then low, then high again: a borrow between the two reads is seen.
-  uint16_t high = get(kTimHigh);
-  uint16_t low = get(kTimLow);
-  const uint16_t again = get(kTimHigh);
+  uint16_t high = hal::read16(base + kTimHigh);
+  uint16_t low = hal::read16(base + kTimLow);
+  const uint16_t again = hal::read16(base + kTimHigh);
   if (again != high) {
     high = again;
-    low = get(kTimLow);
+    low = hal::read16(base + kTimLow);
   }
   return (static_cast<uint32_t>(high) << 16) | low;
 }
+
+uint32_t cpu_timer0_count() { return cpu_timer_count_at(kBase); }
 
 bool cpu_timer0_period_elapsed() {
   const uint16_t tcr = get(kTcr);

@@ -20,6 +20,8 @@ void cpu_timer0_start(uint32_t sysclk_hz, uint32_t rate_hz);
 
 // The counter (counts down from PRD to 0, then reloads).
 uint32_t cpu_timer0_count();
+// The counter of the CPU timer whose registers start at `base` (Timer 0's layout).
+uint32_t cpu_timer_count_at(uint32_t base);
 
 // True once per period: TIF set (and then cleared by writing 1), for a polled loop.
 bool cpu_timer0_period_elapsed();

@@ -4,8 +4,10 @@
 // (registers/*.hpp); pointers are 32 bits on the C28x (SPRU514, specs/hardware-facts.md 4).
 #include <string.h>
 
+#include "target/drivers/cpu_timer1.hpp"
 #include "target/hal/cpu.hpp"
 #include "target/hal/hal.hpp"
+#include "target/registers/f28335_system.hpp"
 
 // The CPU's interrupt registers, as TI's DSP2833x_Device.h declares them [U: the cregister
 // keyword of cl2000, SPRU514].
@@ -69,13 +71,16 @@ uint32_t default_isr_address() { return reinterpret_cast<uint32_t>(&pie_default_
 void eallow() { __asm(" EALLOW"); }
 void edis() { __asm(" EDIS"); }
 
-// At least `us` microseconds at SYSCLKOUT = 150 MHz: each iteration of the volatile loop
-// takes at least one cycle, so 150 iterations are at least 1 us (longer in practice, which
-// only lengthens the ADIS16407's stall times, never shortens them).
+// At least `us` microseconds, measured on CPU Timer 1's free-running SYSCLKOUT count
+// (device_init starts it; issue 18), in steps of at most one second so that the cycle
+// count never overflows.
 void delay_us(uint32_t us) {
-  for (uint32_t u = 0; u < us; ++u)
-    for (volatile uint16_t i = 0; i < 150u; ++i) {
-    }
+  const uint32_t cycles_per_us = kSysclkHz / 1000000UL;
+  while (us > 0u) {
+    const uint32_t step = us < 1000000UL ? us : 1000000UL;
+    cpu_timer1_delay_cycles(step * cycles_per_us);
+    us -= step;
+  }
 }
 
 }  // namespace hal

@@ -29,6 +29,13 @@ const uint16_t kTcrStop = 0x0010u, kTcrReload = 0x0020u, kTcrSoft = 0x0400u, kTc
                kTcrFlag = 0x8000u;
 }  // namespace cpu_timer0
 
+// CPU Timer 1, a free-running count of SYSCLKOUT cycles for delays (issue 18): the same
+// register layout as Timer 0, at 0x0C08 [U: CPU_TIMER1 after CPU_TIMER0's 8 words in TI's
+// DSP2833x_Headers_nonBIOS.cmd as reproduced in public copies].
+namespace cpu_timer1 {
+const uint32_t kBase = 0x0C08u;
+}  // namespace cpu_timer1
+
 namespace pie {
 const uint32_t kBase = 0x0CE0u;
 const uint32_t kPiectrl = 0x0u, kPieack = 0x1u, kPieier1 = 0x2u;
@@ -58,8 +65,8 @@ const uint16_t kPllDiv = 10u, kDivselHalf = 2u;
 const uint16_t kHispcpDefault = 1u, kLospcpDefault = 2u;
 // PCLKCR0: SPIAENCLK b8, SCIAENCLK b10, SCIBENCLK b11 [V: f28335-bringup 2].
 const uint16_t kPclkcr0SpiA = 0x0100u, kPclkcr0SciA = 0x0400u, kPclkcr0SciB = 0x0800u;
-// PCLKCR3: CPUTIMER0ENCLK b8, GPIOINENCLK b13 [V: f28335-bringup 2].
-const uint16_t kPclkcr3Timer0 = 0x0100u, kPclkcr3GpioIn = 0x2000u;
+// PCLKCR3: CPUTIMER0ENCLK b8, CPUTIMER1ENCLK b9, GPIOINENCLK b13 [V: f28335-bringup 2].
+const uint16_t kPclkcr3Timer0 = 0x0100u, kPclkcr3Timer1 = 0x0200u, kPclkcr3GpioIn = 0x2000u;
 // PCLKCR0 [V: SPIAENCLK, SCIAENCLK named in DSP2833x_SysCtrl.c; bit positions U].
 // The watchdog (hardware-facts 3) [V]: WDKEY 0x55 then 0xAA services it; WDCR = 0x0068
 // (WDDIS with WDCHK = 101) disables it, 0x0028 (WDCHK = 101, prescale 0) enables it.

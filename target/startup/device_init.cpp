@@ -1,5 +1,6 @@
 #include "device_init.hpp"
 
+#include "target/drivers/cpu_timer1.hpp"
 #include "target/drivers/watchdog.hpp"
 #include "target/hal/cpu.hpp"
 #include "target/hal/hal.hpp"
@@ -62,15 +63,16 @@ uint16_t pll_set_150mhz() {
   return fault;
 }
 
-// The clocks of what the firmware uses, and nothing else: SPI-A, SCI-A, SCI-B, CPU Timer 0
-// and the GPIO input qualification clock (GPIOINENCLK, explicitly: the qualification of
+// The clocks of what the firmware uses, and nothing else: SPI-A, SCI-A, SCI-B, CPU Timers 0
+// (the loop) and 1 (delays), and the GPIO input qualification clock (GPIOINENCLK, explicitly: the qualification of
 // the SPI and SCI inputs depends on it) [V: f28335-bringup 2].
 void peripheral_clocks_enable() {
   hal::eallow();
   write_sys(sysctrl::kHispcp, sysctrl::kHispcpDefault);
   write_sys(sysctrl::kLospcp, sysctrl::kLospcpDefault);
   write_sys(sysctrl::kPclkcr0, static_cast<uint16_t>(sysctrl::kPclkcr0SpiA | sysctrl::kPclkcr0SciA | sysctrl::kPclkcr0SciB));
-  write_sys(sysctrl::kPclkcr3, static_cast<uint16_t>(sysctrl::kPclkcr3Timer0 | sysctrl::kPclkcr3GpioIn));
+  write_sys(sysctrl::kPclkcr3,
+            static_cast<uint16_t>(sysctrl::kPclkcr3Timer0 | sysctrl::kPclkcr3Timer1 | sysctrl::kPclkcr3GpioIn));
   hal::edis();
 }
 
@@ -109,6 +111,7 @@ uint16_t device_init() {
   const uint16_t fault = pll_set_150mhz();
   if (fault != startup_ok) return fault;
   peripheral_clocks_enable();
+  cpu_timer1_start_free_running();  // hal::delay_us counts its cycles from here on
   hal::copy_ramfuncs();
   hal::run_from_ram(&flash_wait_states_150mhz);
   pie_fill_vectors_and_enable();

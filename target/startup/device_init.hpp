@@ -26,7 +26,7 @@ const uint32_t kPllLockReads = 0x100000UL;
 
 // In order: watchdog disabled (again: harmless, and correct if entered without the code
 // start); interrupts off and the PIE cleared; the PLL to 150 MHz (stopping on the missing-
-// clock flag or no lock); the peripheral clocks; the ramfuncs copy and the flash wait
+// clock flag or no lock); the peripheral clocks; CPU Timer 1 free-running for delays; the ramfuncs copy and the flash wait
 // states set from RAM; the PIE's vectors all to the default handler, then the PIE enabled.
 // Returns the StartupFault bits; on a fault nothing after the PLL is touched.
 uint16_t device_init();

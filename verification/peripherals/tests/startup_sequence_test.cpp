@@ -37,12 +37,14 @@ struct Board {
   RegisterFileModel flash{"flash", 8, 0};
   RegisterFileModel gpio_ctrl{"GPIO control", 0x40, 0};
   RegisterFileModel gpio_data{"GPIO data", 0x20, 0x20};
+  RegisterFileModel timer1{"CPU Timer 1", 8, 8};
   Board() {
     bus.attach(0x7010, 32, &sys);
     bus.attach(0x0CE0, 0x120, &pie);
     bus.attach(0x0A80, 8, &flash);
     bus.attach(kGpioCtrl, 0x40, &gpio_ctrl);
     bus.attach(kGpioData, 0x20, &gpio_data);
+    bus.attach(0x0C08, 8, &timer1);
     bus.record_trace(true);
   }
   const std::vector<BusEvent>& trace() const { return bus.trace(); }
@@ -202,7 +204,7 @@ TEST(StartupSequence, PeripheralClocksAndPinsAreSetAndTheChipSelectNeverGlitches
   const auto& t = b.trace();
   const uint16_t pclkcr0 = b.sys.register_word(kPclkcr0 - 0x7010), pclkcr3 = b.sys.register_word(kPclkcr3 - 0x7010);
   EXPECT_EQ(pclkcr0 & 0x0D00u, 0x0D00u);  // SPI-A b8, SCI-A b10, SCI-B b11
-  EXPECT_EQ(pclkcr3 & 0x2100u, 0x2100u);  // CPU Timer 0 b8, GPIOINENCLK b13
+  EXPECT_EQ(pclkcr3 & 0x2300u, 0x2300u);  // CPU Timers 0 b8 and 1 b9, GPIOINENCLK b13
   // GPIO19 (GPA bit 19: the high words' bit 3): its latch set (GPASET) before it becomes an
   // output (GPADIR), and never cleared (GPACLEAR) during start-up.
   const long set = first(t, [](const BusEvent& e) { return e.kind == BusEvent::write && e.address == kGpioData + 3 && (e.value & 8u); });
@@ -220,6 +222,25 @@ TEST(StartupSequence, PeripheralClocksAndPinsAreSetAndTheChipSelectNeverGlitches
   const uint32_t mux2 = b.gpio_ctrl.word(8) | (static_cast<uint32_t>(b.gpio_ctrl.word(9)) << 16);
   for (const auto& [pin, mux] : std::vector<std::pair<unsigned, unsigned>>{{16, 1}, {17, 1}, {18, 1}, {19, 0}, {22, 3}, {23, 3}, {28, 1}, {29, 1}})
     EXPECT_EQ((mux2 >> (2 * (pin - 16))) & 3u, mux) << "GPIO" << pin;
+}
+
+// hal::delay_us counts Timer 1's SYSCLKOUT cycles on the chip: it runs free through the whole
+// 32-bit range (PRD 0xFFFFFFFF, no prescaler), without an interrupt, started once its clock
+// is on and the PLL runs at 150 MHz.
+TEST(StartupSequence, CpuTimer1RunsFreeForDelaysOnceThePllRuns) {
+  Board b;
+  ASSERT_EQ(mpo_fw::device_init(), mpo_fw::startup_ok);
+  const auto& t = b.trace();
+  EXPECT_EQ(b.timer1.word(2), 0xFFFFu);  // PRD low
+  EXPECT_EQ(b.timer1.word(3), 0xFFFFu);  // PRD high
+  EXPECT_EQ(b.timer1.word(6), 0u);       // TPR
+  EXPECT_EQ(b.timer1.word(7), 0u);       // TPRH
+  const uint16_t tcr = b.timer1.word(4);
+  EXPECT_EQ(tcr & 0x0010u, 0u);  // TSS clear: running
+  EXPECT_EQ(tcr & 0x4000u, 0u);  // TIE clear: no interrupt
+  const long start = last(t, write_to(0x0C08 + 4));
+  EXPECT_GT(start, first(t, write_to(kPclkcr3)));
+  EXPECT_GT(start, last(t, write_to(kPllsts)));
 }
 
 TEST(StartupSequence, LimpModeStopsBeforeThePllIsTouched) {

@@ -10,7 +10,11 @@
  * No heap (-heap 0): the firmware allocates nothing (DESIGN.md 6). The generated step's
  * State, the NMEA parser and the rings are static data (.bss). */
 -heap 0x0
--stack 0x400
+/* 4K words, all of L4: sized from measurement (verification/cross/scripts/firmware_stack.sh,
+ * ctest cross_firmware_stack): the largest flown configuration's call chain measured on the
+ * Cortex-M3 proxy is 1,420 C28x words, 2,840 with its 2x margin. The C28x's 16-bit SP needs
+ * the stack below 0x10000. */
+-stack 0x1000
 
 MEMORY
 {
@@ -26,7 +30,8 @@ PAGE 0:    /* program */
 PAGE 1:    /* data */
    BOOT_RSVD   : origin = 0x000000, length = 0x000050
    RAMM0M1     : origin = 0x000050, length = 0x0007B0
-   RAML4L7     : origin = 0x00C000, length = 0x004000
+   RAML4       : origin = 0x00C000, length = 0x001000   /* the stack */
+   RAML5L7     : origin = 0x00D000, length = 0x003000
 }
 
 SECTIONS
@@ -48,8 +53,8 @@ SECTIONS
    csmpasswds  : > CSM_PWL,   PAGE = 0
    .reset      : > RESET,     PAGE = 0, TYPE = DSECT   /* the boot ROM's, not ours */
 
-   .stack      : > RAMM0M1,   PAGE = 1
-   .bss        : > RAML4L7,   PAGE = 1   /* the step's State, the parser, the rings */
-   .data       : > RAML4L7,   PAGE = 1   /* initialised at start-up from .cinit */
-   .sysmem     : > RAML4L7,   PAGE = 1   /* empty: -heap 0 */
+   .stack      : > RAML4,     PAGE = 1
+   .bss        : > RAML5L7,   PAGE = 1   /* the step's State, the parser, the rings */
+   .data       : > RAML5L7,   PAGE = 1   /* initialised at start-up from .cinit */
+   .sysmem     : > RAMM0M1,   PAGE = 1   /* empty: -heap 0 */
 }

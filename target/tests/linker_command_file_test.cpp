@@ -123,15 +123,21 @@ TEST(LinkerCommandFile, TheProjectsSectionsAreDefinedWherePlacedAndUsed) {
     EXPECT_NE(hal.find(symbol), std::string::npos) << symbol << " is not what the copy reads";
   }
   EXPECT_NE(source("target/startup/device_init.cpp").find("#pragma CODE_SECTION(\"ramfuncs\")"), std::string::npos);
-  // The heap is empty (the firmware allocates nothing), the stack in M0/M1.
+  // The heap is empty (the firmware allocates nothing); the stack fits its memory, below
+  // 0x10000 (the C28x's SP is 16 bits); its size is checked against the measured need by
+  // cross_firmware_stack.
   const std::string cmd = without_comments(source(kCmd));
   EXPECT_NE(cmd.find("-heap 0x0"), std::string::npos);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(cmd, m, std::regex(R"(-stack\s+(0x[0-9A-Fa-f]+))")));
   const unsigned long stack = std::stoul(m[1], nullptr, 16);
   const auto memory = memories(cmd);
-  EXPECT_NE(placed.at(".stack").find("RAMM0M1"), std::string::npos);
-  EXPECT_LE(stack, memory.at("RAMM0M1").length) << "the stack does not fit its memory";
+  std::smatch where;
+  ASSERT_TRUE(std::regex_search(placed.at(".stack"), where, std::regex(R"(>\s*(\w+))")));
+  const Memory& stack_memory = memory.at(where[1]);
+  EXPECT_EQ(stack_memory.page, 1);
+  EXPECT_LE(stack, stack_memory.length) << "the stack does not fit " << where[1];
+  EXPECT_LE(stack_memory.origin + stack_memory.length, 0x10000UL) << "the stack must lie below 0x10000";
 }
 
 // The F28335's memory map (f28335-bringup 1 and 3): each memory of the linker file inside
@@ -156,7 +162,8 @@ TEST(LinkerCommandFile, MemoriesMatchTheF28335MemoryMap) {
       {"RESET", 0, 0x3FFFC0, 0x3FFFC2, true},    // the reset vector
       {"BOOT_RSVD", 1, 0x0000, 0x0050, true},    // the boot ROM's stack, 0x0000-0x004F
       {"RAMM0M1", 1, 0x0050, 0x0800, false},     // M0 0x0000 and M1 0x0400, 1K each
-      {"RAML4L7", 1, 0xC000, 0x10000, false}};   // L4-L7 0xC000-0xFFFF
+      {"RAML4", 1, 0xC000, 0x10000, false},      // L4-L7 0xC000-0xFFFF: the stack in L4,
+      {"RAML5L7", 1, 0xC000, 0x10000, false}};   // the data in L5-L7
   for (const Region& r : map) {
     ASSERT_EQ(memory.count(r.memory), 1u) << r.memory;
     const Memory& m = memory.at(r.memory);

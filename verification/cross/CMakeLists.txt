@@ -24,9 +24,12 @@ add_test(NAME cross_firmware COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_cro
   "${MPO_CROSS_WORK}/firmware")
 # The NMEA parser and the telemetry encoder on a capture, on the host and under simavr
 # (16-bit int): the records must match byte for byte.
+# The F28335 image's -stack against the measured call chain of every flown configuration (issue 18).
+add_test(NAME cross_firmware_stack COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_stack.sh" "${PROJECT_SOURCE_DIR}"
+         "${MPO_CROSS_WORK}/firmware_stack")
 add_test(NAME cross_firmware_simavr COMMAND bash "${MPO_CROSS_DIR}/scripts/firmware_simavr.sh" "${PROJECT_SOURCE_DIR}"
   "${MPO_CROSS_WORK}/firmware_simavr")
-set_tests_properties(cross_firmware cross_firmware_simavr PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(cross_firmware cross_firmware_stack cross_firmware_simavr PROPERTIES SKIP_RETURN_CODE 77)
 
 # The configurations, by family (one ctest entry per family and compiler or target, so that
 # ctest -j2 spreads the compile time, which the large Np = 3 sources dominate).

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# firmware_stack.sh SOURCE_ROOT WORK
+# The F28335 image's stack sized from measurement (issue 18): for every committed
+# configuration the firmware can fly (its header's rate 50 Hz and the ADIS16407's LSBs,
+# target/loop/board_check.hpp), the firmware's call chain measured with arm-none-eabi-g++
+# -fstack-usage on a Cortex-M3 (the proxy TI's compiler cannot replace here):
+#   need = the generated step's frame + the largest other frame in its file (a math helper
+#          it calls) + the largest frame of the chip's main with the loop instantiated + the
+#          largest frame of the drivers it calls,
+# in bytes, then in C28x 16-bit words (bytes / 2: every ARM slot holds at least what two
+# C28x words hold), doubled as the margin for a target with fewer registers (more spills)
+# and another compiler. The result must not exceed F28335.cmd's -stack, which must fit the
+# memory .stack is placed in; a configuration that outgrows it fails CI, not the board.
+set -euo pipefail
+SOURCE_ROOT="$1"; work="$2"
+source "$SOURCE_ROOT/verification/cross/scripts/cross_common.sh"
+require_tool arm-none-eabi-g++
+rm -rf "$work" && mkdir -p "$work"
+arm_flags=(-mcpu=cortex-m3 -mthumb -mfloat-abi=soft -ffreestanding -fno-exceptions -fno-rtti -O2 -fstack-usage "${CXX03_FLAGS[@]}")
+cmd="$SOURCE_ROOT/target/f28335/F28335.cmd"
+stack_words=$(( $(sed -n 's/^-stack[[:space:]]*\(0x[0-9A-Fa-f]*\).*/\1/p' "$cmd") ))
+[ "$stack_words" -gt 0 ] || { echo "FAIL: no -stack in $cmd" >&2; exit 1; }
+
+# frame SU_FILE [PATTERN [-v]]: the largest frame (bytes) of the functions matching (or, with
+# -v, not matching) PATTERN in a -fstack-usage file.
+frame() {
+  grep ${3:-} -e "${2:-.}" "$1" | awk -F'\t' 'BEGIN { m = 0 } $2 + 0 > m { m = $2 + 0 } END { print m }'
+}
+
+# The drivers' largest frame (the same for every configuration).
+driver_frame=0
+while read -r src; do
+  name="$(echo "$src" | tr '/' '_' | sed 's/\.cpp$//')"
+  arm-none-eabi-g++ "${arm_flags[@]}" -I"$SOURCE_ROOT" -c "$SOURCE_ROOT/$src" -o "$work/$name.o"
+  f=$(frame "$work/$name.su")
+  [ "$f" -gt "$driver_frame" ] && driver_frame=$f
+done < <(cd "$SOURCE_ROOT" && find target/drivers target/gps target/telemetry target/loop -name '*.cpp' | sort)
+
+worst=0; worst_config=""; flown=0
+for header in "$GENERATED"/*/*.hpp; do
+  config="$(basename "$header" .hpp)"
+  [ -f "$GENERATED/$config/$config.cpp" ] || continue
+  grep -q 'sample_rate_millihz = 50000UL;' "$header" && grep -q 'gyro_lsb_micro_dps = 50000UL;' "$header" || continue
+  flown=$((flown + 1))
+  base="$work/$config"
+  arm-none-eabi-g++ "${arm_flags[@]}" -I"$GENERATED" -c "$GENERATED/$config/$config.cpp" -o "$base.o"
+  # shellcheck disable=SC2046
+  arm-none-eabi-g++ "${arm_flags[@]}" -I"$SOURCE_ROOT" -I"$GENERATED" $(config_defines "$config") \
+    -c "$SOURCE_ROOT/target/f28335/main_f28335.cpp" -o "$base.main.o"
+  step_frame=$(frame "$base.su" '::step(')
+  helper_frame=$(frame "$base.su" '::step(' -v)
+  loop_frame=$(frame "$base.main.su")
+  bytes=$((step_frame + helper_frame + loop_frame + driver_frame))
+  words=$(( (bytes + 1) / 2 ))
+  required=$((2 * words))
+  echo "$config: step $step_frame + helper $helper_frame + loop $loop_frame + driver $driver_frame = $bytes bytes (Cortex-M3) = $words C28x words, with the 2x margin $required of the stack's $stack_words"
+  if [ "$required" -gt "$worst" ]; then worst=$required; worst_config=$config; fi
+done
+[ "$flown" -gt 0 ] || { echo "FAIL: no committed configuration at 50 Hz on the ADIS16407's scales" >&2; exit 1; }
+echo "largest: $worst words ($worst_config); F28335.cmd's -stack: $stack_words words ($flown configurations the firmware can fly)"
+if [ "$worst" -gt "$stack_words" ]; then
+  echo "FAIL: $worst_config needs $worst stack words with the margin, more than F28335.cmd's -stack $stack_words" >&2
+  exit 1
+fi
+echo "OK: every flown configuration's stack estimate, with its margin, fits -stack"

@@ -13,6 +13,11 @@
 // The driver and the host model (verification/peripherals/adis16407_model.*) share this
 // table, so a wrong address here would not show in the host tests: check it against the
 // data sheet's Table 8 before flying.
+// No primary source for the control registers (GPIO_CTRL .. DIAG_STAT, GLOB_CMD) was found
+// (issue 18: the project's search of ADI's documents reached the burst description and
+// PROD_ID, never Table 8). So the firmware proves the map at boot instead: PROD_ID first,
+// then every control register it writes (SMPL_PRD, SENS_AVG) read back, a mismatch raising
+// its own telemetry fault bit (fault_imu_register_readback, bit 5) from the first frame.
 #ifndef MPO_TARGET_DRIVERS_ADIS16407_REGISTERS_HPP
 #define MPO_TARGET_DRIVERS_ADIS16407_REGISTERS_HPP
 

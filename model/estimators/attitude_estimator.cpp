@@ -25,6 +25,7 @@ AttitudeEstimator::AttitudeEstimator(const EstimatorConfig& config) : config_(co
     vector_.emplace(config_);
   else if (config_.kind == EstimatorKind::mpo)
     mpo_.emplace(make_mpo_gain(config_));
+  continuous_state_names_ = make_continuous_state_names();
 }
 
 void AttitudeEstimator::init(const SensorCounts& raw_first) {
@@ -174,7 +175,7 @@ double AttitudeEstimator::spectral_radius(const MatX& F_d, const MatX& L_o, cons
   return Eigen::EigenSolver<MatX>(closed_loop, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
-std::vector<std::string> AttitudeEstimator::continuous_state_names() const {
+std::vector<std::string> AttitudeEstimator::make_continuous_state_names() const {
   std::vector<std::string> names;
   if (config_.form == Form::quat || vector_)
     names = {"q1", "q2", "q3", "q4"};
@@ -186,9 +187,9 @@ std::vector<std::string> AttitudeEstimator::continuous_state_names() const {
 }
 
 void AttitudeEstimator::perturb_continuous_state(const std::vector<double>& delta) {
-  if (delta.size() != continuous_state_names().size())
+  if (delta.size() != continuous_state_names_.size())
     throw std::invalid_argument("perturb_continuous_state: " + std::to_string(delta.size()) + " deltas for " +
-                                std::to_string(continuous_state_names().size()) + " states");
+                                std::to_string(continuous_state_names_.size()) + " states");
   if (vector_) {
     vector_->perturb(Vec4(delta[0], delta[1], delta[2], delta[3]), Vec3(delta[4], delta[5], delta[6]),
                      Vec3(delta[7], delta[8], delta[9]));

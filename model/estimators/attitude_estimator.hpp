@@ -55,7 +55,7 @@ class AttitudeEstimator {
   // states; accel_lp_x..z for the vector model), in SI units. Discrete states (counters,
   // GPS engagement) and the EKF's covariance are not among them: P weighs the correction
   // and reaches the attitude only through the gain.
-  std::vector<std::string> continuous_state_names() const;
+  const std::vector<std::string>& continuous_state_names() const { return continuous_state_names_; }
   // Adds delta (in continuous_state_names' order) to those states. The quaternion is then
   // renormalized, as eq. 7 keeps it, and the Euler pitch held within its limit.
   void perturb_continuous_state(const std::vector<double>& delta);
@@ -68,6 +68,7 @@ class AttitudeEstimator {
   void step_euler(const Vec3& w, const Measurement& m);
   double spectral_radius(const MatX& F_d, const MatX& L_o, const MatX& H, const Quat* prediction) const;
   void make_ekf();
+  std::vector<std::string> make_continuous_state_names() const;
 
   EstimatorConfig config_;
   MeasurementBuilder builder_;
@@ -79,6 +80,7 @@ class AttitudeEstimator {
   Vec3 last_good_gyro_ = Vec3::Zero();
   Vec3 b_ = Vec3::Zero();      // gyro bias, body, rad/s (forms with bias states)
   bool spectral_radius_enabled_ = false;
+  std::vector<std::string> continuous_state_names_;  // fixed by the configuration
   StepDiagnostics diagnostics_;
 };
 

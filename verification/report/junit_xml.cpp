@@ -22,6 +22,14 @@ std::string escape_xml(std::string text) {
   return escape_html(text);
 }
 
+// CI systems split a classname at its dots into packages: a CSV log's stem ("run.2026")
+// must stay one name.
+std::string without_dots(std::string name) {
+  for (char& c : name)
+    if (c == '.') c = '_';
+  return name;
+}
+
 std::string seconds_text(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", seconds >= 0 ? seconds : 0.0);
@@ -77,7 +85,7 @@ verify::Verdict worst_of(const Suite& s) {
 std::string testsuite(const RunKey& key, const Suite& s, verify::Verdict overall) {
   const bool global = key.first.empty();
   const std::string name = global ? "mpo verify" : key.first + " / " + key.second;
-  const std::string classname = global ? "mpo_verify" : "mpo_verify." + key.first + "." + key.second;
+  const std::string classname = global ? "mpo_verify" : "mpo_verify." + without_dots(key.first) + "." + without_dots(key.second);
   std::string x = "  <testsuite name=\"" + escape_xml(name) + "\" tests=\"" + std::to_string(s.checks.size()) +
                   "\" failures=\"" + std::to_string(s.failures) + "\" errors=\"0\" skipped=\"0\" time=\"" +
                   seconds_text(s.seconds) + "\">\n";

@@ -103,6 +103,23 @@ TEST_F(Junit, AFailureCarriesTheCheckDetailAndTheRunTime) {
   EXPECT_NEAR(bit_exact->DoubleAttribute("time"), 0.06, 5e-4);
 }
 
+TEST_F(Junit, ALogNameWithDotsStaysOneNameInTheClassname) {
+  for (auto& l : run.logs)
+    if (l.name == "uav") l.name = "flight.2026-12-21";
+  for (auto& r : run.runs)
+    if (r.log == "uav") r.log = "flight.2026-12-21";
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(junit_xml(run, evaluate_checks(run, thresholds)).c_str()), tinyxml2::XML_SUCCESS);
+  bool seen = false;
+  for (const XMLElement* s = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite"); s;
+       s = s->NextSiblingElement("testsuite"))
+    if (std::string(s->Attribute("name")) == "ekf_euler_test / flight.2026-12-21") {
+      EXPECT_STREQ(s->FirstChildElement("testcase")->Attribute("classname"), "mpo_verify.ekf_euler_test.flight_2026-12-21");
+      seen = true;
+    }
+  EXPECT_TRUE(seen);
+}
+
 TEST_F(Junit, WrittenWholeOrNotAtAll) {
   const mpo::testing::TempDir dir("junit");
   const std::filesystem::path file = dir.path() / "verify.xml";

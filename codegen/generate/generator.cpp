@@ -284,13 +284,14 @@ std::string source_text(const EstimatorConfig& config, const Emission& e, const 
   const int counters = std::max(1, e.formats.saturation_counters);
   s << "void step(State* s, const Inputs* in, Outputs* out) {\n  int32_t flags[" << flags << "];\n"
     << ir::emit_function_body(g, e.formats, step_interface(e.step))
-    << "  uint32_t total = s->unexpected_overflows;\n"
-    << "  for (int i = 0; i < " << counters << "; ++i) total += s->saturations[i];\n"
+    << "  const uint32_t total = mpo_step::counter_total(s->unexpected_overflows, s->saturations, " << counters
+    << ");\n"
     << "  out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);\n"
-    << "  uint16_t status = static_cast<uint16_t>(total != 0u ? " << (1u << flags) << "u : 0u);\n"
-    << "  for (int k = 0; k < " << flags << "; ++k)\n"
-    << "    if (flags[k] != 0) status = static_cast<uint16_t>(status | (1u << k));\n"
-    << "  out->status = status;\n}\n\n}  // namespace " << config.name << "\n";
+    << "  out->status = static_cast<uint16_t>((total != 0u ? " << (1u << flags) << "u : 0u)";
+  /* One term per flag with constant indices, not a loop: a 32-bit core then keeps the
+     flags in registers (the loop kept them in memory: 30 Cortex-M3 instructions a step). */
+  for (size_t f = 0; f < flags; ++f) s << " |\n      (flags[" << f << "] != 0 ? " << (1u << f) << "u : 0u)";
+  s << ");\n}\n\n}  // namespace " << config.name << "\n";
   return s.str();
 }
 

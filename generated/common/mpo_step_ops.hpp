@@ -220,6 +220,24 @@ MPO_SMALL_OP int32_t select_q(bool c, int32_t a, int na, int32_t b, int nb, int 
   return c ? to_format(a, na, nr, rounding, counter) : to_format(b, nb, nr, rounding, counter);
 }
 
+/* total plus the n saturation counters of a step (each at most 0xFFFF, n < 2^16, so the
+   sum stays below 2^32): the step's Outputs::saturations. On a 64-bit core GCC and Clang
+   vectorise the plain loop; a 32-bit core pays a compare and a branch per counter there
+   (47 counters: about 95 of mpo_vector_broad_best's Cortex-M3 instructions per step), so
+   it takes sixteen, then four, per iteration (issue 19; 3,324 -> 3,247 there). The first operand of each sum is uint32_t, so
+   the sums are never done in a 16-bit int. */
+MPO_SMALL_OP uint32_t counter_total(uint32_t total, const uint16_t* c, int n) {
+  int i = 0;
+#if !MPO_NATIVE_64
+  for (; i + 16 <= n; i += 16)
+    total += static_cast<uint32_t>(c[i]) + c[i + 1] + c[i + 2] + c[i + 3] + c[i + 4] + c[i + 5] + c[i + 6] + c[i + 7] +
+             c[i + 8] + c[i + 9] + c[i + 10] + c[i + 11] + c[i + 12] + c[i + 13] + c[i + 14] + c[i + 15];
+  for (; i + 4 <= n; i += 4) total += static_cast<uint32_t>(c[i]) + c[i + 1] + c[i + 2] + c[i + 3];
+#endif
+  for (; i < n; ++i) total += c[i];
+  return total;
+}
+
 /* ---- Math functions (mpo_math.hpp): radians in the graph, binary angles inside. ---- */
 
 /* The quantized polynomials of one configuration (emitted as constant tables). */

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_ground (ekf, euler, 50 Hz)
  * configuration hash:   c87ba220d364931c (FNV-1a 64 of its canonical text)
- * generator hash:       418e6d6c66587f71 (codegen sources and codegen/VERSION)
+ * generator hash:       bf06e31963c502d8 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  555 (add 19, and 26, asin 2, atan2 3, clamp 28, cos 7, div 13, dot 109, less 85, mul 102, neg 12, norm 1, not 27, or 20, select 74, sin 7, sqrt 6, sub 14)
  * Q formats:            ekf_euler_ground/qformats.csv
@@ -78,7 +78,7 @@ static const int32_t mag_full_scale_counts = 5000;
  * plus its deepest chain of callees' frames (-fstack-usage, -fcallgraph-info), measured by
  * verification/cross/scripts/step_stack.sh into codegen/stack/step_stack_cortex_m3.csv.
  * 0: not measured (a configuration outside that table). */
-static const uint32_t step_stack_bytes_cortex_m3 = 776UL;
+static const uint32_t step_stack_bytes_cortex_m3 = 768UL;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_broad (ekf, quat, 285.714 Hz)
  * configuration hash:   3d48df14ae96f72d (FNV-1a 64 of its canonical text)
- * generator hash:       418e6d6c66587f71 (codegen sources and codegen/VERSION)
+ * generator hash:       bf06e31963c502d8 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  707 (add 25, and 20, asin 2, atan2 4, clamp 30, cos 5, div 17, dot 214, less 53, mul 160, neg 28, norm 3, not 22, or 7, select 82, sin 5, sqrt 10, sub 20)
  * Q formats:            ekf_quat_broad/qformats.csv
@@ -83,7 +83,7 @@ static const int32_t mag_full_scale_counts = 8000;
  * plus its deepest chain of callees' frames (-fstack-usage, -fcallgraph-info), measured by
  * verification/cross/scripts/step_stack.sh into codegen/stack/step_stack_cortex_m3.csv.
  * 0: not measured (a configuration outside that table). */
-static const uint32_t step_stack_bytes_cortex_m3 = 1272UL;
+static const uint32_t step_stack_bytes_cortex_m3 = 1256UL;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

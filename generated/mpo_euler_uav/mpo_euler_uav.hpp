@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_uav (mpo, euler, 50 Hz)
  * configuration hash:   d229bbf0cf899057 (FNV-1a 64 of its canonical text)
- * generator hash:       418e6d6c66587f71 (codegen sources and codegen/VERSION)
+ * generator hash:       bf06e31963c502d8 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  321 (add 10, and 11, asin 2, atan2 3, clamp 22, cos 7, div 10, dot 83, less 34, mul 52, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 3, sub 10)
  * Q formats:            mpo_euler_uav/qformats.csv
@@ -71,7 +71,7 @@ static const int32_t mag_full_scale_counts = 5000;
  * plus its deepest chain of callees' frames (-fstack-usage, -fcallgraph-info), measured by
  * verification/cross/scripts/step_stack.sh into codegen/stack/step_stack_cortex_m3.csv.
  * 0: not measured (a configuration outside that table). */
-static const uint32_t step_stack_bytes_cortex_m3 = 496UL;
+static const uint32_t step_stack_bytes_cortex_m3 = 488UL;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

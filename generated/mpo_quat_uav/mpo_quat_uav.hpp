@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_uav (mpo, quat, 50 Hz)
  * configuration hash:   aeda5bf74f2f9807 (FNV-1a 64 of its canonical text)
- * generator hash:       418e6d6c66587f71 (codegen sources and codegen/VERSION)
+ * generator hash:       bf06e31963c502d8 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  420 (add 12, and 15, asin 2, atan2 4, clamp 20, cos 5, div 12, dot 144, less 27, mul 59, neg 16, norm 3, not 21, or 4, select 51, sin 5, sqrt 5, sub 15)
  * Q formats:            mpo_quat_uav/qformats.csv
@@ -72,7 +72,7 @@ static const int32_t mag_full_scale_counts = 5000;
  * plus its deepest chain of callees' frames (-fstack-usage, -fcallgraph-info), measured by
  * verification/cross/scripts/step_stack.sh into codegen/stack/step_stack_cortex_m3.csv.
  * 0: not measured (a configuration outside that table). */
-static const uint32_t step_stack_bytes_cortex_m3 = 568UL;
+static const uint32_t step_stack_bytes_cortex_m3 = 560UL;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

@@ -1234,13 +1234,13 @@ void step(State* s, const Inputs* in, Outputs* out) {
   s->q2 = mpo_step::to_format(t1300, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q3 = mpo_step::to_format(t1302, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
   s->q4 = mpo_step::to_format(t1304, 29, 29, mpo_fixed::half_even_rounding, &s->unexpected_overflows);
-  uint32_t total = s->unexpected_overflows;
-  for (int i = 0; i < 298; ++i) total += s->saturations[i];
+  const uint32_t total = mpo_step::counter_total(s->unexpected_overflows, s->saturations, 298);
   out->saturations = static_cast<uint16_t>(total > 0xFFFFu ? 0xFFFFu : total);
-  uint16_t status = static_cast<uint16_t>(total != 0u ? 16u : 0u);
-  for (int k = 0; k < 4; ++k)
-    if (flags[k] != 0) status = static_cast<uint16_t>(status | (1u << k));
-  out->status = status;
+  out->status = static_cast<uint16_t>((total != 0u ? 16u : 0u) |
+      (flags[0] != 0 ? 1u : 0u) |
+      (flags[1] != 0 ? 2u : 0u) |
+      (flags[2] != 0 ? 4u : 0u) |
+      (flags[3] != 0 ? 8u : 0u));
 }
 
 }  // namespace mpo_quat_uav_tuned

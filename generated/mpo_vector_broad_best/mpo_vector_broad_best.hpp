@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_vector_broad_best (mpo, quat, 285.714 Hz)
  * configuration hash:   b9e602f991c9d653 (FNV-1a 64 of its canonical text)
- * generator hash:       418e6d6c66587f71 (codegen sources and codegen/VERSION)
+ * generator hash:       bf06e31963c502d8 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  333 (add 3, and 15, atan2 1, clamp 21, div 1, dot 71, less 63, mul 36, neg 8, norm 1, not 14, or 2, select 80, sub 17)
  * Q formats:            mpo_vector_broad_best/qformats.csv
@@ -86,7 +86,7 @@ static const int32_t mag_full_scale_counts = 8000;
  * plus its deepest chain of callees' frames (-fstack-usage, -fcallgraph-info), measured by
  * verification/cross/scripts/step_stack.sh into codegen/stack/step_stack_cortex_m3.csv.
  * 0: not measured (a configuration outside that table). */
-static const uint32_t step_stack_bytes_cortex_m3 = 584UL;
+static const uint32_t step_stack_bytes_cortex_m3 = 576UL;
 
 /* Alignment at rest from one sample (eq. 65-67): sets every state word and clears the
  * counters. Level when the accelerometer is invalid, heading 0 when the magnetometer is. */

@@ -28,7 +28,7 @@ namespace mpo::codegen {
 
 namespace {
 
-const char* const kRuntimeHeaders[] = {"mpo_fixed.hpp", "mpo_math.hpp", "mpo_step_ops.hpp"};
+const char* const kRuntimeHeaders[] = {"mpo_c28x.hpp", "mpo_fixed.hpp", "mpo_math.hpp", "mpo_step_ops.hpp"};
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

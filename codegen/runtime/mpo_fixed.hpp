@@ -57,7 +57,9 @@ void mpo_fixed_trap();
    mpo_step_ops.hpp then keep the 64-bit form (fewer instructions there); elsewhere they
    take 32-bit forms with the same results (codegen/tests/runtime_dot_test.cpp checks both,
    the second build with MPO_FORCE_32BIT_PATHS). */
-#if (defined(__LP64__) || defined(_WIN64)) && !defined(MPO_FORCE_32BIT_PATHS)
+#include "mpo_c28x.hpp" /* MPO_C28X_INTRINSICS: TI's cl2000, or the host emulation of its intrinsics */
+
+#if (defined(__LP64__) || defined(_WIN64)) && !defined(MPO_FORCE_32BIT_PATHS) && !MPO_C28X_INTRINSICS
 #define MPO_NATIVE_64 1
 #else
 #define MPO_NATIVE_64 0
@@ -94,7 +96,9 @@ enum Rounding { floor_rounding = 0, half_up_rounding = 1, half_even_rounding = 2
    at a tie. |v| <= 2^62, so the sum cannot overflow. (The comparison with the tie it
    replaces cost a third more instructions in the inlined x86 step.) */
 MPO_SMALL_OP int64_t shift_right_half_even(int64_t v, int s) {
-  const int64_t odd = (v >> s) & 1;
+  /* The parity from the low word, AND-ed in 32 bits: a 64-bit AND is a run-time-support
+     call on the C28x (SPRU514, "Operations Evaluated With Run-Time-Support Calls"). */
+  const int64_t odd = static_cast<int64_t>(static_cast<uint32_t>(static_cast<uint64_t>(v >> s)) & 1u);
   return (v + ((static_cast<int64_t>(1) << (s - 1)) - 1) + odd) >> s;
 }
 
@@ -122,6 +126,13 @@ static uint16_t* const proven_in_range = 0;
 /* Saturate a 64-bit value into int32_t. */
 MPO_SMALL_OP int32_t saturate(int64_t v, uint16_t* counter) {
   if (counter == 0) return static_cast<int32_t>(v); /* proven in range: see proven_in_range */
+#if MPO_C28X_INTRINSICS
+  if (!mpo_c28x::fits_int32(v)) {
+    count_overflow(counter);
+    return mpo_c28x::is_negative(v) ? kMin : kMax;
+  }
+  return static_cast<int32_t>(v);
+#endif
   if (v > static_cast<int64_t>(kMax)) { count_overflow(counter); return kMax; }
   if (v < static_cast<int64_t>(kMin)) { count_overflow(counter); return kMin; }
   return static_cast<int32_t>(v);
@@ -199,7 +210,9 @@ inline int leading_zeros32_portable(uint32_t x) {
    32-bit type (GCC's; CLZ on the Cortex-M3, LZCNT/BSR on x86; a libgcc routine on the
    AVR): the normalisation of every division and square root (issue 19). */
 inline int leading_zeros32(uint32_t x) {
-#if defined(__GNUC__) && defined(__SIZEOF_INT__) && __SIZEOF_INT__ == 4
+#if MPO_C28X_INTRINSICS
+  return mpo_c28x::leading_zeros32(x);
+#elif defined(__GNUC__) && defined(__SIZEOF_INT__) && __SIZEOF_INT__ == 4
   return __builtin_clz(x);
 #elif defined(__GNUC__) && defined(__SIZEOF_LONG__) && __SIZEOF_LONG__ == 4
   return __builtin_clzl(x);
@@ -246,7 +259,9 @@ inline uint32_t divide_64_by_32_digits(uint64_t n, uint32_t d) {
    digits above (a 64-bit '/' there is a run-time-support routine: up to 2631 cycles on the
    C28x, SPRACN6 Table 4). */
 inline uint32_t divide_64_by_32(uint64_t n, uint32_t d) {
-#if MPO_NATIVE_64
+#if MPO_C28X_INTRINSICS
+  return mpo_c28x::divide_64_by_32(n, d);
+#elif MPO_NATIVE_64
   return static_cast<uint32_t>(n / d);
 #else
   return divide_64_by_32_digits(n, d);
@@ -281,6 +296,16 @@ template <int S> struct divide {
     return rounded_quotient(shift_left_64<S>::apply(a), b, counter);
   }
 };
+
+/* floor(n / d), d > 0: the C operator on most cores; on the C28x the SUBCUL division, where
+   the operator is a run-time-support call (the square roots' Newton steps). */
+inline uint32_t divide_32_by_32(uint32_t n, uint32_t d) {
+#if MPO_C28X_INTRINSICS
+  return mpo_c28x::divide_64_by_32(n, d);
+#else
+  return n / d;
+#endif
+}
 
 /* floor(sqrt(x)) of a 32-bit word, one root bit per step (no division), the first step's
    bit at most `bit` (a power of 4). */
@@ -334,7 +359,7 @@ inline uint32_t isqrt_high_half(uint32_t h) {
 inline uint32_t isqrt32_normalized(uint32_t x) {
   const uint32_t s = isqrt_high_half(x >> 16); /* in [2^7, 2^8) */
   const uint32_t rest = x - ((s * s) << 16);                                 /* in [0, (2s + 1) 2^16) */
-  const uint32_t r = (s << 8) + (rest >> 9) / s;
+  const uint32_t r = (s << 8) + divide_32_by_32(rest >> 9, s);
   uint32_t root = r > 0xFFFFu ? 0xFFFFu : r;
   if (root * root > x) --root;
   return root;
@@ -355,7 +380,7 @@ inline int64_t isqrt64(int64_t v) {
   const uint64_t un = u << shift;
   const uint32_t s = isqrt32_normalized(static_cast<uint32_t>(un >> 32)); /* in [2^15, 2^16) */
   const uint64_t rest = un - (static_cast<uint64_t>(s * s) << 32); /* in [0, (2s + 1) 2^32) */
-  const uint32_t step = static_cast<uint32_t>(rest >> 17) / s;  /* floor(rest / (2 s 2^16)) */
+  const uint32_t step = divide_32_by_32(static_cast<uint32_t>(rest >> 17), s); /* floor(rest / (2 s 2^16)) */
   const uint64_t r = (static_cast<uint64_t>(s) << 16) + step;
   uint32_t root = r > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(r);
   if (static_cast<uint64_t>(root) * root > un) --root;

@@ -77,3 +77,14 @@ target_link_options(runtime_tests_ubsan PRIVATE -fsanitize=undefined)
 target_include_directories(runtime_tests_ubsan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(runtime_tests_ubsan PRIVATE GTest::gtest_main)
 gtest_discover_tests(runtime_tests_ubsan TEST_PREFIX "ubsan." DISCOVERY_TIMEOUT 60)
+
+# The C28x path of the runtime (codegen/runtime/mpo_c28x.hpp, issue 19): TI's intrinsics
+# emulated on the host (c28x/c28x_intrinsics_emulated.hpp, included first), the runtime's
+# exact-reference tests run through it, and the intrinsic forms' own exhaustive, random and
+# edge tests. The generated steps built the same way: verification/cross, cross_host_c28x_*.
+set(MPO_C28X_EMULATION "${CMAKE_CURRENT_SOURCE_DIR}/c28x/c28x_intrinsics_emulated.hpp")
+add_executable(runtime_c28x_path_tests runtime_test.cpp runtime_dot_test.cpp c28x_path_test.cpp)
+target_compile_options(runtime_c28x_path_tests PRIVATE ${MPO_RUNTIME_TEST_WARNINGS} -include ${MPO_C28X_EMULATION})
+target_include_directories(runtime_c28x_path_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(runtime_c28x_path_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(runtime_c28x_path_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "c28x.")

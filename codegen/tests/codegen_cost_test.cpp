@@ -153,8 +153,8 @@ TEST(CostTable, NormCostsItsTerms) {
 
 // A known answer from the committed table's own numbers, worked by hand from
 // c28x_cycles.toml (not from the code): y = clamp(a * b + c, [-1, 1]) with a 2-term norm
-// beside it. Live: 3 inputs (2 / 5 each), mul 14 / 30, add 21 / 48, clamp 15 / 41, norm
-// 267 + 2 x 8 / 957 + 2 x 25; 2 roots (2 / 5 each), 1 counter (6 / 15), call 16 / 38,
+// beside it. Live: 3 inputs (2 / 5 each), mul 19 / 43, add 21 / 48, clamp 15 / 33, norm
+// 235 + 2 x 8 / 761 + 2 x 25; 2 roots (2 / 5 each), 1 counter (2 / 3), call 16 / 38,
 // interrupt 37 / 68.
 TEST(CostTable, CommittedTableKnownAnswer) {
   const cost::CycleTable table = cost::load_cycle_table(MPO_RUNTIME_DIR "/../cost/c28x_cycles.toml");
@@ -163,10 +163,10 @@ TEST(CostTable, CommittedTableKnownAnswer) {
   g.output("y", g.clamp(g.add(g.mul(a, b), c), ir::Interval{-1, 1}));
   g.output("n", g.sqrt(g.dot({ir::DotTerm{a, a, false}, ir::DotTerm{b, b, false}})));
   const cost::StepCost cost = cost::estimate_step_cost(g, table, 1);
-  EXPECT_EQ(cost.op_cycles.low, 3 * 2 + 14 + 21 + 15 + 267 + 2 * 8);
-  EXPECT_EQ(cost.op_cycles.high, 3 * 5 + 30 + 48 + 41 + 957 + 2 * 25);
-  EXPECT_EQ(cost.overhead_cycles.low, 16 + 37 + 2 * 2 + 6);
-  EXPECT_EQ(cost.overhead_cycles.high, 38 + 68 + 2 * 5 + 15);
+  EXPECT_EQ(cost.op_cycles.low, 3 * 2 + 19 + 21 + 15 + 235 + 2 * 8);
+  EXPECT_EQ(cost.op_cycles.high, 3 * 5 + 43 + 48 + 33 + 761 + 2 * 25);
+  EXPECT_EQ(cost.overhead_cycles.low, 16 + 37 + 2 * 2 + 2);
+  EXPECT_EQ(cost.overhead_cycles.high, 38 + 68 + 2 * 5 + 3);
 }
 
 TEST(CostTable, CommittedTableHasEveryOperationWithLowAtMostHigh) {

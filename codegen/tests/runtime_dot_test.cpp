@@ -8,30 +8,13 @@
 #include <vector>
 
 #include "codegen/runtime/mpo_step_ops.hpp"
+#include "codegen/tests/exact_reference.hpp"
 
 namespace {
 
-__extension__ typedef __int128 Wide;
-
+using exact::scale_exact;
+using exact::Wide;
 using mpo_fixed::Rounding;
-
-Wide floor_div_pow2(Wide v, int s) {  // floor(v / 2^s) by division, not by shifting
-  const Wide d = static_cast<Wide>(1) << s;
-  Wide q = v / d;
-  if (v % d != 0 && v < 0) q -= 1;
-  return q;
-}
-
-// v / 2^s rounded: floor, or floor(v / 2^s + 1/2); s <= 0 multiplies.
-Wide scale_exact(Wide v, int s, Rounding r) {
-  if (s <= 0) return v * (static_cast<Wide>(1) << -s);
-  if (r == mpo_fixed::floor_rounding) return floor_div_pow2(v, s);
-  if (r == mpo_fixed::half_up_rounding) return floor_div_pow2(2 * v + (static_cast<Wide>(1) << s), s + 1);
-  const Wide q = floor_div_pow2(v, s);  // half even: nearest, a tie to the even one
-  const Wide twice_rest = 2 * (v - q * (static_cast<Wide>(1) << s));
-  const Wide half = static_cast<Wide>(1) << s;
-  return (twice_rest > half || (twice_rest == half && q % 2 != 0)) ? q + 1 : q;
-}
 
 struct Term {
   int32_t a, b;

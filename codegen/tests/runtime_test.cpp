@@ -9,10 +9,16 @@
 #include <vector>
 
 #include "codegen/runtime/mpo_fixed.hpp"
+#include "codegen/tests/exact_reference.hpp"
 
 namespace {
 
-__extension__ typedef __int128 Wide;
+using exact::Expected;
+using exact::floor_div;
+using exact::pow2;
+using exact::saturate_exact;
+using exact::scale_exact;
+using exact::Wide;
 
 constexpr int32_t kMax = std::numeric_limits<int32_t>::max();
 constexpr int32_t kMin = std::numeric_limits<int32_t>::min();
@@ -23,41 +29,6 @@ using mpo_fixed::floor_rounding;
 using mpo_fixed::half_even_rounding;
 using mpo_fixed::half_up_rounding;
 using mpo_fixed::Rounding;
-
-// ---- Independent reference -------------------------------------------------------------
-
-Wide pow2(int k) { return static_cast<Wide>(1) << k; }  // 0 <= k <= 126, positive: no UB
-
-// floor(n / d) for d > 0, by truncating division and a correction (no shift involved).
-Wide floor_div(Wide n, Wide d) {
-  Wide q = n / d;
-  if (n % d != 0 && n < 0) q -= 1;
-  return q;
-}
-
-// p / 2^S with the rounding: floor; half up, floor(p / 2^S + 1/2) = floor((2p + 2^S) /
-// 2^(S+1)); half even, the nearest integer and on a tie (remainder exactly 2^(S-1)) the even
-// one. S < 0 multiplies by 2^-S exactly.
-Wide scale_exact(Wide p, int s, Rounding r) {
-  if (s <= 0) return p * pow2(-s);
-  if (r == floor_rounding) return floor_div(p, pow2(s));
-  if (r == half_up_rounding) return floor_div(2 * p + pow2(s), pow2(s + 1));
-  const Wide q = floor_div(p, pow2(s));
-  const Wide twice_rest = 2 * (p - q * pow2(s));  // in [0, 2^(s+1))
-  if (twice_rest > pow2(s) || (twice_rest == pow2(s) && q % 2 != 0)) return q + 1;
-  return q;
-}
-
-struct Expected {
-  int32_t word;
-  bool saturated;
-};
-
-Expected saturate_exact(Wide v) {
-  if (v > kMax) return {kMax, true};
-  if (v < kMin) return {kMin, true};
-  return {static_cast<int32_t>(v), false};
-}
 
 // a * 2^S / b rounded to nearest, ties away from zero: floor(|n| / |d| + 1/2) with the sign.
 Wide divide_exact(Wide n, Wide d) {

@@ -73,14 +73,26 @@ MPO_SMALL_OP int32_t dot_finish(int64_t acc, int nacc, int nr, Rounding rounding
   return mpo_fixed::saturate(shift64(acc, nr - nacc, rounding), counter);
 }
 
-/* The same, saturated into [lo, hi] (words of IQnr) and counted: a clamp applied to the
+/* The same, saturated into [lo, hi] (words of IQnr, lo <= hi) and counted: a clamp applied to the
    exact sum, so the sum needs no word of its own. */
 MPO_SMALL_OP int32_t dot_finish_clamped(int64_t acc, int nacc, int nr, int32_t lo, int32_t hi, Rounding rounding,
                                   uint16_t* counter) {
   const int64_t v = shift64(acc, nr - nacc, rounding);
+#if MPO_C28X_INTRINSICS
+  /* Beyond int32 the sign picks the bound; inside, MAXL and MINL on the low word. */
+  if (!mpo_c28x::fits_int32(v)) {
+    mpo_fixed::count_saturation(counter);
+    return mpo_c28x::is_negative(v) ? lo : hi;
+  }
+  const int32_t w = static_cast<int32_t>(v);
+  const int32_t clamped = mpo_c28x::clamp32(w, lo, hi);
+  if (clamped != w) mpo_fixed::count_saturation(counter);
+  return clamped;
+#else
   if (v > hi) { mpo_fixed::count_saturation(counter); return hi; }
   if (v < lo) { mpo_fixed::count_saturation(counter); return lo; }
   return static_cast<int32_t>(v);
+#endif
 }
 
 /* a * 2^k for 1 <= k <= 31 when the result is known to fit its word: a 32-bit shift of the
@@ -134,8 +146,12 @@ MPO_SMALL_OP int32_t neg_q(int32_t a, uint16_t* counter) { return mpo_fixed::neg
    double reference on BROAD trial 15; the floor is 0.01): its covariance products tie
    often enough for half up's bias to build up. */
 MPO_SMALL_OP int32_t mul_q(int32_t a, int na, int32_t b, int nb, int nr, Rounding rounding, uint16_t* counter) {
-  const int64_t p = static_cast<int64_t>(a) * static_cast<int64_t>(b);
   const int shift = nr - na - nb;
+#if MPO_C28X_INTRINSICS
+  if (counter == mpo_fixed::proven_in_range && mpo_c28x::iqmpy_shift(-shift))
+    return mpo_c28x::product_shifted(a, b, -shift, rounding);
+#endif
+  const int64_t p = static_cast<int64_t>(a) * static_cast<int64_t>(b);
   if (shift > 0) {
     /* |p| <= 2^62: a left shift by `shift` stays in int64 only below 2^(62 - shift). */
     const int64_t limit = static_cast<int64_t>(1) << (62 - shift);
@@ -180,7 +196,7 @@ inline int32_t sqrt_finish(int64_t acc, int nacc, int nr, Rounding rounding, uin
   return mpo_fixed::rounded_root(shift64(acc, 2 * nr - nacc, rounding), counter);
 }
 
-/* Clamp into [lo, hi] (words in IQnr): counts when it acts. */
+/* Clamp into [lo, hi] (words in IQnr, lo <= hi as the generator emits them): counts when it acts. */
 MPO_SMALL_OP int32_t clamp_q(int32_t a, int na, int nr, int32_t lo, int32_t hi, Rounding rounding, uint16_t* counter) {
 #if MPO_NATIVE_64
   const int64_t v = shift64(a, nr - na, rounding);
@@ -190,6 +206,11 @@ MPO_SMALL_OP int32_t clamp_q(int32_t a, int na, int nr, int32_t lo, int32_t hi, 
 #else
   if (nr <= na) { /* to a coarser format: compared in 32 bits */
     const int32_t w = shift_right32(a, na - nr, rounding);
+#if MPO_C28X_INTRINSICS
+    const int32_t clamped = mpo_c28x::clamp32(w, lo, hi);
+    if (clamped != w) mpo_fixed::count_saturation(counter);
+    return clamped;
+#endif
     if (w > hi) { mpo_fixed::count_saturation(counter); return hi; }
     if (w < lo) { mpo_fixed::count_saturation(counter); return lo; }
     return w;
@@ -252,7 +273,7 @@ struct math_tables {
 inline uint32_t radians_to_binary(int32_t a, int na, Rounding rounding) {
   const int64_t K = static_cast<int64_t>(2734261102LL);
   const int64_t turns = shift64(static_cast<int64_t>(a) * K, -(na + 2), rounding);
-  return static_cast<uint32_t>(static_cast<uint64_t>(turns) & 0xFFFFFFFFull);
+  return static_cast<uint32_t>(static_cast<uint64_t>(turns)); /* modulo 2^32: no 64-bit AND */
 }
 
 inline int32_t sin_q(int32_t a, int na, int nr, const math_tables& t, Rounding rounding, uint16_t* counter) {

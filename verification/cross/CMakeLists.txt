@@ -70,7 +70,10 @@ foreach(family IN LISTS MPO_CROSS_FAMILIES)
     continue()
   endif()
   # (a) host compilers, strict C++03: bit-identical to the bit-true model on every word.
-  foreach(build "g++;-O0;gxx_O0" "g++;-O2;gxx_O2" "clang++;-O2;clangxx_O2")
+  # c28x_emulated: the C28x path (codegen/runtime/mpo_c28x.hpp) that TI's cl2000 takes,
+  # built against the host emulations of its intrinsics (issue 19).
+  set(c28x_emulation "${PROJECT_SOURCE_DIR}/codegen/tests/c28x/c28x_intrinsics_emulated.hpp")
+  foreach(build "g++;-O0;gxx_O0" "g++;-O2;gxx_O2" "clang++;-O2;clangxx_O2" "g++;-O2 -include ${c28x_emulation};c28x_emulated")
     list(GET build 0 cxx)
     list(GET build 1 opt)
     list(GET build 2 tag)

@@ -24,21 +24,12 @@ class SumFusion {
     for (const int id : keep) pinned_[static_cast<size_t>(id)] = true;
   }
 
-  // Every input and state (so the state vector is unchanged) and every live node, in
-  // construction order; a sum with a product among its absorbed operands becomes a dot.
-  FusedGraph run() {
-    FusedGraph f;
-    f.mapped.assign(g_.nodes().size(), -1);
-    std::vector<bool> live(g_.nodes().size(), false);
-    for (const int id : g_.live_nodes()) live[static_cast<size_t>(id)] = true;
-    for (size_t id = 0; id < g_.nodes().size(); ++id) {
-      const Node& n = g_.nodes()[id];
-      if (!live[id] && n.op != Op::input && n.op != Op::state) continue;
-      f.mapped[id] = is_sum(n.op) ? fused_sum(f, static_cast<int>(id)) : rebuild(f, n);
-    }
-    for (const auto& [name, id] : g_.outputs()) f.graph.output(name, f.mapped[static_cast<size_t>(id)]);
-    for (const auto& [name, id] : g_.state_updates()) f.graph.state_update(name, f.mapped[static_cast<size_t>(id)]);
-    return f;
+  // Every input, state and live node rebuilt (rebuild_graph); a sum with a product among
+  // its absorbed operands becomes a dot.
+  RebuiltGraph run() const {
+    return rebuild_graph(g_, [this](Graph& out, int id, const std::vector<int>& m) {
+      return is_sum(g_.node(id).op) ? fused_sum(out, m, id) : rebuild_unchanged(out, g_.node(id), m);
+    });
   }
 
  private:
@@ -56,53 +47,48 @@ class SumFusion {
     return product_or_sum && uses_[k] == 1;
   }
 
-  int mapped(const FusedGraph& f, int id) const {
-    const int m = f.mapped[static_cast<size_t>(id)];
-    if (m < 0) throw std::logic_error("fuse_sums_of_products: an argument was not rebuilt");
-    return m;
-  }
-
-  int rebuild(FusedGraph& f, const Node& n) const {
-    std::vector<int> args;
-    for (const int a : n.args) args.push_back(mapped(f, a));
-    return rebuild_node(f.graph, n, args);
+  static int mapped(const std::vector<int>& m, int id) {
+    const int to = m[static_cast<size_t>(id)];
+    if (to < 0) throw std::logic_error("fuse_sums_of_products: an argument was not rebuilt");
+    return to;
   }
 
   // The terms of node `id` with sign `minus`, expanding absorbed operands.
-  void collect(FusedGraph& f, int id, bool minus, bool top, std::vector<DotTerm>& terms, bool& has_product) const {
+  void collect(Graph& out, const std::vector<int>& m, int id, bool minus, bool top, std::vector<DotTerm>& terms,
+               bool& has_product) const {
     const Node& n = g_.node(id);
     if (top || absorbable(id)) {
       switch (n.op) {
         case Op::add:
-          collect(f, n.args[0], minus, false, terms, has_product);
-          collect(f, n.args[1], minus, false, terms, has_product);
+          collect(out, m, n.args[0], minus, false, terms, has_product);
+          collect(out, m, n.args[1], minus, false, terms, has_product);
           return;
         case Op::sub:
-          collect(f, n.args[0], minus, false, terms, has_product);
-          collect(f, n.args[1], !minus, false, terms, has_product);
+          collect(out, m, n.args[0], minus, false, terms, has_product);
+          collect(out, m, n.args[1], !minus, false, terms, has_product);
           return;
-        case Op::neg: collect(f, n.args[0], !minus, false, terms, has_product); return;
+        case Op::neg: collect(out, m, n.args[0], !minus, false, terms, has_product); return;
         case Op::mul:
-          terms.push_back(DotTerm{mapped(f, n.args[0]), mapped(f, n.args[1]), minus});
+          terms.push_back(DotTerm{mapped(m, n.args[0]), mapped(m, n.args[1]), minus});
           has_product = true;
           return;
         case Op::dot:
           for (size_t k = 0; k + 1 < n.args.size(); k += 2)
-            terms.push_back(DotTerm{mapped(f, n.args[k]), mapped(f, n.args[k + 1]), minus != (n.name[k / 2] == '-')});
+            terms.push_back(DotTerm{mapped(m, n.args[k]), mapped(m, n.args[k + 1]), minus != (n.name[k / 2] == '-')});
           has_product = true;
           return;
         default: break;
       }
     }
-    terms.push_back(DotTerm{mapped(f, id), f.graph.constant(1.0), minus});
+    terms.push_back(DotTerm{mapped(m, id), out.constant(1.0), minus});
   }
 
-  int fused_sum(FusedGraph& f, int id) const {
+  int fused_sum(Graph& out, const std::vector<int>& m, int id) const {
     std::vector<DotTerm> terms;
     bool has_product = false;
-    collect(f, id, false, true, terms, has_product);
-    if (!has_product) return rebuild(f, g_.node(id));
-    return f.graph.dot(terms);
+    collect(out, m, id, false, true, terms, has_product);
+    if (!has_product) return rebuild_unchanged(out, g_.node(id), m);
+    return out.dot(terms);
   }
 
   const Graph& g_;
@@ -113,23 +99,13 @@ class SumFusion {
 
 // The live part of `fused` only (absorbed operands were rebuilt before their consumer
 // absorbed them and are dead now), with the ids composed.
-FusedGraph compacted(const FusedGraph& fused, const Graph& original) {
-  FusedGraph out;
-  std::vector<int> to_compact(fused.graph.nodes().size(), -1);
-  std::vector<bool> live(fused.graph.nodes().size(), false);
-  for (const int id : fused.graph.live_nodes()) live[static_cast<size_t>(id)] = true;
-  for (size_t id = 0; id < fused.graph.nodes().size(); ++id) {
-    const Node& n = fused.graph.nodes()[id];
-    if (!live[id] && n.op != Op::input && n.op != Op::state) continue;
-    std::vector<int> args;
-    for (const int a : n.args) args.push_back(to_compact[static_cast<size_t>(a)]);
-    to_compact[id] = rebuild_node(out.graph, n, args);
-  }
-  for (const auto& [name, id] : fused.graph.outputs()) out.graph.output(name, to_compact[static_cast<size_t>(id)]);
-  for (const auto& [name, id] : fused.graph.state_updates()) out.graph.state_update(name, to_compact[static_cast<size_t>(id)]);
-  out.mapped.assign(original.nodes().size(), -1);
+FusedGraph compacted(const RebuiltGraph& fused, const Graph& original) {
+  const RebuiltGraph live = rebuild_graph(fused.graph, [&fused](Graph& out, int id, const std::vector<int>& m) {
+    return rebuild_unchanged(out, fused.graph.node(id), m);
+  });
+  FusedGraph out{live.graph, std::vector<int>(original.nodes().size(), -1)};
   for (size_t id = 0; id < fused.mapped.size(); ++id)
-    if (fused.mapped[id] >= 0) out.mapped[id] = to_compact[static_cast<size_t>(fused.mapped[id])];
+    if (fused.mapped[id] >= 0) out.mapped[id] = live.mapped[static_cast<size_t>(fused.mapped[id])];
   return out;
 }
 

@@ -37,4 +37,28 @@ int rebuild_node(Graph& out, const Node& n, const std::vector<int>& a) {
   throw std::logic_error(std::string("graph rebuild: no rule for ") + to_string(n.op));
 }
 
+int rebuild_unchanged(Graph& out, const Node& n, const std::vector<int>& mapped) {
+  std::vector<int> args;
+  for (const int a : n.args) {
+    const int m = mapped[static_cast<size_t>(a)];
+    if (m < 0) throw std::logic_error("graph rebuild: an argument of a " + std::string(to_string(n.op)) + " was not rebuilt");
+    args.push_back(m);
+  }
+  return rebuild_node(out, n, args);
+}
+
+RebuiltGraph rebuild_graph(const Graph& g, const NodeRule& rule) {
+  RebuiltGraph r;
+  r.mapped.assign(g.nodes().size(), -1);
+  std::vector<bool> live(g.nodes().size(), false);
+  for (const int id : g.live_nodes()) live[static_cast<size_t>(id)] = true;
+  for (size_t id = 0; id < g.nodes().size(); ++id) {
+    const Op op = g.nodes()[id].op;
+    if (live[id] || op == Op::input || op == Op::state) r.mapped[id] = rule(r.graph, static_cast<int>(id), r.mapped);
+  }
+  for (const auto& [name, id] : g.outputs()) r.graph.output(name, r.mapped[static_cast<size_t>(id)]);
+  for (const auto& [name, id] : g.state_updates()) r.graph.state_update(name, r.mapped[static_cast<size_t>(id)]);
+  return r;
+}
+
 }  // namespace mpo::ir

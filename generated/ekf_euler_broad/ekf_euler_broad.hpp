@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_broad (ekf, euler, 285.714 Hz)
  * configuration hash:   b8691de2e3bfce69 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  582 (add 18, and 29, asin 2, atan2 3, clamp 28, cos 7, div 13, dot 109, less 98, mul 102, neg 12, norm 1, not 30, or 26, select 77, sin 7, sqrt 6, sub 14)
  * Q formats:            ekf_euler_broad/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_ground_tuned (ekf, euler, 50 Hz)
  * configuration hash:   bff018e4aba5d430 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  555 (add 19, and 26, asin 2, atan2 3, clamp 28, cos 7, div 13, dot 109, less 85, mul 102, neg 12, norm 1, not 27, or 20, select 74, sin 7, sqrt 6, sub 14)
  * Q formats:            ekf_euler_ground_tuned/qformats.csv

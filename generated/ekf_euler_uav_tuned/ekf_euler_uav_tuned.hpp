@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_euler_uav_tuned (ekf, euler, 50 Hz)
  * configuration hash:   ffd2c38e8aa99368 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  583 (add 19, and 27, asin 2, atan2 3, clamp 28, cos 8, div 13, dot 125, less 85, mul 105, neg 12, norm 1, not 27, or 20, select 77, sin 8, sqrt 6, sub 17)
  * Q formats:            ekf_euler_uav_tuned/qformats.csv

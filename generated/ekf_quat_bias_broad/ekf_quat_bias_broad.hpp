@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_bias_broad (ekf, quat, 285.714 Hz)
  * configuration hash:   65896ca05439e31c (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  1105 (add 43, and 23, asin 2, atan2 4, clamp 51, cos 5, div 20, dot 372, less 77, mul 279, neg 41, norm 3, not 22, or 10, select 112, sin 5, sqrt 13, sub 23)
  * Q formats:            ekf_quat_bias_broad/qformats.csv

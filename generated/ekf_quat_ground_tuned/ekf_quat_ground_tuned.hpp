@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_ground_tuned (ekf, quat, 50 Hz)
  * configuration hash:   1a9ef2f0e141dcc8 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  714 (add 26, and 20, asin 2, atan2 4, clamp 30, cos 5, div 17, dot 220, less 53, mul 160, neg 28, norm 3, not 22, or 7, select 82, sin 5, sqrt 10, sub 20)
  * Q formats:            ekf_quat_ground_tuned/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        ekf_quat_uav_tuned (ekf, quat, 50 Hz)
  * configuration hash:   ab3d2731af014152 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  739 (add 26, and 21, asin 2, atan2 4, clamp 30, cos 6, div 17, dot 233, less 53, mul 163, neg 28, norm 3, not 22, or 7, select 85, sin 6, sqrt 10, sub 23)
  * Q formats:            ekf_quat_uav_tuned/qformats.csv

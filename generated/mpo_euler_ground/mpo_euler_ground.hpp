@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_ground (mpo, euler, 50 Hz)
  * configuration hash:   c5ff3ab76bb099ac (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  321 (add 10, and 11, asin 2, atan2 3, clamp 22, cos 7, div 10, dot 83, less 34, mul 52, neg 6, norm 1, not 18, or 2, select 40, sin 7, sqrt 3, sub 10)
  * Q formats:            mpo_euler_ground/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_euler_uav_tuned (mpo, euler, 50 Hz)
  * configuration hash:   5ca28f9507772af8 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  739 (add 13, and 12, asin 2, atan2 3, clamp 22, cos 8, div 16, dot 423, less 34, mul 106, neg 6, norm 1, not 18, or 2, select 43, sin 8, sqrt 9, sub 13)
  * Q formats:            mpo_euler_uav_tuned/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_bias_broad (mpo, quat, 285.714 Hz)
  * configuration hash:   cd533544f9f7f59f (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  862 (add 11, and 15, asin 2, atan2 4, clamp 23, cos 5, div 18, dot 491, less 33, mul 122, neg 19, norm 3, not 21, or 4, select 57, sin 5, sqrt 11, sub 18)
  * Q formats:            mpo_quat_bias_broad/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_ground (mpo, quat, 50 Hz)
  * configuration hash:   8b5a676f42e4346e (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  418 (add 12, and 15, asin 2, atan2 4, clamp 20, cos 5, div 12, dot 144, less 27, mul 57, neg 16, norm 3, not 21, or 4, select 51, sin 5, sqrt 5, sub 15)
  * Q formats:            mpo_quat_ground/qformats.csv

@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_quat_uav_tuned (mpo, quat, 50 Hz)
  * configuration hash:   737cadd7b7d07e22 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  964 (add 12, and 16, asin 2, atan2 4, clamp 20, cos 6, div 18, dot 626, less 27, mul 100, neg 16, norm 3, not 21, or 4, select 54, sin 6, sqrt 11, sub 18)
  * Q formats:            mpo_quat_uav_tuned/qformats.csv

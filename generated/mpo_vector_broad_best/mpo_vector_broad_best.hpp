@@ -2,7 +2,7 @@
  *
  * configuration:        mpo_vector_broad_best (mpo, quat, 285.714 Hz)
  * configuration hash:   b9e602f991c9d653 (FNV-1a 64 of its canonical text)
- * generator hash:       ce4523aa7cd7f328 (codegen sources and codegen/VERSION)
+ * generator hash:       9ce9a9b30557d785 (codegen sources and codegen/VERSION)
  * GiNaC:                1.8.6
  * operations per step:  333 (add 3, and 15, atan2 1, clamp 21, div 1, dot 71, less 63, mul 36, neg 8, norm 1, not 14, or 2, select 80, sub 17)
  * Q formats:            mpo_vector_broad_best/qformats.csv

@@ -21,21 +21,10 @@ std::vector<std::string> state_names_of(const ir::Graph& g) {
 }  // namespace
 
 ir::Graph with_nodes_zeroed(const ir::Graph& g, const std::set<int>& zeroed) {
-  ir::Graph out;
-  std::vector<int> mapped(g.nodes().size(), -1);
-  for (const int id : g.live_nodes()) {  // construction order: arguments come first
-    const ir::Node& n = g.node(id);
-    if (zeroed.count(id)) {
-      mapped[static_cast<size_t>(id)] = out.constant(0.0);
-      continue;
-    }
-    std::vector<int> args;
-    for (const int arg : n.args) args.push_back(mapped[static_cast<size_t>(arg)]);
-    mapped[static_cast<size_t>(id)] = ir::rebuild_node(out, n, args);
-  }
-  for (const auto& [name, id] : g.outputs()) out.output(name, mapped[static_cast<size_t>(id)]);
-  for (const auto& [name, id] : g.state_updates()) out.state_update(name, mapped[static_cast<size_t>(id)]);
-  return out;
+  return ir::rebuild_graph(g, [&](ir::Graph& out, int id, const std::vector<int>& mapped) {
+           return zeroed.count(id) ? out.constant(0.0) : ir::rebuild_unchanged(out, g.node(id), mapped);
+         })
+      .graph;
 }
 
 ir::StepGraph with_gain_zeroed(const ir::StepGraph& s) {

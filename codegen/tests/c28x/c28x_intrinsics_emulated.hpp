@@ -25,10 +25,16 @@
  *     - [loc32] in 33 bits; if temp >= 0, ACC = temp and P = (P << 1) + 1; otherwise ACC:P
  *     shifts left by one. RPT #N repeats it N + 1 times. __rpt_subcul(num, den, remainder,
  *     count) runs RPT #count || SUBCUL ACC,den with P = num and ACC = remainder, returns P
- *     and writes ACC back to remainder.
- * UNVERIFIED, to confirm against cl2000's assembly output (cl2000 -k) before flight: the
- * argument mapping of __rpt_subcul (P = num, ACC = remainder in and out), read from its
- * prototype and SUBCUL's operation, not from SPRU514's row text, which was not retrieved;
+ *     and writes ACC back to remainder. TI's C2000 code generation tools 15.6.0.STS release
+ *     notes ("C2000 Unsigned Integer Division Intrinsics") give the prototype with
+ *     `unsigned long &remainder` and `int rpt_cnt`, returning the quotient, and say it maps
+ *     to SUBCUL ACC,loc32 in a repeat; a public control application calls it as
+ *     `remainder = 0; q = __rpt_subcul(dividend, divisor, remainder, 31);`.
+ * UNVERIFIED, to confirm against cl2000's assembly output (cl2000 -k) before flight: that
+ * __rpt_subcul READS remainder into ACC (the division of a 64-bit numerator relies on it;
+ * the notes above show it written, and callers setting it first; the one-step __subcul with
+ * the same reference argument would be of no use unless it read it), which neither
+ * SPRU514's row text (not retrieved) nor the release notes say in words;
  * and the code cl2000 selects for __IQmpy at each shift. target/BRINGUP.md section 4 lists
  * them among the facts to check at the first build.
  */

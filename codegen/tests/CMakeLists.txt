@@ -88,3 +88,11 @@ target_compile_options(runtime_c28x_path_tests PRIVATE ${MPO_RUNTIME_TEST_WARNIN
 target_include_directories(runtime_c28x_path_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(runtime_c28x_path_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(runtime_c28x_path_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "c28x.")
+# The same under UBSan: no signed overflow or bad shift on the C28x path either.
+add_executable(runtime_c28x_path_tests_ubsan runtime_test.cpp runtime_dot_test.cpp c28x_path_test.cpp)
+target_compile_options(runtime_c28x_path_tests_ubsan PRIVATE ${MPO_RUNTIME_TEST_WARNINGS} -include ${MPO_C28X_EMULATION}
+  -fsanitize=undefined -fno-sanitize-recover=all)
+target_link_options(runtime_c28x_path_tests_ubsan PRIVATE -fsanitize=undefined)
+target_include_directories(runtime_c28x_path_tests_ubsan PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(runtime_c28x_path_tests_ubsan PRIVATE GTest::gtest_main)
+gtest_discover_tests(runtime_c28x_path_tests_ubsan DISCOVERY_TIMEOUT 60 TEST_PREFIX "c28x.ubsan.")

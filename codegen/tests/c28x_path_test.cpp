@@ -149,7 +149,7 @@ TEST(C28xPath, ProductsShiftedByIqmpyEqualTheExactRoundedProduct) {
   for (int s = 1; s <= 30; ++s)
     for (const Rounding r : kRoundings)
       for (int32_t q = -5; q <= 5; ++q) {
-        const int64_t tie = (static_cast<int64_t>(q) << s) + (static_cast<int64_t>(1) << (s - 1));
+        const int64_t tie = static_cast<int64_t>(q) * (static_cast<int64_t>(1) << s) + (static_cast<int64_t>(1) << (s - 1));
         if (tie >= kMin && tie <= kMax) expect_product(static_cast<int32_t>(tie), 1, s, r);
       }
   for (const Rounding r : kRoundings) {
